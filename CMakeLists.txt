@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(radiant VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RADIANT_NATIVE "Optimise for this machine's CPU (-march=native); binaries may not run elsewhere" OFF)
+option(RADIANT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RADIANT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(TBB REQUIRED)
+find_package(assimp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# Our own code builds without warnings; third-party headers are included as SYSTEM.
+set(RADIANT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+file(GLOB_RECURSE RADIANT_SOURCES CONFIGURE_DEPENDS src/radiant/*.cpp)
+add_library(radiant_core STATIC ${RADIANT_SOURCES})
+target_include_directories(radiant_core PUBLIC src)
+target_compile_options(radiant_core PRIVATE ${RADIANT_WARNINGS})
+target_link_libraries(radiant_core
+  PUBLIC TBB::tbb
+  PRIVATE assimp::assimp nlohmann_json::nlohmann_json OpenEXR::OpenEXR PkgConfig::STB)
+target_compile_definitions(radiant_core PUBLIC RADIANT_VERSION="${PROJECT_VERSION}")
+if(RADIANT_NATIVE)
+  target_compile_options(radiant_core PUBLIC -march=native)
+endif()
+
+add_executable(radiant app/main.cpp)
+target_compile_options(radiant PRIVATE ${RADIANT_WARNINGS})
+target_link_libraries(radiant PRIVATE radiant_core CLI11::CLI11)
+
+if(RADIANT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(RADIANT_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,41 @@
+#pragma once
+// A nearby point source of intensity I (W/sr): irradiance I cos(theta) / r^2.
+// Optionally its intensity follows a cosine about an axis (I(w) = I max(0, axis.w), or
+// |axis.w| when two-sided): the far field of a small flat emitter, which is how the
+// rasterizer approximates area lights.
+
+#include <cmath>
+#include <optional>
+
+#include "radiant/light/light_sample.h"
+
+namespace radiant {
+
+struct PointLight {
+  Vec3 position;
+  Rgb intensity;  // W/sr per channel, along the axis if there is one
+  std::optional<Vec3> cosine_axis;  // unit; absent = isotropic
+  bool two_sided = false;           // only with cosine_axis
+
+  LightSample sample_li(Vec3 receiver) const {
+    const Vec3 d = position - receiver;
+    const float r2 = length_squared(d);
+    if (r2 == 0) return {};
+    const float r = std::sqrt(r2);
+    const Vec3 wi = d / r;
+    float profile = 1;
+    if (cosine_axis) {
+      const float c = -dot(*cosine_axis, wi);  // cosine at the light, towards the receiver
+      profile = two_sided ? std::abs(c) : std::max(0.0f, c);
+    }
+    return {intensity * (profile / r2), wi, r, 1, true};
+  }
+
+  // Radiant flux: 4 pi I isotropic; pi I one-sided cosine, 2 pi I two-sided.
+  Rgb power() const {
+    if (!cosine_axis) return intensity * (4 * kPi);
+    return intensity * (two_sided ? 2 * kPi : kPi);
+  }
+};
+
+}  // namespace radiant

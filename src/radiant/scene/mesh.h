@@ -1,0 +1,37 @@
+#pragma once
+// An indexed triangle mesh in world space, the one kind of geometry every renderer draws.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "radiant/math/vec.h"
+
+namespace radiant {
+
+struct TriangleMesh {
+  std::string name;
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;  // per vertex, unit length; empty only before finalize()
+  std::vector<Vec2> uvs;      // per vertex, or empty
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::uint32_t> face_material;  // per triangle, an index into Scene::materials
+  int area_light = -1;  // index into Scene::lights when the mesh emits, else -1
+
+  std::size_t triangle_count() const { return triangles.size(); }
+  Vec3 vertex(std::size_t face, int corner) const { return positions[triangles[face][corner]]; }
+  // Unnormalised geometric normal (p1 - p0) x (p2 - p0); its length is twice the area.
+  Vec3 face_normal(std::size_t face) const;
+  float area() const;
+};
+
+// Angle-weighted average of the normals of the faces that meet at each vertex
+// (Thürmer & Wüthrich 1998): independent of how a polygon was split into triangles.
+std::vector<Vec3> angle_weighted_normals(const std::vector<Vec3>& positions,
+                                         const std::vector<std::array<std::uint32_t, 3>>& triangles);
+
+// Removes triangles with repeated indices or zero area; returns how many it removed.
+std::size_t remove_degenerate_triangles(TriangleMesh& mesh);
+
+}  // namespace radiant

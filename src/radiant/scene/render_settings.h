@@ -1,0 +1,23 @@
+#pragma once
+// How a scene asks to be rendered; every field can be overridden on the command line.
+
+#include "radiant/color/rgb.h"
+
+namespace radiant {
+
+enum class ShadingMode { kFlat, kGouraud, kPhong };
+
+struct RenderSettings {
+  int width = 512;
+  int height = 512;
+  ShadingMode shading = ShadingMode::kPhong;
+  // Uniform incident radiance from every direction, a stand-in for inter-reflection in the
+  // rasterizer: a surface of albedo rho reflects rho * ambient. 0 (physically honest) by default.
+  Rgb ambient{0};
+  float exposure = 0;  // stops, applied when writing 8-bit images
+};
+
+// Largest accepted image side; beyond it a render would exhaust memory rather than help.
+inline constexpr int kMaxImageSide = 16384;
+
+}  // namespace radiant
