@@ -37,7 +37,8 @@ if(RADIANT_NATIVE)
   target_compile_options(radiant_core PUBLIC -march=native)
 endif()
 
-add_executable(radiant app/main.cpp)
+file(GLOB RADIANT_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
+add_executable(radiant ${RADIANT_APP_SOURCES})
 target_compile_options(radiant PRIVATE ${RADIANT_WARNINGS})
 target_link_libraries(radiant PRIVATE radiant_core CLI11::CLI11)
 

@@ -31,3 +31,15 @@ inline BsdfSample sample(const Bsdf& bsdf, Vec3 wo, Vec2 u) {
 }
 
 }  // namespace radiant
+
+namespace radiant {
+
+// What a material reflects of uniform incident radiance, for the ambient term: the albedo of
+// a Lambertian surface; kd + ks for Phong (exact at normal incidence).
+inline Rgb ambient_reflectance(const Bsdf& bsdf) {
+  if (const auto* l = std::get_if<Lambert>(&bsdf)) return l->albedo;
+  const auto& p = std::get<Phong>(bsdf);
+  return p.kd + p.ks;
+}
+
+}  // namespace radiant

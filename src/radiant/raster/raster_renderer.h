@@ -1,0 +1,24 @@
+#pragma once
+// The scan-line renderer: project, clip, rasterize with a depth buffer, then shade each
+// visible pixel flat (one shade per triangle), Gouraud (shade vertices, interpolate colour)
+// or Phong (interpolate normals, renormalise, shade per pixel).
+
+#include "radiant/image/film.h"
+#include "radiant/scene/scene.h"
+
+namespace radiant::raster {
+
+struct RasterOptions {
+  int width = 512;
+  int height = 512;
+  ShadingMode shading = ShadingMode::kPhong;
+  Rgb ambient{0};
+  int threads = 0;  // 0: all cores
+};
+
+// Options as the scene's render settings ask for them.
+RasterOptions options_from(const RenderSettings& settings);
+
+Film render(const Scene& scene, const RasterOptions& options);
+
+}  // namespace radiant::raster

@@ -1,0 +1,20 @@
+#pragma once
+// Reflected radiance at a surface point lit by point and distant sources, evaluated with the
+// material's own BSDF in its local frame: the same BSDF objects the ray tracer uses.
+
+#include "radiant/light/delta_lights.h"
+#include "radiant/material/material.h"
+
+namespace radiant::raster {
+
+struct SurfacePoint {
+  Vec3 position;
+  Vec3 shading_normal;    // unit
+  Vec3 geometric_normal;  // unit, decides which face is seen and lit
+};
+
+// Radiance leaving the point towards `to_eye` (unit, world). No shadows.
+Rgb shade(const Material& material, const SurfacePoint& sp, Vec3 to_eye, const DeltaLights& lights,
+          Rgb ambient);
+
+}  // namespace radiant::raster
