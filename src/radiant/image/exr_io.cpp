@@ -1,0 +1,94 @@
+#include "radiant/image/exr_io.h"
+
+#include <algorithm>
+#include <exception>
+#include <stdexcept>
+#include <vector>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wsign-conversion"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wdeprecated-copy"
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+#include <half.h>
+#pragma GCC diagnostic pop
+
+namespace radiant {
+
+namespace {
+
+constexpr float kHalfMax = 65504.0f;
+
+float clamp_to_half_range(float v) { return std::clamp(v, -kHalfMax, kHalfMax); }
+
+// Film pixels are interleaved floats; each channel is a strided slice into them. The slice is
+// written through when reading, so pass a film the caller owns mutably in that case.
+Imf::Slice float_channel_slice(const Film& film, int channel, const Imath::Box2i& window) {
+  const char* first = reinterpret_cast<const char*>(film.pixels().data()) + channel * sizeof(float);
+  return Imf::Slice::Make(Imf::FLOAT, first, window, sizeof(Rgb), sizeof(Rgb) * std::size_t(film.width()));
+}
+
+}  // namespace
+
+void write_exr(const Film& linear, const std::string& path, ExrPixelType type) {
+  try {
+    Imf::Header header(linear.width(), linear.height());
+    header.compression() = Imf::ZIP_COMPRESSION;
+    const Imath::Box2i window = header.dataWindow();
+    const char* names[] = {"R", "G", "B"};
+    Imf::FrameBuffer frame;
+    // The library does not convert pixel types on output, so half files need a half copy.
+    std::vector<Imath::half> halves;
+    if (type == ExrPixelType::Half) {
+      halves.reserve(linear.pixels().size() * 3);
+      for (const Rgb& p : linear.pixels())
+        for (int c = 0; c < 3; ++c) halves.emplace_back(clamp_to_half_range(p[c]));
+    }
+    for (int c = 0; c < 3; ++c) {
+      if (type == ExrPixelType::Half) {
+        header.channels().insert(names[c], Imf::Channel(Imf::HALF));
+        frame.insert(names[c], Imf::Slice::Make(Imf::HALF, halves.data() + c, window, 3 * sizeof(Imath::half),
+                                                3 * sizeof(Imath::half) * std::size_t(linear.width())));
+      } else {
+        header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
+        frame.insert(names[c], float_channel_slice(linear, c, window));
+      }
+    }
+    Imf::OutputFile file(path.c_str(), header);
+    file.setFrameBuffer(frame);
+    file.writePixels(linear.height());
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot write EXR '" + path + "': " + e.what());
+  }
+}
+
+Film read_exr(const std::string& path) {
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imath::Box2i window = file.header().dataWindow();
+    Film film(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1);
+    const Imf::ChannelList& channels = file.header().channels();
+    const bool grey = !channels.findChannel("R") && channels.findChannel("Y");
+    Imf::FrameBuffer frame;
+    if (grey) {
+      frame.insert("Y", float_channel_slice(film, 0, window));
+    } else {
+      const char* names[] = {"R", "G", "B"};
+      for (int c = 0; c < 3; ++c) frame.insert(names[c], float_channel_slice(film, c, window));
+    }
+    file.setFrameBuffer(frame);
+    file.readPixels(window.min.y, window.max.y);
+    if (grey)
+      for (Rgb& p : film.pixels()) p = Rgb(p.r);
+    return film;
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot read EXR '" + path + "': " + e.what());
+  }
+}
+
+}  // namespace radiant

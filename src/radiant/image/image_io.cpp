@@ -1,0 +1,46 @@
+#include "radiant/image/image_io.h"
+
+#include <stdexcept>
+
+#include "radiant/image/atomic_write.h"
+#include "radiant/image/exr_io.h"
+#include "radiant/image/image_format.h"
+#include "radiant/image/pfm_io.h"
+#include "radiant/image/png_io.h"
+#include "radiant/image/sanitize.h"
+#include "radiant/image/tonemap.h"
+
+namespace radiant {
+
+WriteReport write_image(const Film& film, const std::string& path, const WriteOptions& options) {
+  const ImageFormat format = image_format_from_path(path);
+  if (film.width() <= 0 || film.height() <= 0)
+    throw std::invalid_argument("cannot write '" + path + "': the image is empty");
+
+  Film exposed = film;
+  for (Rgb& p : exposed.pixels()) p = apply_exposure(p, options.exposure_stops);
+  // Sanitized after exposure, because a large exposure can overflow finite values to infinity.
+  const WriteReport report{zero_nonfinite(exposed.pixels())};
+
+  write_atomically(path, [&](const std::string& temporary) {
+    switch (format) {
+      case ImageFormat::Png: write_png(exposed, temporary); break;
+      case ImageFormat::Exr:
+        write_exr(exposed, temporary, options.exr_half ? ExrPixelType::Half : ExrPixelType::Float);
+        break;
+      case ImageFormat::Pfm: write_pfm(exposed, temporary); break;
+    }
+  });
+  return report;
+}
+
+Film read_image(const std::string& path) {
+  switch (image_format_from_path(path)) {
+    case ImageFormat::Png: return read_png(path);
+    case ImageFormat::Exr: return read_exr(path);
+    case ImageFormat::Pfm: return read_pfm(path);
+  }
+  throw std::logic_error("unhandled image format");
+}
+
+}  // namespace radiant

@@ -1,0 +1,101 @@
+#include "radiant/image/pfm_io.h"
+
+#include <bit>
+#include <cctype>
+#include <cstdint>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+namespace radiant {
+
+namespace {
+
+constexpr bool kHostIsLittleEndian = std::endian::native == std::endian::little;
+
+float byte_swapped(float v) {
+  std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
+  bits = (bits >> 24) | ((bits >> 8) & 0xff00u) | ((bits << 8) & 0xff0000u) | (bits << 24);
+  return std::bit_cast<float>(bits);
+}
+
+[[noreturn]] void fail(const std::string& path, const std::string& why) {
+  throw std::runtime_error("cannot read PFM '" + path + "': " + why);
+}
+
+struct PfmHeader {
+  int channels = 0;
+  int width = 0, height = 0;
+  bool little_endian = true;
+};
+
+PfmHeader parse_header(std::istream& in, const std::string& path) {
+  std::string magic;
+  double scale = 0;
+  PfmHeader h;
+  in >> magic >> h.width >> h.height >> scale;
+  if (!in) fail(path, "malformed header");
+  if (magic == "PF") h.channels = 3;
+  else if (magic == "Pf") h.channels = 1;
+  else fail(path, "not a PFM file (magic '" + magic.substr(0, 8) + "')");
+  if (h.width <= 0 || h.height <= 0) fail(path, "invalid size");
+  if (scale == 0) fail(path, "scale must be non-zero");
+  h.little_endian = scale < 0;
+  // Exactly one whitespace character separates the header from the binary data.
+  if (!std::isspace(in.get())) fail(path, "malformed header");
+  return h;
+}
+
+}  // namespace
+
+void write_pfm(const Film& linear, const std::string& path) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw std::runtime_error("cannot write PFM '" + path + "': cannot create file");
+  out << "PF\n" << linear.width() << ' ' << linear.height() << "\n-1\n";
+  std::vector<float> row(std::size_t(linear.width()) * 3);
+  for (int y = linear.height() - 1; y >= 0; --y) {
+    for (int x = 0; x < linear.width(); ++x)
+      for (int c = 0; c < 3; ++c) {
+        const float v = linear.at(x, y)[c];
+        row[std::size_t(x) * 3 + std::size_t(c)] = kHostIsLittleEndian ? v : byte_swapped(v);
+      }
+    out.write(reinterpret_cast<const char*>(row.data()), std::streamsize(row.size() * sizeof(float)));
+  }
+  out.close();
+  if (!out) throw std::runtime_error("cannot write PFM '" + path + "': write failed");
+}
+
+Film read_pfm(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open file");
+  const PfmHeader h = parse_header(in, path);
+
+  // Check the data is all there before allocating, so a corrupt header cannot ask for gigabytes.
+  const std::streamoff data_start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streamoff data_bytes = in.tellg() - data_start;
+  in.seekg(data_start);
+  const std::size_t row_floats = std::size_t(h.width) * std::size_t(h.channels);
+  const double needed = double(row_floats) * double(h.height) * sizeof(float);
+  if (double(data_bytes) < needed) fail(path, "truncated pixel data");
+
+  Film film(h.width, h.height);
+  std::vector<float> row(row_floats);
+  const bool swap = h.little_endian != kHostIsLittleEndian;
+  for (int y = h.height - 1; y >= 0; --y) {
+    if (!in.read(reinterpret_cast<char*>(row.data()), std::streamsize(row.size() * sizeof(float))))
+      fail(path, "truncated pixel data");
+    for (int x = 0; x < h.width; ++x) {
+      float v[3];
+      for (int c = 0; c < 3; ++c) {
+        const int source_channel = h.channels == 3 ? c : 0;  // grey files repeat their only channel
+        const float stored = row[std::size_t(x) * std::size_t(h.channels) + std::size_t(source_channel)];
+        v[c] = swap ? byte_swapped(stored) : stored;
+      }
+      film.at(x, y) = {v[0], v[1], v[2]};
+    }
+  }
+  return film;
+}
+
+}  // namespace radiant

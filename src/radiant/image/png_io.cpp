@@ -1,0 +1,63 @@
+#include "radiant/image/png_io.h"
+
+#include <memory>
+#include <stdexcept>
+
+#include "radiant/color/srgb.h"
+#include "radiant/image/tonemap.h"
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wsign-conversion"
+#pragma GCC diagnostic ignored "-Wshadow"
+#include <stb_image.h>
+#include <stb_image_write.h>
+#pragma GCC diagnostic pop
+
+namespace radiant {
+
+namespace {
+constexpr int kChannels = 3;
+constexpr float kMax16 = 65535.0f;
+}  // namespace
+
+std::vector<std::uint8_t> encode_srgb8(const Film& linear) {
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(linear.pixels().size() * kChannels);
+  for (const Rgb& p : linear.pixels()) {
+    const Rgb c = clamp_unit(p);
+    bytes.push_back(srgb_encode_8bit(c.r));
+    bytes.push_back(srgb_encode_8bit(c.g));
+    bytes.push_back(srgb_encode_8bit(c.b));
+  }
+  return bytes;
+}
+
+void write_png(const Film& linear, const std::string& path) {
+  const std::vector<std::uint8_t> bytes = encode_srgb8(linear);
+  const int row_bytes = linear.width() * kChannels;
+  if (!stbi_write_png(path.c_str(), linear.width(), linear.height(), kChannels, bytes.data(),
+                      row_bytes))
+    throw std::runtime_error("cannot write PNG '" + path + "'");
+}
+
+Film read_png(const std::string& path) {
+  int width = 0, height = 0, channels_in_file = 0;
+  // Loading as 16 bits keeps 16-bit files exact; 8-bit values v arrive as v * 257, so v / 255 is
+  // recovered exactly.
+  std::unique_ptr<stbi_us, void (*)(void*)> data(
+      stbi_load_16(path.c_str(), &width, &height, &channels_in_file, kChannels), stbi_image_free);
+  if (!data) {
+    const char* reason = stbi_failure_reason();
+    throw std::runtime_error("cannot read PNG '" + path + "': " + (reason ? reason : "unknown error"));
+  }
+  Film film(width, height);
+  const stbi_us* v = data.get();
+  for (Rgb& p : film.pixels()) {
+    p = {srgb_decode(v[0] / kMax16), srgb_decode(v[1] / kMax16), srgb_decode(v[2] / kMax16)};
+    v += kChannels;
+  }
+  return film;
+}
+
+}  // namespace radiant
