@@ -1,0 +1,91 @@
+#include "radiant/scene/mesh_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "radiant/scene/scene_error.h"
+#include "test_helpers.h"
+
+using namespace radiant;
+using radiant::test::expect_near;
+using radiant::test::kSceneData;
+using radiant::test::TempDir;
+
+TEST(MeshFile, ObjQuadsAreTriangulatedAndGetAngleWeightedNormals) {
+  const LoadedMesh loaded = load_mesh_file(kSceneData + "/cube_quads.obj");
+  const TriangleMesh& m = loaded.mesh;
+  EXPECT_EQ(m.name, "cube_quads");
+  EXPECT_EQ(m.triangle_count(), 12u);
+  EXPECT_EQ(m.positions.size(), 8u);  // identical vertices joined: the corners are shared
+  EXPECT_EQ(loaded.degenerate_triangles_removed, 0u);
+  EXPECT_TRUE(m.face_material.empty());
+  EXPECT_NEAR(m.area(), 6, 1e-5);
+  ASSERT_EQ(m.normals.size(), 8u);
+  const Vec3 centre{0.5f, 0.5f, 0.5f};
+  for (std::size_t v = 0; v < 8; ++v)  // a cube corner's normal is its diagonal
+    expect_near(m.normals[v], normalize(m.positions[v] - centre));
+  for (std::size_t f = 0; f < m.triangle_count(); ++f)  // the file's winding is kept
+    EXPECT_GT(dot(m.face_normal(f), m.vertex(f, 0) - centre), 0);
+}
+
+TEST(MeshFile, FileNormalsAndUvsAreKept) {
+  const TriangleMesh m = load_mesh_file(kSceneData + "/triangle_with_normals.obj").mesh;
+  ASSERT_EQ(m.triangle_count(), 1u);
+  ASSERT_EQ(m.normals.size(), 3u);
+  for (const Vec3& n : m.normals) expect_near(n, {0, 0.6f, 0.8f});
+  ASSERT_EQ(m.uvs.size(), 3u);
+  EXPECT_FLOAT_EQ(m.uvs[1].x, 1);
+}
+
+TEST(MeshFile, DegenerateTrianglesAreDroppedAndCounted) {
+  const LoadedMesh loaded = load_mesh_file(kSceneData + "/with_degenerate.obj");
+  EXPECT_EQ(loaded.degenerate_triangles_removed, 1u);
+  EXPECT_EQ(loaded.mesh.triangle_count(), 2u);
+}
+
+TEST(MeshFile, MissingFileNamesTheFile) {
+  const std::string path = kSceneData + "/no_such_mesh.obj";
+  try {
+    load_mesh_file(path);
+    FAIL() << "expected a SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not found"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MeshFile, UnreadableFormatNamesTheFile) {
+  TempDir dir;
+  const std::string path = dir.write("mystery.xyzzy", "this is not a mesh in any format\n");
+  try {
+    load_mesh_file(path);
+    FAIL() << "expected a SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+TEST(MeshFile, NonFiniteCoordinateIsRejected) {
+  TempDir dir;
+  const std::string path = dir.write("huge.obj", "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n");
+  try {
+    load_mesh_file(path);
+    FAIL() << "expected a SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MeshFile, SharedDataMeshesLoadIfPresent) {
+  const std::string dir = std::string(RADIANT_SHARED_DATA) + "/meshes";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) GTEST_SKIP() << "shared data not found at " << dir;
+  for (const char* name : {"common-3d-test-models/teapot.obj", "mitsuba-data/bunny_lowres.ply"}) {
+    const TriangleMesh m = load_mesh_file(dir + "/" + name).mesh;
+    EXPECT_GT(m.triangle_count(), 500u) << name;
+    ASSERT_EQ(m.normals.size(), m.positions.size()) << name;
+    for (const Vec3& n : m.normals) ASSERT_NEAR(length(n), 1, 1e-4) << name;
+  }
+}
