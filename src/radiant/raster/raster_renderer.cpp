@@ -139,15 +139,42 @@ class Renderer {
   std::vector<PreShaded> pre_shaded_;
 };
 
+// Averages each s x s block of samples into one pixel.
+Film downsample(const Film& fine, int s) {
+  Film out(fine.width() / s, fine.height() / s);
+  const float weight = 1.0f / float(s * s);
+  tbb::parallel_for(0, out.height(), [&](int y) {
+    for (int x = 0; x < out.width(); ++x) {
+      Rgb sum(0);
+      for (int j = 0; j < s; ++j)
+        for (int i = 0; i < s; ++i) sum += fine.at(x * s + i, y * s + j);
+      out.at(x, y) = sum * weight;
+    }
+  });
+  return out;
+}
+
 }  // namespace
 
 RasterOptions options_from(const RenderSettings& s) {
-  return {s.width, s.height, s.shading, s.ambient, 0};
+  RasterOptions o;
+  o.width = s.width;
+  o.height = s.height;
+  o.shading = s.shading;
+  o.ambient = s.ambient;
+  return o;
 }
 
 Film render(const Scene& scene, const RasterOptions& options) {
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-  return arena.execute([&] { return Renderer(scene, options).run(); });
+  return arena.execute([&] {
+    const int s = std::max(1, options.supersample);
+    if (s == 1) return Renderer(scene, options).run();
+    RasterOptions fine = options;
+    fine.width *= s;
+    fine.height *= s;
+    return downsample(Renderer(scene, fine).run(), s);
+  });
 }
 
 }  // namespace radiant::raster

@@ -14,6 +14,9 @@ struct RasterOptions {
   ShadingMode shading = ShadingMode::kPhong;
   Rgb ambient{0};
   int threads = 0;  // 0: all cores
+  // Anti-aliasing: render supersample^2 samples per pixel on a regular grid and average them
+  // (a box filter). 1 shades each pixel centre once.
+  int supersample = 1;
 };
 
 // Options as the scene's render settings ask for them.
