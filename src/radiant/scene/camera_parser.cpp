@@ -1,0 +1,42 @@
+// The "camera" and "render" sections.
+
+#include "radiant/scene/scene_parsers.h"
+
+namespace radiant {
+
+Camera parse_camera(const JsonNode& node) {
+  node.allow_only({"position", "look_at", "up", "fov", "near", "far"});
+  Camera c;
+  c.position = node.at("position").vec3();
+  c.look_at = node.at("look_at").vec3();
+  c.up = node.vec3_or("up", {0, 1, 0});
+  if (c.look_at == c.position) node.at("look_at").fail("look_at equals the camera position");
+  // The same test Transform::look_at makes, so that a camera accepted here never throws later.
+  const Vec3 back = normalize(c.position - c.look_at);
+  if (length_squared(c.up) == 0 || length_squared(cross(c.up, back)) < 1e-12f * length_squared(c.up))
+    (node.has("up") ? node.at("up") : node).fail("up vector is zero or parallel to the view direction");
+
+  c.vfov = radians(node.number_or("fov", 40, {0, 180, true, true}));
+  c.near = node.number_or("near", 0.01f, kPositive);
+  if (const auto far = node.find("far")) {
+    c.far = far->number(kPositive);
+    if (c.far <= c.near) far->fail("far must be greater than near");
+  }
+  return c;
+}
+
+RenderSettings parse_render_settings(const JsonNode& node) {
+  node.allow_only({"width", "height", "shading", "ambient", "exposure"});
+  RenderSettings s;
+  if (const auto w = node.find("width")) s.width = w->integer(1, kMaxImageSide);
+  if (const auto h = node.find("height")) s.height = h->integer(1, kMaxImageSide);
+  if (const auto shading = node.find("shading")) {
+    constexpr ShadingMode modes[] = {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong};
+    s.shading = modes[shading->choice({"flat", "gouraud", "phong"})];
+  }
+  s.ambient = node.rgb_or("ambient", Rgb(0));
+  s.exposure = node.number_or("exposure", 0);
+  return s;
+}
+
+}  // namespace radiant

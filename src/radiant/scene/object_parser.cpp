@@ -1,0 +1,57 @@
+// One entry of the "objects" array: geometry, placement, material and emission.
+
+#include "radiant/scene/scene_parsers.h"
+#include "radiant/scene/shapes.h"
+
+namespace radiant {
+
+namespace {
+
+// Moves the mesh from object to world space. Normals take the inverse transpose; a mirroring
+// transform would turn counter-clockwise triangles clockwise, so their winding is restored.
+void bake(TriangleMesh& m, const Transform& to_world) {
+  for (Vec3& p : m.positions) p = to_world.point(p);
+  for (Vec3& n : m.normals) n = normalize(to_world.normal(n));
+  if (to_world.swaps_handedness())
+    for (auto& t : m.triangles) std::swap(t[1], t[2]);
+}
+
+std::uint32_t resolve_material(const JsonNode& object, const MaterialIndex& materials) {
+  const JsonNode name_node = object.at("material");
+  const std::string name = name_node.string();
+  const auto it = materials.find(name);
+  if (it != materials.end()) return it->second;
+  std::string known;
+  for (const auto& [n, i] : materials) known += (known.empty() ? "" : ", ") + n;
+  name_node.fail("unknown material \"" + name + "\" (defined: " + (known.empty() ? "none" : known) + ")");
+}
+
+}  // namespace
+
+void parse_object(const JsonNode& object, const MaterialIndex& materials,
+                  const std::string& base_dir, Scene& scene) {
+  object.expect_object();
+  TriangleMesh mesh = parse_shape(object, base_dir);
+  if (const auto name = object.find("name")) mesh.name = name->string();
+  if (const auto transform = object.find("transform")) bake(mesh, parse_transform(*transform));
+  assign_material(mesh, resolve_material(object, materials));
+
+  const auto emission = object.find("emission");
+  const bool two_sided = object.boolean_or("two_sided_emission", false);
+  if (!emission && object.has("two_sided_emission"))
+    object.at("two_sided_emission").fail("two_sided_emission without emission");
+  const int mesh_index = static_cast<int>(scene.meshes.size());
+  // A black emitter would only cost the renderers light samples, so it makes no light.
+  if (emission && !emission->rgb(kNonNegative).is_black()) {
+    AreaLight light;
+    light.mesh = mesh_index;
+    light.radiance = emission->rgb(kNonNegative);
+    light.two_sided = two_sided;
+    light.measure(mesh);
+    mesh.area_light = static_cast<int>(scene.lights.size());
+    scene.lights.emplace_back(light);
+  }
+  scene.meshes.push_back(std::move(mesh));
+}
+
+}  // namespace radiant

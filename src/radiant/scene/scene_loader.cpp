@@ -1,0 +1,83 @@
+#include "radiant/scene/scene_loader.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "radiant/scene/scene_error.h"
+#include "radiant/scene/scene_parsers.h"
+
+namespace radiant {
+
+namespace {
+
+// "file:line:column" for a 0-based byte offset into text.
+std::string text_position(const std::string& file, const std::string& text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  const auto line_start = text.rfind('\n', offset == 0 ? std::string::npos : offset - 1);
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + long(offset), '\n'));
+  const std::size_t column = line_start == std::string::npos ? offset + 1 : offset - line_start;
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+// nlohmann's messages start with "[json.exception...] parse error at line L, column C: ";
+// we print our own position, so keep only what follows.
+std::string without_prefix(const std::string& message) {
+  const auto at = message.find("column ");
+  const auto colon = at == std::string::npos ? std::string::npos : message.find(": ", at);
+  if (colon != std::string::npos) return message.substr(colon + 2);
+  const auto bracket = message.find("] ");
+  return bracket == std::string::npos ? message : message.substr(bracket + 2);
+}
+
+nlohmann::json parse_json(const std::string& text, const std::string& source_name) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte counts the characters read, the offending one included.
+    throw SceneError(text_position(source_name, text, e.byte == 0 ? 0 : e.byte - 1), "",
+                     "invalid JSON: " + without_prefix(e.what()));
+  } catch (const nlohmann::json::exception& e) {
+    // Numbers beyond double range (1e999) fail without a position; find the literal instead.
+    const std::string message = without_prefix(e.what());
+    const auto open = message.find('\''), close = message.rfind('\'');
+    std::string where = source_name;
+    if (open != std::string::npos && close > open) {
+      const auto found = text.find(message.substr(open + 1, close - open - 1));
+      if (found != std::string::npos) where = text_position(source_name, text, found);
+    }
+    throw SceneError(where, "", "invalid JSON: " + message);
+  }
+}
+
+}  // namespace
+
+Scene load_scene_json(const std::string& text, const std::string& source_name,
+                      const std::string& base_dir) {
+  const nlohmann::json document = parse_json(text, source_name);
+  const JsonNode root(document, "", source_name);
+  root.allow_only({"camera", "render", "materials", "lights", "objects"});
+
+  Scene scene;
+  scene.source = source_name;
+  scene.camera = parse_camera(root.at("camera"));
+  if (const auto render = root.find("render")) scene.settings = parse_render_settings(*render);
+  MaterialIndex materials;
+  if (const auto m = root.find("materials")) materials = parse_materials(*m, scene.materials);
+  if (const auto lights = root.find("lights")) scene.lights = parse_lights(*lights);
+  for (const JsonNode& object : root.at("objects").elements())
+    parse_object(object, materials, base_dir, scene);
+  return scene;
+}
+
+Scene load_scene_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path, "", "cannot open scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw SceneError(path, "", "cannot read scene file");
+  return load_scene_json(text.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace radiant

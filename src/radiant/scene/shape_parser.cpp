@@ -1,0 +1,141 @@
+// The geometry of an object: "shape" is mesh | triangles | quad | box | sphere.
+
+#include <filesystem>
+#include <iostream>
+
+#include "radiant/scene/mesh_file.h"
+#include "radiant/scene/scene_error.h"
+#include "radiant/scene/scene_parsers.h"
+#include "radiant/scene/shapes.h"
+
+namespace radiant {
+
+namespace {
+
+// Keys every object may have, whatever its shape.
+const std::vector<std::string_view> kObjectKeys = {"shape", "name", "material", "transform",
+                                                   "emission", "two_sided_emission"};
+
+void allow_object_keys(const JsonNode& object, std::initializer_list<std::string_view> shape_keys) {
+  std::vector<std::string_view> keys = kObjectKeys;
+  keys.insert(keys.end(), shape_keys);
+  object.allow_only(keys);
+}
+
+TriangleMesh parse_mesh_file(const JsonNode& object, const std::string& base_dir) {
+  allow_object_keys(object, {"file"});
+  const JsonNode file = object.at("file");
+  const std::filesystem::path name = file.string();
+  const std::string path = (name.is_absolute() || base_dir.empty()) ? name.string()
+                                                                    : (std::filesystem::path(base_dir) / name).string();
+  try {
+    LoadedMesh loaded = load_mesh_file(path);
+    if (loaded.degenerate_triangles_removed > 0)
+      std::clog << "radiant: warning: " << path << ": removed " << loaded.degenerate_triangles_removed
+                << " degenerate triangle(s)\n";
+    return std::move(loaded.mesh);
+  } catch (const SceneError& e) {
+    file.fail(e.what());  // keeps the mesh file's own message, adds the scene file and place
+  }
+}
+
+std::uint32_t parse_index(const JsonNode& node, std::size_t vertex_count) {
+  return static_cast<std::uint32_t>(node.integer(0, static_cast<int>(vertex_count) - 1));
+}
+
+TriangleMesh parse_triangles(const JsonNode& object) {
+  allow_object_keys(object, {"positions", "indices", "normals", "uvs"});
+  TriangleMesh m;
+  m.name = "triangles";
+  for (const JsonNode& p : object.at("positions").elements()) m.positions.push_back(p.vec3());
+  const JsonNode indices = object.at("indices");
+  for (const JsonNode& t : indices.elements()) {
+    const auto corners = t.elements(3);
+    m.triangles.push_back({parse_index(corners[0], m.positions.size()),
+                           parse_index(corners[1], m.positions.size()),
+                           parse_index(corners[2], m.positions.size())});
+  }
+  if (m.triangles.empty()) indices.fail("an object needs at least one triangle");
+  if (const auto normals = object.find("normals")) {
+    for (const JsonNode& n : normals->elements(m.positions.size())) {
+      const Vec3 v = n.vec3();
+      if (length_squared(v) == 0) n.fail("normal is the zero vector");
+      m.normals.push_back(normalize(v));
+    }
+  }
+  if (const auto uvs = object.find("uvs")) {
+    for (const JsonNode& uv : uvs->elements(m.positions.size())) {
+      const auto e = uv.elements(2);
+      m.uvs.push_back({e[0].number(), e[1].number()});
+    }
+  }
+  if (const std::size_t removed = remove_degenerate_triangles(m); removed > 0) {
+    if (m.triangles.empty()) indices.fail("every triangle is degenerate");
+    std::clog << "radiant: warning: " << object.file() << ": " << indices.pointer() << ": removed "
+              << removed << " degenerate triangle(s)\n";
+  }
+  if (m.normals.empty()) m.normals = angle_weighted_normals(m.positions, m.triangles);
+  return m;
+}
+
+TriangleMesh parse_quad(const JsonNode& object) {
+  allow_object_keys(object, {"corners", "center", "size", "normal"});
+  if (const auto corners = object.find("corners")) {
+    for (const char* key : {"center", "size", "normal"})
+      if (object.has(key)) object.at(key).fail("give either corners or center/size/normal, not both");
+    const auto c = corners->elements(4);
+    TriangleMesh m = make_quad(c[0].vec3(), c[1].vec3(), c[2].vec3(), c[3].vec3());
+    if (remove_degenerate_triangles(m) > 0) corners->fail("the corners make a degenerate quad");
+    return m;
+  }
+  const Vec3 center = object.vec3_or("center", {0, 0, 0});
+  Vec2 size{1, 1};
+  if (const auto s = object.find("size")) {
+    if (s->is_array()) {
+      const auto e = s->elements(2);
+      size = {e[0].number(kPositive), e[1].number(kPositive)};
+    } else {
+      size = Vec2(1, 1) * s->number(kPositive);
+    }
+  }
+  Vec3 normal{0, 0, 1};
+  if (const auto n = object.find("normal")) {
+    normal = n->vec3();
+    if (length_squared(normal) == 0) n->fail("normal is the zero vector");
+  }
+  return make_quad(center, size, normal);
+}
+
+TriangleMesh parse_box(const JsonNode& object) {
+  allow_object_keys(object, {"min", "max"});
+  const Vec3 lo = object.vec3_or("min", {-0.5f, -0.5f, -0.5f});
+  const Vec3 hi = object.vec3_or("max", {0.5f, 0.5f, 0.5f});
+  for (int i = 0; i < 3; ++i)
+    if (!(lo[i] < hi[i])) (object.has("max") ? object.at("max") : object).fail("max must exceed min in every axis");
+  return make_box(lo, hi);
+}
+
+TriangleMesh parse_sphere(const JsonNode& object) {
+  allow_object_keys(object, {"center", "radius", "kind", "resolution"});
+  const Vec3 center = object.vec3_or("center", {0, 0, 0});
+  const float radius = object.number_or("radius", 1, kPositive);
+  const bool ico = object.has("kind") && object.at("kind").choice({"uv", "ico"}) == 1;
+  const auto resolution = object.find("resolution");
+  if (ico) return make_ico_sphere(center, radius, resolution ? resolution->integer(0, 8) : 3);
+  const int segments = resolution ? resolution->integer(3, 4096) : 32;
+  return make_uv_sphere(center, radius, segments, std::max(2, segments / 2));
+}
+
+}  // namespace
+
+TriangleMesh parse_shape(const JsonNode& object, const std::string& base_dir) {
+  switch (object.at("shape").choice({"mesh", "triangles", "quad", "box", "sphere"})) {
+    case 0: return parse_mesh_file(object, base_dir);
+    case 1: return parse_triangles(object);
+    case 2: return parse_quad(object);
+    case 3: return parse_box(object);
+    default: return parse_sphere(object);
+  }
+}
+
+}  // namespace radiant
