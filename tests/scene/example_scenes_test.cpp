@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "radiant/scene/builtin_scenes.h"
 #include "radiant/scene/scene_loader.h"
@@ -60,4 +62,23 @@ TEST(ExampleScenes, TorusMeshFacesOutOfItsTube) {
                     std::sin(-a) * away_local.y + std::cos(-a) * away_local.z};
     EXPECT_GT(dot(torus.face_normal(f), away), 0) << f;
   }
+}
+
+TEST(ExampleScenes, TheFormatDocumentsExampleLoads) {
+  // The complete example in docs/scene-format.md must stay valid as the format evolves.
+  std::ifstream in(std::filesystem::path(RADIANT_SOURCE_DIR) / "docs" / "scene-format.md");
+  ASSERT_TRUE(in) << "docs/scene-format.md not found";
+  std::stringstream doc;
+  doc << in.rdbuf();
+  const std::string text = doc.str();
+  const std::string start_marker = "## A complete example\n\n```json\n";
+  const auto start = text.find(start_marker);
+  ASSERT_NE(start, std::string::npos);
+  const auto body = start + start_marker.size();
+  const auto end = text.find("```", body);
+  ASSERT_NE(end, std::string::npos);
+  // It names meshes/torus.obj, which scenes/ has.
+  const Scene s = load_scene_json(text.substr(body, end - body), "scene-format.md", kScenes.string());
+  EXPECT_EQ(s.meshes.size(), 4u);
+  EXPECT_EQ(s.lights.size(), 3u);
 }

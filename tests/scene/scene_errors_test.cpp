@@ -184,6 +184,9 @@ const ErrorCase kBadValues[] = {
     {"/objects/3", R"({"shape": "quad", "material": "red", "center": [0, 0, 0],
                       "corners": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]})",
      "/objects/3/center", "not both"},
+    {"/objects/0/transform", R"([{"scale": 1e30}, {"scale": 1e30}])", "/objects/0/transform", "beyond the float range"},
+    // Keys with "/" or "~" are escaped in the pointer as RFC 6901 says.
+    {"/materials/a~1b~0c", R"({"type": "lambert", "albedo": 2})", "/materials/a~1b~0c/albedo", "must be in [0, 1]"},
 };
 INSTANTIATE_TEST_SUITE_P(BadValues, SceneErrors, ::testing::ValuesIn(kBadValues));
 

@@ -33,7 +33,11 @@ void parse_object(const JsonNode& object, const MaterialIndex& materials,
   object.expect_object();
   TriangleMesh mesh = parse_shape(object, base_dir);
   if (const auto name = object.find("name")) mesh.name = name->string();
-  if (const auto transform = object.find("transform")) bake(mesh, parse_transform(*transform));
+  if (const auto transform = object.find("transform")) {
+    bake(mesh, parse_transform(*transform));
+    for (const Vec3& p : mesh.positions)
+      if (!is_finite(p)) transform->fail("the transform takes a vertex beyond the float range");
+  }
   assign_material(mesh, resolve_material(object, materials));
 
   const auto emission = object.find("emission");
@@ -41,11 +45,12 @@ void parse_object(const JsonNode& object, const MaterialIndex& materials,
   if (!emission && object.has("two_sided_emission"))
     object.at("two_sided_emission").fail("two_sided_emission without emission");
   const int mesh_index = static_cast<int>(scene.meshes.size());
+  const Rgb radiance = emission ? emission->rgb(kNonNegative) : Rgb(0);
   // A black emitter would only cost the renderers light samples, so it makes no light.
-  if (emission && !emission->rgb(kNonNegative).is_black()) {
+  if (!radiance.is_black()) {
     AreaLight light;
     light.mesh = mesh_index;
-    light.radiance = emission->rgb(kNonNegative);
+    light.radiance = radiance;
     light.two_sided = two_sided;
     light.measure(mesh);
     mesh.area_light = static_cast<int>(scene.lights.size());
