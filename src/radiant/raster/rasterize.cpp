@@ -17,7 +17,7 @@ constexpr std::size_t kChunkSize = 8192;  // triangles per setup task
 struct Chunk {
   std::size_t mesh = 0, begin = 0, end = 0;
   std::vector<SetupTriangle> setups;
-  std::vector<std::array<Vec3, 3>> weights;  // for clipped or reordered triangles
+  std::vector<std::array<Vec3, 3>> weights;  // for clipped triangles
   // Setups binned by tile in compressed-row form: tile t owns items[offsets[t] .. offsets[t+1]).
   std::vector<std::uint32_t> offsets, items;
 };
@@ -33,18 +33,27 @@ void add_setup(Chunk& chunk, const std::array<Vec4, 3>& clip, const std::array<V
   bool reordered = false;
   if (!setup_triangle(clip, width, height, t, reordered)) return;
   t.id = id;
-  t.weights_index = -1;
-  if (weights || reordered) {
-    std::array<Vec3, 3> w = weights ? *weights : std::array<Vec3, 3>{Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
+  if (weights) {
+    std::array<Vec3, 3> w = *weights;
     if (reordered) std::swap(w[1], w[2]);
     t.weights_index = static_cast<std::int32_t>(chunk.weights.size());
     chunk.weights.push_back(w);
+  } else {
+    // An unclipped triangle needs no stored weights even when reordered (every back-facing
+    // one is): draw() swaps the two weights itself. For a closed mesh, half of whose
+    // triangles face away, that is a fifth less memory written per frame.
+    t.weights_index = reordered ? kSwappedWeights : kSourceWeights;
   }
   chunk.setups.push_back(t);
 }
 
 void set_up_chunk(Chunk& chunk, const ClipSpaceMesh& mesh, int width, int height, bool clip_far,
                   const TileGrid& grid) {
+  // Nearly every source triangle yields at most one setup (only clipped ones can yield more),
+  // so reserve that much once: growing by push_back would copy the setups several times and
+  // touch fresh pages each time, and page faults are a large part of a frame's cost.
+  // Capacity that stays unused is never touched, so it costs address space only.
+  chunk.setups.reserve(chunk.end - chunk.begin);
   for (std::size_t f = chunk.begin; f < chunk.end; ++f) {
     const auto& tri = mesh.triangles[f];
     const std::array<Vec4, 3> clip = {mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]};
@@ -79,7 +88,8 @@ void set_up_chunk(Chunk& chunk, const ClipSpaceMesh& mesh, int width, int height
     for_each_tile(chunk.setups[s], [&](int tile) { chunk.items[cursor[tile]++] = s; });
 }
 
-// Scan-converts one triangle within one tile's pixel rectangle.
+// Scan-converts one triangle within one tile's pixel rectangle. `weights` are the clipped
+// triangle's source weights, or null when t.weights_index says they are the source's own.
 void draw(const SetupTriangle& t, const std::array<Vec3, 3>* weights, int x0, int y0, int x1, int y1,
           VisibilityBuffer& vis) {
   const int min_x = std::max(x0, t.min_x), max_x = std::min(x1, t.max_x);
@@ -107,6 +117,10 @@ void draw(const SetupTriangle& t, const std::array<Vec3, 3>* weights, int x0, in
       if (weights) {
         const Vec3 w = (*weights)[0] * (p0 * norm) + (*weights)[1] * (p1 * norm) + (*weights)[2] * (p2 * norm);
         vis.weights[index] = {w.y, w.z};
+      } else if (t.weights_index == kSwappedWeights) {
+        // Exactly what the weights (1,0,0), (0,0,1), (0,1,0) would give: the products with
+        // 0 and 1 and the sums with +0 are exact.
+        vis.weights[index] = {p2 * norm, p1 * norm};
       } else {
         vis.weights[index] = {p1 * norm, p2 * norm};
       }

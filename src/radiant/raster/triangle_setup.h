@@ -15,6 +15,9 @@ namespace radiant::raster {
 inline constexpr int kSubpixelBits = 8;
 inline constexpr std::int64_t kSubpixelOne = 1 << kSubpixelBits;
 
+inline constexpr std::int32_t kSourceWeights = -1;
+inline constexpr std::int32_t kSwappedWeights = -2;
+
 struct SetupTriangle {
   std::int32_t x[3], y[3];  // fixed-point screen positions, y down
   float inv_w[3];           // 1 / clip w of each vertex
@@ -22,8 +25,9 @@ struct SetupTriangle {
   std::int32_t min_x, min_y, max_x, max_y;  // pixel bounding box, inclusive, on screen
   std::int64_t double_area;                 // > 0: vertices are ordered consistently
   std::uint32_t id;
-  // Source-triangle weights of the three vertices, for clipped or reordered triangles;
-  // -1 means the vertices are the source's own in order (the common case).
+  // Source-triangle weights of the three vertices, for clipped triangles: an index >= 0, or
+  // kSourceWeights (the source's own vertices in order) or kSwappedWeights (the source's own,
+  // with vertices 1 and 2 swapped: an unclipped triangle facing away).
   std::int32_t weights_index;
 };
 
