@@ -209,3 +209,23 @@ TEST(SceneLoader, MeshFileIsFoundRelativeToTheSceneFile) {
   for (const Vec3& p : s.meshes[0].positions) EXPECT_GE(p.x, 10);
   EXPECT_EQ(s.source, path);
 }
+
+TEST(SceneLoader, BareMeshFileGetsAFramingCameraAndALight) {
+  const Scene s = load_scene_file(kSceneData + "/cube_quads.obj");
+  ASSERT_EQ(s.meshes.size(), 1u);
+  EXPECT_EQ(s.meshes[0].triangle_count(), 12u);
+  ASSERT_EQ(s.materials.size(), 1u);
+  EXPECT_EQ(s.meshes[0].face_material, std::vector<std::uint32_t>(12, 0));
+  ASSERT_EQ(s.lights.size(), 1u);
+  expect_near(s.camera.look_at, {0.5f, 0.5f, 0.5f});
+  for (const Vec3& p : s.meshes[0].positions) {  // in view and within the clipping range
+    const Vec2 r = s.camera.project_to_raster(p, s.settings.width, s.settings.height);
+    EXPECT_GT(r.x, 0);
+    EXPECT_LT(r.x, float(s.settings.width));
+    EXPECT_GT(r.y, 0);
+    EXPECT_LT(r.y, float(s.settings.height));
+    const float depth = -s.camera.world_to_camera().point(p).z;
+    EXPECT_GT(depth, s.camera.near);
+    EXPECT_LT(depth, s.camera.far);
+  }
+}

@@ -16,7 +16,8 @@ std::string format_number(double v) {
 std::string Bounds::describe() const {
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   if (has_lo && has_hi)
-    return (lo_open ? "in (" : "in [") + format_number(lo) + ", " + format_number(hi) + (hi_open ? ")" : "]");
+    return (lo_open ? "in (" : "in [") + format_number(lo) + ", " + format_number(hi) +
+           (hi_open ? ")" : "]");
   if (has_lo) return (lo_open ? "> " : ">= ") + format_number(lo);
   if (has_hi) return (hi_open ? "< " : "<= ") + format_number(hi);
   return "any number";
@@ -104,11 +105,12 @@ float JsonNode::number(Bounds bounds) const {
 int JsonNode::integer(int lo, int hi) const {
   expect(value_->is_number_integer(), "an integer");
   // Unsigned values above INT64_MAX would wrap in get<int64_t>; they are out of range anyway.
-  const bool huge = value_->is_number_unsigned() &&
-                    value_->get<std::uint64_t>() > std::uint64_t(std::numeric_limits<std::int64_t>::max());
-  const std::int64_t v = huge ? std::numeric_limits<std::int64_t>::max() : value_->get<std::int64_t>();
+  constexpr auto kInt64Max = std::numeric_limits<std::int64_t>::max();
+  const bool huge = value_->is_number_unsigned() && value_->get<std::uint64_t>() > std::uint64_t(kInt64Max);
+  const std::int64_t v = huge ? kInt64Max : value_->get<std::int64_t>();
   if (v < lo || v > hi)
-    fail("value " + value_->dump() + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    fail("value " + value_->dump() + " must be in [" + std::to_string(lo) + ", " +
+         std::to_string(hi) + "]");
   return static_cast<int>(v);
 }
 
@@ -140,7 +142,8 @@ Vec3 JsonNode::vec3(Bounds bounds) const {
 
 Rgb JsonNode::rgb(Bounds bounds) const {
   if (value_->is_number()) return Rgb(number(bounds));
-  if (!value_->is_array()) fail(std::string("expected [r, g, b] or a number, got ") + value_->type_name());
+  if (!value_->is_array())
+    fail(std::string("expected [r, g, b] or a number, got ") + value_->type_name());
   const auto e = elements(3);
   return {e[0].number(bounds), e[1].number(bounds), e[2].number(bounds)};
 }

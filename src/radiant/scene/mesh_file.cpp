@@ -101,7 +101,8 @@ LoadedMesh load_mesh_file(const std::string& path) {
   Assimp::Importer importer;
   // No aiProcess_GenNormals: missing normals are computed by angle weighting, which unlike
   // assimp's area weighting does not depend on how polygons were split into triangles.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr)
     throw SceneError(path, "", std::string("cannot read mesh: ") + importer.GetErrorString());
 

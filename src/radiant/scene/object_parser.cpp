@@ -23,7 +23,8 @@ std::uint32_t resolve_material(const JsonNode& object, const MaterialIndex& mate
   if (it != materials.end()) return it->second;
   std::string known;
   for (const auto& [n, i] : materials) known += (known.empty() ? "" : ", ") + n;
-  name_node.fail("unknown material \"" + name + "\" (defined: " + (known.empty() ? "none" : known) + ")");
+  name_node.fail("unknown material \"" + name + "\" (defined: " + (known.empty() ? "none" : known) +
+                 ")");
 }
 
 }  // namespace

@@ -1,10 +1,14 @@
 #include "radiant/scene/scene_loader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
+#include "radiant/scene/mesh_file.h"
+#include "radiant/scene/mesh_scene.h"
 #include "radiant/scene/scene_error.h"
 #include "radiant/scene/scene_parsers.h"
 
@@ -16,7 +20,8 @@ namespace {
 std::string text_position(const std::string& file, const std::string& text, std::size_t offset) {
   offset = std::min(offset, text.size());
   const auto line_start = text.rfind('\n', offset == 0 ? std::string::npos : offset - 1);
-  const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + long(offset), '\n'));
+  const auto newlines = std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n');
+  const std::size_t line = 1 + static_cast<std::size_t>(newlines);
   const std::size_t column = line_start == std::string::npos ? offset + 1 : offset - line_start;
   return file + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
@@ -71,7 +76,26 @@ Scene load_scene_json(const std::string& text, const std::string& source_name,
   return scene;
 }
 
+namespace {
+// Scene files are JSON; anything else is taken for a mesh file (OBJ, PLY, glTF, ...).
+bool is_json_file(const std::string& path) {
+  if (std::filesystem::path(path).extension() == ".json") return true;
+  std::ifstream in(path, std::ios::binary);
+  char first = 0;
+  while (in.get(first) && std::isspace(static_cast<unsigned char>(first))) {}
+  return in && first == '{';
+}
+}  // namespace
+
 Scene load_scene_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec) && !is_json_file(path)) {
+    LoadedMesh loaded = load_mesh_file(path);
+    if (loaded.degenerate_triangles_removed > 0)
+      std::clog << "radiant: warning: " << path << ": removed " << loaded.degenerate_triangles_removed
+                << " degenerate triangle(s)\n";
+    return scene_around_mesh(std::move(loaded.mesh), path);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path, "", "cannot open scene file");
   std::ostringstream text;

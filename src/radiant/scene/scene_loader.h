@@ -10,6 +10,8 @@
 namespace radiant {
 
 // Reads and loads a scene file; mesh files it names are found relative to its folder.
+// A file that is not JSON (by extension .json or a leading '{') is read as a mesh file and
+// given a default material, camera and light (see mesh_scene.h).
 Scene load_scene_file(const std::string& path);
 
 // Loads a scene from JSON text. source_name names it in messages and becomes Scene::source;

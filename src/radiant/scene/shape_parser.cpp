@@ -26,8 +26,8 @@ TriangleMesh parse_mesh_file(const JsonNode& object, const std::string& base_dir
   allow_object_keys(object, {"file"});
   const JsonNode file = object.at("file");
   const std::filesystem::path name = file.string();
-  const std::string path = (name.is_absolute() || base_dir.empty()) ? name.string()
-                                                                    : (std::filesystem::path(base_dir) / name).string();
+  const bool as_given = name.is_absolute() || base_dir.empty();
+  const std::string path = as_given ? name.string() : (std::filesystem::path(base_dir) / name).string();
   try {
     LoadedMesh loaded = load_mesh_file(path);
     if (loaded.degenerate_triangles_removed > 0)
@@ -111,7 +111,8 @@ TriangleMesh parse_box(const JsonNode& object) {
   const Vec3 lo = object.vec3_or("min", {-0.5f, -0.5f, -0.5f});
   const Vec3 hi = object.vec3_or("max", {0.5f, 0.5f, 0.5f});
   for (int i = 0; i < 3; ++i)
-    if (!(lo[i] < hi[i])) (object.has("max") ? object.at("max") : object).fail("max must exceed min in every axis");
+    if (!(lo[i] < hi[i]))
+      (object.has("max") ? object.at("max") : object).fail("max must exceed min in every axis");
   return make_box(lo, hi);
 }
 

@@ -87,7 +87,8 @@ TriangleMesh make_box(Vec3 lo, Vec3 hi) {
 }
 
 TriangleMesh make_uv_sphere(Vec3 center, float radius, int segments, int rings) {
-  if (segments < 3 || rings < 2) throw std::invalid_argument("uv sphere needs segments >= 3, rings >= 2");
+  if (segments < 3 || rings < 2)
+    throw std::invalid_argument("uv sphere needs segments >= 3, rings >= 2");
   TriangleMesh m;
   m.name = "uv-sphere";
   // Row i runs from the north pole (i = 0) to the south pole (i = rings); column j around y.
@@ -106,10 +107,13 @@ TriangleMesh make_uv_sphere(Vec3 center, float radius, int segments, int rings) 
       m.uvs.push_back({float(j) / float(segments), 1 - float(i) / float(rings)});
     }
   }
-  auto index = [&](int i, int j) { return static_cast<std::uint32_t>(i) * columns + static_cast<std::uint32_t>(j); };
+  auto index = [&](int i, int j) {
+    return static_cast<std::uint32_t>(i) * columns + static_cast<std::uint32_t>(j);
+  };
   for (int i = 0; i < rings; ++i)
     for (int j = 0; j < segments; ++j) {
-      const std::uint32_t a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1), d = index(i, j + 1);
+      const std::uint32_t a = index(i, j), b = index(i + 1, j);
+      const std::uint32_t c = index(i + 1, j + 1), d = index(i, j + 1);
       // At the poles one of the two triangles of the band's quad has collapsed to a line.
       if (i != rings - 1) m.triangles.push_back({a, b, c});
       if (i != 0) m.triangles.push_back({a, c, d});
