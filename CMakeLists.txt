@@ -26,7 +26,8 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 set(RADIANT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 file(GLOB_RECURSE RADIANT_SOURCES CONFIGURE_DEPENDS src/radiant/*.cpp)
-add_library(radiant_core STATIC ${RADIANT_SOURCES})
+include(cmake/embed_builtin_scenes.cmake)
+add_library(radiant_core STATIC ${RADIANT_SOURCES} ${RADIANT_BUILTIN_SCENE_SOURCE})
 target_include_directories(radiant_core PUBLIC src)
 target_compile_options(radiant_core PRIVATE ${RADIANT_WARNINGS})
 target_link_libraries(radiant_core

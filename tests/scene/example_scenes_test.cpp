@@ -17,7 +17,7 @@ const std::filesystem::path kScenes = std::filesystem::path(RADIANT_SOURCE_DIR) 
 
 TEST(ExampleScenes, EveryJsonFileLoads) {
   int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kScenes)) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(kScenes)) {
     if (entry.path().extension() != ".json") continue;
     ++count;
     const Scene s = load_scene_file(entry.path().string());
@@ -32,7 +32,7 @@ TEST(ExampleScenes, EveryJsonFileLoads) {
 }
 
 TEST(ExampleScenes, CornellFileIsTheBuiltinCornell) {
-  const Scene file = load_scene_file((kScenes / "cornell.json").string());
+  const Scene file = load_scene_file((kScenes / "builtin" / "cornell.json").string());
   const Scene builtin = *builtin_scene("cornell");
   ASSERT_EQ(file.meshes.size(), builtin.meshes.size());
   for (std::size_t i = 0; i < file.meshes.size(); ++i) {

@@ -62,7 +62,7 @@ Scene load_scene_json(const std::string& text, const std::string& source_name,
                       const std::string& base_dir) {
   const nlohmann::json document = parse_json(text, source_name);
   const JsonNode root(document, "", source_name);
-  root.allow_only({"camera", "render", "materials", "lights", "objects"});
+  root.allow_only({"description", "camera", "render", "materials", "lights", "objects"});
 
   Scene scene;
   scene.source = source_name;
