@@ -2,34 +2,91 @@
 // An emitting surface: a scene mesh that also emits uniform radiance L (W sr^-1 m^-2),
 // from its front face (the side its triangles' winding faces) or from both faces.
 // The emitter keeps its material, so it also reflects.
+//
+// Sampling: points uniformly by area (a triangle chosen in proportion to its area, then a
+// uniform point in it), converted to solid angle; an emitter known to be a sphere is sampled
+// uniformly in the cone it subtends instead, which wastes no samples on its hidden side.
 
+#include <optional>
 #include <vector>
 
+#include "radiant/light/piecewise_constant.h"
 #include "radiant/light/point_light.h"
 #include "radiant/scene/mesh.h"
 
 namespace radiant {
+
+// One world-space triangle of an emitter, ready for sampling.
+struct EmitterTriangle {
+  Vec3 p0, e1, e2;  // p1 = p0 + e1, p2 = p0 + e2
+  Vec3 normal;      // unit, front face
+};
+
+// A flat parallelogram emitter (a quad): corner + s eu + t ev for s, t in [0, 1].
+struct EmitterParallelogram {
+  Vec3 corner, eu, ev;
+  Vec3 normal;  // unit, eu x ev
+};
+
+struct EmitterSphere {
+  Vec3 center;
+  float radius = 0;
+};
+
+// A point on an emitter, with the emitter's normal there.
+struct EmitterPoint {
+  Vec3 position;
+  Vec3 normal;  // unit, front face
+};
 
 struct AreaLight {
   int mesh = -1;  // index into Scene::meshes
   Rgb radiance;
   bool two_sided = false;
 
-  // Set at scene load from the mesh geometry.
+  // Set at scene load from the mesh geometry (measure()).
   float area = 0;
   Vec3 centroid;      // area-weighted
   Vec3 mean_normal;   // unit, area-weighted average of the face normals
+  std::vector<EmitterTriangle> triangles;
+  Distribution1D triangle_by_area;
+  // Set by measure() when the mesh is two triangles making a parallelogram.
+  std::optional<EmitterParallelogram> parallelogram;
+  // Set by use_sphere_sampling() when the mesh tessellates a sphere.
+  std::optional<EmitterSphere> sphere;
 
   // Radiant flux: pi L A one-sided, twice that two-sided.
   Rgb power() const { return radiance * (kPi * area * (two_sided ? 2.0f : 1.0f)); }
+  bool is_delta() const { return false; }
   // Radiance leaving the emitter towards direction w (world), from a face with normal n.
   Rgb emitted(Vec3 n, Vec3 w) const { return two_sided || dot(n, w) > 0 ? radiance : Rgb(0); }
+
+  // A direction towards the emitter with the radiance arriving along it; pdf in solid angle.
+  // Invalid (pdf 0) when the sampled point turns its back on a one-sided emitter's receiver.
+  LightSample sample_li(Vec3 receiver, Vec3 receiver_normal, Vec2 u) const;
+  // The solid-angle density with which sample_li picks the direction from `receiver` to
+  // `light_point` (a point on this emitter with unit normal light_normal): for MIS when a
+  // BSDF-sampled ray hits the emitter.
+  float pdf_li(Vec3 receiver, Vec3 light_point, Vec3 light_normal) const;
+
+  // A uniformly distributed point on the surface (density 1 / area).
+  EmitterPoint sample_point(Vec2 u) const;
 
   // The far-field approximation by one point source at the centroid: intensity L A cos,
   // about the mean normal. It has the emitter's power.
   PointLight as_point_light() const;
-  // Fills area, centroid and mean_normal from the mesh.
+  // The emitter as n point sources of equal share of its power (n >= 1): cosine sources at
+  // stratified points of the surface, each about its own face normal. n = 1 is as_point_light().
+  std::vector<PointLight> as_point_lights(int n) const;
+
+  // Fills area, centroid, mean_normal and the sampling tables from the mesh.
   void measure(const TriangleMesh& m);
+  // Samples the emitter as the exact sphere it tessellates (see the class comment).
+  void use_sphere_sampling(Vec3 center, float radius) { sphere = EmitterSphere{center, radius}; }
+
+ private:
+  LightSample sample_sphere_cone(Vec3 receiver, Vec2 u) const;
+  bool sees_sphere_from_outside(Vec3 receiver) const;
 };
 
 }  // namespace radiant

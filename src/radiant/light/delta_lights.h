@@ -1,7 +1,7 @@
 #pragma once
-// The scene's lights reduced to point and distant sources, grouped by type so that shading
-// loops run without dispatch. Area lights enter as their point-source approximation
-// (AreaLight::as_point_light): what the rasterizer lights with.
+// The scene's lights reduced to point, spot and distant sources, grouped by type so that
+// shading loops run without dispatch: what the rasterizer lights with. Lights with extent
+// become several delta sources that share their power equally (see delta_lights.cpp).
 
 #include <vector>
 
@@ -14,14 +14,8 @@ struct DeltaLights {
   std::vector<DistantLight> distants;
 };
 
-inline DeltaLights delta_lights_of(const std::vector<Light>& lights) {
-  DeltaLights out;
-  for (const Light& light : lights) {
-    if (const auto* p = std::get_if<PointLight>(&light)) out.points.push_back(*p);
-    else if (const auto* d = std::get_if<DistantLight>(&light)) out.distants.push_back(*d);
-    else if (const auto* a = std::get_if<AreaLight>(&light)) out.points.push_back(a->as_point_light());
-  }
-  return out;
-}
+// `samples` (>= 1) is how many point sources stand for each area light; 1 is a single cosine
+// source at the centroid (AreaLight::as_point_light).
+DeltaLights delta_lights_of(const std::vector<Light>& lights, int samples = 1);
 
 }  // namespace radiant

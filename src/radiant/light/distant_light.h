@@ -5,16 +5,21 @@
 #include <limits>
 
 #include "radiant/light/light_sample.h"
+#include "radiant/light/scene_bounds.h"
 
 namespace radiant {
 
 struct DistantLight {
   Vec3 direction{0, -1, 0};  // unit; the direction the light travels
   Rgb irradiance{1};         // E_perp, W/m^2 per channel
+  SceneBounds bounds;        // set at scene load; only power() uses it
 
-  LightSample sample_li(Vec3 /*receiver*/) const {
+  LightSample sample_li(Vec3 /*receiver*/, Vec3 /*receiver_normal*/ = {}, Vec2 /*u*/ = {}) const {
     return {irradiance, -direction, std::numeric_limits<float>::infinity(), 1, true};
   }
+  // The flux through the scene's bounding disk: E_perp pi r^2.
+  Rgb power() const { return irradiance * bounds.cross_section(); }
+  bool is_delta() const { return true; }
 };
 
 }  // namespace radiant

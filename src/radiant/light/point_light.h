@@ -17,7 +17,8 @@ struct PointLight {
   std::optional<Vec3> cosine_axis;  // unit; absent = isotropic
   bool two_sided = false;           // only with cosine_axis
 
-  LightSample sample_li(Vec3 receiver) const {
+  // A delta light: the receiver normal and u are not needed.
+  LightSample sample_li(Vec3 receiver, Vec3 /*receiver_normal*/ = {}, Vec2 /*u*/ = {}) const {
     const Vec3 d = position - receiver;
     const float r2 = length_squared(d);
     if (r2 == 0) return {};
@@ -36,6 +37,7 @@ struct PointLight {
     if (!cosine_axis) return intensity * (4 * kPi);
     return intensity * (two_sided ? 2 * kPi : kPi);
   }
+  bool is_delta() const { return true; }
 };
 
 }  // namespace radiant

@@ -26,7 +26,7 @@ struct PreShaded {
 class Renderer {
  public:
   Renderer(const Scene& scene, const RasterOptions& options)
-      : scene_(scene), options_(options), lights_(delta_lights_of(scene.lights)), eye_(scene.camera.position) {}
+      : scene_(scene), options_(options), lights_(delta_lights_of(scene.lights, options.light_samples)), eye_(scene.camera.position) {}
 
   Film run() {
     const auto& meshes = scene_.meshes;

@@ -17,6 +17,10 @@ struct RasterOptions {
   // Anti-aliasing: render supersample^2 samples per pixel on a regular grid and average them
   // (a box filter). 1 shades each pixel centre once.
   int supersample = 1;
+  // How many point (or distant) sources stand for each light with extent: area lights as N
+  // cosine point sources of equal power on a stratified grid (N x N cells on a quad when N is
+  // a square), line lights as N points, skies as N distant sources. 1: one point per emitter.
+  int light_samples = 16;
 };
 
 // Options as the scene's render settings ask for them.

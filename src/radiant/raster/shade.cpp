@@ -28,9 +28,9 @@ Rgb shade(const Material& material, const SurfacePoint& sp, Vec3 to_eye, const D
   const Vec3 wo = frame.to_local(to_eye);
   Rgb radiance = ambient * ambient_reflectance(material.bsdf);
   for (const PointLight& l : lights.points)
-    radiance += reflect_delta(material.bsdf, frame, wo, l.sample_li(sp.position));
+    radiance += reflect_delta(material.bsdf, frame, wo, l.sample_li(sp.position, ns));
   for (const DistantLight& l : lights.distants)
-    radiance += reflect_delta(material.bsdf, frame, wo, l.sample_li(sp.position));
+    radiance += reflect_delta(material.bsdf, frame, wo, l.sample_li(sp.position, ns));
   return radiance;
 }
 
