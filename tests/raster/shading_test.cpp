@@ -80,7 +80,7 @@ TEST(Shading, LightsAreAdditive) {
   const Vec3 where{0.3f, -0.2f, 1.5f};
   const PointLight one{where, Rgb(10), std::nullopt, false};
   const PointLight half{where, Rgb(5), std::nullopt, false};
-  const Material m{"shiny", Phong{Rgb(0.4f), Rgb(0.4f), 40, PhongLobe::kPhong}, true};
+  const Material m{"shiny", Phong{Rgb(0.4f), Rgb(0.4f), 40}, true};
   const Camera cam = camera_looking_down_z(2, 70);
   const Film a = raster::render(single_mesh_scene(make_uv_sphere({}, 0.8f, 32, 16), m, {one}, cam), options(48, 48, ShadingMode::kPhong));
   const Film b = raster::render(single_mesh_scene(make_uv_sphere({}, 0.8f, 32, 16), m, {half, half}, cam), options(48, 48, ShadingMode::kPhong));
@@ -97,14 +97,14 @@ TEST(Shading, GouraudLosesTheHighlightThatPhongCatches) {
   // Blinn exponent 100. At the corners n.h = 0.57735 and the specular term is ~1e-24.
   const float I = 1, kd = 0.5f, ks = 0.5f, n = 100;
   const PointLight bulb{{0, 0, 1}, Rgb(I), std::nullopt, false};
-  const Material m{"blinn", Phong{Rgb(kd), Rgb(ks), n, PhongLobe::kBlinn}, true};
+  const Material m{"blinn", Blinn{Rgb(kd), Rgb(ks), n}, true};
   const Scene scene = single_mesh_scene(floor_quad(1), m, {bulb}, camera_looking_down_z(1, 100));
   const int size = 101;
   const Film gouraud = raster::render(scene, options(size, size, ShadingMode::kGouraud));
   const Film phong = raster::render(scene, options(size, size, ShadingMode::kPhong));
 
   const float diffuse_corner = kd / kPi * I * 0.19245f;  // cos / r^2 = (1/sqrt 3) / 3
-  const float phong_centre = kd / kPi * I + ks * (n + 8) / (8 * kPi) * I;
+  const float phong_centre = kd / kPi * I + ks * Blinn::normalization(n) * I;
   EXPECT_NEAR(gouraud.at(50, 50).r, diffuse_corner, 1e-4f);
   EXPECT_NEAR(phong.at(50, 50).r, phong_centre, 1e-4f * phong_centre);
   EXPECT_GT(phong.at(50, 50).r / gouraud.at(50, 50).r, 50);
@@ -154,7 +154,7 @@ TEST(Shading, EmittersShowTheirRadianceToTheFrontOnly) {
 
 TEST(Shading, OutputIsTheSameForAnyThreadCount) {
   const PointLight bulb{{1, 1, 2}, Rgb(5), std::nullopt, false};
-  const Material m{"shiny", Phong{Rgb(0.5f), Rgb(0.3f), 20, PhongLobe::kPhong}, true};
+  const Material m{"shiny", Phong{Rgb(0.5f), Rgb(0.3f), 20}, true};
   const Scene scene = single_mesh_scene(make_uv_sphere({}, 1, 40, 20), m, {bulb}, camera_looking_down_z(3, 60));
   raster::RasterOptions o = options(200, 150, ShadingMode::kPhong);
   o.threads = 1;

@@ -80,7 +80,7 @@ TEST(BuiltinCornell, LightIsTheMeasuredQuadJustBelowTheCeiling) {
   EXPECT_EQ(light.radiance, Rgb(18.387f, 10.9873f, 2.75357f));
   const Material& mat = s.materials[m.face_material[0]];
   ASSERT_TRUE(std::holds_alternative<Lambert>(mat.bsdf));
-  EXPECT_EQ(std::get<Lambert>(mat.bsdf).albedo, Rgb(0.78f));
+  EXPECT_EQ(std::get<Lambert>(mat.bsdf).reflectance, Rgb(0.78f));
 }
 
 TEST(BuiltinCornell, WallsFaceTheInteriorAndBlocksFaceOutward) {
@@ -110,7 +110,7 @@ TEST(BuiltinCornell, WallsFaceTheInteriorAndBlocksFaceOutward) {
 TEST(BuiltinCornell, MaterialsAreTheCornellReflectances) {
   const Scene s = cornell();
   auto albedo = [&](const char* mesh) {
-    return std::get<Lambert>(s.materials[mesh_named(s, mesh).face_material[0]].bsdf).albedo;
+    return std::get<Lambert>(s.materials[mesh_named(s, mesh).face_material[0]].bsdf).reflectance;
   };
   EXPECT_EQ(albedo("red wall"), Rgb(0.63f, 0.065f, 0.05f));
   EXPECT_EQ(albedo("green wall"), Rgb(0.14f, 0.45f, 0.091f));
@@ -170,8 +170,8 @@ TEST(BuiltinShading, CoarseAndFineSpheresFramedSideBySide) {
       ASSERT_LT(r.y, 400);
     }
     const Material& mat = s.materials[m->face_material[0]];
-    ASSERT_TRUE(std::holds_alternative<Phong>(mat.bsdf));
-    EXPECT_GT(std::get<Phong>(mat.bsdf).ks.min_component(), 0.2f);
+    ASSERT_TRUE(std::holds_alternative<Blinn>(mat.bsdf));
+    EXPECT_GT(std::get<Blinn>(mat.bsdf).ks.min_component(), 0.2f);
   }
   EXPECT_LT(s.camera.project_to_raster(vertex_mean(coarse), 800, 400).x, 400);
   ASSERT_EQ(s.lights.size(), 2u);

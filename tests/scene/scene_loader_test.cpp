@@ -81,15 +81,14 @@ TEST(SceneLoader, MaterialsAreParsedAndResolvedByName) {
   const Material& matte = s.materials[s.meshes[1].face_material[0]];
   EXPECT_EQ(shiny.name, "shiny");
   EXPECT_EQ(matte.name, "matte");
-  ASSERT_TRUE(std::holds_alternative<Phong>(shiny.bsdf));
-  const Phong& p = std::get<Phong>(shiny.bsdf);
+  ASSERT_TRUE(std::holds_alternative<Blinn>(shiny.bsdf));  // "lobe": "blinn"
+  const Blinn& p = std::get<Blinn>(shiny.bsdf);
   EXPECT_EQ(p.kd, Rgb(0.25f));
   EXPECT_EQ(p.ks, Rgb(0.5f, 0.6f, 0.7f));
   EXPECT_FLOAT_EQ(p.exponent, 100);
-  EXPECT_EQ(p.lobe, PhongLobe::kBlinn);
   EXPECT_TRUE(shiny.two_sided);
   ASSERT_TRUE(std::holds_alternative<Lambert>(matte.bsdf));
-  EXPECT_EQ(std::get<Lambert>(matte.bsdf).albedo, Rgb(0.2f, 0.4f, 0.6f));
+  EXPECT_EQ(std::get<Lambert>(matte.bsdf).reflectance, Rgb(0.2f, 0.4f, 0.6f));
   EXPECT_FALSE(matte.two_sided);
   for (const TriangleMesh& m : s.meshes) {  // one material per object, on every face
     ASSERT_EQ(m.face_material.size(), m.triangle_count());

@@ -1,5 +1,6 @@
 #pragma once
-// Lambertian reflector: f = rho / pi, the same in every direction.
+// Lambertian reflector: f = rho / pi, the same in every direction. Sampled by the cosine, so
+// every sample carries exactly rho.
 
 #include "radiant/material/bsdf.h"
 #include "radiant/math/sampling.h"
@@ -7,22 +8,23 @@
 namespace radiant {
 
 struct Lambert {
-  Rgb albedo{0.5f};
+  Rgb reflectance{0.5f};
 
   Rgb eval(Vec3 wo, Vec3 wi) const {
-    return same_hemisphere(wo, wi) && wo.z > 0 ? albedo * kInvPi : Rgb(0);
+    return same_hemisphere(wo, wi) && wo.z > 0 ? reflectance * kInvPi : Rgb(0);
   }
   float pdf(Vec3 wo, Vec3 wi) const {
     return same_hemisphere(wo, wi) && wo.z > 0 ? cosine_hemisphere_pdf(wi.z) : 0;
   }
-  BsdfSample sample(Vec3 wo, Vec2 u) const {
+  BsdfSample sample(Vec3 wo, float /*u_lobe*/, Vec2 u) const {
     if (wo.z <= 0) return {};
     const Vec3 wi = sample_cosine_hemisphere(u);
     const float p = cosine_hemisphere_pdf(wi.z);
     if (p <= 0) return {};
-    return {wi, albedo, p, kBsdfDiffuse | kBsdfReflection};  // (rho/pi) cos / (cos/pi) = rho
+    return {wi, reflectance, p, flags()};  // (rho/pi) cos / (cos/pi) = rho
   }
-  Rgb directional_albedo(Vec3 /*wo*/) const { return albedo; }
+  Rgb albedo(Vec3 wo) const { return wo.z > 0 ? reflectance : Rgb(0); }
+  std::uint8_t flags() const { return kBsdfDiffuse | kBsdfReflection; }
 };
 
 }  // namespace radiant

@@ -1,22 +1,25 @@
 #pragma once
-// A named material: one BSDF model (tagged union, so hot loops dispatch without virtual
-// calls) and whether it reflects from both faces.
+// A named material: one BSDF model (a tagged union, so hot loops dispatch without virtual
+// calls) and whether it reflects from both faces. See docs/materials.md.
 
 #include <string>
 #include <variant>
 
+#include "radiant/material/blinn.h"
 #include "radiant/material/lambert.h"
 #include "radiant/material/phong.h"
 
 namespace radiant {
 
-using Bsdf = std::variant<Lambert, Phong>;
+using Bsdf = std::variant<Lambert, Phong, Blinn>;
 
 struct Material {
   std::string name;
   Bsdf bsdf = Lambert{};
-  // Opaque BRDFs are two-sided by default: seen from the back, the surface reflects as if
-  // its normal were flipped. One-sided surfaces are black from behind.
+  // Opaque BRDFs are two-sided by default: seen from the back (wo.z < 0 in the frame of the
+  // stored normal) the integrator flips the shading frame to the viewer's side, so the
+  // surface reflects as if its normal were flipped. One-sided surfaces are black from behind.
+  // Ignored for models that handle both sides themselves (see handles_both_sides).
   bool two_sided = true;
 };
 
@@ -26,20 +29,24 @@ inline Rgb eval(const Bsdf& bsdf, Vec3 wo, Vec3 wi) {
 inline float pdf(const Bsdf& bsdf, Vec3 wo, Vec3 wi) {
   return std::visit([&](const auto& m) { return m.pdf(wo, wi); }, bsdf);
 }
-inline BsdfSample sample(const Bsdf& bsdf, Vec3 wo, Vec2 u) {
-  return std::visit([&](const auto& m) { return m.sample(wo, u); }, bsdf);
+inline BsdfSample sample(const Bsdf& bsdf, Vec3 wo, float u_lobe, Vec2 u) {
+  return std::visit([&](const auto& m) { return m.sample(wo, u_lobe, u); }, bsdf);
 }
-
-}  // namespace radiant
-
-namespace radiant {
-
-// What a material reflects of uniform incident radiance, for the ambient term: the albedo of
-// a Lambertian surface; kd + ks for Phong (exact at normal incidence).
-inline Rgb ambient_reflectance(const Bsdf& bsdf) {
-  if (const auto* l = std::get_if<Lambert>(&bsdf)) return l->albedo;
-  const auto& p = std::get<Phong>(bsdf);
-  return p.kd + p.ks;
+// Directional albedo: the fraction of uniform incident radiance reflected towards wo
+// (radiosity, the rasterizer's ambient term, tests).
+inline Rgb albedo(const Bsdf& bsdf, Vec3 wo) {
+  return std::visit([&](const auto& m) { return m.albedo(wo); }, bsdf);
 }
+inline std::uint8_t flags(const Bsdf& bsdf) {
+  return std::visit([](const auto& m) { return m.flags(); }, bsdf);
+}
+// Every lobe is a delta lobe: eval() and pdf() are 0 everywhere, only sample() reflects.
+inline bool is_delta(const Bsdf& bsdf) {
+  const std::uint8_t f = flags(bsdf);
+  return (f & kBsdfSpecular) != 0 && (f & (kBsdfDiffuse | kBsdfGlossy)) == 0;
+}
+// Transmissive models tell the two sides apart themselves (wo.z < 0 is inside): integrators
+// must pass them the frame of the stored normal, never flipped.
+inline bool handles_both_sides(const Bsdf& bsdf) { return (flags(bsdf) & kBsdfTransmission) != 0; }
 
 }  // namespace radiant

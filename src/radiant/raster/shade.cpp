@@ -20,13 +20,16 @@ Rgb reflect_delta(const Bsdf& bsdf, const Frame& frame, Vec3 wo_local, const Lig
 Rgb shade(const Material& material, const SurfacePoint& sp, Vec3 to_eye, const DeltaLights& lights,
           Rgb ambient) {
   Vec3 ns = sp.shading_normal;
-  if (dot(sp.geometric_normal, to_eye) < 0) {  // the viewer is behind the face
+  // The viewer is behind the face; transmissive models tell the sides apart themselves.
+  if (dot(sp.geometric_normal, to_eye) < 0 && !handles_both_sides(material.bsdf)) {
     if (!material.two_sided) return Rgb(0);
     ns = -ns;
   }
   const Frame frame = Frame::from_normal(ns);
   const Vec3 wo = frame.to_local(to_eye);
-  Rgb radiance = ambient * ambient_reflectance(material.bsdf);
+  // Uniform ambient radiance times the albedo at normal incidence (the only light that reaches
+  // delta lobes here); skipped when black, as estimating some albedos costs a few hundred samples.
+  Rgb radiance = ambient.is_black() ? Rgb(0) : ambient * albedo(material.bsdf, {0, 0, 1});
   for (const PointLight& l : lights.points)
     radiance += reflect_delta(material.bsdf, frame, wo, l.sample_li(sp.position, ns));
   for (const DistantLight& l : lights.distants)
