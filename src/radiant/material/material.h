@@ -6,12 +6,20 @@
 #include <variant>
 
 #include "radiant/material/blinn.h"
+#include "radiant/material/conductor.h"
+#include "radiant/material/dielectric.h"
+#include "radiant/material/glossy.h"
 #include "radiant/material/lambert.h"
+#include "radiant/material/lunar.h"
+#include "radiant/material/mirror.h"
+#include "radiant/material/oren_nayar.h"
 #include "radiant/material/phong.h"
+#include "radiant/material/plastic.h"
 
 namespace radiant {
 
-using Bsdf = std::variant<Lambert, Phong, Blinn>;
+using Bsdf = std::variant<Lambert, Phong, Blinn, Mirror, Glossy, Plastic, Conductor, Dielectric,
+                          OrenNayar, Lunar>;
 
 struct Material {
   std::string name;

@@ -1,0 +1,56 @@
+#pragma once
+// Metal: a complex IOR eta + i k per channel, with the exact conductor Fresnel term. The
+// reflection carries the metal's colour; nothing is transmitted (absorbed within a skin depth).
+//   roughness 0: a delta mirror lobe with weight F(cos theta_o);
+//   roughness > 0: a GGX lobe f = F(wo.h) D G / (4 cos_o cos_i), alpha = roughness.
+
+#include <algorithm>
+
+#include "radiant/material/albedo_estimate.h"
+#include "radiant/material/bsdf.h"
+#include "radiant/material/conductor_ior.h"
+#include "radiant/material/fresnel.h"
+#include "radiant/material/microfacet.h"
+
+namespace radiant {
+
+struct Conductor {
+  Rgb eta = kConductorIors[0].eta;  // gold
+  Rgb k = kConductorIors[0].k;
+  float roughness = 0;
+
+  bool smooth() const { return roughness <= 0; }
+  Ggx distribution() const { return {std::max(roughness, kMinAlpha)}; }
+  Rgb fresnel(float cos_i) const { return fresnel_conductor(cos_i, eta, k); }
+
+  Rgb eval(Vec3 wo, Vec3 wi) const {
+    if (smooth() || wo.z <= 0 || wi.z <= 0) return Rgb(0);
+    const Ggx g = distribution();
+    const Vec3 h = normalize(wo + wi);
+    return fresnel(dot(wo, h)) * (g.D(h) * g.G(wo, wi) / (4 * wo.z * wi.z));
+  }
+  float pdf(Vec3 wo, Vec3 wi) const {
+    if (smooth() || wo.z <= 0 || wi.z <= 0) return 0;
+    return distribution().reflection_pdf(wo, wi);
+  }
+  BsdfSample sample(Vec3 wo, float /*u_lobe*/, Vec2 u) const {
+    if (wo.z <= 0) return {};
+    if (smooth()) return {mirror_about_normal(wo), fresnel(wo.z), 1, flags()};
+    const Ggx g = distribution();
+    const Vec3 h = g.sample_visible_normal(wo, u);
+    const Vec3 wi = reflect(wo, h);
+    if (wi.z <= 0) return {};
+    const float p = g.reflection_pdf(wo, wi);
+    if (p <= 0) return {};
+    return {wi, fresnel(dot(wo, h)) * (g.G(wo, wi) / g.G1(wo)), p, flags()};
+  }
+  Rgb albedo(Vec3 wo) const {
+    if (wo.z <= 0) return Rgb(0);
+    return smooth() ? fresnel(wo.z) : estimate_albedo(*this, wo);
+  }
+  std::uint8_t flags() const {
+    return static_cast<std::uint8_t>((smooth() ? kBsdfSpecular : kBsdfGlossy) | kBsdfReflection);
+  }
+};
+
+}  // namespace radiant

@@ -1,0 +1,47 @@
+#pragma once
+// The non-delta model configurations that the property tests (reciprocity, white furnace,
+// sampling consistency, chi-square) run over: every model, from sharp to broad. "White" ones
+// have the largest parameters the scene loader accepts, so they must not exceed albedo 1.
+
+#include <string>
+#include <vector>
+
+#include "radiant/material/conductor_ior.h"
+#include "radiant/material/material.h"
+
+namespace radiant::test {
+
+struct ModelCase {
+  std::string name;
+  Bsdf bsdf;
+  bool energy_bounded = true;  // Hapke's opposition surge is not (see lunar.h)
+};
+
+inline std::vector<ModelCase> non_delta_cases() {
+  const ConductorIor gold = kConductorIors[0], copper = kConductorIors[1];
+  return {
+      {"lambert", Lambert{Rgb(1)}},
+      {"lambert_coloured", Lambert{{0.8f, 0.3f, 0.1f}}},
+      {"phong_n1", Phong{Rgb(0), Rgb(1), 1}},
+      {"phong_n10_mixed", Phong{Rgb(0.4f), Rgb(0.6f), 10}},
+      {"phong_n60", Phong{Rgb(0.2f), Rgb(0.8f), 60}},
+      {"blinn_n4", Blinn{Rgb(0), Rgb(1), 4}},
+      {"blinn_n40_mixed", Blinn{Rgb(0.5f), Rgb(0.5f), 40}},
+      {"glossy_0.1", Glossy{Rgb(1), 0.1f}},
+      {"glossy_0.4", Glossy{Rgb(1), 0.4f}},
+      {"glossy_1", Glossy{Rgb(1), 1.0f}},
+      {"plastic_smooth", Plastic{Rgb(1), 0, 1.5f}},
+      {"plastic_rough_0.1", Plastic{Rgb(1), 0.1f, 1.5f}},
+      {"plastic_rough_0.6", Plastic{{0.9f, 0.5f, 0.1f}, 0.6f, 1.5f}},
+      {"plastic_rough_ior2.5", Plastic{Rgb(1), 0.3f, 2.5f}},
+      {"gold_0.15", Conductor{gold.eta, gold.k, 0.15f}},
+      {"copper_0.5", Conductor{copper.eta, copper.k, 0.5f}},
+      {"oren_nayar_20", OrenNayar{Rgb(1), radians(20)}},
+      {"oren_nayar_60", OrenNayar{Rgb(1), radians(60)}},
+      {"lommel_seeliger", Lunar{Rgb(1)}},
+      {"hapke_no_surge", Lunar{Rgb(1), true, 0.0f, 0.06f}},
+      {"hapke_surge", Lunar{Rgb(0.6f), true, 1.0f, 0.1f}, false},
+  };
+}
+
+}  // namespace radiant::test
