@@ -14,6 +14,7 @@ option(RADIANT_NATIVE "Optimise for this machine's CPU (-march=native); binaries
 option(RADIANT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RADIANT_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
+find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(assimp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -32,7 +33,7 @@ target_include_directories(radiant_core PUBLIC src)
 target_compile_options(radiant_core PRIVATE ${RADIANT_WARNINGS})
 target_link_libraries(radiant_core
   PUBLIC TBB::tbb
-  PRIVATE assimp::assimp nlohmann_json::nlohmann_json OpenEXR::OpenEXR PkgConfig::STB)
+  PRIVATE embree assimp::assimp nlohmann_json::nlohmann_json OpenEXR::OpenEXR PkgConfig::STB)
 target_compile_definitions(radiant_core PUBLIC RADIANT_VERSION="${PROJECT_VERSION}")
 if(RADIANT_NATIVE)
   target_compile_options(radiant_core PUBLIC -march=native)

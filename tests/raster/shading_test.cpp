@@ -34,7 +34,9 @@ TriangleMesh floor_quad(float half = 1) {
 TEST(Shading, LambertUnderADistantLightIsRhoECosOverPiEverywhere) {
   const Rgb rho(0.5f, 0.25f, 0.8f);
   const float theta = radians(60);
-  const DistantLight sun{normalize(Vec3(std::sin(theta), 0, -std::cos(theta))), Rgb(3)};
+  DistantLight sun;
+  sun.direction = normalize(Vec3(std::sin(theta), 0, -std::cos(theta)));
+  sun.irradiance = Rgb(3);
   const Scene scene = single_mesh_scene(floor_quad(), lambert("m", rho), {sun}, camera_looking_down_z(1, 60));
   for (ShadingMode mode : kAllModes) {
     const Film film = raster::render(scene, options(32, 32, mode));

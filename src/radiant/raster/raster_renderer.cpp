@@ -8,6 +8,7 @@
 
 #include "radiant/raster/rasterize.h"
 #include "radiant/raster/shade.h"
+#include "radiant/scene/camera_rays.h"
 
 namespace radiant::raster {
 namespace {
@@ -52,10 +53,12 @@ class Renderer {
     const VisibilityBuffer vis = rasterize(clip_meshes, options_.width, options_.height,
                                            {.clip_far = std::isfinite(scene_.camera.far)});
     Film film(options_.width, options_.height);
+    const CameraRays rays(scene_.camera, options_.width, options_.height);
     tbb::parallel_for(0, options_.height, [&](int y) {
       for (int x = 0; x < options_.width; ++x) {
         const std::size_t i = vis.index(x, y);
-        if (vis.primitive[i] != kNoPrimitive) film.at(x, y) = resolve(vis.primitive[i], vis.weights[i]);
+        if (vis.primitive[i] != kNoPrimitive)
+          film.at(x, y) = resolve(vis.primitive[i], vis.weights[i], rays.ray(float(x) + 0.5f, float(y) + 0.5f));
       }
     });
     return film;
@@ -101,13 +104,30 @@ class Renderer {
     }
   }
 
-  Rgb resolve(std::uint32_t id, Vec2 w12) const {
+  // Rasterization found which triangle the pixel sees; where on it is recomputed exactly by
+  // meeting the pixel's ray with the triangle (Moller-Trumbore), as the ray tracer does. The
+  // weights the rasterizer interpolated carry the error of the 1/256-pixel vertex snap; these
+  // do not, so the two renderers shade the very same points.
+  static Vec2 exact_weights(const Ray& ray, Vec3 p0, Vec3 p1, Vec3 p2, Vec2 fallback) {
+    const Vec3 e1 = p1 - p0, e2 = p2 - p0;
+    const Vec3 pvec = cross(ray.direction, e2);
+    const float det = dot(e1, pvec);
+    if (std::abs(det) < 1e-20f) return fallback;  // seen edge-on
+    const float inv = 1 / det;
+    const Vec3 tvec = ray.origin - p0;
+    const Vec3 qvec = cross(tvec, e1);
+    return {dot(tvec, pvec) * inv, dot(ray.direction, qvec) * inv};
+  }
+
+  Rgb resolve(std::uint32_t id, Vec2 raster_weights, const Ray& ray) const {
     const std::size_t m = std::size_t(std::upper_bound(first_ids_.begin(), first_ids_.end(), id) - first_ids_.begin()) - 1;
     const TriangleMesh& mesh = scene_.meshes[m];
     const std::size_t face = id - first_ids_[m];
     const auto& tri = mesh.triangles[face];
+    const Vec3 p0 = mesh.positions[tri[0]], p1 = mesh.positions[tri[1]], p2 = mesh.positions[tri[2]];
+    const Vec2 w12 = exact_weights(ray, p0, p1, p2, raster_weights);
     const float w[3] = {1 - w12.x - w12.y, w12.x, w12.y};
-    const Vec3 p = mesh.positions[tri[0]] * w[0] + mesh.positions[tri[1]] * w[1] + mesh.positions[tri[2]] * w[2];
+    const Vec3 p = p0 * w[0] + p1 * w[1] + p2 * w[2];
     const Vec3 ng = normalize(mesh.face_normal(face));
 
     Rgb radiance(0);

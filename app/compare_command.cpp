@@ -1,0 +1,60 @@
+// `radiant compare A B`: how far two renders are apart, the tool for checking convergence and
+// comparing renderers. Prints RMSE, mean relative error and PSNR; optionally writes a
+// false-colour image of the per-pixel difference.
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "commands.h"
+#include "radiant/image/image_format.h"
+#include "radiant/image/image_io.h"
+#include "radiant/image/metrics.h"
+
+namespace radiant::app {
+namespace {
+
+struct CompareArgs {
+  std::string test, reference, difference;
+};
+
+// Blue (no error) through green and yellow to red (|a - b| >= max): a simple ramp that reads
+// at a glance. The scale is the largest luminance difference in the image.
+Film false_colour_difference(const Film& a, const Film& b) {
+  Film out(a.width(), a.height());
+  float largest = 0;
+  for (std::size_t i = 0; i < a.pixels().size(); ++i)
+    largest = std::max(largest, std::abs((a.pixels()[i] - b.pixels()[i]).luminance()));
+  for (std::size_t i = 0; i < a.pixels().size(); ++i) {
+    const float t = largest > 0 ? std::abs((a.pixels()[i] - b.pixels()[i]).luminance()) / largest : 0;
+    const float r = std::clamp(2 * t - 0.5f, 0.0f, 1.0f), g = std::clamp(2 - std::abs(4 * t - 2), 0.0f, 1.0f),
+                blue = std::clamp(1 - 2 * t, 0.0f, 1.0f);
+    out.pixels()[i] = Rgb(r, g, blue);
+  }
+  return out;
+}
+
+}  // namespace
+
+Command add_compare_command(CLI::App& app) {
+  auto args = std::make_shared<CompareArgs>();
+  CLI::App* cmd = app.add_subcommand("compare", "Compare an image with a reference: RMSE, relative error, PSNR");
+  cmd->add_option("test", args->test, "Image to judge (.exr, .pfm or .png)")->required();
+  cmd->add_option("reference", args->reference, "Reference image")->required();
+  cmd->add_option("-d,--difference", args->difference, "Write a false-colour difference image here");
+  return [cmd, args]() -> int {
+    if (!*cmd) return -1;
+    if (!args->difference.empty()) image_format_from_path(args->difference);
+    const Film a = read_image(args->test), b = read_image(args->reference);
+    if (a.width() != b.width() || a.height() != b.height())
+      throw std::invalid_argument(args->test + " is " + std::to_string(a.width()) + "x" + std::to_string(a.height()) +
+                                  " but " + args->reference + " is " + std::to_string(b.width()) + "x" +
+                                  std::to_string(b.height()));
+    std::printf("rmse %.6g\nmean_relative_error %.6g\npsnr %.3f dB\nmean_luminance %.6g %.6g\n", rmse(a, b),
+                mean_relative_error(a, b), psnr(a, b), mean_luminance(a), mean_luminance(b));
+    if (!args->difference.empty()) write_image(false_colour_difference(a, b), args->difference);
+    return 0;
+  };
+}
+
+}  // namespace radiant::app

@@ -1,0 +1,98 @@
+#include "radiant/trace/embree_scene.h"
+
+#include <embree3/rtcore.h>
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace radiant::trace {
+
+struct EmbreeScene::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::string error;  // the first error Embree reported, if any
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+};
+
+namespace {
+
+// Embree reports errors through a C callback; exceptions must not cross it, so the message is
+// kept and thrown once the build returns.
+void record_error(void* user, RTCError code, const char* message) {
+  auto* error = static_cast<std::string*>(user);
+  if (error->empty()) *error = "Embree error " + std::to_string(int(code)) + ": " + (message ? message : "");
+}
+
+RTCRay to_rtc(const Ray& ray) {
+  RTCRay r;
+  r.org_x = ray.origin.x;
+  r.org_y = ray.origin.y;
+  r.org_z = ray.origin.z;
+  r.dir_x = ray.direction.x;
+  r.dir_y = ray.direction.y;
+  r.dir_z = ray.direction.z;
+  r.tnear = 0;
+  r.tfar = ray.t_max;
+  r.time = 0;
+  r.mask = 0xFFFFFFFFu;
+  r.id = 0;
+  r.flags = 0;
+  return r;
+}
+
+}  // namespace
+
+EmbreeScene::EmbreeScene(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+  impl_->device = rtcNewDevice(nullptr);
+  if (!impl_->device) throw std::runtime_error("cannot create an Embree device");
+  rtcSetDeviceErrorFunction(impl_->device, record_error, &impl_->error);
+  impl_->scene = rtcNewScene(impl_->device);
+  // Robust mode: watertight traversal, so rays do not slip through shared edges.
+  rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+    const TriangleMesh& mesh = scene.meshes[m];
+    if (mesh.triangles.empty()) continue;
+    RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    // Embree-owned buffers: they carry the padding Embree's vector loads need.
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
+    std::memcpy(vertices, mesh.positions.data(), mesh.positions.size() * sizeof(Vec3));
+    auto* indices = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
+        geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), mesh.triangles.size()));
+    std::memcpy(indices, mesh.triangles.data(), mesh.triangles.size() * 3 * sizeof(std::uint32_t));
+    rtcCommitGeometry(geom);
+    rtcAttachGeometryByID(impl_->scene, geom, static_cast<unsigned>(m));
+    rtcReleaseGeometry(geom);
+  }
+  rtcCommitScene(impl_->scene);
+  if (!impl_->error.empty()) throw std::runtime_error(impl_->error);
+}
+
+EmbreeScene::~EmbreeScene() = default;
+
+std::optional<Hit> EmbreeScene::intersect(const Ray& ray) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray = to_rtc(ray);
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  return Hit{rh.ray.tfar, rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v};
+}
+
+bool EmbreeScene::occluded(const Ray& ray) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay r = to_rtc(ray);
+  rtcOccluded1(impl_->scene, &context, &r);
+  return r.tfar < 0;  // Embree sets tfar to -inf when it finds a hit
+}
+
+}  // namespace radiant::trace

@@ -1,0 +1,23 @@
+#include "radiant/trace/integrator.h"
+
+#include "radiant/light/light.h"
+#include "radiant/trace/light_queries.h"
+
+namespace radiant::trace {
+
+Integrator::Integrator(const Scene& scene, const EmbreeScene& accel, const IntegratorSettings& settings)
+    : scene_(scene), accel_(accel), settings_(settings), delta_lights_(delta_lights_of(scene.lights)) {
+  for (std::size_t i = 0; i < scene.lights.size(); ++i)
+    if (is_infinite_light(scene.lights[i])) infinite_lights_.push_back(int(i));
+}
+
+Rgb Integrator::radiance(const Ray& ray, PixelSampler& sampler) const {
+  switch (settings_.kind) {
+    case IntegratorKind::kWhitted: return whitted(ray, sampler, 0);
+    case IntegratorKind::kDirect: return path(ray, sampler, true);
+    case IntegratorKind::kPath: return path(ray, sampler, false);
+  }
+  return Rgb(0);
+}
+
+}  // namespace radiant::trace

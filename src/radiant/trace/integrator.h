@@ -1,0 +1,44 @@
+#pragma once
+// The light transport algorithms of the ray tracer. Each returns the radiance arriving at
+// the camera along one ray, estimated with the sample's random numbers.
+//   whitted: hard shadows from point-like lights, perfect mirrors and glass by recursion,
+//            area lights by their point approximation (as in the rasterizer), an ambient term;
+//   direct:  next-event estimation for every light with multiple importance sampling between
+//            light and BSDF sampling: soft shadows; specular surfaces are followed;
+//   path:    unbiased path tracing with next-event estimation, MIS and Russian roulette.
+
+#include "radiant/light/delta_lights.h"
+#include "radiant/scene/scene.h"
+#include "radiant/trace/embree_scene.h"
+#include "radiant/trace/sampler.h"
+
+namespace radiant::trace {
+
+enum class IntegratorKind { kWhitted, kDirect, kPath };
+
+struct IntegratorSettings {
+  IntegratorKind kind = IntegratorKind::kPath;
+  int max_depth = 64;           // path segments; whitted/direct: specular recursion depth
+  int roulette_depth = 3;       // path: Russian roulette from this depth on
+  Rgb ambient{0};               // whitted only
+};
+
+class Integrator {
+ public:
+  Integrator(const Scene& scene, const EmbreeScene& accel, const IntegratorSettings& settings);
+
+  Rgb radiance(const Ray& ray, PixelSampler& sampler) const;
+
+ private:
+  Rgb whitted(const Ray& ray, PixelSampler& sampler, int depth) const;
+  Rgb path(Ray ray, PixelSampler& sampler, bool direct_only) const;
+  Rgb whitted_direct(const struct SurfaceHit& hit, const struct ShadingFrame& sf) const;
+
+  const Scene& scene_;
+  const EmbreeScene& accel_;
+  IntegratorSettings settings_;
+  DeltaLights delta_lights_;            // for whitted
+  std::vector<int> infinite_lights_;    // indices of sky/environment lights
+};
+
+}  // namespace radiant::trace

@@ -1,0 +1,47 @@
+#pragma once
+// Uniform access to the lights of the variant for the integrators.
+
+#include <variant>
+
+#include "radiant/light/light.h"
+
+namespace radiant::trace {
+
+// Lights that surround the scene (sky, environment): rays that escape see them.
+template <class L>
+concept InfiniteLight = requires(const L& l, Vec3 v) {
+  { l.le(v) } -> std::convertible_to<Rgb>;
+  { l.pdf_li(v, v, v) } -> std::convertible_to<float>;
+};
+
+inline bool is_infinite_light(const Light& light) {
+  return std::visit([](const auto& l) { return InfiniteLight<std::decay_t<decltype(l)>>; }, light);
+}
+
+inline LightSample sample_light(const Light& light, Vec3 p, Vec3 n, Vec2 u) {
+  return std::visit([&](const auto& l) { return l.sample_li(p, n, u); }, light);
+}
+
+// Radiance an escaping ray sees from this light (0 unless it is infinite).
+inline Rgb escaped_radiance(const Light& light, Vec3 direction) {
+  return std::visit([&](const auto& l) -> Rgb {
+    if constexpr (InfiniteLight<std::decay_t<decltype(l)>>) return l.le(direction);
+    else return Rgb(0);
+  }, light);
+}
+
+// Solid-angle density with which sample_light would pick direction wi towards an infinite light.
+inline float infinite_light_pdf(const Light& light, Vec3 p, Vec3 n, Vec3 wi) {
+  return std::visit([&](const auto& l) -> float {
+    if constexpr (InfiniteLight<std::decay_t<decltype(l)>>) return l.pdf_li(p, n, wi);
+    else return 0.0f;
+  }, light);
+}
+
+// Power heuristic (beta = 2) for multiple importance sampling.
+inline float power_heuristic(float pdf_a, float pdf_b) {
+  const float a = pdf_a * pdf_a, b = pdf_b * pdf_b;
+  return a + b > 0 ? a / (a + b) : 0;
+}
+
+}  // namespace radiant::trace

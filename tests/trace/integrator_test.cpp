@@ -1,0 +1,195 @@
+// The ray tracer against closed forms: furnace, shadows, convergence, and agreement with the
+// rasterizer.
+
+#include "radiant/trace/trace_renderer.h"
+#include "radiant/scene/camera_rays.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "radiant/image/metrics.h"
+#include "radiant/raster/raster_renderer.h"
+#include "radiant/scene/builtin_scenes.h"
+#include "trace_test_scenes.h"
+
+using namespace radiant;
+using namespace radiant::test;
+using trace::IntegratorKind;
+
+namespace {
+
+trace::TraceOptions options(int w, int h, int spp, IntegratorKind kind) {
+  trace::TraceOptions o;
+  o.width = w;
+  o.height = h;
+  o.spp = spp;
+  o.integrator.kind = kind;
+  o.progress = false;
+  return o;
+}
+
+double mean_red(const Film& f) {
+  double s = 0;
+  for (const Rgb& p : f.pixels()) s += p.r;
+  return s / double(f.pixels().size());
+}
+
+}  // namespace
+
+TEST(PathTracer, FurnaceInsideAnEmittingSphereConvergesToLeOverOneMinusRho) {
+  // PHYSICS.md: inside a closed sphere of albedo rho emitting Le everywhere, L = Le / (1 - rho).
+  Scene s;
+  s.source = "furnace";
+  const auto white = add_material(s, {"grey", Lambert{Rgb(0.8f)}, true});
+  add_mesh(s, make_ico_sphere({0, 0, 0}, 1, 3), white);
+  make_emitter(s, 0, Rgb(1), true);
+  s.camera = camera_at({0.1f, 0.2f, 0.3f}, {1, 0, 0}, 90);
+  const Film f = trace::render(s, options(8, 8, 512, IntegratorKind::kPath));
+  EXPECT_NEAR(mean_red(f), 5.0, 0.05);
+  for (const Rgb& p : f.pixels()) EXPECT_NEAR(p.g, 5.0, 0.5);  // each pixel, with its own noise
+}
+
+TEST(PathTracer, DirectLightingInTheFurnaceCountsOneBounce) {
+  // Direct lighting sees the emission plus one reflection of it: Le (1 + rho) = 1.8.
+  Scene s;
+  s.source = "furnace-direct";
+  const auto grey = add_material(s, {"grey", Lambert{Rgb(0.8f)}, true});
+  add_mesh(s, make_ico_sphere({0, 0, 0}, 1, 3), grey);
+  make_emitter(s, 0, Rgb(1), true);
+  s.camera = camera_at({0.1f, 0.2f, 0.3f}, {1, 0, 0}, 90);
+  const Film f = trace::render(s, options(8, 8, 256, IntegratorKind::kDirect));
+  EXPECT_NEAR(mean_red(f), 1.8, 0.018);
+}
+
+TEST(Shadows, PointBehindAnOccluderReceivesNothingFromAPointLight) {
+  // A floor lit from straight above, with a small square blocker between: the pixel under the
+  // blocker is black, one beside it is lit with rho I / (pi h^2).
+  Scene s;
+  s.source = "shadow";
+  const auto m = add_material(s, {"white", Lambert{Rgb(0.5f)}, true});
+  add_mesh(s, make_quad({0, 0, 0}, {4, 4}, {0, 0, 1}), m);
+  add_mesh(s, make_quad({0, 0, 1}, {0.4f, 0.4f}, {0, 0, 1}), m);
+  s.lights.push_back(point_light({0, 0, 2}, Rgb(8)));
+  s.camera = camera_at({0.001f, 0.001f, 0.9f}, {0, 0, 0}, 100);  // below the blocker
+  for (IntegratorKind kind : {IntegratorKind::kWhitted, IntegratorKind::kDirect, IntegratorKind::kPath}) {
+    trace::TraceOptions o = options(65, 65, 1, kind);
+    o.filter = trace::FilterKind::kPoint;
+    o.integrator.max_depth = 1;  // direct light only, so the shadow is exactly black
+    const Film f = trace::render(s, o);
+    EXPECT_EQ(f.at(32, 32).r, 0.0f) << int(kind);  // under the blocker: its underside faces the floor
+    // Seen at the image corner the floor point is far out; one pixel in from the edge of the
+    // blocker's shadow (radius 0.4 on the floor) it is lit.
+    const Vec3 dir = CameraRays(s.camera, 65, 65).ray(32.5f, 10.5f).direction;
+    const Vec3 p = s.camera.position + dir * (-s.camera.position.z / dir.z);
+    ASSERT_GT(std::abs(p.y), 0.45f);
+    const float r2 = length_squared(Vec3(0, 0, 2) - p), cosine = 2 / std::sqrt(r2);
+    EXPECT_NEAR(f.at(32, 10).r, 0.5f / kPi * 8 * cosine / r2, 1e-4f) << int(kind);
+  }
+}
+
+TEST(Shadows, AreaLightPenumbraHasThePredictedWidth) {
+  // A square light of side a at height H over the floor and a large blocker whose straight
+  // edge at x = 0 is at height h. By similar triangles the penumbra on the floor spans
+  // x in [-a/2 * h / (H - h), +a/2 * h / (H - h)]: fully shadowed on one side, fully lit
+  // (as without the blocker) on the other, half-lit in the middle.
+  const float a = 1, H = 2, h = 1, half_width = a / 2 * h / (H - h);  // 0.5
+  Scene s;
+  s.source = "penumbra";
+  const auto floor = add_material(s, {"floor", Lambert{Rgb(0.5f)}, true});
+  const auto black = add_material(s, {"black", Lambert{Rgb(0)}, true});
+  add_mesh(s, make_quad({0, 0, 0}, {6, 6}, {0, 0, 1}), floor);
+  add_mesh(s, make_quad({-5, 0, h}, {10, 10}, {0, 0, 1}), black);  // covers x < 0
+  add_mesh(s, make_quad({0, 0, H}, {a, a}, {0, 0, -1}), black);
+  make_emitter(s, 2, Rgb(1), false);
+  // The camera looks down at the floor from just below the blocker.
+  s.camera = camera_at({0, -0.001f, 0.9f}, {0, 0, 0}, 120);
+  // One row of pixels through the penumbra is all the test needs: a 241 x 3 image with a
+  // vertical field of view so narrow that the horizontal one is about 120 degrees.
+  s.camera.vfov = 2 * std::atan(std::tan(radians(60)) * 3 / 241);
+  const int w = 241, hgt = 3;
+  trace::TraceOptions o = options(w, hgt, 256, IntegratorKind::kDirect);
+  o.filter = trace::FilterKind::kPoint;
+  const Film f = trace::render(s, o);
+  const CameraRays rays(s.camera, w, hgt);
+  // Sample floor points along the row through the image centre.
+  int checked = 0;
+  for (int x = 0; x < w; ++x) {
+    const Vec3 d = rays.ray(float(x) + 0.5f, float(hgt / 2) + 0.5f).direction;
+    const Vec3 p = s.camera.position + d * (-s.camera.position.z / d.z);
+    if (std::abs(p.x) > 1.2f) continue;
+    const float v = f.at(x, hgt / 2).r;
+    if (p.x < -half_width - 0.03f) {
+      EXPECT_LT(v, 1e-6f) << "umbra at x = " << p.x;
+    }
+    if (p.x > half_width + 0.03f) {
+      EXPECT_GT(v, 0.01f) << "lit at x = " << p.x;
+    }
+    if (std::abs(p.x) < half_width - 0.05f) {
+      EXPECT_GT(v, 0) << "penumbra at x = " << p.x;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 40);
+}
+
+TEST(PathTracer, ErrorFallsAsOneOverRootSpp) {
+  // The expected squared error of a Monte Carlo mean falls as 1/N. One render's RMSE at low spp
+  // is dominated by rare bright paths, so the mean squared error is averaged over seeds.
+  const Scene cornell = *builtin_scene("cornell");
+  trace::TraceOptions o = options(24, 24, 2048, IntegratorKind::kPath);
+  o.seed = 99;
+  const Film reference = trace::render(cornell, o);
+  const int spp[2] = {16, 256};
+  double e[2] = {0, 0};
+  const int seeds = 4;
+  for (int i = 0; i < 2; ++i) {
+    o.spp = spp[i];
+    for (int k = 0; k < seeds; ++k) {
+      o.seed = 1000 * std::uint64_t(i) + std::uint64_t(k);
+      const double r = rmse(trace::render(cornell, o), reference);
+      e[i] += r * r / seeds;
+    }
+    e[i] = std::sqrt(e[i]);
+  }
+  // sqrt(256 / 16) = 4, less a little for the reference's own noise.
+  EXPECT_GT(e[0] / e[1], 3.0) << e[0] << " " << e[1];
+  EXPECT_LT(e[0] / e[1], 5.0) << e[0] << " " << e[1];
+}
+
+TEST(Consistency, DirectLightingMatchesThePhongRasterizerAwayFromSilhouettes) {
+  // Same camera, same BSDFs, a point light near the eye (so no terminator is in view) and no
+  // shadows in view: the two renderers compute the same integral at the same points.
+  Scene s;
+  s.source = "consistency";
+  const auto shiny = add_material(s, {"shiny", Phong{Rgb(0.5f, 0.3f, 0.2f), Rgb(0.3f), 30}, true});
+  const auto matte = add_material(s, {"matte", Lambert{Rgb(0.4f)}, true});
+  add_mesh(s, make_uv_sphere({0, 0, 0}, 1, 64, 32), shiny);
+  add_mesh(s, make_quad({0, 0, -3}, {20, 20}, {0, 0, 1}), matte);
+  s.lights.push_back(point_light({0, 0, 4}, Rgb(30)));  // at the eye: its shadows are hidden
+  s.camera = camera_at({0, 0, 4}, {0, 0, 0}, 40);
+  const int w = 96, h = 72;
+  raster::RasterOptions ro;
+  ro.width = w;
+  ro.height = h;
+  ro.shading = ShadingMode::kPhong;
+  const Film raster = raster::render(s, ro);
+  trace::TraceOptions to = options(w, h, 1, IntegratorKind::kDirect);
+  to.filter = trace::FilterKind::kPoint;
+  const Film traced = trace::render(s, to);
+  int compared = 0;
+  for (int y = 1; y < h - 1; ++y)
+    for (int x = 1; x < w - 1; ++x) {
+      // Away from the silhouette: skip pixels whose neighbours see the other object.
+      const Vec3 d = CameraRays(s.camera, w, h).ray(float(x) + 0.5f, float(y) + 0.5f).direction;
+      const float b = dot(s.camera.position, d), c = length_squared(s.camera.position) - 1;
+      const float disc = b * b - c;
+      if (std::abs(disc) < 0.3f) continue;
+      const Rgb r = raster.at(x, y), t = traced.at(x, y);
+      for (int ch = 0; ch < 3; ++ch) ASSERT_NEAR(t[ch], r[ch], 2e-5f * (1 + r[ch])) << x << "," << y;
+      ++compared;
+    }
+  EXPECT_GT(compared, w * h / 2);
+}
