@@ -34,6 +34,7 @@ struct RenderArgs {
   double time_limit = 0;
   std::uint64_t seed = 0;
   std::string filter = "tent";
+  std::string sampler = "sobol";
   int max_depth = 64;
   std::string checkpoint;
   double checkpoint_interval = 30;
@@ -137,6 +138,7 @@ int run(const RenderArgs& args) {
     options.time_limit = args.time_limit;
     options.seed = args.seed;
     options.filter = filter_kind(args.filter);
+    options.sampler = args.sampler == "independent" ? trace::SamplerKind::kIndependent : trace::SamplerKind::kSobol;
     options.integrator.kind = integrator_kind(args.renderer);
     options.integrator.max_depth = args.max_depth;
     options.integrator.ambient = settings.ambient;
@@ -200,6 +202,8 @@ Command add_render_command(CLI::App& app) {
   r->add_option("--seed", a.seed, "Random seed; the same seed gives the same image")->capture_default_str()->group(trace);
   r->add_option("--filter", a.filter, "Pixel filter: box, tent, gaussian, or point (pixel centres only)")
       ->check(CLI::IsMember({"box", "tent", "gaussian", "point"}))->capture_default_str()->group(trace);
+  r->add_option("--sampler", a.sampler, "Sample generator: sobol (Owen-scrambled, stratified) or independent")
+      ->check(CLI::IsMember({"sobol", "independent"}))->capture_default_str()->group(trace);
   r->add_option("--max-depth", a.max_depth, "Longest path (path), or specular recursion depth")
       ->check(CLI::Range(1, 1024))->capture_default_str()->group(trace);
   r->add_option("--checkpoint", a.checkpoint, "Write the accumulated samples to FILE periodically")->group(trace);

@@ -142,6 +142,7 @@ TEST(PathTracer, ErrorFallsAsOneOverRootSpp) {
   trace::TraceOptions o = options(24, 24, 2048, IntegratorKind::kPath);
   o.seed = 99;
   const Film reference = trace::render(cornell, o);
+  o.sampler = trace::SamplerKind::kIndependent;  // the 1/sqrt(N) law is that of random sampling
   const int spp[2] = {16, 256};
   double e[2] = {0, 0};
   const int seeds = 4;
@@ -157,6 +158,23 @@ TEST(PathTracer, ErrorFallsAsOneOverRootSpp) {
   // sqrt(256 / 16) = 4, less a little for the reference's own noise.
   EXPECT_GT(e[0] / e[1], 3.0) << e[0] << " " << e[1];
   EXPECT_LT(e[0] / e[1], 5.0) << e[0] << " " << e[1];
+}
+
+TEST(PathTracer, StratifiedSobolSamplesBeatIndependentOnesAtEqualCount) {
+  const Scene cornell = *builtin_scene("cornell");
+  trace::TraceOptions o = options(24, 24, 2048, IntegratorKind::kPath);
+  o.seed = 99;
+  const Film reference = trace::render(cornell, o);
+  o.spp = 64;
+  double e[2] = {0, 0};
+  for (int k = 0; k < 3; ++k) {
+    o.seed = 500 + std::uint64_t(k);
+    o.sampler = trace::SamplerKind::kSobol;
+    e[0] += rmse(trace::render(cornell, o), reference);
+    o.sampler = trace::SamplerKind::kIndependent;
+    e[1] += rmse(trace::render(cornell, o), reference);
+  }
+  EXPECT_LT(e[0], 0.8 * e[1]) << "sobol " << e[0] / 3 << ", independent " << e[1] / 3;
 }
 
 TEST(Consistency, DirectLightingMatchesThePhongRasterizerAwayFromSilhouettes) {

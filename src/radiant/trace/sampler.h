@@ -1,25 +1,49 @@
 #pragma once
-// The random numbers of one pixel sample. Each (pixel, sample index, seed) has its own
-// stream, so an image is the same for any thread count or tile order, and a render resumed
+// The random numbers of one pixel sample. Each (pixel, sample index, seed) determines its
+// numbers, so an image is the same for any thread count or tile order, and a render resumed
 // from a checkpoint continues exactly where it stopped.
+//   independent: a PCG32 stream per pixel sample;
+//   sobol:       Owen-scrambled Sobol (0,2) points per pair of dimensions, shuffled per pair
+//                and per pixel: stratified over the pixel's samples, so error falls faster
+//                than 1/sqrt(spp) on smooth integrands. Best at power-of-two spp.
 
 #include <cstdint>
 
 #include "radiant/math/rng.h"
 #include "radiant/math/vec.h"
+#include "radiant/trace/sobol.h"
 
 namespace radiant::trace {
 
+enum class SamplerKind { kIndependent, kSobol };
+
 class PixelSampler {
  public:
-  PixelSampler(int x, int y, std::uint32_t sample_index, std::uint64_t seed)
-      : rng_(mix_bits(seed ^ (std::uint64_t(sample_index) << 32)),
+  PixelSampler(int x, int y, std::uint32_t sample_index, std::uint64_t seed,
+               SamplerKind kind = SamplerKind::kIndependent)
+      : kind_(kind), index_(sample_index),
+        pixel_seed_(std::uint32_t(mix_bits(seed ^ ((std::uint64_t(std::uint32_t(y)) << 32) | std::uint32_t(x))))),
+        rng_(mix_bits(seed ^ (std::uint64_t(sample_index) << 32)),
              mix_bits((std::uint64_t(std::uint32_t(y)) << 32) | std::uint32_t(x))) {}
 
-  float get_1d() { return rng_.next_float(); }
-  Vec2 get_2d() { return rng_.next_vec2(); }
+  float get_1d() {
+    if (kind_ == SamplerKind::kIndependent) return rng_.next_float();
+    float x, y;
+    owen_sobol_2d(index_, hash_combine(pixel_seed_, dimension_++), x, y);
+    return x;
+  }
+  Vec2 get_2d() {
+    if (kind_ == SamplerKind::kIndependent) return rng_.next_vec2();
+    float x, y;
+    owen_sobol_2d(index_, hash_combine(pixel_seed_, dimension_++), x, y);
+    return {x, y};
+  }
 
  private:
+  SamplerKind kind_;
+  std::uint32_t index_;
+  std::uint32_t pixel_seed_;
+  std::uint32_t dimension_ = 0;  // pairs of dimensions used so far
   Rng rng_;
 };
 

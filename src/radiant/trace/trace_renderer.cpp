@@ -31,6 +31,7 @@ std::uint64_t fingerprint(const Scene& scene, const TraceOptions& o) {
   mix(o.seed);
   mix(std::uint64_t(o.integrator.kind) << 8 | std::uint64_t(o.filter));
   mix(std::uint64_t(o.integrator.max_depth));
+  mix(std::uint64_t(o.sampler));
   return h;
 }
 
@@ -73,7 +74,7 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
               for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
                 const std::size_t i = acc.index(x, y);
                 for (std::uint32_t s = acc.count(i); s < pass_spp; ++s) {
-                  PixelSampler sampler(x, y, s, o.seed);
+                  PixelSampler sampler(x, y, s, o.seed, o.sampler);
                   const Vec2 offset = filter_offset(o.filter, sampler.get_2d());
                   Rgb L = integrator.radiance(camera.ray(float(x) + 0.5f + offset.x, float(y) + 0.5f + offset.y), sampler);
                   if (!L.is_finite() || L.min_component() < 0) {

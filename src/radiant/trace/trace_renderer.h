@@ -9,6 +9,7 @@
 #include "radiant/scene/scene.h"
 #include "radiant/trace/filter.h"
 #include "radiant/trace/integrator.h"
+#include "radiant/trace/sampler.h"
 
 namespace radiant::trace {
 
@@ -19,6 +20,7 @@ struct TraceOptions {
   double time_limit = 0;     // seconds of rendering; 0: none
   std::uint64_t seed = 0;
   FilterKind filter = FilterKind::kTent;
+  SamplerKind sampler = SamplerKind::kSobol;
   IntegratorSettings integrator;
   int threads = 0;           // 0: all cores
   std::string checkpoint;    // file for periodic checkpoints; empty: none
