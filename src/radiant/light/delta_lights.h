@@ -1,7 +1,7 @@
 #pragma once
 // The scene's lights reduced to point, spot and distant sources, grouped by type so that
 // shading loops run without dispatch: what the rasterizer lights with. Lights with extent
-// become several delta sources that share their power equally (see delta_lights.cpp).
+// become several delta sources that share their power equally.
 
 #include <vector>
 
@@ -12,10 +12,18 @@ namespace radiant {
 struct DeltaLights {
   std::vector<PointLight> points;
   std::vector<DistantLight> distants;
+  std::vector<SpotLight> spots;
 };
 
-// `samples` (>= 1) is how many point sources stand for each area light; 1 is a single cosine
-// source at the centroid (AreaLight::as_point_light).
+// Point, spot and distant lights pass through. With `samples` = N (>= 1):
+//   area:  N cosine point sources on a stratified grid of the surface (N x N cells of a quad
+//          when N is a square); N = 1 is one source at the centroid (as_point_light);
+//   line:  N isotropic points at the centres of N equal pieces, I_l length / N each;
+//   sky, environment: N distant sources (sky: cells of equal solid angle; environment:
+//          stratified importance samples).
 DeltaLights delta_lights_of(const std::vector<Light>& lights, int samples = 1);
+
+// A line light as n isotropic points of equal intensity I_l length / n.
+std::vector<PointLight> points_along(const LineLight& line, int n);
 
 }  // namespace radiant

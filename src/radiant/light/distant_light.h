@@ -14,6 +14,11 @@ struct DistantLight {
   Rgb irradiance{1};         // E_perp, W/m^2 per channel
   SceneBounds bounds;        // set at scene load; only power() uses it
 
+  DistantLight() = default;
+  // Bounds are usually filled in later (fit_lights_to_scene), so they may be left out.
+  DistantLight(Vec3 direction_, Rgb irradiance_, SceneBounds bounds_ = {})
+      : direction(direction_), irradiance(irradiance_), bounds(bounds_) {}
+
   LightSample sample_li(Vec3 /*receiver*/, Vec3 /*receiver_normal*/ = {}, Vec2 /*u*/ = {}) const {
     return {irradiance, -direction, std::numeric_limits<float>::infinity(), 1, true};
   }

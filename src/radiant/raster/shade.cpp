@@ -34,6 +34,8 @@ Rgb shade(const Material& material, const SurfacePoint& sp, Vec3 to_eye, const D
     radiance += reflect_delta(material.bsdf, frame, wo, l.sample_li(sp.position, ns));
   for (const DistantLight& l : lights.distants)
     radiance += reflect_delta(material.bsdf, frame, wo, l.sample_li(sp.position, ns));
+  for (const SpotLight& l : lights.spots)
+    radiance += reflect_delta(material.bsdf, frame, wo, l.sample_li(sp.position, ns));
   return radiance;
 }
 

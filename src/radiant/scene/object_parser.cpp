@@ -27,6 +27,19 @@ std::uint32_t resolve_material(const JsonNode& object, const MaterialIndex& mate
                  ")");
 }
 
+// The exact sphere a "sphere" object tessellates, in world space, if its transform kept it
+// a sphere (every vertex at one distance from the transformed centre): the emitter can then
+// be sampled by the cone it subtends.
+std::optional<EmitterSphere> exact_sphere(const JsonNode& object, const TriangleMesh& world_mesh) {
+  if (object.at("shape").string() != "sphere" || world_mesh.positions.empty()) return std::nullopt;
+  Vec3 center = object.vec3_or("center", {0, 0, 0});
+  if (const auto transform = object.find("transform")) center = parse_transform(*transform).point(center);
+  const float radius = length(world_mesh.positions.front() - center);
+  for (const Vec3& p : world_mesh.positions)
+    if (std::abs(length(p - center) - radius) > 1e-4f * radius) return std::nullopt;
+  return EmitterSphere{center, radius};
+}
+
 }  // namespace
 
 void parse_object(const JsonNode& object, const MaterialIndex& materials,
@@ -54,6 +67,7 @@ void parse_object(const JsonNode& object, const MaterialIndex& materials,
     light.radiance = radiance;
     light.two_sided = two_sided;
     light.measure(mesh);
+    if (const auto sphere = exact_sphere(object, mesh)) light.use_sphere_sampling(sphere->center, sphere->radius);
     mesh.area_light = static_cast<int>(scene.lights.size());
     scene.lights.emplace_back(light);
   }

@@ -70,9 +70,10 @@ Scene load_scene_json(const std::string& text, const std::string& source_name,
   if (const auto render = root.find("render")) scene.settings = parse_render_settings(*render);
   MaterialIndex materials;
   if (const auto m = root.find("materials")) materials = parse_materials(*m, scene.materials);
-  if (const auto lights = root.find("lights")) scene.lights = parse_lights(*lights);
+  if (const auto lights = root.find("lights")) scene.lights = parse_lights(*lights, base_dir);
   for (const JsonNode& object : root.at("objects").elements())
     parse_object(object, materials, base_dir, scene);
+  fit_lights_to_scene(scene.lights, bounds_of(scene.meshes));
   return scene;
 }
 

@@ -22,8 +22,8 @@ using MaterialIndex = std::map<std::string, std::uint32_t>;
 // Appends the materials of the "materials" object to `out` and indexes them by name.
 MaterialIndex parse_materials(const JsonNode& node, std::vector<Material>& out);
 
-// The point and distant lights of the "lights" array.
-std::vector<Light> parse_lights(const JsonNode& node);
+// The lights of the "lights" array; relative environment-map files are resolved against base_dir.
+std::vector<Light> parse_lights(const JsonNode& node, const std::string& base_dir);
 
 // A list of transform steps, applied to the object in the order they are listed.
 Transform parse_transform(const JsonNode& list);
