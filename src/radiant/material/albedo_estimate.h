@@ -3,8 +3,13 @@
 // the mean of sample().value over a fixed low-discrepancy point set (Hammersley in u, the
 // base-3 radical inverse in u_lobe). Importance sampling makes it accurate for sharp lobes
 // too; being deterministic, the same material always gets the same ambient term.
+// The last answer is memoised per thread: the rasterizer's ambient term asks the same
+// question (this material, normal incidence) for every pixel of an object. A hit needs the
+// model's bytes and wo to be identical, so it always returns what the estimate would.
 
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 
 #include "radiant/material/bsdf.h"
 
@@ -28,7 +33,7 @@ inline float radical_inverse_base3(std::uint32_t i) {
 inline constexpr int kAlbedoEstimateSamples = 256;
 
 template <class Model>
-Rgb estimate_albedo(const Model& model, Vec3 wo, int samples = kAlbedoEstimateSamples) {
+Rgb estimate_albedo_uncached(const Model& model, Vec3 wo, int samples = kAlbedoEstimateSamples) {
   Rgb sum(0);
   for (int i = 0; i < samples; ++i) {
     const auto k = static_cast<std::uint32_t>(i);
@@ -37,6 +42,25 @@ Rgb estimate_albedo(const Model& model, Vec3 wo, int samples = kAlbedoEstimateSa
     if (s.valid()) sum += s.value;
   }
   return sum / static_cast<float>(samples);
+}
+
+template <class Model>
+Rgb estimate_albedo(const Model& model, Vec3 wo) {
+  static_assert(std::is_trivially_copyable_v<Model>);
+  struct Memo {
+    Model model;
+    Vec3 wo;
+    Rgb value;
+    bool valid = false;
+  };
+  thread_local Memo last{};
+  if (last.valid && last.wo == wo && std::memcmp(&last.model, &model, sizeof(Model)) == 0) return last.value;
+  const Rgb value = estimate_albedo_uncached(model, wo);
+  std::memcpy(&last.model, &model, sizeof(Model));
+  last.wo = wo;
+  last.value = value;
+  last.valid = true;
+  return value;
 }
 
 }  // namespace radiant

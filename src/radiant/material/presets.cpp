@@ -30,7 +30,7 @@ std::optional<Bsdf> material_preset(std::string_view name) {
   // Coloured polymer: blue body, white highlight from the IOR 1.5 surface, lightly rough.
   if (name == "plastic") return Plastic{{0.05f, 0.15f, 0.55f}, 0.08f, 1.5f};
   // Polished metals; lightly rough so point lights show a highlight, not only a glint.
-  if (name == "gold") return metal("gold", 0.12f);
+  if (name == "gold") return metal("gold", 0.2f);
   if (name == "copper") return metal("copper", 0.15f);
   if (name == "silver") return metal("silver", 0.06f);
   if (name == "aluminium") return metal("aluminium", 0.2f);
