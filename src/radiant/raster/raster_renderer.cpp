@@ -27,7 +27,10 @@ struct PreShaded {
 class Renderer {
  public:
   Renderer(const Scene& scene, const RasterOptions& options)
-      : scene_(scene), options_(options), lights_(delta_lights_of(scene.lights, options.light_samples)), eye_(scene.camera.position) {}
+      : scene_(scene), options_(options), lights_(delta_lights_of(scene.lights, options.light_samples)), eye_(scene.camera.position) {
+    for (const Light& l : scene.lights)
+      if (std::holds_alternative<SkyLight>(l) || std::holds_alternative<EnvironmentLight>(l)) infinite_lights_.push_back(&l);
+  }
 
   Film run() {
     const auto& meshes = scene_.meshes;
@@ -59,6 +62,8 @@ class Renderer {
         const std::size_t i = vis.index(x, y);
         if (vis.primitive[i] != kNoPrimitive)
           film.at(x, y) = resolve(vis.primitive[i], vis.weights[i], rays.ray(float(x) + 0.5f, float(y) + 0.5f));
+        else if (!infinite_lights_.empty())
+          film.at(x, y) = background(rays.ray(float(x) + 0.5f, float(y) + 0.5f).direction);
       }
     });
     return film;
@@ -150,9 +155,20 @@ class Renderer {
     return radiance;
   }
 
+  // What a camera ray that misses every surface sees: the sky or environment, if any.
+  Rgb background(Vec3 direction) const {
+    Rgb sum(0);
+    for (const Light* l : infinite_lights_) {
+      if (const auto* sky = std::get_if<SkyLight>(l)) sum += sky->le(direction);
+      else if (const auto* env = std::get_if<EnvironmentLight>(l)) sum += env->le(direction);
+    }
+    return sum;
+  }
+
   const Scene& scene_;
   RasterOptions options_;
   DeltaLights lights_;
+  std::vector<const Light*> infinite_lights_;
   Vec3 eye_;
   std::vector<std::vector<Vec4>> clip_vertices_;
   std::vector<std::uint32_t> first_ids_;
