@@ -100,3 +100,39 @@ TEST(Mirror, TheReflectedObjectAppearsAtThePredictedPixel) {
   const int mx = int((image.x + direct.x) / 2), my = int((image.y + direct.y) / 2);
   EXPECT_EQ(f.at(mx, my).r, 0.0f);
 }
+
+TEST(Furnace, ConvexObjectUnderAUniformEnvironmentShowsItsAlbedo) {
+  // The same furnace with the light at infinity: a constant environment map of radiance 1.
+  // Exercises escaping rays and MIS against the environment's sampling density.
+  Scene s;
+  s.source = "environment furnace";
+  const auto grey = add_material(s, {"grey", Lambert{Rgb(0.5f, 0.7f, 0.9f)}, true});
+  add_mesh(s, make_ico_sphere({0, 0, 0}, 1, 3), grey);
+  Film map(16, 8);
+  for (Rgb& p : map.pixels()) p = Rgb(1);
+  s.lights.push_back(EnvironmentLight::from_image(map));
+  s.camera = camera_at({0, 0, 4}, {0, 0, 0}, 20);
+  for (auto kind : {trace::IntegratorKind::kDirect, trace::IntegratorKind::kPath}) {
+    trace::TraceOptions o = options(256);
+    o.integrator.kind = kind;
+    const Rgb c = centre_mean(trace::render(s, o));
+    EXPECT_NEAR(c.r, 0.5f, 0.01f) << int(kind);
+    EXPECT_NEAR(c.b, 0.9f, 0.018f) << int(kind);
+  }
+}
+
+TEST(Furnace, FloorUnderTheUniformSkyHemisphereShowsItsAlbedo) {
+  // E = pi L on a horizontal surface (PHYSICS.md), so L_out = rho E / pi = rho.
+  Scene s;
+  s.source = "sky floor";
+  const auto floor = add_material(s, {"floor", Lambert{Rgb(0.6f)}, true});
+  add_mesh(s, make_quad({0, 0, 0}, {10, 10}, {0, 1, 0}), floor);
+  SkyLight sky;
+  sky.zenith_radiance = Rgb(1);
+  s.lights.push_back(sky);
+  s.camera = camera_at({0, 2, 0.5f}, {0, 0, 0}, 30);
+  trace::TraceOptions o = options(64);
+  o.integrator.kind = trace::IntegratorKind::kDirect;
+  const Rgb c = centre_mean(trace::render(s, o));
+  EXPECT_NEAR(c.g, 0.6f, 0.006f);
+}
