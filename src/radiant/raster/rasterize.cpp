@@ -7,16 +7,17 @@
 
 #include "radiant/raster/clip.h"
 #include "radiant/raster/triangle_setup.h"
+#include "radiant/util/huge_page_allocator.h"
 
 namespace radiant::raster {
 namespace {
 
 constexpr int kTileSize = 64;
-constexpr std::size_t kChunkSize = 8192;  // triangles per setup task
+constexpr std::size_t kChunkSize = 32768;  // triangles per setup task: ~2 MiB of setups, one huge page
 
 struct Chunk {
   std::size_t mesh = 0, begin = 0, end = 0;
-  std::vector<SetupTriangle> setups;
+  std::vector<SetupTriangle, HugePageAllocator<SetupTriangle>> setups;
   std::vector<std::array<Vec3, 3>> weights;  // for clipped triangles
   // Setups binned by tile in compressed-row form: tile t owns items[offsets[t] .. offsets[t+1]).
   std::vector<std::uint32_t> offsets, items;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "radiant/math/vec.h"
+#include "radiant/util/huge_page_allocator.h"
 
 namespace radiant::raster {
 
@@ -16,11 +17,11 @@ struct VisibilityBuffer {
   int width = 0, height = 0;
   // Depth as 1/w (w = view depth): larger is nearer, 0 is empty. Like reversed-z, it keeps
   // float precision uniform in relative terms at every distance.
-  std::vector<float> inv_w;
-  std::vector<std::uint32_t> primitive;  // triangle id, or kNoPrimitive
+  std::vector<float, HugePageAllocator<float>> inv_w;
+  std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>> primitive;  // triangle id, or kNoPrimitive
   // Perspective-correct barycentric weights of the triangle's vertices 1 and 2
   // (vertex 0 has 1 - x - y), relative to the source triangle even when it was clipped.
-  std::vector<Vec2> weights;
+  std::vector<Vec2, HugePageAllocator<Vec2>> weights;
 
   VisibilityBuffer(int w, int h)
       : width(w), height(h), inv_w(std::size_t(w) * h, 0.0f),

@@ -6,7 +6,7 @@
 namespace radiant::trace {
 
 Integrator::Integrator(const Scene& scene, const EmbreeScene& accel, const IntegratorSettings& settings)
-    : scene_(scene), accel_(accel), settings_(settings), delta_lights_(delta_lights_of(scene.lights)) {
+    : scene_(scene), accel_(accel), settings_(settings), delta_lights_(delta_lights_of(scene.lights, settings.light_samples)) {
   for (std::size_t i = 0; i < scene.lights.size(); ++i)
     if (is_infinite_light(scene.lights[i])) infinite_lights_.push_back(int(i));
 }

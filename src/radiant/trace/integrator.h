@@ -21,6 +21,7 @@ struct IntegratorSettings {
   int max_depth = 64;           // path segments; whitted/direct: specular recursion depth
   int roulette_depth = 3;       // path: Russian roulette from this depth on
   Rgb ambient{0};               // whitted only
+  int light_samples = 16;       // whitted: point sources per area, line or sky light
 };
 
 class Integrator {

@@ -31,6 +31,7 @@ std::uint64_t fingerprint(const Scene& scene, const TraceOptions& o) {
   mix(o.seed);
   mix(std::uint64_t(o.integrator.kind) << 8 | std::uint64_t(o.filter));
   mix(std::uint64_t(o.integrator.max_depth));
+  mix(std::uint64_t(o.integrator.light_samples));
   mix(std::uint64_t(o.sampler));
   return h;
 }

@@ -22,6 +22,7 @@ Rgb Integrator::whitted_direct(const SurfaceHit& hit, const ShadingFrame& sf) co
   const Vec3 n = sf.frame.n;
   for (const PointLight& l : delta_lights_.points) add(l.sample_li(hit.position, n, {0.5f, 0.5f}));
   for (const DistantLight& l : delta_lights_.distants) add(l.sample_li(hit.position, n, {0.5f, 0.5f}));
+  for (const SpotLight& l : delta_lights_.spots) add(l.sample_li(hit.position, n, {0.5f, 0.5f}));
   return sum;
 }
 
