@@ -12,6 +12,7 @@
 #include "radiant/light/light.h"
 #include "radiant/math/frame.h"
 #include "radiant/math/rng.h"
+#include "support/chi_square_distribution.h"
 
 namespace radiant::test {
 
@@ -57,37 +58,6 @@ inline double irradiance_from(const DeltaLights& lights, Vec3 receiver, Vec3 nor
   return e;
 }
 
-// Regularized upper incomplete gamma Q(a, x) = 1 - P(a, x): series for x < a + 1, Lentz's
-// continued fraction otherwise (Numerical Recipes 6.2).
-inline double upper_incomplete_gamma_q(double a, double x) {
-  if (x <= 0) return 1;
-  const double log_prefix = -x + a * std::log(x) - std::lgamma(a);
-  if (x < a + 1) {
-    double term = 1 / a, sum = term;
-    for (int n = 1; n < 1000; ++n) {
-      term *= x / (a + n);
-      sum += term;
-      if (std::abs(term) < std::abs(sum) * 1e-15) break;
-    }
-    return 1 - sum * std::exp(log_prefix);
-  }
-  const double tiny = 1e-300;
-  double b = x + 1 - a, c = 1 / tiny, d = 1 / b, h = d;
-  for (int i = 1; i < 1000; ++i) {
-    const double an = -i * (i - a);
-    b += 2;
-    d = an * d + b;
-    if (std::abs(d) < tiny) d = tiny;
-    c = b + an / c;
-    if (std::abs(c) < tiny) c = tiny;
-    d = 1 / d;
-    const double delta = d * c;
-    h *= delta;
-    if (std::abs(delta - 1) < 1e-15) break;
-  }
-  return std::exp(log_prefix) * h;
-}
-
 // p-value of Pearson's chi-square statistic: bins with an expected count under 5 are pooled
 // (smallest first) until the pool reaches 5. A bin that is expected empty yet observed is an
 // immediate failure (p = 0).
@@ -118,7 +88,7 @@ inline double chi_square_p_value(const std::vector<double>& observed, const std:
     chi2 += (pooled_obs - pooled_exp) * (pooled_obs - pooled_exp) / pooled_exp;
     ++dof;
   }
-  return upper_incomplete_gamma_q(0.5 * (dof - 1), 0.5 * chi2);
+  return chi_square_p_value(chi2, dof - 1);
 }
 
 // Bins directions in (cos theta, phi) about `axis` for theta in [0, theta_max], which must
