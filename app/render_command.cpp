@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "commands.h"
+#include "radiosity_render.h"
 #include "radiant/image/image_format.h"
 #include "radiant/image/image_io.h"
 #include "radiant/raster/raster_renderer.h"
@@ -40,6 +41,7 @@ struct RenderArgs {
   double checkpoint_interval = 30;
   bool resume = false;
   bool quiet = false;
+  RadiosityArgs radiosity;
 };
 
 ShadingMode parse_shading(const std::string& s) {
@@ -130,6 +132,11 @@ int run(const RenderArgs& args) {
     options.supersample = args.supersample;
     film = raster::render(scene, options);
     what = std::string("raster, ") + shading_name(settings.shading) + " shading";
+  } else if (args.renderer == "radiosity") {
+    film = render_radiosity(scene, args.radiosity,
+                            {settings.width, settings.height, args.supersample, args.spp, args.max_depth, args.seed,
+                             args.threads, args.quiet},
+                            what);
   } else {
     trace::TraceOptions options;
     options.width = settings.width;
@@ -178,8 +185,8 @@ Command add_render_command(CLI::App& app) {
   CLI::App* r = app.add_subcommand("render", "Render a scene file or a built-in scene to an image");
   r->add_option("scene", a.scene, "Scene file (.json), mesh file, or built-in scene name")->capture_default_str();
   r->add_option("-o,--output", a.output, "Output image: .png (sRGB 8-bit), .exr or .pfm (linear); default SCENE.png");
-  r->add_option("--renderer", a.renderer, "raster, or a ray-tracing integrator: whitted, direct, path")
-      ->check(CLI::IsMember({"raster", "whitted", "direct", "path"}))->capture_default_str();
+  r->add_option("--renderer", a.renderer, "raster, a ray-tracing integrator (whitted, direct, path), or radiosity")
+      ->check(CLI::IsMember({"raster", "whitted", "direct", "path", "radiosity"}))->capture_default_str();
   r->add_option("--size", a.size, "Image size WIDTHxHEIGHT (default: the scene's)");
   r->add_option("--exposure", a.exposure, "Exposure in stops: the image is scaled by 2^EV (default: the scene's)")
       ->check(CLI::Range(-64.0f, 64.0f));
@@ -210,6 +217,7 @@ Command add_render_command(CLI::App& app) {
   r->add_option("--checkpoint-interval", a.checkpoint_interval, "Seconds between checkpoints")
       ->check(CLI::Range(0.0, 1e7))->capture_default_str()->group(trace);
   r->add_flag("--resume", a.resume, "Continue from the --checkpoint file")->group(trace);
+  add_radiosity_options(r, a.radiosity);
   return [r, args]() -> int { return *r ? run(*args) : -1; };
 }
 

@@ -123,7 +123,7 @@ Rgb diffuse_reflectance(const Material& material) { return albedo(material.bsdf,
 Elements make_elements(const Scene& scene, const MeshingOptions& options) {
   Elements out;
   float size = options.element_size;
-  if (!(size > 0)) size = 2 * bounds_of(scene.meshes).radius / 30;
+  if (!(size > 0)) size = 2 * bounds_of(scene.meshes).radius / 15;
   if (!(size > 0)) size = 1;
   std::vector<int> splits(scene.meshes.size());
   for (int attempt = 0; attempt < 64; ++attempt) {

@@ -32,7 +32,7 @@ struct Element {
 };
 
 struct MeshingOptions {
-  // Target edge length of an element in scene units; <= 0 picks bounds diagonal / 30.
+  // Target edge length of an element in scene units; <= 0 picks the bounding sphere's diameter / 15.
   float element_size = 0;
   // Largest number of elements; the element size grows until the mesh fits. 0: no limit.
   std::size_t max_elements = 200000;

@@ -1,0 +1,98 @@
+#include "radiosity_render.h"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "radiant/radiosity/display.h"
+#include "radiant/radiosity/elements.h"
+#include "radiant/radiosity/solver.h"
+#include "radiant/util/interrupt.h"
+
+namespace radiant::app {
+
+void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
+  auto* group = "Radiosity";
+  r->add_option("--display", a.display,
+                "How to show the solution: gouraud (rasterized vertex radiosities), flat (each element "
+                "constant: the mesh), gather (ray traced: exact direct light + one-bounce final gather)")
+      ->check(CLI::IsMember({"gouraud", "flat", "gather"}))->capture_default_str()->group(group);
+  r->add_option("--element-size", a.element_size, "Longest element edge in scene units (0: the bounding sphere's diameter / 15)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str()->group(group);
+  r->add_option("--max-elements", a.max_elements, "Element budget; the element size grows to keep it")
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 26))->capture_default_str()->group(group);
+  r->add_option("--form-factors", a.form_factors, "hemicube (rasterized) or ray (contour formula, Embree visibility)")
+      ->check(CLI::IsMember({"hemicube", "ray"}))->capture_default_str()->group(group);
+  r->add_option("--solver", a.solver, "progressive (shooting) or gauss-seidel (gathering, stores n^2 form factors)")
+      ->check(CLI::IsMember({"progressive", "gauss-seidel"}))->capture_default_str()->group(group);
+  r->add_option("--converge", a.convergence, "Stop when the unshot power is below this fraction of the emitted")
+      ->check(CLI::Range(1e-9, 1.0))->capture_default_str()->group(group);
+  r->add_option("--hemicube-res", a.hemicube_resolution, "Hemicube top face resolution (even)")
+      ->check(CLI::Range(2, 4096))->capture_default_str()->group(group);
+  r->add_option("--visibility-rays", a.visibility_rays, "Ray-cast form factors: shadow rays per element pair (0: no occlusion)")
+      ->check(CLI::Range(0, 1024))->capture_default_str()->group(group);
+  r->add_option("--gather-rays", a.gather_rays, "Final-gather rays per camera sample (display gather; --spp sets the samples)")
+      ->check(CLI::Range(1, 65536))->capture_default_str()->group(group);
+}
+
+Film render_radiosity(const Scene& scene, const RadiosityArgs& args, const RadiosityRun& run, std::string& what) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const radiosity::Elements elements =
+      radiosity::make_elements(scene, {.element_size = args.element_size, .max_elements = args.max_elements});
+  for (const auto& m : elements.non_diffuse_materials)
+    std::cerr << "radiant: warning: radiosity treats material '" << m
+              << "' as diffuse with its albedo at normal incidence (the gather display still traces mirrors and glass)\n";
+  for (int l : elements.unsupported_lights)
+    std::cerr << "radiant: warning: light " << l << " is not an area light: the radiosity solution ignores it"
+              << (args.display == "gather" ? " (the gather display lights directly with it)\n" : "\n");
+  for (int l : elements.two_sided_emitters)
+    std::cerr << "radiant: warning: light " << l << " is two-sided: radiosity shoots from its front face only\n";
+
+  radiosity::SolveOptions options;
+  options.form_factors = args.form_factors == "ray" ? radiosity::FormFactorMethod::kRayCast : radiosity::FormFactorMethod::kHemicube;
+  options.solver = args.solver == "gauss-seidel" ? radiosity::SolverKind::kGaussSeidel : radiosity::SolverKind::kProgressive;
+  if (args.hemicube_resolution % 2 != 0) throw std::invalid_argument("--hemicube-res must be even");
+  options.hemicube_resolution = args.hemicube_resolution;
+  options.visibility_rays = args.visibility_rays;
+  options.convergence = args.convergence;
+  options.seed = run.seed;
+  options.threads = run.threads;
+  options.progress = !run.quiet;
+  install_interrupt_handlers();
+  const radiosity::Solution solution = radiosity::solve(elements, options);
+  clear_interrupt();
+  const auto t1 = Clock::now();
+
+  radiosity::DisplayOptions display;
+  display.width = run.width;
+  display.height = run.height;
+  display.supersample = run.supersample;
+  display.spp = run.spp;
+  display.gather_rays = args.gather_rays;
+  display.max_depth = run.max_depth;
+  display.seed = run.seed;
+  display.threads = run.threads;
+  const radiosity::DisplayMode mode = args.display == "gather" ? radiosity::DisplayMode::kGather
+                                      : args.display == "flat" ? radiosity::DisplayMode::kFlat
+                                                               : radiosity::DisplayMode::kGouraud;
+  Film film = radiosity::render(elements, solution, mode, display);
+  const auto t2 = Clock::now();
+
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "radiosity (%s form factors, %s, %zu elements of size %.3g, %zu %s, unshot %.2g%s; solve %.2f s) "
+                "shown %s%s in %.2f s",
+                args.form_factors.c_str(), args.solver.c_str(), elements.size(), double(elements.element_size),
+                solution.steps, options.solver == radiosity::SolverKind::kProgressive ? "shots" : "sweeps",
+                solution.unshot_fraction, solution.interrupted ? ", interrupted" : "",
+                std::chrono::duration<double>(t1 - t0).count(), args.display.c_str(),
+                mode == radiosity::DisplayMode::kGather ? (", " + std::to_string(run.spp) + " spp x " +
+                                                           std::to_string(args.gather_rays) + " gather rays").c_str()
+                                                        : "",
+                std::chrono::duration<double>(t2 - t1).count());
+  what = buf;
+  return film;
+}
+
+}  // namespace radiant::app
