@@ -22,11 +22,31 @@ inline std::uint32_t reverse_bits(std::uint32_t v) {
 // Sobol dimension 0 is the van der Corput sequence; dimension 1 has the Pascal matrix mod 2
 // as its generator.
 inline std::uint32_t sobol_dimension0(std::uint32_t index) { return reverse_bits(index); }
+// The product is linear over GF(2), so it is the XOR of four byte-indexed tables of column
+// sums (4 KiB): the same bits as the bit-serial loop without its 32 unpredictable branches
+// (scrambled indices use all 32 bits; the loop was a third of a path-traced sample's time).
+struct SobolDimension1Tables {
+  std::uint32_t byte[4][256];
+};
+constexpr SobolDimension1Tables make_sobol_dimension1_tables() {
+  SobolDimension1Tables t{};
+  std::uint32_t column[32] = {};
+  std::uint32_t v = 1u << 31;
+  for (int k = 0; k < 32; ++k, v ^= v >> 1) column[k] = v;
+  for (int b = 0; b < 4; ++b)
+    for (std::uint32_t value = 0; value < 256; ++value) {
+      std::uint32_t r = 0;
+      for (int j = 0; j < 8; ++j)
+        if ((value >> j) & 1u) r ^= column[8 * b + j];
+      t.byte[b][value] = r;
+    }
+  return t;
+}
+inline constexpr SobolDimension1Tables kSobolDimension1 = make_sobol_dimension1_tables();
+
 inline std::uint32_t sobol_dimension1(std::uint32_t index) {
-  std::uint32_t v = 1u << 31, result = 0;
-  for (; index; index >>= 1, v ^= v >> 1)
-    if (index & 1) result ^= v;
-  return result;
+  return kSobolDimension1.byte[0][index & 0xFFu] ^ kSobolDimension1.byte[1][(index >> 8) & 0xFFu] ^
+         kSobolDimension1.byte[2][(index >> 16) & 0xFFu] ^ kSobolDimension1.byte[3][index >> 24];
 }
 
 // A nested uniform scramble of the bits of x, most significant first: flipping each bit
