@@ -14,6 +14,7 @@
 #include "radiant/image/image_io.h"
 #include "radiant/raster/raster_renderer.h"
 #include "radiant/scene/builtin_scenes.h"
+#include "radiant/scene/crease_normals.h"
 #include "radiant/scene/scene_loader.h"
 #include "radiant/trace/trace_renderer.h"
 #include "radiant/util/interrupt.h"
@@ -41,6 +42,7 @@ struct RenderArgs {
   double checkpoint_interval = 30;
   bool resume = false;
   bool quiet = false;
+  bool flat_normals = false;
   RadiosityArgs radiosity;
 };
 
@@ -114,7 +116,8 @@ int run(const RenderArgs& args) {
   const std::string output = args.output.empty() ? default_output(args.scene) : args.output;
   image_format_from_path(output);  // refuse an unknown format before any work
   if (args.resume && args.checkpoint.empty()) throw std::invalid_argument("--resume needs --checkpoint FILE");
-  const Scene scene = load(args.scene);
+  Scene scene = load(args.scene);
+  if (args.flat_normals) use_flat_normals(scene);
   RenderSettings settings = scene.settings;
   if (args.shading) settings.shading = parse_shading(*args.shading);
   if (args.size) parse_size(*args.size, settings.width, settings.height);
@@ -192,6 +195,7 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::Range(-64.0f, 64.0f));
   r->add_option("--threads", a.threads, "Worker threads; 0 uses every core")->check(CLI::NonNegativeNumber)->capture_default_str();
   r->add_flag("-q,--quiet", a.quiet, "Print nothing but errors");
+  r->add_flag("--flat-normals", a.flat_normals, "Faceted normals on every mesh (each triangle its own normal)");
 
   auto* raster = "Rasterizer";
   r->add_option("--shading", a.shading, "flat, gouraud or phong (default: the scene's)")

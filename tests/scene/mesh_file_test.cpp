@@ -12,21 +12,41 @@ using radiant::test::expect_near;
 using radiant::test::kSceneData;
 using radiant::test::TempDir;
 
-TEST(MeshFile, ObjQuadsAreTriangulatedAndGetAngleWeightedNormals) {
+TEST(MeshFile, ObjQuadsAreTriangulatedAndCreasedAtTheCubeEdges) {
   const LoadedMesh loaded = load_mesh_file(kSceneData + "/cube_quads.obj");
   const TriangleMesh& m = loaded.mesh;
   EXPECT_EQ(m.name, "cube_quads");
   EXPECT_EQ(m.triangle_count(), 12u);
-  EXPECT_EQ(m.positions.size(), 8u);  // identical vertices joined: the corners are shared
+  // The corners are shared in the file, but the 90 degree edges exceed the default 60 degree
+  // crease angle: every corner splits into three, one per face, each with the face's normal.
+  EXPECT_EQ(m.positions.size(), 24u);
   EXPECT_EQ(loaded.degenerate_triangles_removed, 0u);
-  EXPECT_TRUE(m.face_material.empty());
+  EXPECT_EQ(loaded.duplicate_triangles_removed, 0u);
+  EXPECT_EQ(m.face_material, std::vector<std::uint32_t>(12, 0));  // the default material
+  ASSERT_EQ(loaded.materials.size(), 1u);
+  EXPECT_FALSE(loaded.materials[0].from_file);
   EXPECT_NEAR(m.area(), 6, 1e-5);
-  ASSERT_EQ(m.normals.size(), 8u);
+  ASSERT_EQ(m.normals.size(), 24u);
+  const Vec3 centre{0.5f, 0.5f, 0.5f};
+  for (std::size_t f = 0; f < m.triangle_count(); ++f) {
+    EXPECT_GT(dot(m.face_normal(f), m.vertex(f, 0) - centre), 0);  // the file's winding is kept
+    for (int c = 0; c < 3; ++c) expect_near(m.normals[m.triangles[f][c]], normalize(m.face_normal(f)));
+  }
+}
+
+TEST(MeshFile, CreaseAngle180SmoothsTheCubeCorners) {
+  const TriangleMesh m = load_mesh_file(kSceneData + "/cube_quads.obj", {.crease_angle_degrees = 180}).mesh;
+  ASSERT_EQ(m.positions.size(), 8u);
   const Vec3 centre{0.5f, 0.5f, 0.5f};
   for (std::size_t v = 0; v < 8; ++v)  // a cube corner's normal is its diagonal
     expect_near(m.normals[v], normalize(m.positions[v] - centre));
-  for (std::size_t f = 0; f < m.triangle_count(); ++f)  // the file's winding is kept
-    EXPECT_GT(dot(m.face_normal(f), m.vertex(f, 0) - centre), 0);
+}
+
+TEST(MeshFile, FlatNormalsOverrideTheFileNormals) {
+  const TriangleMesh m = load_mesh_file(kSceneData + "/triangle_with_normals.obj", {.flat_normals = true}).mesh;
+  ASSERT_EQ(m.normals.size(), 3u);
+  for (const Vec3& n : m.normals) expect_near(n, normalize(m.face_normal(0)));
+  EXPECT_EQ(m.uvs.size(), 3u);
 }
 
 TEST(MeshFile, FileNormalsAndUvsAreKept) {

@@ -91,7 +91,7 @@ INSTANTIATE_TEST_SUITE_P(UnknownKeys, SceneErrors, ::testing::ValuesIn(kUnknownK
 const ErrorCase kUnknownNames[] = {
     {"/materials/red/type", R"("glass")", "/materials/red/type", "unknown value \"glass\""},
     {"/objects/0/material", R"("blue")", "/objects/0/material", "unknown material \"blue\""},
-    {"/objects/0/shape", R"("torus")", "/objects/0/shape", "unknown value"},
+    {"/objects/0/shape", R"("klein_bottle")", "/objects/0/shape", "unknown value"},
     {"/lights/0/type", R"("laser")", "/lights/0/type", "unknown value"},
     {"/render/shading", R"("smooth")", "/render/shading", "unknown value"},
     {"/materials/shiny/lobe", R"("ward")", "/materials/shiny/lobe", "unknown value"},

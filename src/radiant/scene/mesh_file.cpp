@@ -1,10 +1,15 @@
 #include "radiant/scene/mesh_file.h"
 
 #include <assimp/Importer.hpp>
+#include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cstring>
 #include <filesystem>
+#include <set>
 
 #include "radiant/math/transform.h"
 #include "radiant/scene/scene_error.h"
@@ -35,27 +40,52 @@ std::vector<Vec3> file_normals(const aiMesh& in, const Transform& to_file) {
   return normals;
 }
 
+Rgb colour(const aiMaterial& m, const char* key, unsigned type, unsigned index, Rgb fallback) {
+  aiColor3D c;
+  if (m.Get(key, type, index, c) != AI_SUCCESS) return fallback;
+  return {c.r, c.g, c.b};
+}
+
+// PLY and STL have no materials: assimp makes one up for them (unnamed, or its default).
+bool format_has_materials(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext != ".ply" && ext != ".stl";
+}
+
+FileMaterial read_material(const aiMaterial& m, bool trusted) {
+  FileMaterial out;
+  aiString name;
+  if (m.Get(AI_MATKEY_NAME, name) == AI_SUCCESS) out.name = name.C_Str();
+  out.from_file = trusted && out.name != AI_DEFAULT_MATERIAL_NAME;
+  if (!out.from_file) return out;
+  out.diffuse = colour(m, AI_MATKEY_COLOR_DIFFUSE, Rgb(0.8f));
+  out.specular = colour(m, AI_MATKEY_COLOR_SPECULAR, Rgb(0));
+  out.emission = colour(m, AI_MATKEY_COLOR_EMISSIVE, Rgb(0));
+  float shininess = 0;
+  if (m.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS) out.shininess = shininess;
+  return out;
+}
+
 struct MeshAssembler {
   const std::string& path;
   const aiScene& scene;
+  const MeshFileOptions& options;
   LoadedMesh result;
 
   [[noreturn]] void fail(const std::string& what) const { throw SceneError(path, "", what); }
 
   // Appends one assimp mesh, placed by the accumulated node transform.
   void append(const aiMesh& in, const Transform& to_file) {
-    TriangleMesh& out = result.mesh;
-    const auto base = static_cast<std::uint32_t>(out.positions.size());
-    std::vector<Vec3> positions;
+    TriangleMesh part;
     for (unsigned v = 0; v < in.mNumVertices; ++v) {
       const aiVector3D& p = in.mVertices[v];
       const Vec3 q{p.x, p.y, p.z};
       if (!is_finite(q)) fail("vertex " + std::to_string(v) + " of mesh '" + in.mName.C_Str() +
                               "' has a non-finite coordinate");
-      positions.push_back(to_file.point(q));
+      part.positions.push_back(to_file.point(q));
     }
     const bool flip = to_file.swaps_handedness();
-    std::vector<std::array<std::uint32_t, 3>> triangles;
     for (unsigned f = 0; f < in.mNumFaces; ++f) {
       const aiFace& face = in.mFaces[f];
       if (face.mNumIndices != 3) {
@@ -64,20 +94,30 @@ struct MeshAssembler {
       }
       std::array<std::uint32_t, 3> t{face.mIndices[0], face.mIndices[1], face.mIndices[2]};
       if (flip) std::swap(t[1], t[2]);
-      triangles.push_back(t);
-    }
-
-    std::vector<Vec3> normals = file_normals(in, to_file);
-    if (normals.empty()) normals = angle_weighted_normals(positions, triangles);
-
-    for (unsigned v = 0; v < in.mNumVertices; ++v) {
-      out.positions.push_back(positions[v]);
-      out.normals.push_back(normals[v]);
+      part.triangles.push_back(t);
     }
     if (in.HasTextureCoords(0))
       for (unsigned v = 0; v < in.mNumVertices; ++v)
-        out.uvs.push_back({in.mTextureCoords[0][v].x, in.mTextureCoords[0][v].y});
-    for (auto t : triangles) out.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+        part.uvs.push_back({in.mTextureCoords[0][v].x, in.mTextureCoords[0][v].y});
+    else
+      has_all_uvs = false;
+    if (!options.flat_normals) part.normals = file_normals(in, to_file);
+    result.degenerate_triangles_removed += remove_degenerate_triangles(part);
+    if (part.triangles.empty()) return;
+    if (options.flat_normals)
+      apply_flat_normals(part);
+    else if (part.normals.empty())
+      apply_crease_normals(part, radians(options.crease_angle_degrees));
+
+    TriangleMesh& out = result.mesh;
+    const auto base = static_cast<std::uint32_t>(out.positions.size());
+    out.positions.insert(out.positions.end(), part.positions.begin(), part.positions.end());
+    out.normals.insert(out.normals.end(), part.normals.begin(), part.normals.end());
+    out.uvs.insert(out.uvs.end(), part.uvs.begin(), part.uvs.end());
+    for (auto t : part.triangles) {
+      out.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+      out.face_material.push_back(in.mMaterialIndex);
+    }
   }
 
   void visit(const aiNode& node, const Transform& parent) {
@@ -85,37 +125,83 @@ struct MeshAssembler {
     for (unsigned i = 0; i < node.mNumMeshes; ++i) append(*scene.mMeshes[node.mMeshes[i]], to_file);
     for (unsigned i = 0; i < node.mNumChildren; ++i) visit(*node.mChildren[i], to_file);
   }
-};
 
-// uvs are kept only if every part of the file had them; a partial set would misalign.
-void drop_partial_uvs(TriangleMesh& m) {
-  if (m.uvs.size() != m.positions.size()) m.uvs.clear();
-}
+  bool has_all_uvs = true;
+};
 
 }  // namespace
 
-LoadedMesh load_mesh_file(const std::string& path) {
+std::size_t remove_duplicate_triangles(TriangleMesh& mesh) {
+  using Key = std::array<float, 9>;
+  std::set<Key> seen;
+  std::size_t kept = 0;
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    std::array<Vec3, 3> p = {mesh.vertex(f, 0), mesh.vertex(f, 1), mesh.vertex(f, 2)};
+    std::sort(p.begin(), p.end(), [](Vec3 a, Vec3 b) {
+      return a.x != b.x ? a.x < b.x : (a.y != b.y ? a.y < b.y : a.z < b.z);
+    });
+    Key key;
+    for (int i = 0; i < 3; ++i) {
+      // +0.0f turns -0 into 0, so the two zeros compare as one corner.
+      key[3 * i] = p[i].x + 0.0f;
+      key[3 * i + 1] = p[i].y + 0.0f;
+      key[3 * i + 2] = p[i].z + 0.0f;
+    }
+    if (!seen.insert(key).second) continue;
+    mesh.triangles[kept] = mesh.triangles[f];
+    if (!mesh.face_material.empty()) mesh.face_material[kept] = mesh.face_material[f];
+    ++kept;
+  }
+  const std::size_t removed = mesh.triangles.size() - kept;
+  mesh.triangles.resize(kept);
+  if (!mesh.face_material.empty()) mesh.face_material.resize(kept);
+  return removed;
+}
+
+std::string removal_summary(const LoadedMesh& loaded) {
+  std::string parts;
+  if (loaded.degenerate_triangles_removed > 0)
+    parts = std::to_string(loaded.degenerate_triangles_removed) + " degenerate";
+  if (loaded.duplicate_triangles_removed > 0)
+    parts += (parts.empty() ? "" : " and ") + std::to_string(loaded.duplicate_triangles_removed) +
+             " duplicate";
+  return parts.empty() ? "" : "removed " + parts + " triangle(s)";
+}
+
+LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& options) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw SceneError(path, "", "mesh file not found");
+  if (!(options.crease_angle_degrees >= 0 && options.crease_angle_degrees <= 180))
+    throw SceneError(path, "", "crease angle must be in [0, 180] degrees");
 
   Assimp::Importer importer;
-  // No aiProcess_GenNormals: missing normals are computed by angle weighting, which unlike
-  // assimp's area weighting does not depend on how polygons were split into triangles.
+  // No aiProcess_GenNormals: missing normals are computed by angle weighting with a crease
+  // angle, which unlike assimp's area weighting does not depend on how polygons were split.
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr)
     throw SceneError(path, "", std::string("cannot read mesh: ") + importer.GetErrorString());
 
-  MeshAssembler assembler{path, *scene, {}};
+  MeshAssembler assembler{path, *scene, options, {}};
   try {
     assembler.visit(*scene->mRootNode, Transform());
   } catch (const std::invalid_argument&) {  // from Transform::from_matrix
     throw SceneError(path, "", "a node transform is singular");
   }
   LoadedMesh result = std::move(assembler.result);
-  drop_partial_uvs(result.mesh);
+  // uvs are kept only if every part of the file had them; a partial set would misalign.
+  if (!assembler.has_all_uvs) result.mesh.uvs.clear();
   result.mesh.name = std::filesystem::path(path).stem().string();
-  result.degenerate_triangles_removed = remove_degenerate_triangles(result.mesh);
+  for (unsigned i = 0; i < scene->mNumMaterials; ++i) {
+    FileMaterial m = read_material(*scene->mMaterials[i], format_has_materials(path));
+    if (!m.emission.is_finite() || m.emission.min_component() < 0)
+      throw SceneError(path, "", "material '" + m.name + "' has a negative or non-finite emission");
+    result.materials.push_back(std::move(m));
+  }
+  if (result.materials.empty()) result.materials.push_back({});
+  for (std::uint32_t& f : result.mesh.face_material)
+    f = std::min<std::uint32_t>(f, static_cast<std::uint32_t>(result.materials.size() - 1));
+  result.duplicate_triangles_removed = remove_duplicate_triangles(result.mesh);
   if (result.mesh.triangles.empty()) throw SceneError(path, "", "mesh file contains no triangles");
   return result;
 }

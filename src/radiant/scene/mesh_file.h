@@ -3,21 +3,45 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
+#include "radiant/scene/crease_normals.h"
 #include "radiant/scene/mesh.h"
+#include "radiant/scene/mtl_materials.h"
 
 namespace radiant {
 
+struct MeshFileOptions {
+  // Faces of a mesh without normals that meet at more than this angle keep their own
+  // normals (see apply_crease_normals); degrees.
+  float crease_angle_degrees = kDefaultCreaseAngleDegrees;
+  // Faceted normals everywhere, even where the file has its own.
+  bool flat_normals = false;
+};
+
 struct LoadedMesh {
-  TriangleMesh mesh;  // all of the file's meshes merged, in the file's coordinates
+  // All of the file's meshes merged, in the file's coordinates. face_material indexes
+  // `materials` (the file's own, in the file's order).
+  TriangleMesh mesh;
+  std::vector<FileMaterial> materials;
   std::size_t degenerate_triangles_removed = 0;  // repeated corners or zero area
+  std::size_t duplicate_triangles_removed = 0;   // the same three corner positions as an earlier one
   std::size_t non_triangles_skipped = 0;         // points and lines, which have no area to draw
 };
 
 // Loads every mesh of the file into one TriangleMesh, node transforms applied. Vertex normals
-// come from the file where it has them, else from angle_weighted_normals(). face_material is
-// left empty. The mesh is named after the file's stem. Throws SceneError naming the file if it
-// is missing, unreadable, holds no triangles, or has a non-finite coordinate.
-LoadedMesh load_mesh_file(const std::string& path);
+// come from the file where it has them, else from apply_crease_normals(). Triangles that
+// repeat another's three corners (in any order and winding) are dropped. The mesh is named
+// after the file's stem. Throws SceneError naming the file if it is missing, unreadable,
+// holds no triangles, or has a non-finite coordinate or emission.
+LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& options = {});
+
+// The removal counts as one warning line ("removed 2 degenerate and 1 duplicate triangle(s)"),
+// or empty when nothing was removed.
+std::string removal_summary(const LoadedMesh& loaded);
+
+// Removes triangles whose three corner positions (as a set, bit for bit) equal an earlier
+// triangle's; returns how many. Coplanar duplicates would z-fight and count twice as emitters.
+std::size_t remove_duplicate_triangles(TriangleMesh& mesh);
 
 }  // namespace radiant

@@ -92,10 +92,11 @@ Scene load_scene_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_regular_file(path, ec) && !is_json_file(path)) {
     LoadedMesh loaded = load_mesh_file(path);
-    if (loaded.degenerate_triangles_removed > 0)
-      std::clog << "radiant: warning: " << path << ": removed " << loaded.degenerate_triangles_removed
-                << " degenerate triangle(s)\n";
-    return scene_around_mesh(std::move(loaded.mesh), path);
+    std::vector<std::string> warnings;
+    if (std::string removed = removal_summary(loaded); !removed.empty()) warnings.push_back(removed);
+    Scene scene = scene_around_mesh(std::move(loaded), path, warnings);
+    for (const std::string& w : warnings) std::clog << "radiant: warning: " << path << ": " << w << "\n";
+    return scene;
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path, "", "cannot open scene file");

@@ -1,8 +1,11 @@
-// The geometry of an object: "shape" is mesh | triangles | quad | box | sphere.
+// The geometry of an object: "shape" is mesh | triangles | quad | box | sphere | cylinder |
+// cone | disk | torus | bezier.
 
 #include <filesystem>
 #include <iostream>
 
+#include "radiant/scene/bezier.h"
+#include "radiant/scene/crease_normals.h"
 #include "radiant/scene/mesh_file.h"
 #include "radiant/scene/scene_error.h"
 #include "radiant/scene/scene_parsers.h"
@@ -22,17 +25,21 @@ void allow_object_keys(const JsonNode& object, std::initializer_list<std::string
   object.allow_only(keys);
 }
 
+constexpr Bounds kCreaseDegrees{0, 180, false, false};
+
 TriangleMesh parse_mesh_file(const JsonNode& object, const std::string& base_dir) {
-  allow_object_keys(object, {"file"});
+  allow_object_keys(object, {"file", "crease_angle", "flat_normals"});
+  MeshFileOptions options;
+  options.crease_angle_degrees = object.number_or("crease_angle", kDefaultCreaseAngleDegrees, kCreaseDegrees);
+  options.flat_normals = object.boolean_or("flat_normals", false);
   const JsonNode file = object.at("file");
   const std::filesystem::path name = file.string();
   const bool as_given = name.is_absolute() || base_dir.empty();
   const std::string path = as_given ? name.string() : (std::filesystem::path(base_dir) / name).string();
   try {
-    LoadedMesh loaded = load_mesh_file(path);
-    if (loaded.degenerate_triangles_removed > 0)
-      std::clog << "radiant: warning: " << path << ": removed " << loaded.degenerate_triangles_removed
-                << " degenerate triangle(s)\n";
+    LoadedMesh loaded = load_mesh_file(path, options);
+    if (const std::string removed = removal_summary(loaded); !removed.empty())
+      std::clog << "radiant: warning: " << path << ": " << removed << "\n";
     return std::move(loaded.mesh);
   } catch (const SceneError& e) {
     file.fail(e.what());  // keeps the mesh file's own message, adds the scene file and place
@@ -44,7 +51,7 @@ std::uint32_t parse_index(const JsonNode& node, std::size_t vertex_count) {
 }
 
 TriangleMesh parse_triangles(const JsonNode& object) {
-  allow_object_keys(object, {"positions", "indices", "normals", "uvs"});
+  allow_object_keys(object, {"positions", "indices", "normals", "uvs", "crease_angle"});
   TriangleMesh m;
   m.name = "triangles";
   for (const JsonNode& p : object.at("positions").elements()) m.positions.push_back(p.vec3());
@@ -74,7 +81,12 @@ TriangleMesh parse_triangles(const JsonNode& object) {
     std::clog << "radiant: warning: " << object.file() << ": " << indices.pointer() << ": removed "
               << removed << " degenerate triangle(s)\n";
   }
-  if (m.normals.empty()) m.normals = angle_weighted_normals(m.positions, m.triangles);
+  const float crease = object.number_or("crease_angle", kDefaultCreaseAngleDegrees, kCreaseDegrees);
+  if (m.normals.empty()) {
+    apply_crease_normals(m, radians(crease));
+  } else if (object.has("crease_angle")) {
+    object.at("crease_angle").fail("crease_angle applies only when the normals are computed");
+  }
   return m;
 }
 
@@ -127,15 +139,81 @@ TriangleMesh parse_sphere(const JsonNode& object) {
   return make_uv_sphere(center, radius, segments, std::max(2, segments / 2));
 }
 
+int parse_segments(const JsonNode& object) {
+  const auto resolution = object.find("resolution");
+  return resolution ? resolution->integer(3, 4096) : 32;
+}
+
+TriangleMesh parse_cylinder(const JsonNode& object, bool cone) {
+  allow_object_keys(object, {"center", "radius", "height", "resolution", "caps"});
+  const Vec3 center = object.vec3_or("center", {0, 0, 0});
+  const float radius = object.number_or("radius", 1, kPositive);
+  const float height = object.number_or("height", 2, kPositive);
+  const bool caps = object.boolean_or("caps", true);
+  return cone ? make_cone(center, radius, height, parse_segments(object), caps)
+              : make_cylinder(center, radius, height, parse_segments(object), caps);
+}
+
+TriangleMesh parse_disk(const JsonNode& object) {
+  allow_object_keys(object, {"center", "radius", "inner_radius", "normal", "resolution"});
+  const Vec3 center = object.vec3_or("center", {0, 0, 0});
+  const float radius = object.number_or("radius", 1, kPositive);
+  const float inner = object.number_or("inner_radius", 0, kNonNegative);
+  if (inner >= radius) object.at("inner_radius").fail("inner_radius must be less than radius");
+  Vec3 normal{0, 0, 1};
+  if (const auto n = object.find("normal")) {
+    normal = n->vec3();
+    if (length_squared(normal) == 0) n->fail("normal is the zero vector");
+  }
+  return make_disk(center, normal, radius, inner, parse_segments(object));
+}
+
+TriangleMesh parse_torus(const JsonNode& object) {
+  allow_object_keys(object, {"center", "major_radius", "minor_radius", "resolution"});
+  const Vec3 center = object.vec3_or("center", {0, 0, 0});
+  const float major = object.number_or("major_radius", 1, kPositive);
+  const float minor = object.number_or("minor_radius", 0.25f, kPositive);
+  if (minor >= major)
+    (object.has("minor_radius") ? object.at("minor_radius") : object.at("major_radius"))
+        .fail("minor_radius must be less than major_radius");
+  const int segments = parse_segments(object);
+  return make_torus(center, major, minor, segments, std::max(3, segments / 2));
+}
+
+TriangleMesh parse_bezier(const JsonNode& object, const std::string& base_dir) {
+  allow_object_keys(object, {"file", "resolution", "flip"});
+  const JsonNode file = object.at("file");
+  const std::filesystem::path name = file.string();
+  const bool as_given = name.is_absolute() || base_dir.empty();
+  const std::string path = as_given ? name.string() : (std::filesystem::path(base_dir) / name).string();
+  const auto resolution = object.find("resolution");
+  const int n = resolution ? resolution->integer(1, 256) : 8;
+  const bool flip = object.boolean_or("flip", false);
+  try {
+    const BezierPatches patches = load_bezier_file(path);
+    TriangleMesh m = tessellate_bezier(patches, n, flip);
+    m.name = name.stem().string();
+    return m;
+  } catch (const SceneError& e) {
+    file.fail(e.what());
+  }
+}
+
 }  // namespace
 
 TriangleMesh parse_shape(const JsonNode& object, const std::string& base_dir) {
-  switch (object.at("shape").choice({"mesh", "triangles", "quad", "box", "sphere"})) {
+  switch (object.at("shape").choice(
+      {"mesh", "triangles", "quad", "box", "sphere", "cylinder", "cone", "disk", "torus", "bezier"})) {
     case 0: return parse_mesh_file(object, base_dir);
     case 1: return parse_triangles(object);
     case 2: return parse_quad(object);
     case 3: return parse_box(object);
-    default: return parse_sphere(object);
+    case 4: return parse_sphere(object);
+    case 5: return parse_cylinder(object, false);
+    case 6: return parse_cylinder(object, true);
+    case 7: return parse_disk(object);
+    case 8: return parse_torus(object);
+    default: return parse_bezier(object, base_dir);
   }
 }
 

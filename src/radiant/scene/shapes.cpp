@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <map>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "radiant/math/transform.h"
@@ -157,6 +158,161 @@ TriangleMesh make_ico_sphere(Vec3 center, float radius, int subdivisions) {
   m.normals = dirs;
   for (const Vec3& d : dirs) m.positions.push_back(center + d * radius);
   m.triangles = std::move(tris);
+  return m;
+}
+
+}  // namespace radiant
+
+namespace radiant {
+
+namespace {
+
+void check_segments(int segments, const char* shape) {
+  if (segments < 3) throw std::invalid_argument(std::string(shape) + " needs at least 3 segments");
+}
+
+// Direction in the xz plane at angle phi, counter-clockwise seen from +y (from +x to -z).
+Vec3 around_y(float phi) { return {std::cos(phi), 0, -std::sin(phi)}; }
+
+float slice_angle(int j, int segments) { return 2 * kPi * float(j) / float(segments); }
+
+// A flat cap facing `up_sign` * y at height y: a fan around a centre vertex.
+void append_cap(TriangleMesh& m, Vec3 center, float radius, int segments, float up_sign) {
+  const auto c = static_cast<std::uint32_t>(m.positions.size());
+  const Vec3 n{0, up_sign, 0};
+  m.positions.push_back(center);
+  m.normals.push_back(n);
+  m.uvs.push_back({0.5f, 0.5f});
+  for (int j = 0; j < segments; ++j) {
+    const Vec3 d = around_y(slice_angle(j, segments));
+    m.positions.push_back(center + d * radius);
+    m.normals.push_back(n);
+    m.uvs.push_back({0.5f + 0.5f * d.x, 0.5f - 0.5f * d.z});
+  }
+  const auto s = static_cast<std::uint32_t>(segments);
+  for (std::uint32_t j = 0; j < s; ++j) {
+    const std::uint32_t a = c + 1 + j, b = c + 1 + (j + 1) % s;
+    // Counter-clockwise seen from the side the cap faces.
+    if (up_sign > 0) m.triangles.push_back({c, a, b});
+    else m.triangles.push_back({c, b, a});
+  }
+}
+
+}  // namespace
+
+TriangleMesh make_cylinder(Vec3 center, float radius, float height, int segments, bool caps) {
+  check_segments(segments, "cylinder");
+  TriangleMesh m;
+  m.name = "cylinder";
+  const float y0 = -height / 2, y1 = height / 2;
+  for (int j = 0; j <= segments; ++j) {  // column `segments` repeats column 0 with u = 1
+    const Vec3 d = around_y(slice_angle(j % segments, segments));
+    const float u = float(j) / float(segments);
+    m.positions.push_back(center + d * radius + Vec3(0, y0, 0));
+    m.positions.push_back(center + d * radius + Vec3(0, y1, 0));
+    m.normals.insert(m.normals.end(), {d, d});
+    m.uvs.insert(m.uvs.end(), {Vec2{u, 0}, Vec2{u, 1}});
+  }
+  for (std::uint32_t j = 0; j < static_cast<std::uint32_t>(segments); ++j) {
+    const std::uint32_t a = 2 * j, b = a + 1, c = a + 2, d = a + 3;  // bottom, top; next column
+    m.triangles.push_back({a, c, d});
+    m.triangles.push_back({a, d, b});
+  }
+  if (caps) {
+    append_cap(m, center + Vec3(0, y1, 0), radius, segments, 1);
+    append_cap(m, center + Vec3(0, y0, 0), radius, segments, -1);
+  }
+  return m;
+}
+
+TriangleMesh make_cone(Vec3 base, float radius, float height, int segments, bool cap) {
+  check_segments(segments, "cone");
+  TriangleMesh m;
+  m.name = "cone";
+  const float slant = std::sqrt(radius * radius + height * height);
+  const Vec3 apex = base + Vec3(0, height, 0);
+  // The side's normal at angle phi: outward d tilted up by the half-angle.
+  auto normal = [&](float phi) { return around_y(phi) * (height / slant) + Vec3(0, radius / slant, 0); };
+  for (int j = 0; j <= segments; ++j) {
+    const float phi = slice_angle(j % segments, segments);
+    m.positions.push_back(base + around_y(phi) * radius);
+    m.normals.push_back(normal(phi));
+    m.uvs.push_back({float(j) / float(segments), 0});
+  }
+  for (int j = 0; j < segments; ++j) {  // one apex vertex per slice, normal mid-slice
+    m.positions.push_back(apex);
+    m.normals.push_back(normal(slice_angle(j, segments) + kPi / float(segments)));
+    m.uvs.push_back({(float(j) + 0.5f) / float(segments), 1});
+  }
+  const auto s = static_cast<std::uint32_t>(segments);
+  for (std::uint32_t j = 0; j < s; ++j) m.triangles.push_back({j, j + 1, s + 1 + j});
+  if (cap) append_cap(m, base, radius, segments, -1);
+  return m;
+}
+
+TriangleMesh make_disk(float radius, float inner_radius, int segments) {
+  check_segments(segments, "disk");
+  if (!(inner_radius >= 0 && inner_radius < radius))
+    throw std::invalid_argument("disk needs 0 <= inner radius < radius");
+  TriangleMesh m;
+  m.name = "disk";
+  const auto s = static_cast<std::uint32_t>(segments);
+  auto add = [&](float r, float phi) {
+    const Vec3 p{r * std::cos(phi), r * std::sin(phi), 0};
+    m.positions.push_back(p);
+    m.normals.push_back({0, 0, 1});
+    m.uvs.push_back({0.5f + p.x / (2 * radius), 0.5f + p.y / (2 * radius)});
+  };
+  if (inner_radius == 0) {
+    add(0, 0);
+    for (int j = 0; j < segments; ++j) add(radius, slice_angle(j, segments));
+    for (std::uint32_t j = 0; j < s; ++j) m.triangles.push_back({0, 1 + j, 1 + (j + 1) % s});
+    return m;
+  }
+  for (int j = 0; j < segments; ++j) {  // inner 2j, outer 2j + 1
+    add(inner_radius, slice_angle(j, segments));
+    add(radius, slice_angle(j, segments));
+  }
+  for (std::uint32_t j = 0; j < s; ++j) {
+    const std::uint32_t a = 2 * j, b = a + 1, c = 2 * ((j + 1) % s), d = c + 1;
+    m.triangles.push_back({a, b, d});
+    m.triangles.push_back({a, d, c});
+  }
+  return m;
+}
+
+TriangleMesh make_disk(Vec3 center, Vec3 normal, float radius, float inner_radius, int segments) {
+  const Vec3 n = normalize(normal);
+  const Transform to_world = Transform::translate(center) * rotation_from_z(n);
+  TriangleMesh m = make_disk(radius, inner_radius, segments);
+  for (Vec3& p : m.positions) p = to_world.point(p);
+  for (Vec3& v : m.normals) v = n;
+  return m;
+}
+
+TriangleMesh make_torus(Vec3 center, float major, float minor, int segments, int sides) {
+  check_segments(segments, "torus");
+  check_segments(sides, "torus tube");
+  if (!(minor > 0 && minor < major)) throw std::invalid_argument("torus needs 0 < minor < major radius");
+  TriangleMesh m;
+  m.name = "torus";
+  const auto columns = static_cast<std::uint32_t>(sides + 1);
+  for (int j = 0; j <= segments; ++j) {
+    const Vec3 d = around_y(slice_angle(j % segments, segments));
+    for (int k = 0; k <= sides; ++k) {
+      const float theta = slice_angle(k % sides, sides);  // 0 on the outer equator, then up
+      const Vec3 n = d * std::cos(theta) + Vec3(0, std::sin(theta), 0);
+      m.positions.push_back(center + d * major + n * minor);
+      m.normals.push_back(n);
+      m.uvs.push_back({float(j) / float(segments), float(k) / float(sides)});
+    }
+  }
+  for (std::uint32_t j = 0; j < static_cast<std::uint32_t>(segments); ++j)
+    for (std::uint32_t k = 0; k < static_cast<std::uint32_t>(sides); ++k) {
+      const std::uint32_t a = j * columns + k, b = a + 1, c = a + columns, d = c + 1;
+      m.triangles.push_back({a, c, d});
+      m.triangles.push_back({a, d, b});
+    }
   return m;
 }
 

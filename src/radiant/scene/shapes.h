@@ -37,3 +37,30 @@ TriangleMesh make_uv_sphere(Vec3 center, float radius, int segments, int rings);
 TriangleMesh make_ico_sphere(Vec3 center, float radius, int subdivisions);
 
 }  // namespace radiant
+
+namespace radiant {
+
+// Shapes about the y axis take `segments` (>= 3) slices around it; their curved sides get
+// exact (smooth) normals, their flat caps their own vertices with flat normals.
+
+// A closed cylinder (caps optional): radius r, from center.y - height/2 to center.y + height/2.
+// 4 * segments triangles with caps, 2 * segments without.
+TriangleMesh make_cylinder(Vec3 center, float radius, float height, int segments, bool caps = true);
+
+// A cone standing on its base (centred at `base`, radius r) with its apex `height` above it;
+// the base cap is optional. The apex is repeated per slice so that each slice has its own
+// normal there. 2 * segments triangles with the cap, segments without.
+TriangleMesh make_cone(Vec3 base, float radius, float height, int segments, bool cap = true);
+
+// A flat disk (or an annulus, inner_radius > 0) in the xy plane around the origin facing +z,
+// `segments` slices; uv = (x, y) / (2 radius) + 1/2.
+TriangleMesh make_disk(float radius, float inner_radius, int segments);
+// The same disk centred at `center` facing `normal` (turned as make_quad(center, size, normal)).
+TriangleMesh make_disk(Vec3 center, Vec3 normal, float radius, float inner_radius, int segments);
+
+// A torus around the y axis: the tube's centre circle has radius `major`, the tube radius
+// `minor` (< major). `segments` slices around y, `sides` around the tube; 2 * segments * sides
+// triangles; uv = (around y, around the tube).
+TriangleMesh make_torus(Vec3 center, float major, float minor, int segments, int sides);
+
+}  // namespace radiant

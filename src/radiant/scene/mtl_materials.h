@@ -1,0 +1,33 @@
+#pragma once
+// Materials read from mesh files (OBJ's MTL, and whatever else assimp reports in its common
+// material keys) and their mapping onto Radiant's models; see docs/scene-format.md.
+//   Kd            -> Lambert reflectance                (Ks black or absent)
+//   Kd, Ks, Ns    -> Phong kd = Kd, ks = Ks, exponent = Ns
+//   Ke            -> emission: the faces become an area light of radiance Ke
+// Reflectances are clamped to [0, 1] and, where kd + ks > 1 in a channel, both are scaled by
+// 1 / (kd + ks) in that channel so the model conserves energy; each fix is a warning.
+
+#include <string>
+#include <vector>
+
+#include "radiant/color/rgb.h"
+#include "radiant/material/material.h"
+
+namespace radiant {
+
+struct FileMaterial {
+  std::string name;
+  Rgb diffuse{0.8f};    // Kd
+  Rgb specular{0};      // Ks
+  float shininess = 0;  // Ns
+  Rgb emission{0};      // Ke, radiance W sr^-1 m^-2
+  // False for the material assimp invents for files without any (PLY and STL always, an OBJ
+  // without MTL): such faces get Radiant's default grey.
+  bool from_file = false;
+};
+
+// The Radiant material for a file's material; problems fixed on the way are appended to
+// `warnings` as whole sentences naming the material.
+Material material_from_file(const FileMaterial& m, std::vector<std::string>& warnings);
+
+}  // namespace radiant
