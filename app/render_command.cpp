@@ -32,6 +32,7 @@ struct RenderArgs {
   std::optional<float> ambient;
   int threads = 0;
   int supersample = 2;
+  int light_samples = 16;
   int spp = 16;
   double time_limit = 0;
   std::uint64_t seed = 0;
@@ -42,8 +43,8 @@ struct RenderArgs {
   double checkpoint_interval = 30;
   bool resume = false;
   bool quiet = false;
-  bool flat_normals = false;
   RadiosityArgs radiosity;
+  bool flat_normals = false;
 };
 
 ShadingMode parse_shading(const std::string& s) {
@@ -133,6 +134,7 @@ int run(const RenderArgs& args) {
     raster::RasterOptions options = raster::options_from(settings);
     options.threads = args.threads;
     options.supersample = args.supersample;
+    options.light_samples = args.light_samples;
     film = raster::render(scene, options);
     what = std::string("raster, ") + shading_name(settings.shading) + " shading";
   } else if (args.renderer == "radiosity") {
@@ -152,6 +154,7 @@ int run(const RenderArgs& args) {
     options.integrator.kind = integrator_kind(args.renderer);
     options.integrator.max_depth = args.max_depth;
     options.integrator.ambient = settings.ambient;
+    options.integrator.light_samples = args.light_samples;
     options.threads = args.threads;
     options.checkpoint = args.checkpoint;
     options.checkpoint_interval = args.checkpoint_interval;
@@ -202,6 +205,9 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}))->group(raster);
   r->add_option("--supersample", a.supersample, "Anti-aliasing: N x N samples per pixel (1 to 8)")
       ->check(CLI::Range(1, 8))->capture_default_str()->group(raster);
+  r->add_option("--light-samples", a.light_samples,
+                "Point sources standing in for each area, line or sky light (rasterizer and whitted)")
+      ->check(CLI::Range(1, 4096))->capture_default_str()->group(raster);
   r->add_option("--ambient", a.ambient, "Uniform ambient radiance (rasterizer and whitted; default: the scene's)")
       ->check(CLI::NonNegativeNumber)->group(raster);
 
