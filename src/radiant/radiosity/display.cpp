@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "radiant/image/downsample.h"
 #include "radiant/math/rng.h"
 #include "radiant/raster/rasterize.h"
 #include "radiant/scene/camera_rays.h"
@@ -51,20 +52,6 @@ Film rasterize_elements(const Elements& el, const std::vector<Rgb>& radiosity, D
     }
   });
   return film;
-}
-
-Film downsample(const Film& fine, int s) {
-  Film out(fine.width() / s, fine.height() / s);
-  const float weight = 1.0f / float(s * s);
-  tbb::parallel_for(0, out.height(), [&](int y) {
-    for (int x = 0; x < out.width(); ++x) {
-      Rgb sum(0);
-      for (int j = 0; j < s; ++j)
-        for (int i = 0; i < s; ++i) sum += fine.at(x * s + i, y * s + j);
-      out.at(x, y) = sum * weight;
-    }
-  });
-  return out;
 }
 
 class Gatherer {
@@ -166,7 +153,7 @@ Film render_elements(const Elements& elements, const std::vector<Rgb>& radiosity
   return arena.execute([&] {
     const int s = std::max(1, options.supersample);
     Film fine = rasterize_elements(elements, radiosity, mode, options.width * s, options.height * s);
-    return s == 1 ? fine : downsample(fine, s);
+    return s == 1 ? fine : box_downsample(fine, s);
   });
 }
 

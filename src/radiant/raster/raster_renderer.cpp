@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "radiant/image/downsample.h"
 #include "radiant/raster/rasterize.h"
 #include "radiant/raster/shade.h"
 #include "radiant/scene/camera_rays.h"
@@ -175,21 +176,6 @@ class Renderer {
   std::vector<PreShaded> pre_shaded_;
 };
 
-// Averages each s x s block of samples into one pixel.
-Film downsample(const Film& fine, int s) {
-  Film out(fine.width() / s, fine.height() / s);
-  const float weight = 1.0f / float(s * s);
-  tbb::parallel_for(0, out.height(), [&](int y) {
-    for (int x = 0; x < out.width(); ++x) {
-      Rgb sum(0);
-      for (int j = 0; j < s; ++j)
-        for (int i = 0; i < s; ++i) sum += fine.at(x * s + i, y * s + j);
-      out.at(x, y) = sum * weight;
-    }
-  });
-  return out;
-}
-
 }  // namespace
 
 RasterOptions options_from(const RenderSettings& s) {
@@ -209,7 +195,7 @@ Film render(const Scene& scene, const RasterOptions& options) {
     RasterOptions fine = options;
     fine.width *= s;
     fine.height *= s;
-    return downsample(Renderer(scene, fine).run(), s);
+    return box_downsample(Renderer(scene, fine).run(), s);
   });
 }
 
