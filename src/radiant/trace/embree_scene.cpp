@@ -2,7 +2,11 @@
 
 #include <embree3/rtcore.h>
 
+#include <cstdint>
 #include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <stdexcept>
 #include <string>
 
@@ -27,8 +31,19 @@ void record_error(void* user, RTCError code, const char* message) {
   if (error->empty()) *error = "Embree error " + std::to_string(int(code)) + ": " + (message ? message : "");
 }
 
-RTCRay to_rtc(const Ray& ray) {
-  RTCRay r;
+// Embree reads the ray with 16-byte loads (org + tnear, dir + time, tfar + mask + id + flags).
+// Filling it with 16-byte stores lets those loads forward from the stores; twelve 4-byte stores
+// make each of them stall instead, which cost ~25% of a query on a small scene (measured in
+// bench/trace_bench: Cornell primary rays 10.5 -> 13+ Mrays per CPU-second). Same values either way.
+void fill_rtc(RTCRay& r, const Ray& ray) {
+#if defined(__SSE2__)
+  _mm_store_ps(&r.org_x, _mm_setr_ps(ray.origin.x, ray.origin.y, ray.origin.z, 0.0f));
+  _mm_store_ps(&r.dir_x, _mm_setr_ps(ray.direction.x, ray.direction.y, ray.direction.z, 0.0f));
+  std::uint32_t tfar_bits;
+  std::memcpy(&tfar_bits, &ray.t_max, sizeof tfar_bits);
+  _mm_store_si128(reinterpret_cast<__m128i*>(&r.tfar),
+                  _mm_setr_epi32(int(tfar_bits), int(0xFFFFFFFFu), 0, 0));
+#else
   r.org_x = ray.origin.x;
   r.org_y = ray.origin.y;
   r.org_z = ray.origin.z;
@@ -41,7 +56,7 @@ RTCRay to_rtc(const Ray& ray) {
   r.mask = 0xFFFFFFFFu;
   r.id = 0;
   r.flags = 0;
-  return r;
+#endif
 }
 
 }  // namespace
@@ -79,7 +94,7 @@ std::optional<Hit> EmbreeScene::intersect(const Ray& ray) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
-  rh.ray = to_rtc(ray);
+  fill_rtc(rh.ray, ray);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(impl_->scene, &context, &rh);
@@ -90,7 +105,8 @@ std::optional<Hit> EmbreeScene::intersect(const Ray& ray) const {
 bool EmbreeScene::occluded(const Ray& ray) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRay r = to_rtc(ray);
+  RTCRay r;
+  fill_rtc(r, ray);
   rtcOccluded1(impl_->scene, &context, &r);
   return r.tfar < 0;  // Embree sets tfar to -inf when it finds a hit
 }
