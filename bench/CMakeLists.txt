@@ -6,3 +6,10 @@ foreach(src ${RADIANT_BENCH_SOURCES})
   target_compile_options(${name} PRIVATE ${RADIANT_WARNINGS})
   target_link_libraries(${name} PRIVATE radiant_core benchmark::benchmark)
 endforeach()
+
+# trace_bench measures Embree's raw rate beside Radiant's (the ceiling), and finds the bunny in
+# the shared data folder next to the checkout.
+if(TARGET trace_bench)
+  target_link_libraries(trace_bench PRIVATE embree)
+  target_compile_definitions(trace_bench PRIVATE RADIANT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+endif()
