@@ -28,9 +28,7 @@ class PixelSampler {
 
   float get_1d() {
     if (kind_ == SamplerKind::kIndependent) return rng_.next_float();
-    float x, y;
-    owen_sobol_2d(index_, hash_combine(pixel_seed_, dimension_++), x, y);
-    return x;
+    return owen_sobol_1d(index_, hash_combine(pixel_seed_, dimension_++));
   }
   Vec2 get_2d() {
     if (kind_ == SamplerKind::kIndependent) return rng_.next_vec2();

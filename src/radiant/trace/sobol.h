@@ -52,14 +52,18 @@ inline std::uint32_t sobol_dimension1(std::uint32_t index) {
 // A nested uniform scramble of the bits of x, most significant first: flipping each bit
 // depends only on the bits above it, as Owen's scrambling requires. The hash is Laine and
 // Karras's, with the constants Burley's paper gives.
-inline std::uint32_t owen_scramble(std::uint32_t x, std::uint32_t seed) {
-  x = reverse_bits(x);
+// On bit-reversed values it is the Laine-Karras permutation itself, which lets callers skip
+// a pair of reversals that cancel.
+inline std::uint32_t laine_karras_permutation(std::uint32_t x, std::uint32_t seed) {
   x ^= x * 0x3d20adeau;
   x += seed;
   x *= (seed >> 16) | 1u;
   x ^= x * 0x05526c56u;
   x ^= x * 0x53a22864u;
-  return reverse_bits(x);
+  return x;
+}
+inline std::uint32_t owen_scramble(std::uint32_t x, std::uint32_t seed) {
+  return reverse_bits(laine_karras_permutation(reverse_bits(x), seed));
 }
 
 inline std::uint32_t hash_combine(std::uint32_t seed, std::uint32_t v) {
@@ -74,10 +78,22 @@ inline std::uint32_t hash_combine(std::uint32_t seed, std::uint32_t v) {
 
 inline float to_unit_float(std::uint32_t bits) { return float(bits >> 8) * 0x1p-24f; }
 
+// The shuffled index of sample `index` for the dimension pair identified by `seed`.
+inline std::uint32_t shuffled_index(std::uint32_t index, std::uint32_t seed) {
+  return owen_scramble(index, hash_combine(seed, 0x5eedu));
+}
+
+// First coordinate only. Dimension 0 is reverse_bits(i), and owen_scramble starts by reversing
+// again, so the two reversals cancel.
+inline float owen_sobol_1d(std::uint32_t index, std::uint32_t seed) {
+  const std::uint32_t i = shuffled_index(index, seed);
+  return to_unit_float(reverse_bits(laine_karras_permutation(i, hash_combine(seed, 1))));
+}
+
 // Point `index` of the scrambled sequence for one dimension pair, identified by `seed`.
 inline void owen_sobol_2d(std::uint32_t index, std::uint32_t seed, float& x, float& y) {
-  const std::uint32_t i = owen_scramble(index, hash_combine(seed, 0x5eedu));
-  x = to_unit_float(owen_scramble(sobol_dimension0(i), hash_combine(seed, 1)));
+  const std::uint32_t i = shuffled_index(index, seed);
+  x = to_unit_float(reverse_bits(laine_karras_permutation(i, hash_combine(seed, 1))));
   y = to_unit_float(owen_scramble(sobol_dimension1(i), hash_combine(seed, 2)));
 }
 
