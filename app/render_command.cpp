@@ -53,15 +53,6 @@ ShadingMode parse_shading(const std::string& s) {
   return ShadingMode::kPhong;
 }
 
-const char* shading_name(ShadingMode m) {
-  switch (m) {
-    case ShadingMode::kFlat: return "flat";
-    case ShadingMode::kGouraud: return "gouraud";
-    case ShadingMode::kPhong: return "phong";
-  }
-  return "?";
-}
-
 // "WxH" with both sides in [1, kMaxImageSide].
 void parse_size(const std::string& text, int& width, int& height) {
   const std::string usage = "--size: expected WIDTHxHEIGHT, e.g. 640x480, got '" + text + "'";
@@ -136,7 +127,7 @@ int run(const RenderArgs& args) {
     options.supersample = args.supersample;
     options.light_samples = args.light_samples;
     film = raster::render(scene, options);
-    what = std::string("raster, ") + shading_name(settings.shading) + " shading";
+    what = std::string("raster, ") + shading_mode_name(settings.shading) + " shading";
   } else if (args.renderer == "radiosity") {
     film = render_radiosity(scene, args.radiosity,
                             {settings.width, settings.height, args.supersample, args.spp, args.max_depth, args.seed,

@@ -98,22 +98,13 @@ void BM_Raster(benchmark::State& state, SceneId id, ShadingMode mode, int thread
   state.counters["tri/s"] = benchmark::Counter(triangles, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-const char* shading_name(ShadingMode m) {
-  switch (m) {
-    case ShadingMode::kFlat: return "flat";
-    case ShadingMode::kGouraud: return "gouraud";
-    case ShadingMode::kPhong: return "phong";
-  }
-  return "?";
-}
-
 // One case per scene, shading mode and thread count, named e.g. sphere1M_1920x1080/phong/threads:2.
 [[maybe_unused]] const bool registered = [] {
   for (int scene : {kCornell, kSphere})
     for (ShadingMode mode : {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong})
       for (int threads : {1, 2}) {
         const std::string name = std::string(scene == kCornell ? "cornell_1024x1024" : "sphere1M_1920x1080") +
-                                 "/" + shading_name(mode) + "/threads:" + std::to_string(threads);
+                                 "/" + shading_mode_name(mode) + "/threads:" + std::to_string(threads);
         benchmark::RegisterBenchmark(name.c_str(), BM_Raster, static_cast<SceneId>(scene), mode, threads)
             ->UseRealTime()
             ->Unit(benchmark::kMillisecond);

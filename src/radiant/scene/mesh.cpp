@@ -44,19 +44,11 @@ std::vector<Vec3> angle_weighted_normals(const std::vector<Vec3>& positions,
 }
 
 std::size_t remove_degenerate_triangles(TriangleMesh& mesh) {
-  std::size_t kept = 0;
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const auto& t = mesh.triangles[f];
+  return keep_triangles_if(mesh, [](const TriangleMesh& m, std::size_t f) {
+    const auto& t = m.triangles[f];
     const bool repeated = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
-    if (repeated || length_squared(mesh.face_normal(f)) == 0) continue;
-    mesh.triangles[kept] = t;
-    if (!mesh.face_material.empty()) mesh.face_material[kept] = mesh.face_material[f];
-    ++kept;
-  }
-  const std::size_t removed = mesh.triangles.size() - kept;
-  mesh.triangles.resize(kept);
-  if (!mesh.face_material.empty()) mesh.face_material.resize(kept);
-  return removed;
+    return !repeated && length_squared(m.face_normal(f)) != 0;
+  });
 }
 
 }  // namespace radiant

@@ -31,6 +31,23 @@ struct TriangleMesh {
 std::vector<Vec3> angle_weighted_normals(const std::vector<Vec3>& positions,
                                          const std::vector<std::array<std::uint32_t, 3>>& triangles);
 
+// Keeps the triangles (and their materials) for which keep(mesh, face) is true, in order;
+// returns how many it removed.
+template <class Keep>
+std::size_t keep_triangles_if(TriangleMesh& mesh, Keep keep) {
+  std::size_t kept = 0;
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    if (!keep(mesh, f)) continue;
+    mesh.triangles[kept] = mesh.triangles[f];
+    if (!mesh.face_material.empty()) mesh.face_material[kept] = mesh.face_material[f];
+    ++kept;
+  }
+  const std::size_t removed = mesh.triangles.size() - kept;
+  mesh.triangles.resize(kept);
+  if (!mesh.face_material.empty()) mesh.face_material.resize(kept);
+  return removed;
+}
+
 // Removes triangles with repeated indices or zero area; returns how many it removed.
 std::size_t remove_degenerate_triangles(TriangleMesh& mesh);
 

@@ -134,9 +134,8 @@ struct MeshAssembler {
 std::size_t remove_duplicate_triangles(TriangleMesh& mesh) {
   using Key = std::array<float, 9>;
   std::set<Key> seen;
-  std::size_t kept = 0;
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    std::array<Vec3, 3> p = {mesh.vertex(f, 0), mesh.vertex(f, 1), mesh.vertex(f, 2)};
+  return keep_triangles_if(mesh, [&](const TriangleMesh& m, std::size_t f) {
+    std::array<Vec3, 3> p = {m.vertex(f, 0), m.vertex(f, 1), m.vertex(f, 2)};
     std::sort(p.begin(), p.end(), [](Vec3 a, Vec3 b) {
       return a.x != b.x ? a.x < b.x : (a.y != b.y ? a.y < b.y : a.z < b.z);
     });
@@ -147,15 +146,8 @@ std::size_t remove_duplicate_triangles(TriangleMesh& mesh) {
       key[3 * i + 1] = p[i].y + 0.0f;
       key[3 * i + 2] = p[i].z + 0.0f;
     }
-    if (!seen.insert(key).second) continue;
-    mesh.triangles[kept] = mesh.triangles[f];
-    if (!mesh.face_material.empty()) mesh.face_material[kept] = mesh.face_material[f];
-    ++kept;
-  }
-  const std::size_t removed = mesh.triangles.size() - kept;
-  mesh.triangles.resize(kept);
-  if (!mesh.face_material.empty()) mesh.face_material.resize(kept);
-  return removed;
+    return seen.insert(key).second;
+  });
 }
 
 std::string removal_summary(const LoadedMesh& loaded) {

@@ -7,6 +7,16 @@ namespace radiant {
 
 enum class ShadingMode { kFlat, kGouraud, kPhong };
 
+// The mode's name as the command line and scene files spell it.
+constexpr const char* shading_mode_name(ShadingMode m) {
+  switch (m) {
+    case ShadingMode::kFlat: return "flat";
+    case ShadingMode::kGouraud: return "gouraud";
+    case ShadingMode::kPhong: return "phong";
+  }
+  return "?";
+}
+
 struct RenderSettings {
   int width = 512;
   int height = 512;
