@@ -6,6 +6,7 @@
 
 #include "radiant/radiosity/display.h"
 #include "radiant/radiosity/elements.h"
+#include "radiant/radiosity/solution_file.h"
 #include "radiant/radiosity/solver.h"
 #include "radiant/util/interrupt.h"
 
@@ -33,6 +34,10 @@ void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
       ->check(CLI::Range(0, 1024))->capture_default_str()->group(group);
   r->add_option("--gather-rays", a.gather_rays, "Final-gather rays per camera sample (display gather; --spp sets the samples)")
       ->check(CLI::Range(1, 65536))->capture_default_str()->group(group);
+  r->add_option("--save-solution", a.save_solution, "Save the solution to FILE, to show other views without solving")
+      ->group(group);
+  r->add_option("--load-solution", a.load_solution, "Show the solution saved in FILE (same scene and meshing) instead of solving")
+      ->check(CLI::ExistingFile)->group(group);
 }
 
 Film render_radiosity(const Scene& scene, const RadiosityArgs& args, const RadiosityRun& run, std::string& what) {
@@ -59,9 +64,15 @@ Film render_radiosity(const Scene& scene, const RadiosityArgs& args, const Radio
   options.seed = run.seed;
   options.threads = run.threads;
   options.progress = !run.quiet;
-  install_interrupt_handlers();
-  const radiosity::Solution solution = radiosity::solve(elements, options);
-  clear_interrupt();
+  radiosity::Solution solution;
+  if (!args.load_solution.empty()) {
+    solution = radiosity::load_solution(args.load_solution, elements);
+  } else {
+    install_interrupt_handlers();
+    solution = radiosity::solve(elements, options);
+    clear_interrupt();
+  }
+  if (!args.save_solution.empty()) radiosity::save_solution(args.save_solution, elements, solution);
   const auto t1 = Clock::now();
 
   radiosity::DisplayOptions display;
@@ -92,6 +103,7 @@ Film render_radiosity(const Scene& scene, const RadiosityArgs& args, const Radio
                                                         : "",
                 std::chrono::duration<double>(t2 - t1).count());
   what = buf;
+  if (!args.load_solution.empty()) what = "solution from " + args.load_solution + ", " + what;
   return film;
 }
 

@@ -22,6 +22,8 @@ struct RadiosityArgs {
   int hemicube_resolution = 128;
   int visibility_rays = 8;
   int gather_rays = 16;
+  std::string save_solution;  // write the solution here after solving
+  std::string load_solution;  // use this solution instead of solving
 };
 
 void add_radiosity_options(CLI::App* render, RadiosityArgs& args);
