@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "radiant/scene/scene_error.h"
+#include "radiant/scene/scene_loader.h"
 #include "test_helpers.h"
 
 using namespace radiant;
@@ -108,4 +109,36 @@ TEST(MeshFile, SharedDataMeshesLoadIfPresent) {
     ASSERT_EQ(m.normals.size(), m.positions.size()) << name;
     for (const Vec3& n : m.normals) ASSERT_NEAR(length(n), 1, 1e-4) << name;
   }
+}
+
+// Each format assimp reads comes in as the same kind of mesh: a tetrahedron with its corner at
+// the origin has area 3/2 + sqrt(3)/2 and outward faces, whether it was STL or PLY.
+TEST(MeshFile, StlAndPlyLoadWithTheirWinding) {
+  for (const char* name : {"/tetra.stl", "/tetra.ply"}) {
+    const LoadedMesh loaded = load_mesh_file(kSceneData + name);
+    const TriangleMesh& m = loaded.mesh;
+    ASSERT_EQ(m.triangle_count(), 4u) << name;
+    EXPECT_NEAR(m.area(), 1.5 + std::sqrt(3.0) / 2, 1e-5) << name;
+    const Vec3 centre{0.25f, 0.25f, 0.25f};
+    for (std::size_t f = 0; f < m.triangle_count(); ++f)
+      EXPECT_GT(dot(m.face_normal(f), m.vertex(f, 0) - centre), 0) << name << " face " << f;
+  }
+}
+
+TEST(MeshFile, GltfLoadsWithItsBufferEmbedded) {
+  const LoadedMesh loaded = load_mesh_file(kSceneData + "/quad_2x1.gltf");
+  const TriangleMesh& m = loaded.mesh;
+  ASSERT_EQ(m.triangle_count(), 2u);
+  EXPECT_NEAR(m.area(), 2, 1e-6);
+  for (std::size_t f = 0; f < m.triangle_count(); ++f) EXPECT_GT(m.face_normal(f).z, 0);  // facing +z
+  ASSERT_EQ(m.normals.size(), m.positions.size());
+  for (const Vec3& n : m.normals) expect_near(n, Vec3(0, 0, 1));
+}
+
+TEST(MeshFile, AGltfFileIsRenderedAsAMeshNotReadAsASceneFile) {
+  // glTF is JSON too: the extension, not the leading brace, must decide.
+  const Scene s = load_scene_file(kSceneData + "/quad_2x1.gltf");
+  ASSERT_EQ(s.meshes.size(), 1u);
+  EXPECT_EQ(s.triangle_count(), 2u);
+  EXPECT_FALSE(s.lights.empty());  // the default light of a bare mesh
 }

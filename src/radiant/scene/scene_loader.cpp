@@ -78,9 +78,13 @@ Scene load_scene_json(const std::string& text, const std::string& source_name,
 }
 
 namespace {
-// Scene files are JSON; anything else is taken for a mesh file (OBJ, PLY, glTF, ...).
+// Scene files are JSON; anything else is taken for a mesh file (OBJ, PLY, glTF, ...). glTF is
+// JSON too, so its extensions decide before the content does.
 bool is_json_file(const std::string& path) {
-  if (std::filesystem::path(path).extension() == ".json") return true;
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".json") return true;
+  if (ext == ".gltf" || ext == ".glb") return false;
   std::ifstream in(path, std::ios::binary);
   char first = 0;
   while (in.get(first) && std::isspace(static_cast<unsigned char>(first))) {}
