@@ -52,9 +52,7 @@ inline double irradiance_from(const DeltaLights& lights, Vec3 receiver, Vec3 nor
   auto add = [&](const LightSample& s) {
     if (s.valid()) e += double(s.value.r) * std::max(0.0f, dot(s.wi, normal)) / s.pdf;
   };
-  for (const auto& l : lights.points) add(l.sample_li(receiver, normal));
-  for (const auto& l : lights.distants) add(l.sample_li(receiver, normal));
-  for (const auto& l : lights.spots) add(l.sample_li(receiver, normal));
+  lights.for_each_sample(receiver, normal, add);
   return e;
 }
 

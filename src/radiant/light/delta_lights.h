@@ -13,6 +13,14 @@ struct DeltaLights {
   std::vector<PointLight> points;
   std::vector<DistantLight> distants;
   std::vector<SpotLight> spots;
+
+  // Calls fn(LightSample) with what every source sends towards `receiver` (normal n).
+  template <class Fn>
+  void for_each_sample(Vec3 receiver, Vec3 n, Fn&& fn) const {
+    for (const PointLight& l : points) fn(l.sample_li(receiver, n));
+    for (const DistantLight& l : distants) fn(l.sample_li(receiver, n));
+    for (const SpotLight& l : spots) fn(l.sample_li(receiver, n));
+  }
 };
 
 // Point, spot and distant lights pass through. With `samples` = N (>= 1):

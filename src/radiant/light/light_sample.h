@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+
 #include "radiant/color/rgb.h"
 #include "radiant/math/vec.h"
 
@@ -18,5 +20,17 @@ struct LightSample {
   bool is_delta = false;
   bool valid() const { return pdf > 0; }
 };
+
+// What a point source at `position` sends to `receiver`: irradiance normal to wi of
+// I profile(w) / r^2, w the unit direction from the light to the receiver.
+template <class Profile>
+LightSample point_source_sample(Vec3 position, Rgb intensity, Vec3 receiver, Profile&& profile) {
+  const Vec3 d = position - receiver;
+  const float r2 = length_squared(d);
+  if (r2 == 0) return {};
+  const float r = std::sqrt(r2);
+  const Vec3 wi = d / r;
+  return {intensity * (profile(-wi) / r2), wi, r, 1, true};
+}
 
 }  // namespace radiant

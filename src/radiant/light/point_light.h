@@ -19,17 +19,11 @@ struct PointLight {
 
   // A delta light: the receiver normal and u are not needed.
   LightSample sample_li(Vec3 receiver, Vec3 /*receiver_normal*/ = {}, Vec2 /*u*/ = {}) const {
-    const Vec3 d = position - receiver;
-    const float r2 = length_squared(d);
-    if (r2 == 0) return {};
-    const float r = std::sqrt(r2);
-    const Vec3 wi = d / r;
-    float profile = 1;
-    if (cosine_axis) {
-      const float c = -dot(*cosine_axis, wi);  // cosine at the light, towards the receiver
-      profile = two_sided ? std::abs(c) : std::max(0.0f, c);
-    }
-    return {intensity * (profile / r2), wi, r, 1, true};
+    return point_source_sample(position, intensity, receiver, [&](Vec3 w) {
+      if (!cosine_axis) return 1.0f;
+      const float c = dot(*cosine_axis, w);  // cosine at the light, towards the receiver
+      return two_sided ? std::abs(c) : std::max(0.0f, c);
+    });
   }
 
   // Radiant flux: 4 pi I isotropic; pi I one-sided cosine, 2 pi I two-sided.

@@ -27,12 +27,7 @@ struct SpotLight {
   }
 
   LightSample sample_li(Vec3 receiver, Vec3 /*receiver_normal*/ = {}, Vec2 /*u*/ = {}) const {
-    const Vec3 d = position - receiver;
-    const float r2 = length_squared(d);
-    if (r2 == 0) return {};
-    const float r = std::sqrt(r2);
-    const Vec3 wi = d / r;
-    return {intensity * (falloff(-wi) / r2), wi, r, 1, true};
+    return point_source_sample(position, intensity, receiver, [&](Vec3 w) { return falloff(w); });
   }
 
   // 2 pi I times the integral of the falloff over cos: 1 - cos_inner for the full cone,

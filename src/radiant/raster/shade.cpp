@@ -30,12 +30,9 @@ Rgb shade(const Material& material, const SurfacePoint& sp, Vec3 to_eye, const D
   // Uniform ambient radiance times the albedo at normal incidence (the only light that reaches
   // delta lobes here); skipped when black, as estimating some albedos costs a few hundred samples.
   Rgb radiance = ambient.is_black() ? Rgb(0) : ambient * albedo(material.bsdf, {0, 0, 1});
-  for (const PointLight& l : lights.points)
-    radiance += reflect_delta(material.bsdf, frame, wo, l.sample_li(sp.position, ns));
-  for (const DistantLight& l : lights.distants)
-    radiance += reflect_delta(material.bsdf, frame, wo, l.sample_li(sp.position, ns));
-  for (const SpotLight& l : lights.spots)
-    radiance += reflect_delta(material.bsdf, frame, wo, l.sample_li(sp.position, ns));
+  lights.for_each_sample(sp.position, ns, [&](const LightSample& ls) {
+    radiance += reflect_delta(material.bsdf, frame, wo, ls);
+  });
   return radiance;
 }
 

@@ -19,10 +19,7 @@ Rgb Integrator::whitted_direct(const SurfaceHit& hit, const ShadingFrame& sf) co
     if (accel_.occluded(spawn_shadow_ray(hit.position, sf.geometric_normal, ls.wi, ls.distance))) return;
     sum += f * ls.value * (wi.z / ls.pdf);
   };
-  const Vec3 n = sf.frame.n;
-  for (const PointLight& l : delta_lights_.points) add(l.sample_li(hit.position, n, {0.5f, 0.5f}));
-  for (const DistantLight& l : delta_lights_.distants) add(l.sample_li(hit.position, n, {0.5f, 0.5f}));
-  for (const SpotLight& l : delta_lights_.spots) add(l.sample_li(hit.position, n, {0.5f, 0.5f}));
+  delta_lights_.for_each_sample(hit.position, sf.frame.n, add);
   return sum;
 }
 
