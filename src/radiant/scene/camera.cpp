@@ -1,6 +1,6 @@
 #include "radiant/scene/camera.h"
 
-#include <cmath>
+#include "radiant/scene/camera_rays.h"
 
 namespace radiant {
 
@@ -14,12 +14,9 @@ Vec2 Camera::project_to_raster(Vec3 world, int width, int height) const {
   return {(nx + 1) * 0.5f * float(width), (1 - ny) * 0.5f * float(height)};
 }
 
+// One ray generator for everything: the renderers use CameraRays directly, once per render.
 Vec3 Camera::ray_direction(float px, float py, int width, int height) const {
-  const float tan_half = std::tan(vfov / 2);
-  const float aspect = float(width) / float(height);
-  const float cx = (2 * px / float(width) - 1) * tan_half * aspect;
-  const float cy = (1 - 2 * py / float(height)) * tan_half;
-  return normalize(world_to_camera().inverse().vector(Vec3(cx, cy, -1)));
+  return CameraRays(*this, width, height).ray(px, py).direction;
 }
 
 }  // namespace radiant

@@ -1,7 +1,7 @@
 #pragma once
 // Primary rays of the shared pinhole camera, with its frame computed once per render rather
-// than per ray. Gives the same directions as Camera::ray_direction, so ray-traced and
-// rasterized images line up pixel for pixel.
+// than per ray (Camera::ray_direction is this, for one ray), so ray-traced and rasterized
+// images line up pixel for pixel.
 
 #include <cmath>
 
