@@ -20,6 +20,15 @@ find_package(assimp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenEXR REQUIRED)
+find_package(pugixml REQUIRED)      # Mitsuba 3 XML scenes
+# OpenSubdiv (Catmull-Clark and Loop subdivision): Debian 12's OpenSubdivConfig.cmake names
+# static libraries the package does not ship, so find_package() fails; find the library directly.
+find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
+find_library(OPENSUBDIV_CPU_LIBRARY osdCPU REQUIRED)
+add_library(opensubdiv_cpu UNKNOWN IMPORTED)
+set_target_properties(opensubdiv_cpu PROPERTIES
+  IMPORTED_LOCATION "${OPENSUBDIV_CPU_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${OPENSUBDIV_INCLUDE_DIR}")
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
@@ -33,7 +42,8 @@ target_include_directories(radiant_core PUBLIC src)
 target_compile_options(radiant_core PRIVATE ${RADIANT_WARNINGS})
 target_link_libraries(radiant_core
   PUBLIC TBB::tbb
-  PRIVATE embree assimp::assimp nlohmann_json::nlohmann_json OpenEXR::OpenEXR PkgConfig::STB)
+  PRIVATE embree assimp::assimp nlohmann_json::nlohmann_json OpenEXR::OpenEXR PkgConfig::STB
+          pugixml::pugixml opensubdiv_cpu)
 target_compile_definitions(radiant_core PUBLIC RADIANT_VERSION="${PROJECT_VERSION}")
 if(RADIANT_NATIVE)
   target_compile_options(radiant_core PUBLIC -march=native)
