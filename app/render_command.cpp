@@ -33,12 +33,12 @@ struct RenderArgs {
   int threads = 0;
   int supersample = 2;
   int light_samples = 16;
-  int spp = 16;
+  std::optional<int> spp;  // default: the scene's
   double time_limit = 0;
   std::uint64_t seed = 0;
   std::string filter = "tent";
   std::string sampler = "sobol";
-  int max_depth = 64;
+  std::optional<int> max_depth;  // default: the scene's
   std::string checkpoint;
   double checkpoint_interval = 30;
   bool resume = false;
@@ -115,6 +115,8 @@ int run(const RenderArgs& args) {
   if (args.size) parse_size(*args.size, settings.width, settings.height);
   if (args.exposure) settings.exposure = *args.exposure;
   if (args.ambient) settings.ambient = Rgb(*args.ambient);
+  if (args.spp) settings.spp = *args.spp;
+  if (args.max_depth) settings.max_depth = *args.max_depth;
   const auto loaded = std::chrono::steady_clock::now();
 
   Film film;
@@ -130,20 +132,20 @@ int run(const RenderArgs& args) {
     what = std::string("raster, ") + shading_mode_name(settings.shading) + " shading";
   } else if (args.renderer == "radiosity") {
     film = render_radiosity(scene, args.radiosity,
-                            {settings.width, settings.height, args.supersample, args.spp, args.max_depth, args.seed,
+                            {settings.width, settings.height, args.supersample, settings.spp, settings.max_depth, args.seed,
                              args.threads, args.quiet},
                             what);
   } else {
     trace::TraceOptions options;
     options.width = settings.width;
     options.height = settings.height;
-    options.spp = args.spp;
+    options.spp = settings.spp;
     options.time_limit = args.time_limit;
     options.seed = args.seed;
     options.filter = filter_kind(args.filter);
     options.sampler = args.sampler == "independent" ? trace::SamplerKind::kIndependent : trace::SamplerKind::kSobol;
     options.integrator.kind = integrator_kind(args.renderer);
-    options.integrator.max_depth = args.max_depth;
+    options.integrator.max_depth = settings.max_depth;
     options.integrator.ambient = settings.ambient;
     options.integrator.light_samples = args.light_samples;
     options.threads = args.threads;
@@ -203,8 +205,8 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)->group(raster);
 
   auto* trace = "Ray tracer";
-  r->add_option("--spp", a.spp, "Samples per pixel (with --time: the most to take; 0: no limit)")
-      ->check(CLI::Range(0, 1 << 24))->capture_default_str()->group(trace);
+  r->add_option("--spp", a.spp, "Samples per pixel (with --time: the most to take; 0: no limit; default: the scene's, 16)")
+      ->check(CLI::Range(0, 1 << 24))->group(trace);
   r->add_option("--time", a.time_limit, "Render for at most this many seconds, progressively")
       ->check(CLI::Range(0.0, 1e7))->group(trace);
   r->add_option("--seed", a.seed, "Random seed; the same seed gives the same image")->capture_default_str()->group(trace);
@@ -212,8 +214,8 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::IsMember({"box", "tent", "gaussian", "point"}))->capture_default_str()->group(trace);
   r->add_option("--sampler", a.sampler, "Sample generator: sobol (Owen-scrambled, stratified) or independent")
       ->check(CLI::IsMember({"sobol", "independent"}))->capture_default_str()->group(trace);
-  r->add_option("--max-depth", a.max_depth, "Longest path (path), or specular recursion depth")
-      ->check(CLI::Range(1, 1024))->capture_default_str()->group(trace);
+  r->add_option("--max-depth", a.max_depth, "Longest path (path), or specular recursion depth (default: the scene's, 64)")
+      ->check(CLI::Range(1, 1024))->group(trace);
   r->add_option("--checkpoint", a.checkpoint, "Write the accumulated samples to FILE periodically")->group(trace);
   r->add_option("--checkpoint-interval", a.checkpoint_interval, "Seconds between checkpoints")
       ->check(CLI::Range(0.0, 1e7))->capture_default_str()->group(trace);

@@ -25,6 +25,10 @@ struct RenderSettings {
   // rasterizer: a surface of albedo rho reflects rho * ambient. 0 (physically honest) by default.
   Rgb ambient{0};
   float exposure = 0;  // stops, applied when writing 8-bit images
+  // Ray tracer defaults a scene may carry (imported pbrt and Mitsuba scenes say them);
+  // the command line overrides both.
+  int spp = 16;
+  int max_depth = 64;
 };
 
 // Largest accepted image side; beyond it a render would exhaust memory rather than help.
