@@ -9,6 +9,8 @@
 
 #include "radiant/scene/mesh_file.h"
 #include "radiant/scene/mesh_scene.h"
+#include "radiant/scene/mitsuba_loader.h"
+#include "radiant/scene/pbrt_loader.h"
 #include "radiant/scene/scene_error.h"
 #include "radiant/scene/scene_parsers.h"
 
@@ -78,11 +80,16 @@ Scene load_scene_json(const std::string& text, const std::string& source_name,
 }
 
 namespace {
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
 // Scene files are JSON; anything else is taken for a mesh file (OBJ, PLY, glTF, ...). glTF is
 // JSON too, so its extensions decide before the content does.
 bool is_json_file(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lowercase_extension(path);
   if (ext == ".json") return true;
   if (ext == ".gltf" || ext == ".glb") return false;
   std::ifstream in(path, std::ios::binary);
@@ -93,6 +100,10 @@ bool is_json_file(const std::string& path) {
 }  // namespace
 
 Scene load_scene_file(const std::string& path) {
+  // Third-party scene formats, told apart by extension (Mitsuba 3 scenes are .xml files).
+  const std::string ext = lowercase_extension(path);
+  if (ext == ".pbrt") return load_pbrt_file(path);
+  if (ext == ".xml") return load_mitsuba_file(path);
   std::error_code ec;
   if (std::filesystem::is_regular_file(path, ec) && !is_json_file(path)) {
     LoadedMesh loaded = load_mesh_file(path);

@@ -10,6 +10,7 @@
 namespace radiant {
 
 // Reads and loads a scene file; mesh files it names are found relative to its folder.
+// .pbrt files are read as pbrt-v4 scenes and .xml files as Mitsuba 3 scenes.
 // A file that is not JSON (by extension .json or a leading '{') is read as a mesh file and
 // given a default material, camera and light (see mesh_scene.h).
 Scene load_scene_file(const std::string& path);

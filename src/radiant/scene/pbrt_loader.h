@@ -1,0 +1,17 @@
+#pragma once
+// Importing the common subset of pbrt-v4's scene format (see docs/scene-format.md).
+
+#include <string>
+
+#include "radiant/scene/scene.h"
+
+namespace radiant {
+
+// Reads a .pbrt file; files it includes or names (PLY meshes) are found relative to its folder.
+Scene load_pbrt_file(const std::string& path);
+
+// Loads pbrt-v4 text. source_name names it in messages; relative file names resolve against
+// base_dir (empty: the working directory).
+Scene load_pbrt_text(const std::string& text, const std::string& source_name, const std::string& base_dir);
+
+}  // namespace radiant
