@@ -1,0 +1,128 @@
+#include "radiant/scene/pbrt_lights.h"
+
+#include <cmath>
+
+#include "radiant/scene/scene_error.h"
+
+namespace radiant {
+
+namespace {
+
+[[noreturn]] void fail(const PbrtParam& p, const std::string& what) {
+  throw SceneError(p.place.str(), "", "parameter \"" + p.declaration() + "\": " + what);
+}
+
+// A light's spectrum times its "scale". pbrt-v4 turns "rgb L" into an illuminant spectrum
+// (the RGB times the colour space's illuminant, D65 for sRGB) and divides the light's scale by
+// that illuminant's luminance, so on an sRGB film the rendered RGB is the given RGB; Radiant
+// uses the RGB as is. The named illuminant "stdillum-D65" is white (1, 1, 1) for the same
+// reason; other spectra are counted and white stands in.
+Rgb emitted(const PbrtParams& params, const std::string& name, const std::string& context,
+            PbrtUnsupported& unsupported) {
+  Rgb c(1);
+  if (params.has(name)) {
+    const PbrtParam& p = *params.find(name);
+    if (p.type == "rgb" || p.type == "color" || p.type == "float") {
+      c = *params.rgb(name);
+    } else if (p.type == "spectrum" && p.strings.size() == 1 && p.strings[0] == "stdillum-D65") {
+      c = Rgb(1);
+    } else {
+      unsupported.add(context + " \"" + p.declaration() + "\" (white used)");
+    }
+    if (c.min_component() < 0) fail(p, "emission must be >= 0");
+  }
+  const PbrtParam* s = params.find("scale");
+  const float scale = static_cast<float>(params.number("scale", 1));
+  if (s && scale < 0) fail(*s, "scale must be >= 0");
+  if (params.has("power")) {
+    params.find("power");
+    unsupported.add(context + " \"power\" (scale and spectrum used as given)");
+  }
+  return c * scale;
+}
+
+Vec3 point_param(const PbrtParams& params, const std::string& name, Vec3 fallback) {
+  const PbrtParam* p = params.find(name);
+  if (!p) return fallback;
+  const auto v = params.vec3s(name);
+  if (v.size() != 1) fail(*p, "expected one point");
+  return v[0];
+}
+
+Vec3 direction(const PbrtParam* at, const Transform& to_world, Vec3 from, Vec3 to) {
+  const Vec3 d = to_world.vector(to - from);
+  if (!(length_squared(d) > 0) || !is_finite(d)) {
+    const std::string where = at ? at->place.str() : std::string("<pbrt>");
+    throw SceneError(where, "", "light direction: \"from\" and \"to\" must differ");
+  }
+  return normalize(d);
+}
+
+}  // namespace
+
+std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& params, const Transform& to_world,
+                                PbrtUnsupported& unsupported) {
+  const std::string context = "LightSource \"" + type + "\"";
+  std::optional<Light> light;
+  if (type == "point") {
+    const Rgb intensity = emitted(params, "I", context, unsupported);
+    light = PointLight{to_world.point(point_param(params, "from", {0, 0, 0})), intensity, std::nullopt, false};
+  } else if (type == "spot") {
+    const Rgb intensity = emitted(params, "I", context, unsupported);
+    const Vec3 from = point_param(params, "from", {0, 0, 0}), to = point_param(params, "to", {0, 0, 1});
+    const double cone = params.number("coneangle", 30), delta = params.number("conedelta", 5);
+    if (!(cone > 0 && cone <= 180)) fail(*params.find("coneangle"), "coneangle must be in (0, 180]");
+    if (delta < 0) fail(*params.find("conedelta"), "conedelta must be >= 0");
+    // pbrt-v4's falloff is a smoothstep in cos between cos(coneangle) and
+    // cos(coneangle - conedelta): Radiant's spot light exactly.
+    SpotLight s;
+    s.position = to_world.point(from);
+    s.direction = direction(params.find("to"), to_world, from, to);
+    s.intensity = intensity;
+    s.cos_outer = static_cast<float>(std::cos(cone * kPi / 180));
+    s.cos_inner = static_cast<float>(std::cos(std::max(cone - delta, 0.0) * kPi / 180));
+    if (s.cos_inner <= s.cos_outer) s.cos_inner = std::nextafter(s.cos_outer, 2.0f);
+    light = s;
+  } else if (type == "distant") {
+    const Rgb irradiance = emitted(params, "L", context, unsupported);
+    const Vec3 from = point_param(params, "from", {0, 0, 0}), to = point_param(params, "to", {0, 0, 1});
+    // pbrt's light travels from "from" towards "to"; its L is the irradiance it delivers
+    // to a surface facing it.
+    light = DistantLight{direction(params.find("to"), to_world, from, to), irradiance};
+  } else if (type == "infinite") {
+    if (params.has("filename")) {
+      params.find("filename");
+      unsupported.add(context + " \"filename\" (equal-area environment maps; light dropped)");
+    } else {
+      // A constant environment: one lat-long pixel of radiance L over the whole sphere.
+      Film map(1, 1);
+      map.at(0, 0) = emitted(params, "L", context, unsupported);
+      if (!map.at(0, 0).is_black()) light = EnvironmentLight::from_image(std::move(map));
+    }
+  } else {
+    unsupported.add(context);
+    for (const PbrtParam* p : params.unused()) p->used = true;
+  }
+  unsupported.add_unused(context, params);
+  return light;
+}
+
+std::optional<PbrtEmission> pbrt_area_emission(const std::string& type, const PbrtParams& params,
+                                               PbrtUnsupported& unsupported) {
+  const std::string context = "AreaLightSource \"" + type + "\"";
+  if (type != "diffuse") {
+    unsupported.add(context);
+    for (const PbrtParam* p : params.unused()) p->used = true;
+    return std::nullopt;
+  }
+  PbrtEmission e{emitted(params, "L", context, unsupported), params.boolean("twosided", false)};
+  if (params.has("filename")) {
+    params.find("filename");
+    unsupported.add(context + " \"filename\" (image emission; L used)");
+  }
+  unsupported.add_unused(context, params);
+  if (e.radiance.is_black()) return std::nullopt;
+  return e;
+}
+
+}  // namespace radiant
