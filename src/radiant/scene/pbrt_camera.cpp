@@ -18,9 +18,10 @@ PbrtCameraMapping pbrt_camera(const Transform& camera_from_world, double fov_deg
   const Vec3 right = world_from_camera.vector({1, 0, 0});
   const Vec3 up = world_from_camera.vector({0, 1, 0});
   const Vec3 forward = world_from_camera.vector({0, 0, 1});
-  if (!is_finite(position) || !(length_squared(forward) > 0) || !(length_squared(up) > 0) ||
-      !(length_squared(cross(forward, up)) > 0))
-    throw std::invalid_argument("the camera transform has no usable view direction");
+  const bool usable = is_finite(position) && is_finite(right) && is_finite(up) && is_finite(forward) &&
+                      length_squared(right) > 0 && length_squared(up) > 0 && length_squared(forward) > 0 &&
+                      length_squared(cross(normalize(forward), normalize(up))) > 1e-10f;
+  if (!usable) throw std::invalid_argument("the camera transform has no usable view direction");
 
   PbrtCameraMapping out;
   out.camera.position = position;

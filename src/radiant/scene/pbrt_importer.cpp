@@ -1,6 +1,7 @@
 #include "radiant/scene/pbrt_importer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -19,8 +20,8 @@ namespace radiant {
 namespace {
 
 // Every triangle of the scene together, instances included: beyond this an import would
-// exhaust memory long before it rendered (a few GB of geometry).
-constexpr std::size_t kMaxTriangles = std::size_t(1) << 26;
+// need gigabytes (instancing makes that easy to ask for in a few lines).
+constexpr std::size_t kMaxTriangles = std::size_t(1) << 24;
 
 [[noreturn]] void fail(const PbrtPlace& place, const std::string& what) { throw SceneError(place.str(), "", what); }
 
@@ -427,6 +428,7 @@ void Importer::shape(const PbrtToken& d) {
   if (shape->quadric && gs_.ctm.swaps_handedness()) flip(m);
   degenerate_ += remove_degenerate_triangles(m);
   if (m.triangles.empty()) return;
+  if (!std::isfinite(m.area())) fail(d.place, "Shape: the shape is too large for single precision");
   if (m.normals.empty()) apply_crease_normals(m, 0);  // pbrt shades such meshes flat
   const int material = current_material();
   m.face_material.assign(m.triangle_count(), static_cast<std::uint32_t>(material));

@@ -38,7 +38,12 @@ Rgb emitted(const PbrtParams& params, const std::string& name, const std::string
     params.find("power");
     unsupported.add(context + " \"power\" (scale and spectrum used as given)");
   }
-  return c * scale;
+  const Rgb value = c * scale;
+  if (!value.is_finite()) {
+    const PbrtParam* at = s ? s : params.find(name);
+    throw SceneError(at ? at->place.str() : std::string("<pbrt>"), "", context + ": emission overflows the float range");
+  }
+  return value;
 }
 
 Vec3 point_param(const PbrtParams& params, const std::string& name, Vec3 fallback) {
@@ -47,6 +52,15 @@ Vec3 point_param(const PbrtParams& params, const std::string& name, Vec3 fallbac
   const auto v = params.vec3s(name);
   if (v.size() != 1) fail(*p, "expected one point");
   return v[0];
+}
+
+Vec3 position(const PbrtParams& params, const Transform& to_world, Vec3 from) {
+  const Vec3 p = to_world.point(from);
+  if (!is_finite(p)) {
+    const PbrtParam* at = params.find("from");
+    throw SceneError(at ? at->place.str() : std::string("<pbrt>"), "", "light position beyond the float range");
+  }
+  return p;
 }
 
 Vec3 direction(const PbrtParam* at, const Transform& to_world, Vec3 from, Vec3 to) {
@@ -66,7 +80,7 @@ std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& param
   std::optional<Light> light;
   if (type == "point") {
     const Rgb intensity = emitted(params, "I", context, unsupported);
-    light = PointLight{to_world.point(point_param(params, "from", {0, 0, 0})), intensity, std::nullopt, false};
+    light = PointLight{position(params, to_world, point_param(params, "from", {0, 0, 0})), intensity, std::nullopt, false};
   } else if (type == "spot") {
     const Rgb intensity = emitted(params, "I", context, unsupported);
     const Vec3 from = point_param(params, "from", {0, 0, 0}), to = point_param(params, "to", {0, 0, 1});
@@ -76,7 +90,7 @@ std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& param
     // pbrt-v4's falloff is a smoothstep in cos between cos(coneangle) and
     // cos(coneangle - conedelta): Radiant's spot light exactly.
     SpotLight s;
-    s.position = to_world.point(from);
+    s.position = position(params, to_world, from);
     s.direction = direction(params.find("to"), to_world, from, to);
     s.intensity = intensity;
     s.cos_outer = static_cast<float>(std::cos(cone * kPi / 180));

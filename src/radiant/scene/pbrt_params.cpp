@@ -1,6 +1,7 @@
 #include "radiant/scene/pbrt_params.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "radiant/scene/scene_error.h"
 
@@ -10,6 +11,13 @@ namespace {
 
 [[noreturn]] void fail(const PbrtParam& p, const std::string& what) {
   throw SceneError(p.place.str(), "", "parameter \"" + p.declaration() + "\": " + what);
+}
+
+// Round-trip precision; integral values print without a fraction.
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
 }
 
 bool is_one_of(const std::string& s, std::initializer_list<const char*> names) {
@@ -69,8 +77,7 @@ int PbrtParams::integer(const std::string& name, int fallback, int lo, int hi) c
   const double v = p->numbers[0];
   if (v != std::floor(v)) fail(*p, "expected an integer");
   if (v < lo || v > hi)
-    fail(*p, "value " + std::to_string(static_cast<long long>(v)) + " is outside [" + std::to_string(lo) + ", " +
-                 std::to_string(hi) + "]");
+    fail(*p, "value " + format_number(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return static_cast<int>(v);
 }
 

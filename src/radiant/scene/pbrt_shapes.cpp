@@ -113,6 +113,8 @@ TriangleMesh ply_mesh(const PbrtParams& params, const std::string& base_dir, con
   // pbrt shades a PLY without normals flat; crease angle 0 keeps only coplanar faces together.
   MeshFileOptions options;
   options.crease_angle_degrees = 0;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) fail(p, "no such file: " + path.string());
   LoadedMesh loaded;
   try {
     loaded = load_mesh_file(path.string(), options);

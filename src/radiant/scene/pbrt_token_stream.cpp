@@ -20,8 +20,9 @@ void PbrtTokenStream::include(const std::string& file, const std::string& base_d
   std::filesystem::path path(file);
   if (path.is_relative() && !base_dir.empty()) path = std::filesystem::path(base_dir) / path;
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw SceneError(from.str(), "", "cannot include " + path.string() + ": it is a folder");
+  // Only regular files: a folder cannot be read and a device (/dev/zero) would never end.
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw SceneError(from.str(), "", "cannot include " + path.string() + ": not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(from.str(), "", "cannot open included file " + path.string());
   std::ostringstream text;
