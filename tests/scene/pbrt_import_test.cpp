@@ -7,6 +7,7 @@
 #include <string>
 
 #include "radiant/scene/pbrt_importer.h"
+#include "radiant/scene/pbrt_loader.h"
 #include "radiant/scene/scene_error.h"
 #include "test_helpers.h"
 
@@ -262,6 +263,39 @@ TEST(PbrtImport, QuadricShapes) {
   for (const Vec3& p : s.meshes[1].positions) EXPECT_NEAR(p.z, 4, 1e-6f);
   EXPECT_NEAR(s.meshes[1].area(), kPi, 0.01f);
   EXPECT_GT(s.meshes[1].face_normal(0).z, 0);
+}
+
+TEST(PbrtImport, PlyMeshIsFoundBesideTheSceneAndFollowsItsNormals) {
+  // quad-down.ply winds counter-clockwise seen from above but its normals point down.
+  const Scene s = load_pbrt_file(std::string(RADIANT_TEST_DATA) + "/pbrt/ply-light.pbrt");
+  ASSERT_EQ(s.meshes.size(), 1u);
+  ASSERT_EQ(s.lights.size(), 1u);
+  const auto& a = std::get<AreaLight>(s.lights[0]);
+  EXPECT_NEAR(a.area, 1, 1e-6f);
+  expect_near(a.mean_normal, {0, -1, 0});
+  expect_near(a.centroid, {0.5f, 1.5f, 0.5f});
+  EXPECT_EQ(a.radiance, Rgb(4));
+}
+
+TEST(PbrtImport, MirroredQuadricsFlipTheirFront) {
+  // pbrt orients a quadric's normal in object space and negates it when the transform
+  // mirrors: a disk (facing +z) under Scale -1 1 1 emits towards -z.
+  const std::string disk = "AreaLightSource \"diffuse\" \"rgb L\" [1 1 1]\nShape \"disk\"\n";
+  expect_near(std::get<AreaLight>(import(kPlainCamera + disk).scene.lights[0]).mean_normal, {0, 0, 1});
+  expect_near(std::get<AreaLight>(import(kPlainCamera + "Scale -1 1 1\n" + disk).scene.lights[0]).mean_normal,
+              {0, 0, -1});
+  // A triangle mesh keeps its front through the same mirror.
+  const std::string tri = "AreaLightSource \"diffuse\"\nShape \"trianglemesh\" \"point3 P\" [0 0 0  1 0 0  0 1 0]\n";
+  expect_near(std::get<AreaLight>(import(kPlainCamera + "Scale -1 1 1\n" + tri).scene.lights[0]).mean_normal,
+              {0, 0, 1});
+}
+
+TEST(PbrtImport, ConstantInfiniteLightIsUniform) {
+  const auto s = import(kPlainCamera + "LightSource \"infinite\" \"rgb L\" [0.5 1 2] \"float scale\" 2\n").scene;
+  ASSERT_EQ(s.lights.size(), 1u);
+  const auto& env = std::get<EnvironmentLight>(s.lights[0]);
+  for (const Vec3 w : {Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(1, 0, 0), normalize(Vec3(-1, 2, -3))})
+    EXPECT_EQ(env.le(w), Rgb(1, 2, 4));
 }
 
 TEST(PbrtImport, IncludeIsRelativeToTheSceneFolder) {
