@@ -1,0 +1,185 @@
+// Mitsuba shape plugins -> world-space TriangleMeshes: obj and ply files, and the analytic
+// shapes tessellated (rectangle [-1,1]^2 at z = 0 facing +z, cube [-1,1]^3, sphere, disk,
+// open cylinder). A shape's nested or referenced area emitter makes it an area light.
+
+#include <filesystem>
+#include <iostream>
+
+#include "radiant/scene/mesh_file.h"
+#include "radiant/scene/mitsuba_context.h"
+#include "radiant/scene/mitsuba_transform.h"
+#include "radiant/scene/scene_error.h"
+#include "radiant/scene/shapes.h"
+
+namespace radiant {
+
+namespace {
+
+// Tessellation of the curved analytic shapes: fine enough that silhouettes look round at
+// film resolutions and areas are within 0.2% of the exact ones.
+constexpr int kSphereSegments = 96, kSphereRings = 48;
+constexpr int kDiskSegments = 96;
+
+TriangleMesh mesh_file(const MitsubaElement& shape, MitsubaContext& ctx) {
+  const std::string name = string_parameter(shape, "filename", "");
+  const MitsubaElement* file = find_parameter(shape, "filename");
+  if (!file) shape.fail("missing parameter \"filename\"");
+  MeshFileOptions options;
+  options.flat_normals = boolean_parameter(shape, "face_normals", false);
+  find_parameter(shape, "flip_tex_coords");  // Radiant does not texture, so uv orientation does not matter
+  const std::string path = ctx.resolve_path(name, *file);
+  try {
+    LoadedMesh loaded = load_mesh_file(path, options);
+    if (const std::string removed = removal_summary(loaded); !removed.empty())
+      std::clog << "radiant: warning: " << path << ": " << removed << "\n";
+    return std::move(loaded.mesh);
+  } catch (const SceneError& e) {
+    file->fail(e.what());
+  }
+}
+
+// Mitsuba's cylinder: open, radius r, from p0 to p1. Radiant's runs along y from -h/2 to h/2;
+// it is turned onto the axis by a frame whose y column is p1 - p0.
+TriangleMesh cylinder(const MitsubaElement& shape, Transform& local) {
+  const Vec3 p0 = vector_parameter(shape, "p0").value_or(Vec3{0, 0, 0});
+  const Vec3 p1 = vector_parameter(shape, "p1").value_or(Vec3{0, 0, 1});
+  const float radius = float_parameter(shape, "radius", 1);
+  if (!(radius > 0)) shape.fail("radius must be > 0");
+  const Vec3 axis = p1 - p0;
+  if (!(length_squared(axis) > 0)) shape.fail("p0 equals p1");
+  const Vec3 d = normalize(axis);
+  const Vec3 helper = std::abs(d.x) < 0.9f ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 u = normalize(cross(d, helper)), w = cross(u, d);  // (u, d, w) right-handed
+  const Vec3 center = 0.5f * (p0 + p1);
+  Mat4 m;
+  const Vec3 columns[4] = {u * radius, axis, w * radius, center};
+  for (int c = 0; c < 4; ++c) {
+    m.m[0][c] = columns[c].x;
+    m.m[1][c] = columns[c].y;
+    m.m[2][c] = columns[c].z;
+  }
+  Mat4 inverse;
+  if (!m.inverse(inverse)) shape.fail("the cylinder is degenerate");
+  local = Transform(m, inverse);
+  return make_cylinder({0, 0, 0}, 1, 1, kSphereSegments, false);
+}
+
+// The geometry in the shape's own space; `local` gets any placement the parameters imply
+// (before to_world). Unsupported shapes return an empty mesh.
+TriangleMesh geometry(const MitsubaElement& shape, MitsubaContext& ctx, Transform& local, bool& is_sphere) {
+  const std::string type = shape.type();
+  if (type == "obj" || type == "ply") return mesh_file(shape, ctx);
+  if (type == "rectangle") return make_quad({0, 0, 0}, {2, 2}, {0, 0, 1});
+  if (type == "cube") return make_box({-1, -1, -1}, {1, 1, 1});
+  if (type == "disk") return make_disk(1, 0, kDiskSegments);
+  if (type == "cylinder") return cylinder(shape, local);
+  if (type == "sphere") {
+    const Vec3 center = vector_parameter(shape, "center").value_or(Vec3{0, 0, 0});
+    const float radius = float_parameter(shape, "radius", 1);
+    if (!(radius > 0)) shape.fail("radius must be > 0");
+    is_sphere = true;
+    return make_uv_sphere(center, radius, kSphereSegments, kSphereRings);
+  }
+  ctx.warnings.note(plugin_name(shape) + " (skipped)");
+  for (const MitsubaElement& c : shape.children) c.used = true;
+  return {};
+}
+
+void flip(TriangleMesh& m) {
+  for (auto& t : m.triangles) std::swap(t[1], t[2]);
+  for (Vec3& n : m.normals) n = -1.0f * n;
+}
+
+// Positions by M, normals by its inverse transpose; a mirroring M would turn the winding, so
+// it is restored (the front stays the front).
+void bake(TriangleMesh& m, const Transform& to_world, const MitsubaElement& shape) {
+  for (Vec3& p : m.positions) {
+    p = to_world.point(p);
+    if (!is_finite(p)) shape.fail("the transform takes a vertex beyond the float range");
+  }
+  for (Vec3& n : m.normals) n = normalize(to_world.normal(n));
+  if (to_world.swaps_handedness())
+    for (auto& t : m.triangles) std::swap(t[1], t[2]);
+}
+
+// The exact sphere a tessellated sphere still is after its transform (all vertices at one
+// distance from the moved centre), so that its emitter can be sampled by the cone it subtends.
+std::optional<EmitterSphere> exact_sphere(const MitsubaElement& shape, const TriangleMesh& m, const Transform& to_world) {
+  if (m.positions.empty()) return std::nullopt;
+  const Vec3 center = to_world.point(vector_parameter(shape, "center").value_or(Vec3{0, 0, 0}));
+  const float radius = length(m.positions.front() - center);
+  for (const Vec3& p : m.positions)
+    if (std::abs(length(p - center) - radius) > 1e-4f * radius) return std::nullopt;
+  return EmitterSphere{center, radius};
+}
+
+// The shape's bsdf and emitter children (nested or by reference).
+struct Attachments {
+  const MitsubaElement* bsdf = nullptr;
+  const MitsubaElement* emitter = nullptr;
+};
+
+Attachments attachments(const MitsubaElement& shape, MitsubaContext& ctx) {
+  Attachments a;
+  for (const MitsubaElement& c : shape.children) {
+    if (c.tag != "bsdf" && c.tag != "emitter" && c.tag != "ref") continue;
+    const MitsubaElement& target = ctx.resolve(c);
+    const MitsubaElement*& slot = target.tag == "bsdf" ? a.bsdf : target.tag == "emitter" ? a.emitter : a.bsdf;
+    if (target.tag != "bsdf" && target.tag != "emitter") continue;  // left unused: noted
+    c.used = true;
+    if (slot) {
+      ctx.warnings.note(plugin_name(shape) + ": a second " + target.tag + " (the first is used)");
+      continue;
+    }
+    slot = &target;
+  }
+  return a;
+}
+
+void attach_emitter(const MitsubaElement& emitter, const MitsubaElement& shape, TriangleMesh& mesh,
+                    const std::optional<EmitterSphere>& sphere, MitsubaContext& ctx) {
+  emitter.used = true;
+  if (emitter.type() != "area") {
+    ctx.warnings.note("emitter '" + emitter.type() + "' inside a shape (ignored)");
+    for (const MitsubaElement& c : emitter.children) c.used = true;
+    return;
+  }
+  const Rgb radiance = color_parameter(emitter, "radiance", Rgb(1), ColorKind::kUnbounded, ctx.warnings);
+  note_unused(emitter, ctx.warnings);
+  if (radiance.is_black()) return;  // a black emitter would only cost light samples
+  AreaLight light;
+  light.mesh = static_cast<int>(ctx.scene.meshes.size());
+  light.radiance = radiance;
+  light.measure(mesh);
+  if (sphere) light.use_sphere_sampling(sphere->center, sphere->radius);
+  if (!(light.area > 0)) shape.fail("the emitting shape has no area");
+  mesh.area_light = static_cast<int>(ctx.scene.lights.size());
+  ctx.scene.lights.emplace_back(std::move(light));
+}
+
+}  // namespace
+
+void add_mitsuba_shape(const MitsubaElement& shape, MitsubaContext& ctx) {
+  shape.used = true;
+  Transform local;
+  bool is_sphere = false;
+  TriangleMesh mesh = geometry(shape, ctx, local, is_sphere);
+  if (mesh.triangles.empty()) return;
+  const Transform to_world = ctx.placement(shape) * local;
+  if (boolean_parameter(shape, "flip_normals", false)) flip(mesh);
+  bake(mesh, to_world, shape);
+  const std::string id = shape.attribute_or("id", "");
+  if (!id.empty()) mesh.name = id;
+  if (mesh.name.empty()) mesh.name = shape.type();
+
+  const Attachments a = attachments(shape, ctx);
+  assign_material(mesh, a.bsdf ? mitsuba_material(*a.bsdf, ctx) : mitsuba_default_material(ctx));
+  if (a.emitter) {
+    const auto sphere = is_sphere ? exact_sphere(shape, mesh, ctx.placement(shape)) : std::nullopt;
+    attach_emitter(*a.emitter, shape, mesh, sphere, ctx);
+  }
+  note_unused(shape, ctx.warnings);
+  ctx.scene.meshes.push_back(std::move(mesh));
+}
+
+}  // namespace radiant
