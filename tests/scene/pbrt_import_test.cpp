@@ -222,6 +222,14 @@ TEST(PbrtImport, PointSpotAndDistantLights) {
   EXPECT_EQ(d.irradiance, Rgb(3));
 }
 
+TEST(PbrtImport, BlackbodyLightsHaveLuminanceOneTimesScale) {
+  const auto s = import(kPlainCamera + "LightSource \"point\" \"blackbody I\" 3000 \"float scale\" 5\n").scene;
+  const auto& p = std::get<PointLight>(s.lights.at(0));
+  EXPECT_NEAR(p.intensity.luminance(), 5, 0.01f);
+  EXPECT_GT(p.intensity.r, p.intensity.b);  // 3000 K is warm
+  EXPECT_TRUE(import(kPlainCamera + "LightSource \"point\" \"blackbody I\" 3000\n").warnings.empty());
+}
+
 TEST(PbrtImport, AreaLightEmitsTowardsItsNormals) {
   // Wound counter-clockwise seen from above (+y), but its normals point down: pbrt emits
   // towards the normals, so the importer turns the winding round to make -y the front.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "radiant/scene/pbrt_blackbody.h"
 #include "radiant/scene/scene_error.h"
 
 namespace radiant {
@@ -16,7 +17,8 @@ namespace {
 // (the RGB times the colour space's illuminant, D65 for sRGB) and divides the light's scale by
 // that illuminant's luminance, so on an sRGB film the rendered RGB is the given RGB; Radiant
 // uses the RGB as is. The named illuminant "stdillum-D65" is white (1, 1, 1) for the same
-// reason; other spectra are counted and white stands in.
+// reason; a "blackbody" is its colour at luminance 1 (pbrt_blackbody.h); other spectra are
+// counted and white stands in.
 Rgb emitted(const PbrtParams& params, const std::string& name, const std::string& context,
             PbrtUnsupported& unsupported) {
   Rgb c(1);
@@ -26,6 +28,9 @@ Rgb emitted(const PbrtParams& params, const std::string& name, const std::string
       c = *params.rgb(name);
     } else if (p.type == "spectrum" && p.strings.size() == 1 && p.strings[0] == "stdillum-D65") {
       c = Rgb(1);
+    } else if (p.type == "blackbody") {
+      if (p.numbers.size() != 1 || !(p.numbers[0] > 0)) fail(p, "expected one temperature > 0 (kelvin)");
+      c = pbrt_blackbody_rgb(p.numbers[0]);
     } else {
       unsupported.add(context + " \"" + p.declaration() + "\" (white used)");
     }
