@@ -306,6 +306,20 @@ TEST(PbrtImport, ConstantInfiniteLightIsUniform) {
     EXPECT_EQ(env.le(w), Rgb(1, 2, 4));
 }
 
+TEST(PbrtImport, SphereEmittersAreSampledAsSpheres) {
+  const std::string light = "AreaLightSource \"diffuse\" \"rgb L\" [1 1 1]\n";
+  const auto s = import(kPlainCamera + "Translate 1 2 3\nScale 2 2 2\n" + light + "Shape \"sphere\" \"float radius\" 0.5\n").scene;
+  const auto& a = std::get<AreaLight>(s.lights.at(0));
+  ASSERT_TRUE(a.sphere.has_value());
+  expect_near(a.sphere->center, {1, 2, 3});
+  EXPECT_NEAR(a.sphere->radius, 1, 1e-5f);
+  // Stretched, it is no longer a sphere; turned inside out, the cone would see its back.
+  EXPECT_FALSE(std::get<AreaLight>(import(kPlainCamera + "Scale 1 2 1\n" + light + "Shape \"sphere\"\n")
+                                       .scene.lights.at(0)).sphere.has_value());
+  EXPECT_FALSE(std::get<AreaLight>(import(kPlainCamera + "ReverseOrientation\n" + light + "Shape \"sphere\"\n")
+                                       .scene.lights.at(0)).sphere.has_value());
+}
+
 TEST(PbrtImport, IncludeIsRelativeToTheSceneFolder) {
   test::TempDir dir;
   dir.write("geometry.pbrt", kUnitTriangle);

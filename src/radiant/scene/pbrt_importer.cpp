@@ -60,6 +60,19 @@ void orient_by_normals(TriangleMesh& m) {
   }
 }
 
+// The sphere a tessellated "sphere" shape still is in world space (every vertex at one
+// distance from the transformed centre, and facing out), so that an emitter can be sampled by
+// the cone it subtends; nullopt after a non-uniform scale or with inward normals.
+std::optional<EmitterSphere> exact_sphere(const TriangleMesh& m, Vec3 center) {
+  if (m.positions.empty() || m.normals.size() != m.positions.size()) return std::nullopt;
+  const float radius = length(m.positions.front() - center);
+  if (!(radius > 0)) return std::nullopt;
+  for (const Vec3& p : m.positions)
+    if (std::abs(length(p - center) - radius) > 1e-4f * radius) return std::nullopt;
+  if (dot(m.normals.front(), m.positions.front() - center) <= 0) return std::nullopt;
+  return EmitterSphere{center, radius};
+}
+
 bool normals_usable(const TriangleMesh& m) {
   for (const Vec3& n : m.normals)
     if (!is_finite(n) || !(length_squared(n) > 0)) return false;
@@ -107,7 +120,8 @@ class Importer {
   void shape(const PbrtToken& d);
   void object_instance(const PbrtToken& d);
   int current_material();
-  void add_mesh(TriangleMesh mesh, std::optional<PbrtEmission> emission, const PbrtPlace& place);
+  void add_mesh(TriangleMesh mesh, std::optional<PbrtEmission> emission, const PbrtPlace& place,
+                std::optional<EmitterSphere> sphere = std::nullopt);
   void finish(PbrtImport& out);
 
   PbrtTokenStream tokens_;
@@ -131,6 +145,7 @@ class Importer {
   int width_ = 1280, height_ = 720;
   int default_material_ = -1;
   std::vector<std::optional<PbrtEmission>> emission_;  // per scene mesh
+  std::vector<std::optional<EmitterSphere>> sphere_;   // per scene mesh: the exact sphere it tessellates
   std::size_t triangles_ = 0;
   std::size_t degenerate_ = 0;
 };
@@ -393,7 +408,8 @@ int Importer::current_material() {
   return default_material_;
 }
 
-void Importer::add_mesh(TriangleMesh mesh, std::optional<PbrtEmission> emission, const PbrtPlace& place) {
+void Importer::add_mesh(TriangleMesh mesh, std::optional<PbrtEmission> emission, const PbrtPlace& place,
+                        std::optional<EmitterSphere> sphere) {
   if (triangles_ + mesh.triangle_count() > kMaxTriangles)
     fail(place, "the scene has more than " + std::to_string(kMaxTriangles) + " triangles");
   triangles_ += mesh.triangle_count();
@@ -404,6 +420,7 @@ void Importer::add_mesh(TriangleMesh mesh, std::optional<PbrtEmission> emission,
   }
   scene_.meshes.push_back(std::move(mesh));
   emission_.push_back(emission);
+  sphere_.push_back(sphere);
 }
 
 void Importer::shape(const PbrtToken& d) {
@@ -433,7 +450,8 @@ void Importer::shape(const PbrtToken& d) {
   const int material = current_material();
   m.face_material.assign(m.triangle_count(), static_cast<std::uint32_t>(material));
   m.name = scene_.materials[std::size_t(material)].name;
-  add_mesh(std::move(m), gs_.emission, d.place);
+  const auto sphere = type == "sphere" ? exact_sphere(m, gs_.ctm.point({0, 0, 0})) : std::nullopt;
+  add_mesh(std::move(m), gs_.emission, d.place, sphere);
 }
 
 void Importer::object_instance(const PbrtToken& d) {
@@ -589,6 +607,8 @@ void Importer::finish(PbrtImport& out) {
     s.camera = cam.camera;
     if (cam.mirror) {
       for (TriangleMesh& m : s.meshes) bake(m, *cam.mirror);
+      for (auto& sphere : sphere_)
+        if (sphere) sphere->center = cam.mirror->point(sphere->center);
       for (Light& light : s.lights) {
         if (auto* p = std::get_if<PointLight>(&light)) p->position = cam.mirror->point(p->position);
         if (auto* sp = std::get_if<SpotLight>(&light)) {
@@ -610,6 +630,7 @@ void Importer::finish(PbrtImport& out) {
     light.radiance = emission_[i]->radiance;
     light.two_sided = emission_[i]->two_sided;
     light.measure(s.meshes[i]);
+    if (sphere_[i]) light.use_sphere_sampling(sphere_[i]->center, sphere_[i]->radius);
     s.meshes[i].area_light = static_cast<int>(s.lights.size());
     s.lights.emplace_back(std::move(light));
   }
