@@ -96,6 +96,8 @@ void apply_mitsuba_sensor(const MitsubaElement& sensor, MitsubaContext& ctx) {
     find_parameter(sensor, "aperture_radius");
     ctx.warnings.note("sensor 'thinlens': depth of field (a pinhole is used)");
   }
+  ctx.scene.settings.width = 768;  // Mitsuba's film size when the sensor names none
+  ctx.scene.settings.height = 576;
   if (const MitsubaElement* film = child_object(sensor, "film")) read_film(*film, ctx);
   if (const MitsubaElement* sampler = child_object(sensor, "sampler")) read_sampler(*sampler, ctx);
   const float aspect = float(ctx.scene.settings.width) / float(ctx.scene.settings.height);

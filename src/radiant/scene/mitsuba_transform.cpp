@@ -40,6 +40,7 @@ Mat4 rotate_step(const MitsubaElement& e) {
 
 Mat4 scale_step(const MitsubaElement& e) {
   const Vec3 s = xyz_attributes(e, 1);
+  if (s.x == 0 || s.y == 0 || s.z == 0) e.fail("a scale factor is zero");
   return Transform::scale(s).matrix();
 }
 
