@@ -370,6 +370,17 @@ TEST(PbrtImport, UnsupportedFeaturesAreListedWithCounts) {
   EXPECT_TRUE(r.scene.lights.empty());
 }
 
+TEST(PbrtImport, InterfaceShapesAreLeftOut) {
+  // pbrt's "interface" has no surface: its shapes are invisible there, so they are not drawn.
+  const auto r = import(kPlainCamera + "AttributeBegin\nMaterial \"interface\"\n" + kUnitTriangle + "AttributeEnd\n" +
+                        "MakeNamedMaterial \"air\" \"string type\" \"interface\"\nNamedMaterial \"air\"\n" +
+                        kUnitTriangle + "Material \"diffuse\"\n" + kUnitTriangle);
+  EXPECT_EQ(r.scene.meshes.size(), 1u);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("Shape with Material \"interface\" (left out: invisible in pbrt) x2"), std::string::npos)
+      << r.warnings[0];
+}
+
 TEST(PbrtImport, MalformedInputNamesFileLineAndColumn) {
   EXPECT_EQ(error_of("WorldBegin\nShape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0]\n  \"integer indices\" [0 1 5]"),
             "test.pbrt:3:3: parameter \"integer indices\": index 5 is out of range (3 vertices)");

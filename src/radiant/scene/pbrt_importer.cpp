@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <optional>
 #include <stdexcept>
 
@@ -144,6 +145,7 @@ class Importer {
   double fov_ = 90;
   int width_ = 1280, height_ = 720;
   int default_material_ = -1;
+  std::set<int> interface_materials_;  // pbrt's "interface": no surface at all
   std::vector<std::optional<PbrtEmission>> emission_;  // per scene mesh
   std::vector<std::optional<EmitterSphere>> sphere_;   // per scene mesh: the exact sphere it tessellates
   std::size_t triangles_ = 0;
@@ -429,6 +431,12 @@ void Importer::shape(const PbrtToken& d) {
   const PbrtParams params = read_params();
   auto shape = pbrt_shape(type, params, base_dir_, d.place, unsupported_);
   if (!shape) return;
+  if (interface_materials_.count(gs_.material)) {
+    // pbrt's "interface" material marks a boundary between media and has no surface: pbrt
+    // renders such shapes invisible, so they are left out rather than drawn grey.
+    unsupported_.add("Shape with Material \"interface\" (left out: invisible in pbrt)");
+    return;
+  }
   TriangleMesh& m = shape->mesh;
   const bool has_normals = !m.normals.empty();
   // ReverseOrientation turns the surface's front (pbrt flips its normals too).
@@ -520,6 +528,7 @@ void Importer::directive(const PbrtToken& d) {
     const std::string type = read_string(d);
     const PbrtParams params = read_params();
     gs_.material = static_cast<int>(scene_.materials.size());
+    if (type == "interface") interface_materials_.insert(gs_.material);
     scene_.materials.push_back(pbrt_material("Material " + std::to_string(scene_.materials.size()) + " (" + type + ")",
                                              type, params, unsupported_));
   } else if (n == "MakeNamedMaterial") {
@@ -530,6 +539,7 @@ void Importer::directive(const PbrtToken& d) {
     const std::string type = params.string("type", "");
     if (named_materials_.count(name)) fail(d.place, "MakeNamedMaterial: \"" + name + "\" is already defined");
     named_materials_[name] = static_cast<int>(scene_.materials.size());
+    if (type == "interface") interface_materials_.insert(named_materials_[name]);
     scene_.materials.push_back(pbrt_material(name, type, params, unsupported_));
   } else if (n == "NamedMaterial") {
     require_world(d, true);

@@ -161,6 +161,9 @@ Material pbrt_material(const std::string& name, const std::string& type, const P
   } else if (type == "dielectric") {
     m.bsdf = Dielectric{ior(params, type, unsupported)};
     if (alpha(params, type, unsupported) > 0) unsupported.add("Material \"dielectric\" roughness (rendered smooth)");
+  } else if (type == "interface") {
+    // Shapes wearing it are left out by the importer; the material itself is never drawn.
+    for (const PbrtParam* p : params.unused()) p->used = true;
   } else {
     unsupported.add("Material \"" + type + "\" (grey diffuse used)");
     for (const PbrtParam* p : params.unused()) p->used = true;  // the type itself is what is missing
