@@ -353,7 +353,7 @@ TEST(PbrtImport, DegenerateTrianglesAreDropped) {
 TEST(PbrtImport, UnsupportedFeaturesAreListedWithCounts) {
   const auto r = import("Scale -1 1 1\nCamera \"perspective\" \"float lensradius\" 0.1\nWorldBegin\n"
                         "Texture \"checks\" \"spectrum\" \"checkerboard\"\n"
-                        "Material \"mix\" \"string materials\" [\"a\" \"b\"]\n"
+                        "Material \"hair\"\n"
                         "Material \"diffuse\" \"texture reflectance\" \"checks\" \"float sigma\" 3\n"
                         "Shape \"curve\" \"point3 P\" [0 0 0 1 1 1 2 2 2 3 3 3]\n"
                         "Shape \"curve\" \"point3 P\" [0 0 0 1 1 1 2 2 2 3 3 3]\n"
@@ -361,13 +361,31 @@ TEST(PbrtImport, UnsupportedFeaturesAreListedWithCounts) {
   ASSERT_FALSE(r.warnings.empty());
   const std::string& w = r.warnings[0];
   for (const char* expected :
-       {"Camera \"lensradius\"", "Texture \"checkerboard\" x1", "Material \"mix\" (grey diffuse used) x1",
+       {"Camera \"lensradius\"", "Texture \"checkerboard\" x1", "Material \"hair\" (grey diffuse used) x1",
         "Material \"diffuse\" texture-valued \"reflectance\" x1", "Material \"diffuse\" parameter \"float sigma\" x1",
         "Shape \"curve\" x2", "LightSource \"goniometric\" x1"})
     EXPECT_NE(w.find(expected), std::string::npos) << expected << " missing from: " << w;
-  // The rest of the scene still loads: a grey diffuse for the mix, the triangle.
+  // The rest of the scene still loads: a grey diffuse for the hair, the triangle.
   EXPECT_EQ(r.scene.meshes.size(), 1u);
   EXPECT_TRUE(r.scene.lights.empty());
+}
+
+TEST(PbrtImport, MixUsesTheMoreLikelyMaterial) {
+  const std::string defs = "MakeNamedMaterial \"a\" \"string type\" \"diffuse\" \"rgb reflectance\" [0.1 0.1 0.1]\n"
+                           "MakeNamedMaterial \"b\" \"string type\" \"diffuse\" \"rgb reflectance\" [0.9 0.9 0.9]\n";
+  auto albedo_with = [&](const std::string& mix) {
+    const auto r = import(kPlainCamera + defs + mix + kUnitTriangle);
+    EXPECT_NE(r.warnings.at(0).find("Material \"mix\" (the more likely of its two materials used) x1"), std::string::npos);
+    return std::get<Lambert>(r.scene.materials.at(r.scene.meshes.at(0).face_material[0]).bsdf).reflectance.r;
+  };
+  // "amount" is the chance of the second material.
+  EXPECT_FLOAT_EQ(albedo_with("Material \"mix\" \"string materials\" [\"a\" \"b\"] \"float amount\" 0.8\n"), 0.9f);
+  EXPECT_FLOAT_EQ(albedo_with("Material \"mix\" \"string materials\" [\"a\" \"b\"] \"float amount\" 0.2\n"), 0.1f);
+  EXPECT_FLOAT_EQ(albedo_with("MakeNamedMaterial \"m\" \"string type\" \"mix\" \"string materials\" [\"b\" \"a\"]\n"
+                              "NamedMaterial \"m\"\n"),
+                  0.9f);
+  EXPECT_EQ(error_of("WorldBegin\nMaterial \"mix\" \"string materials\" [\"x\" \"y\"]"),
+            "test.pbrt:2:16: Material \"mix\": no material named \"x\"");
 }
 
 TEST(PbrtImport, InterfaceShapesAreLeftOut) {

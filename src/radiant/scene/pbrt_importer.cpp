@@ -121,6 +121,7 @@ class Importer {
   void shape(const PbrtToken& d);
   void object_instance(const PbrtToken& d);
   int current_material();
+  int make_material(const std::string& name, const std::string& type, const PbrtParams& params, const PbrtPlace& at);
   void add_mesh(TriangleMesh mesh, std::optional<PbrtEmission> emission, const PbrtPlace& place,
                 std::optional<EmitterSphere> sphere = std::nullopt);
   void finish(PbrtImport& out);
@@ -410,6 +411,30 @@ int Importer::current_material() {
   return default_material_;
 }
 
+int Importer::make_material(const std::string& name, const std::string& type, const PbrtParams& params,
+                            const PbrtPlace& at) {
+  if (type == "mix") {
+    // pbrt picks materials[1] with probability "amount" (0.5), per shading point; the more
+    // likely of the two stands in for the blend.
+    const PbrtParam* list = params.find("materials");
+    if (!list || list->strings.size() != 2) fail(at, "Material \"mix\" needs \"string materials\" with two names");
+    const PbrtParam* amount_param = params.find("amount");
+    const bool textured = amount_param && amount_param->type == "texture";
+    if (textured) unsupported_.add("Material \"mix\" texture-valued \"amount\" (0.5 used)");
+    const double amount = textured ? 0.5 : params.number("amount", 0.5);
+    const std::string& pick = list->strings[amount > 0.5 ? 1 : 0];
+    const auto it = named_materials_.find(pick);
+    if (it == named_materials_.end()) fail(list->place, "Material \"mix\": no material named \"" + pick + "\"");
+    unsupported_.add("Material \"mix\" (the more likely of its two materials used)");
+    unsupported_.add_unused("Material \"mix\"", params);
+    return it->second;
+  }
+  const int index = static_cast<int>(scene_.materials.size());
+  if (type == "interface") interface_materials_.insert(index);
+  scene_.materials.push_back(pbrt_material(name, type, params, unsupported_));
+  return index;
+}
+
 void Importer::add_mesh(TriangleMesh mesh, std::optional<PbrtEmission> emission, const PbrtPlace& place,
                         std::optional<EmitterSphere> sphere) {
   if (triangles_ + mesh.triangle_count() > kMaxTriangles)
@@ -527,10 +552,8 @@ void Importer::directive(const PbrtToken& d) {
     require_world(d, true);
     const std::string type = read_string(d);
     const PbrtParams params = read_params();
-    gs_.material = static_cast<int>(scene_.materials.size());
-    if (type == "interface") interface_materials_.insert(gs_.material);
-    scene_.materials.push_back(pbrt_material("Material " + std::to_string(scene_.materials.size()) + " (" + type + ")",
-                                             type, params, unsupported_));
+    gs_.material = make_material("Material " + std::to_string(scene_.materials.size()) + " (" + type + ")", type,
+                                 params, d.place);
   } else if (n == "MakeNamedMaterial") {
     require_world(d, true);
     const std::string name = read_string(d);
@@ -538,9 +561,7 @@ void Importer::directive(const PbrtToken& d) {
     if (!params.has("type")) fail(d.place, "MakeNamedMaterial \"" + name + "\": no \"string type\"");
     const std::string type = params.string("type", "");
     if (named_materials_.count(name)) fail(d.place, "MakeNamedMaterial: \"" + name + "\" is already defined");
-    named_materials_[name] = static_cast<int>(scene_.materials.size());
-    if (type == "interface") interface_materials_.insert(named_materials_[name]);
-    scene_.materials.push_back(pbrt_material(name, type, params, unsupported_));
+    named_materials_[name] = make_material(name, type, params, d.place);
   } else if (n == "NamedMaterial") {
     require_world(d, true);
     const std::string name = read_string(d);
