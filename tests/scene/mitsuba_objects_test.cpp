@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "radiant/material/conductor_ior.h"
@@ -72,6 +73,35 @@ TEST(MitsubaObjects, FlipNormalsTurnsTheFront) {
   const Scene s = load(R"(<shape type="rectangle"><boolean name="flip_normals" value="true"/></shape>)");
   test::expect_near(normalize(s.meshes[0].face_normal(0)), {0, 0, -1});
   test::expect_near(s.meshes[0].normals[0], {0, 0, -1});
+}
+
+TEST(MitsubaObjects, MeshFilesResolveAgainstTheSceneThenTheIncludingFile) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir.path() + "/meshes");
+  std::filesystem::create_directories(dir.path() + "/parts");
+  // A unit square in z = 0 facing +z, and a PLY triangle of area 2 facing +y (1/2 |e1 x e2|).
+  dir.write("meshes/square.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  dir.write("parts/tri.ply",
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+            "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n0 0 2\n2 0 0\n3 0 1 2\n");
+  dir.write("parts/shapes.xml", R"(<scene version="3.0.0">
+      <shape type="obj"><string name="filename" value="meshes/square.obj"/><boolean name="flip_normals" value="true"/>
+        <boolean name="face_normals" value="true"/></shape>
+      <shape type="ply" id="triangle"><string name="filename" value="tri.ply"/></shape>
+    </scene>)");
+  const std::string scene = dir.write("scene.xml", R"(<scene version="3.0.0"><include filename="parts/shapes.xml"/></scene>)");
+  const Scene s = load_mitsuba_file(scene);
+  ASSERT_EQ(s.meshes.size(), 2u);
+  EXPECT_NEAR(total_area(s.meshes[0]), 1, 1e-6);
+  for (std::size_t f = 0; f < s.meshes[0].triangle_count(); ++f)
+    test::expect_near(normalize(s.meshes[0].face_normal(f)), {0, 0, -1});  // flipped
+  for (const Vec3& n : s.meshes[0].normals) test::expect_near(n, {0, 0, -1});
+  EXPECT_EQ(s.meshes[1].name, "triangle");
+  EXPECT_NEAR(total_area(s.meshes[1]), 2, 1e-6);
+  test::expect_near(normalize(s.meshes[1].face_normal(0)), {0, 1, 0});
+  // Devices are refused rather than read forever.
+  EXPECT_THROW(load(R"(<shape type="obj"><string name="filename" value="/dev/zero"/></shape>)"), SceneError);
+  EXPECT_THROW(load(R"(<include filename="/dev/zero"/>)"), SceneError);
 }
 
 TEST(MitsubaObjects, BsdfsMapToRadiantModels) {

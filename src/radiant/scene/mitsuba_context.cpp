@@ -20,15 +20,19 @@ Transform MitsubaContext::placement(const MitsubaElement& object) const {
 }
 
 std::string MitsubaContext::resolve_path(const std::string& name, const MitsubaElement& where) const {
-  const std::filesystem::path p(name);
-  if (p.is_absolute()) return name;
+  namespace fs = std::filesystem;
+  const fs::path p(name);
   std::error_code ec;
-  const std::filesystem::path from_scene = base_dir.empty() ? p : std::filesystem::path(base_dir) / p;
-  if (std::filesystem::exists(from_scene, ec)) return from_scene.string();
-  const std::filesystem::path here = std::filesystem::path(where.file).parent_path();
-  const std::filesystem::path from_file = here.empty() ? p : here / p;
-  if (std::filesystem::exists(from_file, ec)) return from_file.string();
-  return from_scene.string();  // missing: the message names the path beside the scene
+  fs::path found = p;
+  if (!p.is_absolute()) {
+    const fs::path from_scene = base_dir.empty() ? p : fs::path(base_dir) / p;
+    const fs::path here = fs::path(where.file).parent_path();
+    const fs::path from_file = here.empty() ? p : here / p;
+    found = !fs::exists(from_scene, ec) && fs::exists(from_file, ec) ? from_file : from_scene;
+  }
+  if (!fs::exists(found, ec)) where.fail(found.string() + ": file not found");
+  if (!fs::is_regular_file(found, ec)) where.fail(found.string() + " is not a regular file");
+  return found.string();
 }
 
 }  // namespace radiant

@@ -34,6 +34,7 @@ struct MitsubaContext {
   Transform placement(const MitsubaElement& object) const;
   // A file name found relative to the scene's folder or else to the folder of the XML file
   // the element came from (Mitsuba searches both).
+  // Fails naming the element unless the result is a regular file (a device could hang a reader).
   std::string resolve_path(const std::string& name, const MitsubaElement& where) const;
 };
 

@@ -62,6 +62,8 @@ std::string mitsuba_text_position(const std::string& file, const std::string& te
 
 namespace {
 
+constexpr std::uintmax_t kMaxIncludedFileBytes = 64u << 20;
+
 // One XML file being converted: its name for messages, its text for line numbers, its folder
 // for the files it includes.
 struct Source {
@@ -211,8 +213,12 @@ class DocumentReader {
     std::error_code ec;
     const std::string key = canonical_key(path);
     if (std::find(stack_.begin(), stack_.end(), key) != stack_.end()) e.fail("include cycle: " + path.string() + " includes itself");
+    // Only regular files: a device such as /dev/zero would never end.
+    if (!std::filesystem::is_regular_file(path, ec)) e.fail("cannot open included file " + path.string());
+    if (std::filesystem::file_size(path, ec) > kMaxIncludedFileBytes)
+      e.fail("included file " + path.string() + " is larger than 64 MiB");
     std::ifstream in(path, std::ios::binary);
-    if (!in || std::filesystem::is_directory(path, ec)) e.fail("cannot open included file " + path.string());
+    if (!in) e.fail("cannot open included file " + path.string());
     std::ostringstream text;
     text << in.rdbuf();
     if (in.bad()) e.fail("cannot read included file " + path.string());
