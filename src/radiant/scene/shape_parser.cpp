@@ -1,5 +1,5 @@
 // The geometry of an object: "shape" is mesh | triangles | quad | box | sphere | cylinder |
-// cone | disk | torus | bezier.
+// cone | disk | torus | bezier | polygons, optionally made a subdivision surface ("subdivide").
 
 #include <filesystem>
 #include <iostream>
@@ -10,6 +10,7 @@
 #include "radiant/scene/scene_error.h"
 #include "radiant/scene/scene_parsers.h"
 #include "radiant/scene/shapes.h"
+#include "radiant/scene/subdivision_parser.h"
 
 namespace radiant {
 
@@ -17,7 +18,7 @@ namespace {
 
 // Keys every object may have, whatever its shape.
 const std::vector<std::string_view> kObjectKeys = {"shape", "name", "material", "transform",
-                                                   "emission", "two_sided_emission"};
+                                                   "emission", "two_sided_emission", "subdivide"};
 
 void allow_object_keys(const JsonNode& object, std::initializer_list<std::string_view> shape_keys) {
   std::vector<std::string_view> keys = kObjectKeys;
@@ -199,11 +200,10 @@ TriangleMesh parse_bezier(const JsonNode& object, const std::string& base_dir) {
   }
 }
 
-}  // namespace
-
-TriangleMesh parse_shape(const JsonNode& object, const std::string& base_dir) {
-  switch (object.at("shape").choice(
-      {"mesh", "triangles", "quad", "box", "sphere", "cylinder", "cone", "disk", "torus", "bezier"})) {
+// The shape as drawn without "subdivide".
+TriangleMesh parse_tessellated_shape(const JsonNode& object, const std::string& base_dir) {
+  switch (object.at("shape").choice({"mesh", "triangles", "quad", "box", "sphere", "cylinder", "cone",
+                                     "disk", "torus", "bezier", "polygons"})) {
     case 0: return parse_mesh_file(object, base_dir);
     case 1: return parse_triangles(object);
     case 2: return parse_quad(object);
@@ -213,8 +213,19 @@ TriangleMesh parse_shape(const JsonNode& object, const std::string& base_dir) {
     case 6: return parse_cylinder(object, true);
     case 7: return parse_disk(object);
     case 8: return parse_torus(object);
-    default: return parse_bezier(object, base_dir);
+    case 9: return parse_bezier(object, base_dir);
+    default:
+      allow_object_keys(object, {"positions", "faces", "crease_angle"});
+      return parse_polygons(object);
   }
+}
+
+}  // namespace
+
+TriangleMesh parse_shape(const JsonNode& object, const std::string& base_dir) {
+  TriangleMesh mesh = parse_tessellated_shape(object, base_dir);
+  const auto subdivide = object.find("subdivide");
+  return subdivide ? parse_subdivision_surface(object, *subdivide, mesh) : mesh;
 }
 
 }  // namespace radiant

@@ -1,0 +1,88 @@
+#include "radiant/scene/polygon_mesh.h"
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+
+namespace radiant {
+
+bool PolygonMesh::all_triangles() const {
+  return std::all_of(face_sizes.begin(), face_sizes.end(), [](std::uint32_t n) { return n == 3; });
+}
+
+bool PolygonMesh::all_quads() const {
+  return std::all_of(face_sizes.begin(), face_sizes.end(), [](std::uint32_t n) { return n == 4; });
+}
+
+PolygonMesh make_polygon_box(Vec3 lo, Vec3 hi) {
+  PolygonMesh m;
+  m.name = "box";
+  // Vertex i has the x of hi when bit 0 is set, y with bit 1, z with bit 2.
+  for (std::uint32_t i = 0; i < 8; ++i)
+    m.positions.push_back({(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z});
+  // Counter-clockwise seen from outside: +x, -x, +y, -y, +z, -z.
+  m.indices = {1, 3, 7, 5,  0, 4, 6, 2,  2, 6, 7, 3,  0, 1, 5, 4,  4, 5, 7, 6,  0, 2, 3, 1};
+  m.face_sizes.assign(6, 4);
+  return m;
+}
+
+PolygonMesh polygons_from_triangles(const TriangleMesh& mesh) {
+  PolygonMesh out;
+  out.name = mesh.name;
+  std::map<std::tuple<float, float, float>, std::uint32_t> index_of;
+  std::vector<std::uint32_t> merged(mesh.positions.size());
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    const Vec3 p = mesh.positions[v];
+    const auto [it, inserted] = index_of.try_emplace({p.x, p.y, p.z}, static_cast<std::uint32_t>(out.positions.size()));
+    if (inserted) out.positions.push_back(p);
+    merged[v] = it->second;
+  }
+  for (const auto& t : mesh.triangles) {
+    const std::uint32_t a = merged[t[0]], b = merged[t[1]], c = merged[t[2]];
+    // Merging can collapse a sliver (a pole's fan, a cone's apex) to an edge: drop it.
+    if (a == b || b == c || a == c) continue;
+    out.indices.insert(out.indices.end(), {a, b, c});
+    out.face_sizes.push_back(3);
+  }
+  return out;
+}
+
+TriangleMesh triangulate(const PolygonMesh& mesh) {
+  TriangleMesh out;
+  out.name = mesh.name;
+  out.positions = mesh.positions;
+  std::size_t first = 0;
+  for (const std::uint32_t n : mesh.face_sizes) {
+    for (std::uint32_t k = 1; k + 1 < n; ++k)
+      out.triangles.push_back({mesh.indices[first], mesh.indices[first + k], mesh.indices[first + k + 1]});
+    first += n;
+  }
+  return out;
+}
+
+void check_polygon_mesh(const PolygonMesh& mesh) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (mesh.face_sizes.empty()) fail("the mesh has no faces");
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+    if (!is_finite(mesh.positions[v])) fail("vertex " + std::to_string(v) + " is not finite");
+  std::size_t first = 0;
+  for (std::size_t f = 0; f < mesh.face_sizes.size(); ++f) {
+    const std::uint32_t n = mesh.face_sizes[f];
+    const std::string face = "face " + std::to_string(f);
+    if (n < 3) fail(face + " has " + std::to_string(n) + " corners (at least 3 needed)");
+    if (first + n > mesh.indices.size()) fail(face + " runs past the end of the index list");
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const std::uint32_t v = mesh.indices[first + k];
+      if (v >= mesh.positions.size())
+        fail(face + ": vertex index " + std::to_string(v) + " is out of range (" +
+             std::to_string(mesh.positions.size()) + " vertices)");
+      for (std::uint32_t j = 0; j < k; ++j)
+        if (mesh.indices[first + j] == v) fail(face + " repeats vertex " + std::to_string(v));
+    }
+    first += n;
+  }
+  if (first != mesh.indices.size()) fail("the index list is longer than the faces need");
+}
+
+}  // namespace radiant
