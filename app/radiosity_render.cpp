@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "radiant/radiosity/adaptive.h"
 #include "radiant/radiosity/display.h"
 #include "radiant/radiosity/elements.h"
 #include "radiant/radiosity/solution_file.h"
@@ -34,6 +35,14 @@ void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
       ->check(CLI::Range(0, 1024))->capture_default_str()->group(group);
   r->add_option("--gather-rays", a.gather_rays, "Final-gather rays per camera sample (display gather; --spp sets the samples)")
       ->check(CLI::Range(1, 65536))->capture_default_str()->group(group);
+  r->add_option("--refine", a.refine_passes,
+                "Adaptive subdivision: solve, split elements where the radiosity jumps, solve again, N times")
+      ->check(CLI::Range(0, 16))->capture_default_str()->group(group);
+  r->add_option("--refine-threshold", a.refine_threshold,
+                "Split across an edge whose luminance jump exceeds this fraction of the mean reflected luminance")
+      ->check(CLI::Range(1e-6, 1e6))->capture_default_str()->group(group);
+  r->add_option("--refine-levels", a.refine_levels, "Most splits of a patch (each halves the element's edges)")
+      ->check(CLI::Range(1, 12))->capture_default_str()->group(group);
   r->add_option("--save-solution", a.save_solution, "Save the solution to FILE, to show other views without solving")
       ->group(group);
   r->add_option("--load-solution", a.load_solution, "Show the solution saved in FILE (same scene and meshing) instead of solving")
@@ -43,7 +52,7 @@ void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
 Film render_radiosity(const Scene& scene, const RadiosityArgs& args, const RadiosityRun& run, std::string& what) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  const radiosity::Elements elements =
+  radiosity::Elements elements =
       radiosity::make_elements(scene, {.element_size = args.element_size, .max_elements = args.max_elements});
   for (const auto& m : elements.non_diffuse_materials)
     std::cerr << "radiant: warning: radiosity treats material '" << m
@@ -69,7 +78,10 @@ Film render_radiosity(const Scene& scene, const RadiosityArgs& args, const Radio
     solution = radiosity::load_solution(args.load_solution, elements);
   } else {
     install_interrupt_handlers();
-    solution = radiosity::solve(elements, options);
+    solution = radiosity::solve_adaptive(
+        elements, options,
+        {.passes = args.refine_passes, .threshold = args.refine_threshold, .max_level = args.refine_levels,
+         .max_elements = args.max_elements});
     clear_interrupt();
   }
   if (!args.save_solution.empty()) radiosity::save_solution(args.save_solution, elements, solution);
@@ -92,9 +104,9 @@ Film render_radiosity(const Scene& scene, const RadiosityArgs& args, const Radio
 
   char buf[320];
   std::snprintf(buf, sizeof buf,
-                "radiosity (%s form factors, %s, %zu elements of size %.3g, %zu %s, unshot %.2g%s; solve %.2f s) "
+                "radiosity (%s form factors, %s, %zu patches of size %.3g, %zu elements, %zu %s, unshot %.2g%s; solve %.2f s) "
                 "shown %s%s in %.2f s",
-                args.form_factors.c_str(), args.solver.c_str(), elements.size(), double(elements.element_size),
+                args.form_factors.c_str(), args.solver.c_str(), elements.patches.size(), double(elements.element_size), elements.size(),
                 solution.steps, options.solver == radiosity::SolverKind::kProgressive ? "shots" : "sweeps",
                 solution.unshot_fraction, solution.interrupted ? ", interrupted" : "",
                 std::chrono::duration<double>(t1 - t0).count(), args.display.c_str(),

@@ -22,6 +22,9 @@ struct RadiosityArgs {
   int hemicube_resolution = 128;
   int visibility_rays = 8;
   int gather_rays = 16;
+  int refine_passes = 0;          // adaptive subdivision passes
+  double refine_threshold = 0.1;  // relative jump across an edge that splits
+  int refine_levels = 4;          // splits below a patch
   std::string save_solution;  // write the solution here after solving
   std::string load_solution;  // use this solution instead of solving
 };

@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "radiant/radiosity/adaptive.h"
 #include "radiant/radiosity/display.h"
 #include "radiant/scene/builtin_scenes.h"
 #include "radiant/scene/camera_rays.h"
@@ -52,14 +53,22 @@ TEST(Agreement, GatheredRadiosityMatchesThePathTracerPerSurface) {
   trace::TraceOptions t;
   t.width = t.height = kSize;
   t.spp = 1024;
+  // The gather display averages over each pixel's square; the tent filter would reach into the
+  // neighbours, and next to the light (radiance 100 times the ceiling's) that alone made the
+  // ceiling look 7% darker in the gather image than in the path tracer's.
+  t.filter = trace::FilterKind::kBox;
   t.progress = false;
   const Film path = trace::render(scene, t);
 
-  const Elements el = make_elements(scene, {.element_size = std::getenv("RADIANT_AGREEMENT_SIZE") ? std::strtof(std::getenv("RADIANT_AGREEMENT_SIZE"), nullptr) : 100.0f});
+  Elements el = make_elements(scene, {.element_size = std::getenv("RADIANT_AGREEMENT_SIZE") ? std::strtof(std::getenv("RADIANT_AGREEMENT_SIZE"), nullptr) : 100.0f});
   SolveOptions so;
   so.hemicube_resolution = 64;
   so.convergence = 1e-3;
-  const Solution solution = solve(el, so);
+  // Two passes of adaptive subdivision: without them the floor elements that straddle the
+  // blocks' footprints (dark centroid underneath, visible part lit) darken what the blocks'
+  // faces gather, and the tall block comes out 5% dark (docs/radiosity.md).
+  const Solution solution = solve_adaptive(el, so, {.passes = 2, .threshold = 0.4});
+  std::printf("%zu patches, %zu elements\n", el.patches.size(), el.size());
   DisplayOptions d;
   d.width = d.height = kSize;
   d.spp = 64;
@@ -74,12 +83,7 @@ TEST(Agreement, GatheredRadiosityMatchesThePathTracerPerSurface) {
     std::printf("%-12s %4d px  path %.4f %.4f %.4f  radiosity %.4f %.4f %.4f  ratio %.4f\n",
                 scene.meshes[mesh].name.c_str(), v.second, pa.r, pa.g, pa.b, pb.r, pb.g, pb.b,
                 pb.luminance() / pa.luminance());
-    // Known and not yet explained: the ceiling (lit only indirectly) comes out 7% darker than
-    // the path tracer's at element size 100 and still 6% at 40, the tall block's faces 5% and
-    // 2%; the walls, floor and short block agree within 1.2%. See docs/radiosity.md.
-    const std::string& name = scene.meshes[mesh].name;
-    const double tol = name == "ceiling" ? 0.09 : name == "tall block" ? 0.06 : 0.02;
-    EXPECT_NEAR(pb.luminance() / pa.luminance(), 1, tol) << name;
+    EXPECT_NEAR(pb.luminance() / pa.luminance(), 1, 0.02) << scene.meshes[mesh].name;
     ++compared;
   }
   EXPECT_GE(compared, 6);

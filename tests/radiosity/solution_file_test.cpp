@@ -19,7 +19,7 @@ std::string temp_path(const char* name) {
 }  // namespace
 
 TEST(SolutionFile, ALoadedSolutionIsTheSavedOne) {
-  const Elements el = make_elements(test::closed_cube(1, Rgb(0.5f)), {.element_size = 0.5f});
+  Elements el = make_elements(test::closed_cube(1, Rgb(0.5f)), {.element_size = 0.5f});
   Solution s;
   for (std::size_t i = 0; i < el.size(); ++i) {
     s.radiosity.push_back(Rgb(float(i), 0.5f, 2.0f));
@@ -36,8 +36,8 @@ TEST(SolutionFile, ALoadedSolutionIsTheSavedOne) {
 }
 
 TEST(SolutionFile, ASolutionForOtherElementsOrATruncatedFileIsRefused) {
-  const Elements coarse = make_elements(test::closed_cube(1, Rgb(0.5f)), {.element_size = 0.5f});
-  const Elements fine = make_elements(test::closed_cube(1, Rgb(0.5f)), {.element_size = 0.25f});
+  Elements coarse = make_elements(test::closed_cube(1, Rgb(0.5f)), {.element_size = 0.5f});
+  Elements fine = make_elements(test::closed_cube(1, Rgb(0.5f)), {.element_size = 0.25f});
   ASSERT_NE(coarse.size(), fine.size());
   Solution s;
   s.radiosity.assign(coarse.size(), Rgb(1));

@@ -118,7 +118,70 @@ float Elements::total_area() const {
   return float(a);
 }
 
+Patch element_patch(const Elements& elements, std::uint32_t id) {
+  const Element& e = elements.elements[id];
+  const TriangleMesh& m = elements.scene.meshes[e.mesh];
+  Patch p;
+  p.mesh = e.mesh;
+  p.first = id;
+  p.count = 1;
+  p.corners = {m.vertex(e.face, 0), m.vertex(e.face, 1), m.vertex(e.face, 2)};
+  p.centroid = e.centroid;
+  p.normal = e.normal;
+  p.area = e.area;
+  return p;
+}
+
 Rgb diffuse_reflectance(const Material& material) { return albedo(material.bsdf, {0, 0, 1}); }
+
+namespace {
+
+Rgb exitance_of(const Scene& scene, const TriangleMesh& mesh) {
+  if (mesh.area_light < 0) return Rgb(0);
+  const auto* area = std::get_if<AreaLight>(&scene.lights[mesh.area_light]);
+  return area ? area->radiance * kPi : Rgb(0);
+}
+
+// Centroid, unit normal (from the winding) and area of a triangle.
+void triangle_geometry(Vec3 p0, Vec3 p1, Vec3 p2, Vec3& centroid, Vec3& normal, float& area) {
+  centroid = (p0 + p1 + p2) / 3;
+  const Vec3 n = cross(p1 - p0, p2 - p0);
+  const float len = length(n);
+  area = 0.5f * len;
+  normal = len > 0 ? n / len : Vec3(0, 0, 1);
+}
+
+// Rebuilds the derived meshes and the element list from the adaptive meshes (materials and
+// lights are read from `source`, the scene or the derived scene: they are the same).
+void build_elements(const Scene& source, Elements& out) {
+  out.elements.clear();
+  out.first_element.clear();
+  for (std::size_t m = 0; m < out.adaptive.size(); ++m) {
+    AdaptiveMesh::Triangulation t = out.adaptive[m].triangulate();
+    out.first_element.push_back(std::uint32_t(out.elements.size()));
+    const Rgb exitance = exitance_of(source, t.mesh);
+    for (std::size_t f = 0; f < t.mesh.triangle_count(); ++f) {
+      Element e;
+      e.mesh = std::uint32_t(m);
+      e.face = std::uint32_t(f);
+      e.patch = out.first_patch[m] + t.patch[f];
+      e.leaf = t.leaf[f];
+      e.source_face = out.patch_source_face[e.patch];
+      triangle_geometry(t.mesh.vertex(f, 0), t.mesh.vertex(f, 1), t.mesh.vertex(f, 2), e.centroid, e.normal, e.area);
+      e.reflectance = diffuse_reflectance(source.materials[t.mesh.face_material[f]]);
+      e.exitance = exitance;
+      out.elements.push_back(e);
+    }
+    out.scene.meshes[m] = std::move(t.mesh);
+  }
+  for (Patch& p : out.patches) p.count = 0;
+  for (std::uint32_t id = 0; id < out.elements.size(); ++id) {
+    Patch& p = out.patches[out.elements[id].patch];
+    if (p.count++ == 0) p.first = id;
+  }
+}
+
+}  // namespace
 
 Elements make_elements(const Scene& scene, const MeshingOptions& options) {
   Elements out;
@@ -143,39 +206,47 @@ Elements make_elements(const Scene& scene, const MeshingOptions& options) {
   out.scene.lights = scene.lights;
   out.scene.camera = scene.camera;
   out.scene.settings = scene.settings;
+  out.scene.meshes.resize(scene.meshes.size());
+  std::vector<std::uint32_t> source_face;  // per patch
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
-    std::vector<std::uint32_t> source_face;
-    out.first_element.push_back(std::uint32_t(out.elements.size()));
-    TriangleMesh mesh = Subdivider(scene.meshes[m], splits[m]).run(source_face);
-    Rgb exitance(0);
-    if (mesh.area_light >= 0) {
-      if (const auto* area = std::get_if<AreaLight>(&scene.lights[mesh.area_light])) {
-        exitance = area->radiance * kPi;
-        if (area->two_sided) out.two_sided_emitters.push_back(mesh.area_light);
-      }
+    std::vector<std::uint32_t> faces;
+    const TriangleMesh patches = Subdivider(scene.meshes[m], splits[m]).run(faces);
+    out.first_patch.push_back(std::uint32_t(out.patches.size()));
+    for (std::size_t f = 0; f < patches.triangle_count(); ++f) {
+      Patch p;
+      p.mesh = std::uint32_t(m);
+      p.corners = {patches.vertex(f, 0), patches.vertex(f, 1), patches.vertex(f, 2)};
+      triangle_geometry(p.corners[0], p.corners[1], p.corners[2], p.centroid, p.normal, p.area);
+      out.patches.push_back(p);
+      source_face.push_back(faces[f]);
     }
-    for (std::size_t f = 0; f < mesh.triangle_count(); ++f) {
-      Element e;
-      e.mesh = std::uint32_t(m);
-      e.face = std::uint32_t(f);
-      e.source_face = source_face[f];
-      const Vec3 p0 = mesh.vertex(f, 0), p1 = mesh.vertex(f, 1), p2 = mesh.vertex(f, 2);
-      e.centroid = (p0 + p1 + p2) / 3;
-      const Vec3 n = cross(p1 - p0, p2 - p0);
-      const float len = length(n);
-      e.area = 0.5f * len;
-      e.normal = len > 0 ? n / len : Vec3(0, 0, 1);
-      e.reflectance = diffuse_reflectance(scene.materials[mesh.face_material[f]]);
-      e.exitance = exitance;
-      out.elements.push_back(e);
-    }
-    out.scene.meshes.push_back(std::move(mesh));
+    out.adaptive.emplace_back(patches);
+    if (patches.area_light >= 0)
+      if (const auto* area = std::get_if<AreaLight>(&scene.lights[patches.area_light]); area && area->two_sided)
+        out.two_sided_emitters.push_back(patches.area_light);
   }
+  out.patch_source_face = std::move(source_face);
+  build_elements(scene, out);
   for (const auto& m : scene.materials)
     if ((flags(m.bsdf) & (kBsdfGlossy | kBsdfSpecular | kBsdfTransmission)) != 0) out.non_diffuse_materials.push_back(m.name);
   for (std::size_t l = 0; l < scene.lights.size(); ++l)
     if (!std::holds_alternative<AreaLight>(scene.lights[l])) out.unsupported_lights.push_back(int(l));
   return out;
+}
+
+std::size_t refine_elements(Elements& elements, const std::vector<bool>& split, int max_level) {
+  std::vector<std::vector<std::uint32_t>> leaves(elements.adaptive.size());
+  std::vector<std::uint32_t> ids;
+  for (std::size_t id = 0; id < elements.size() && id < split.size(); ++id)
+    if (split[id]) leaves[elements.elements[id].mesh].push_back(elements.elements[id].leaf), ids.push_back(std::uint32_t(id));
+  std::size_t splits = 0;
+  for (std::size_t m = 0; m < leaves.size(); ++m)
+    if (!leaves[m].empty()) splits += elements.adaptive[m].refine(leaves[m], max_level);
+  if (splits == 0) return 0;
+  elements.refinement_log.push_back(std::move(ids));
+  elements.refinement_max_level = max_level;
+  build_elements(elements.scene, elements);
+  return splits;
 }
 
 std::vector<std::vector<Rgb>> vertex_average(const Elements& elements, const std::vector<Rgb>& values) {

@@ -1,6 +1,8 @@
 #pragma once
 // Meshing for radiosity: every triangle of the scene is split into n x n smaller triangles, the
-// elements (patches) whose radiosity the solver finds. n is chosen per mesh, from the mesh's
+// patches; adaptive refinement (refine_elements, adaptive_mesh.h) may split patches further into
+// elements, where the solution changes fast. Patches shoot, elements receive (Cohen et al.
+// 1986); before any refinement every patch is one element. n is chosen per mesh, from the mesh's
 // longest edge and the target element size, so neighbouring triangles of one mesh are split the
 // same way along their shared edge: the elements share vertices there, with no T-vertices, and
 // vertex radiosities can be averaged without cracks.
@@ -13,10 +15,12 @@
 // Elements are one-sided: they receive and reflect on the side their winding faces (the side
 // the scene's geometric normal points to). Light arriving at the back of an element is lost.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "radiant/radiosity/adaptive_mesh.h"
 #include "radiant/scene/scene.h"
 
 namespace radiant::radiosity {
@@ -24,11 +28,22 @@ namespace radiant::radiosity {
 struct Element {
   std::uint32_t mesh = 0, face = 0;  // in the derived scene
   std::uint32_t source_face = 0;     // the triangle of the source mesh it came from
+  std::uint32_t patch = 0;           // index into Elements::patches
+  std::uint32_t leaf = 0;            // its red leaf in the mesh's AdaptiveMesh
   Vec3 centroid;
   Vec3 normal;                       // unit, from the winding
   float area = 0;
   Rgb reflectance;                   // diffuse reflectance rho (albedo at normal incidence)
   Rgb exitance;                      // emitted radiosity E = pi L (one-sided emitters)
+};
+
+// A triangle of the uniform subdivision; its elements are contiguous.
+struct Patch {
+  std::uint32_t mesh = 0;
+  std::uint32_t first = 0, count = 0;  // element ids
+  std::array<Vec3, 3> corners;
+  Vec3 centroid, normal;
+  float area = 0;
 };
 
 struct MeshingOptions {
@@ -41,8 +56,16 @@ struct MeshingOptions {
 struct Elements {
   Scene scene;  // the derived scene whose triangles are the elements
   std::vector<Element> elements;
+  std::vector<Patch> patches;
+  std::vector<AdaptiveMesh> adaptive;        // per mesh: its patches' refinement
+  std::vector<std::uint32_t> first_patch;    // per mesh
+  std::vector<std::uint32_t> patch_source_face;  // per patch: its triangle of the source mesh
+  // The element ids each refine_elements() call was given, in order and before the split: a
+  // saved solution replays them to rebuild the same elements.
+  std::vector<std::vector<std::uint32_t>> refinement_log;
+  int refinement_max_level = 0;
   std::vector<std::uint32_t> first_element;  // per mesh of `scene`
-  std::vector<int> splits;                   // per mesh: n, each source triangle gives n^2
+  std::vector<int> splits;                   // per mesh: n, each source triangle gives n^2 patches
   float element_size = 0;                    // the size actually used
   // Materials that are not purely diffuse: radiosity treats them by their diffuse albedo.
   std::vector<std::string> non_diffuse_materials;
@@ -56,11 +79,20 @@ struct Elements {
   float total_area() const;
 };
 
+// An element's own triangle as a patch (for element-to-element form factors).
+Patch element_patch(const Elements& elements, std::uint32_t id);
+
 // The diffuse reflectance radiosity uses for a material: its albedo at normal incidence.
 Rgb diffuse_reflectance(const Material& material);
 
 // Subdivides every mesh of `scene` into elements.
 Elements make_elements(const Scene& scene, const MeshingOptions& options = {});
+
+// Splits the marked elements (one flag per element) into four, keeping the mesh free of
+// T-vertices (see adaptive_mesh.h), and rebuilds the derived scene and the element list.
+// Elements of `max_level` (splits below their patch) are not split again. Returns the number
+// of splits made, closure splits included.
+std::size_t refine_elements(Elements& elements, const std::vector<bool>& split, int max_level);
 
 // Per-vertex values of the derived scene's meshes: the area-weighted average of the values of
 // the elements that meet at each vertex. `values` has one entry per element.

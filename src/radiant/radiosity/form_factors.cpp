@@ -21,12 +21,6 @@ double ddot(DVec a, DVec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 DVec dcross(DVec a, DVec b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 DVec lerp_d(double t, DVec a, DVec b) { return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t}; }
 
-std::array<Vec3, 3> corners(const Elements& e, std::uint32_t id) {
-  const Element& el = e.elements[id];
-  const TriangleMesh& m = e.scene.meshes[el.mesh];
-  return {m.vertex(el.face, 0), m.vertex(el.face, 1), m.vertex(el.face, 2)};
-}
-
 // A uniformly distributed point of the triangle.
 Vec3 sample_triangle(const std::array<Vec3, 3>& t, Vec2 u) {
   const float s = std::sqrt(u.x);
@@ -65,28 +59,28 @@ double point_to_polygon(Vec3 p_f, Vec3 n_f, std::span<const Vec3> polygon) {
 RayCastFormFactors::RayCastFormFactors(const Elements& elements, const trace::EmbreeScene& accel, int visibility_rays)
     : elements_(elements), accel_(accel), visibility_rays_(std::max(0, visibility_rays)) {}
 
-float RayCastFormFactors::unoccluded(std::uint32_t from, std::uint32_t to) const {
-  if (from == to) return 0;
+float RayCastFormFactors::unoccluded(std::uint32_t from, const Patch& to) const {
   const Element& r = elements_.elements[from];
-  const Element& s = elements_.elements[to];
   // One-sided: the receiver must be in front of the source, and the source not entirely
   // below the receiver's tangent plane (the clip decides the partial case).
-  if (dot(s.normal, r.centroid - s.centroid) <= 0) return 0;
-  const auto t = corners(elements_, to);
-  return float(point_to_polygon(r.centroid, r.normal, t));
+  if (dot(to.normal, r.centroid - to.centroid) <= 0) return 0;
+  return float(point_to_polygon(r.centroid, r.normal, to.corners));
 }
 
-float RayCastFormFactors::operator()(std::uint32_t from, std::uint32_t to, Rng& rng) const {
+float RayCastFormFactors::unoccluded(std::uint32_t from, std::uint32_t to) const {
+  return from == to ? 0 : unoccluded(from, element_patch(elements_, to));
+}
+
+float RayCastFormFactors::operator()(std::uint32_t from, const Patch& to, Rng& rng) const {
   const float f = unoccluded(from, to);
   if (f <= 0 || visibility_rays_ == 0) return f;
   const Element& r = elements_.elements[from];
-  const auto t = corners(elements_, to);
   int visible = 0, tested = 0;
   const int n = visibility_rays_;
   for (int k = 0; k < n; ++k) {
     // Stratified in the first dimension.
     const Vec2 u{(float(k) + rng.next_float()) / float(n), rng.next_float()};
-    const Vec3 q = sample_triangle(t, u);
+    const Vec3 q = sample_triangle(to.corners, u);
     const Vec3 d = q - r.centroid;
     const float dist = length(d);
     if (!(dist > 0)) continue;
@@ -96,6 +90,10 @@ float RayCastFormFactors::operator()(std::uint32_t from, std::uint32_t to, Rng& 
     if (!accel_.occluded(trace::spawn_shadow_ray(r.centroid, r.normal, dir, dist))) ++visible;
   }
   return tested == 0 ? f : f * float(visible) / float(tested);
+}
+
+float RayCastFormFactors::operator()(std::uint32_t from, std::uint32_t to, Rng& rng) const {
+  return from == to ? 0 : (*this)(from, element_patch(elements_, to), rng);
 }
 
 Hemicube::Hemicube(int resolution) : resolution_(resolution) {
@@ -127,7 +125,11 @@ double Hemicube::total() const {
 }
 
 void Hemicube::row(const Elements& elements, std::uint32_t i, float turn, std::vector<float>& row) const {
-  const Element& shooter = elements.elements[i];
+  this->row(elements, element_patch(elements, i), turn, row);
+  row[i] = 0;
+}
+
+void Hemicube::row(const Elements& elements, const Patch& shooter, float turn, std::vector<float>& row) const {
   row.assign(elements.size(), 0.0f);
   const Frame base = Frame::from_normal(shooter.normal);
   const float c = std::cos(turn), s = std::sin(turn);
@@ -169,7 +171,6 @@ void Hemicube::row(const Elements& elements, std::uint32_t i, float turn, std::v
     for (std::size_t p = 0; p < vis.primitive.size(); ++p)
       if (vis.primitive[p] != raster::kNoPrimitive) row[vis.primitive[p]] += delta[p];
   }
-  row[i] = 0;
   // One-sided: light reaching the back of an element is not received.
   for (std::size_t j = 0; j < row.size(); ++j)
     if (row[j] > 0 && dot(elements.elements[j].normal, shooter.centroid - elements.elements[j].centroid) <= 0) row[j] = 0;

@@ -34,10 +34,12 @@ class RayCastFormFactors {
  public:
   // visibility_rays = 0: no occlusion test (every pair sees each other).
   RayCastFormFactors(const Elements& elements, const trace::EmbreeScene& accel, int visibility_rays);
-  // F from element `from` (at its centroid) to element `to`.
+  // F from element `from` (at its centroid) to element `to`, or to a patch.
   float operator()(std::uint32_t from, std::uint32_t to, Rng& rng) const;
+  float operator()(std::uint32_t from, const Patch& to, Rng& rng) const;
   // The unoccluded part alone.
   float unoccluded(std::uint32_t from, std::uint32_t to) const;
+  float unoccluded(std::uint32_t from, const Patch& to) const;
 
  private:
   const Elements& elements_;
@@ -60,6 +62,8 @@ class Hemicube {
   // Form factors from element i to every element, written into row (resized to the element
   // count; F_ii = 0). `turn` (radians) rotates the hemicube about the normal.
   void row(const Elements& elements, std::uint32_t i, float turn, std::vector<float>& row) const;
+  // The same from a patch's centroid (its own elements lie in its plane: 0 up to round-off).
+  void row(const Elements& elements, const Patch& from, float turn, std::vector<float>& row) const;
 
  private:
   int resolution_;

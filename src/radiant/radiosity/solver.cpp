@@ -35,25 +35,27 @@ class FormFactors {
     }
   }
 
-  // F_ji for every receiver j, towards the shooter i, for shot number `shot`.
-  void column(std::uint32_t i, std::uint64_t shot, std::vector<float>& out) {
+  // F_jp for every receiver element j, towards the shooting patch p, for shot number `shot`;
+  // 0 for p's own elements.
+  void column(std::uint32_t p, std::uint64_t shot, std::vector<float>& out) {
     const std::size_t n = elements_.size();
+    const Patch& patch = elements_.patches[p];
     out.resize(n);
     if (hemicube_) {
-      hemicube_->row(elements_, i, turn(shot), out);
-      const float ai = elements_.elements[i].area;
+      hemicube_->row(elements_, patch, turn(shot), out);
       tbb::parallel_for(std::size_t(0), n, [&](std::size_t j) {
         const float aj = elements_.elements[j].area;
-        out[j] = aj > 0 ? out[j] * ai / aj : 0;
+        out[j] = aj > 0 ? out[j] * patch.area / aj : 0;
       });
     } else {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 64), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t j = r.begin(); j < r.end(); ++j) {
-          Rng rng(mix_bits(options_.seed ^ (shot << 32) ^ j), i);
-          out[j] = (*ray_)(std::uint32_t(j), i, rng);
+          Rng rng(mix_bits(options_.seed ^ (shot << 32) ^ j), p);
+          out[j] = (*ray_)(std::uint32_t(j), patch, rng);
         }
       });
     }
+    for (std::uint32_t k = 0; k < patch.count; ++k) out[patch.first + k] = 0;
   }
 
   // F_ij for every j, from element i (a gathering row).
@@ -81,19 +83,29 @@ class FormFactors {
   std::optional<RayCastFormFactors> ray_;
 };
 
+// Patches shoot, elements receive: a patch's unshot power is its elements' sum, shot from
+// its centroid as one source, so the number of shots follows the patch count however finely
+// adaptive refinement has split the receivers.
 void progressive(const Elements& el, const SolveOptions& options, Solution& s) {
   const std::size_t n = el.size();
   FormFactors ff(el, options);
-  const std::size_t max_shots = options.max_shots > 0 ? options.max_shots : 50 * n;
+  const std::size_t max_shots = options.max_shots > 0 ? options.max_shots : 50 * el.patches.size();
   ProgressBar bar("radiosity", 1.0, options.progress);
   std::vector<float> f;
+  std::vector<Rgb> patch_power(el.patches.size());
   for (s.steps = 0; s.steps < max_shots; ++s.steps) {
+    tbb::parallel_for(std::size_t(0), el.patches.size(), [&](std::size_t p) {
+      const Patch& patch = el.patches[p];
+      Rgb sum(0);
+      for (std::uint32_t k = patch.first; k < patch.first + patch.count; ++k) sum += s.unshot[k] * el.elements[k].area;
+      patch_power[p] = sum;
+    });
     std::uint32_t best = 0;
     double best_power = -1, unshot = 0;
-    for (std::size_t j = 0; j < n; ++j) {
-      const double p = el.elements[j].area * channel_sum(s.unshot[j]);
-      unshot += p;
-      if (p > best_power) best_power = p, best = std::uint32_t(j);
+    for (std::size_t p = 0; p < patch_power.size(); ++p) {
+      const double power = channel_sum(patch_power[p]);
+      unshot += power;
+      if (power > best_power) best_power = power, best = std::uint32_t(p);
     }
     s.unshot_fraction = unshot / s.emitted_power;
     bar.update(std::min(1.0, std::log(std::max(s.unshot_fraction, 1e-12)) / std::log(options.convergence)));
@@ -102,8 +114,9 @@ void progressive(const Elements& el, const SolveOptions& options, Solution& s) {
       s.interrupted = true;
       break;
     }
-    const Rgb shoot = s.unshot[best];
-    s.unshot[best] = Rgb(0);
+    const Patch& shooter = el.patches[best];
+    const Rgb shoot = patch_power[best] / shooter.area;
+    for (std::uint32_t k = shooter.first; k < shooter.first + shooter.count; ++k) s.unshot[k] = Rgb(0);
     ff.column(best, s.steps, f);
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t j) {
       if (f[j] <= 0) return;

@@ -1,8 +1,9 @@
 #pragma once
 // Radiosity solvers: B_i = E_i + rho_i sum_j F_ij B_j, in RGB, per element.
 //
-//  * progressive refinement (Cohen et al. 1988): the element with the most unshot power
-//    (A_i dB_i) shoots it to every other element, dB_j += rho_j dB_i F_ji, until the unshot
+//  * progressive refinement (Cohen et al. 1988): the patch with the most unshot power
+//    (sum of A_i dB_i over its elements) shoots it to every element of the other patches,
+//    dB_j += rho_j dB_p F_jp, until the unshot
 //    power is below `convergence` times the emitted power. Displayed values add the ambient
 //    term rho_j * R * sum_k A_k dB_k / A, R = 1 / (1 - mean rho), which stands for what is
 //    still unshot. Receivers are processed in parallel (oneTBB).
@@ -10,9 +11,9 @@
 //    sweeps B_i = E_i + rho_i sum_j F_ij B_j until the change in a sweep is below
 //    `convergence` times the emitted power.
 //
-// With hemicube form factors a shooter computes its row F_ij and receivers get
-// F_ji = F_ij A_i / A_j (reciprocity), which conserves the shot power exactly; with ray-cast
-// form factors each receiver computes F_ji from its centroid directly.
+// With hemicube form factors a shooting patch computes its row F_pj and receivers get
+// F_jp = F_pj A_p / A_j (reciprocity), which conserves the shot power exactly; with ray-cast
+// form factors each receiver computes F_jp from its centroid directly.
 
 #include <cstdint>
 #include <functional>
@@ -31,7 +32,7 @@ struct SolveOptions {
   int hemicube_resolution = 128;
   int visibility_rays = 8;        // ray cast: shadow rays per element pair
   double convergence = 1e-3;      // unshot (or per-sweep change) / emitted power
-  std::size_t max_shots = 0;      // progressive; 0: 50 x elements
+  std::size_t max_shots = 0;      // progressive; 0: 50 x patches
   int max_sweeps = 200;           // Gauss-Seidel
   std::size_t max_matrix_elements = 8192;  // Gauss-Seidel stores n^2 floats
   std::uint64_t seed = 0;

@@ -1,0 +1,33 @@
+#pragma once
+// Adaptive subdivision driven by the solution (Cohen et al. 1986): solve on the patches, split
+// the elements across whose edges the radiosity jumps (shadow boundaries, corners, the bright
+// pool under a light), solve again, a given number of times. Patches keep shooting; only the
+// receivers get finer, so each pass costs shots x elements with the same number of shots.
+
+#include <cstddef>
+#include <vector>
+
+#include "radiant/radiosity/elements.h"
+#include "radiant/radiosity/solver.h"
+
+namespace radiant::radiosity {
+
+struct RefinementOptions {
+  int passes = 0;           // 0: the uniform mesh only
+  // Split both elements of an edge whose luminances differ by more than this fraction of the
+  // mean luminance of the scene's reflected radiosity (so dark corners are not refined for
+  // differences nobody sees).
+  double threshold = 0.1;
+  int max_level = 4;        // splits below the patch
+  std::size_t max_elements = 200000;
+};
+
+// One flag per element: the elements whose radiosity differs from an edge neighbour's by more
+// than the threshold; when the budget allows fewer, the largest differences first.
+std::vector<bool> elements_to_split(const Elements& elements, const std::vector<Rgb>& radiosity,
+                                    const RefinementOptions& options);
+
+// solve(), then passes x (split, solve again). `elements` is refined in place.
+Solution solve_adaptive(Elements& elements, const SolveOptions& solve_options, const RefinementOptions& options);
+
+}  // namespace radiant::radiosity
