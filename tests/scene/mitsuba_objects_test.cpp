@@ -167,6 +167,31 @@ TEST(MitsubaObjects, EmittersMapToRadiantLights) {
   EXPECT_EQ(s.meshes[0].area_light, 4);
 }
 
+// A 4 x 2 map whose first column (Mitsuba's u in [0, 1/4)) is red and the rest blue. Mitsuba
+// looks direction d up at u = atan2(d.x, -d.z) / 2 pi, so d = (0.7, 0.1, -0.7) (u = 1/8) is red;
+// turned by to_world = 90 degrees about +y, the red direction turns with it to (-0.7, 0.1, -0.7).
+TEST(MitsubaObjects, EnvmapFollowsMitsubasMapping) {
+  test::TempDir dir;
+  std::string pfm = "PF\n4 2\n-1.0\n";
+  for (int row = 0; row < 2; ++row)
+    for (int x = 0; x < 4; ++x) {
+      const float px[3] = {x == 0 ? 1.0f : 0.0f, 0, x == 0 ? 0.0f : 1.0f};
+      pfm.append(reinterpret_cast<const char*>(px), sizeof px);
+    }
+  dir.write("sky.pfm", pfm);
+  auto env = [&](const std::string& to_world) {
+    const Scene s = load_mitsuba_text(R"(<scene version="3.0.0"><emitter type="envmap"><string name="filename" value="sky.pfm"/>
+        <float name="scale" value="2"/>)" + to_world + "</emitter><shape type=\"cube\"/></scene>", "t.xml", dir.path());
+    return std::get<EnvironmentLight>(s.lights.at(0));
+  };
+  const EnvironmentLight plain = env("");
+  EXPECT_EQ(plain.le(normalize(Vec3{0.7f, 0.1f, -0.7f})), Rgb(2, 0, 0));
+  EXPECT_EQ(plain.le(normalize(Vec3{-0.7f, 0.1f, -0.7f})), Rgb(0, 0, 2));
+  const EnvironmentLight turned = env(R"(<transform name="to_world"><rotate y="1" angle="90"/></transform>)");
+  EXPECT_EQ(turned.le(normalize(Vec3{-0.7f, 0.1f, -0.7f})), Rgb(2, 0, 0));
+  EXPECT_EQ(turned.le(normalize(Vec3{0.7f, 0.1f, -0.7f})), Rgb(0, 0, 2));
+}
+
 TEST(MitsubaObjects, SensorFovAxesAndIntegrator) {
   auto vfov = [](const std::string& fov_params, int w, int h) {
     const Scene s = load("<sensor type=\"perspective\">" + fov_params + "<film type=\"hdrfilm\"><integer name=\"width\" value=\"" +
@@ -234,6 +259,7 @@ TEST(MitsubaObjects, UnsupportedFeaturesAreListedInOneWarning) {
       <bsdf type="principled" id="p"><float name="roughness" value="0.5"/></bsdf>
       <shape type="serialized"><string name="filename" value="x.serialized"/></shape>
       <shape type="cube"><ref id="p"/></shape>
+      <shape type="cube"><bsdf type="hair"/></shape>
       <shape type="cube"><bsdf type="diffuse"><texture type="bitmap" name="reflectance"><string name="filename" value="a.png"/></texture></bsdf></shape>
       <shape type="cube"><bsdf type="diffuse"><texture type="bitmap" name="reflectance"/></bsdf><float name="wobble" value="1"/></shape>
       <medium type="homogeneous" id="fog"/>
@@ -241,7 +267,7 @@ TEST(MitsubaObjects, UnsupportedFeaturesAreListedInOneWarning) {
       <bsdf type="roughdielectric" id="g"><float name="alpha" value="0.1"/></bsdf><shape type="disk"><ref id="g"/></shape>)");
   EXPECT_EQ(std::count(w.begin(), w.end(), '\n'), 1) << w;
   EXPECT_EQ(w.rfind("radiant: warning: t.xml: ", 0), 0u) << w;
-  for (const char* what : {"bsdf 'principled' (a grey diffuse stands in)", "shape 'serialized' (skipped)",
+  for (const char* what : {"bsdf 'principled' (a diffuse of its base_color stands in)", "bsdf 'hair' (a grey diffuse stands in)", "shape 'serialized' (skipped)",
                            "bsdf 'diffuse': textured 'reflectance' (x2)", "shape 'cube': parameter 'wobble'",
                            "top-level <medium type='homogeneous'> (ignored)", "emitter 'area' not attached to a shape",
                            "bsdf 'roughdielectric' (rendered as a smooth dielectric)", "no sensor"})

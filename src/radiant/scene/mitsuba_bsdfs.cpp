@@ -180,6 +180,12 @@ Material convert(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
     ctx.warnings.note(plugin_name(e) + " (its nested bsdf is used alone)");
     for (const MitsubaElement& c : e.children) c.used = true;
     m = convert(*nested_bsdfs(e, ctx).front(), ctx, depth + 1);
+  } else if (type == "principled" || type == "principledthin") {
+    // Its base colour is the best one-lobe summary; sheen, clearcoat, metal and glass are lost.
+    ctx.warnings.note(plugin_name(e) + " (a diffuse of its base_color stands in)");
+    m.bsdf = Lambert{color_parameter(e, "base_color", Rgb(0.5f), ColorKind::kReflectance, ctx.warnings)};
+    m.two_sided = true;
+    for (const MitsubaElement& c : e.children) c.used = true;
   } else {
     ctx.warnings.note(plugin_name(e) + " (a grey diffuse stands in)");
     for (const MitsubaElement& c : e.children) c.used = true;
