@@ -69,6 +69,26 @@ TEST(MitsubaObjects, AnalyticShapesHaveTheirAreas) {
     EXPECT_GT(dot(s.meshes[2].face_normal(f), s.meshes[2].vertex(f, 0) - Vec3{1, 0, 0}), 0);
 }
 
+TEST(MitsubaObjects, InstancesPlaceTheShapesOfAShapegroup) {
+  const Scene s = load(R"(
+      <shape type="shapegroup" id="g">
+        <shape type="rectangle"><transform name="to_world"><translate z="1"/></transform>
+          <bsdf type="diffuse" id="d"/></shape>
+      </shape>
+      <shape type="instance"><ref id="g"/><transform name="to_world"><scale value="2"/></transform></shape>
+      <shape type="instance"><ref id="g"/><transform name="to_world"><translate x="10"/></transform></shape>)");
+  ASSERT_EQ(s.meshes.size(), 2u);
+  EXPECT_NEAR(total_area(s.meshes[0]), 16, 1e-5);  // the member's move, then the instance's scale
+  for (const Vec3& p : s.meshes[0].positions) EXPECT_FLOAT_EQ(p.z, 2);
+  for (const Vec3& p : s.meshes[1].positions) {
+    EXPECT_FLOAT_EQ(p.z, 1);
+    EXPECT_NEAR(p.x, 10, 1 + 1e-5f);
+  }
+  EXPECT_EQ(s.meshes[0].face_material[0], s.meshes[1].face_material[0]);
+  EXPECT_EQ(s.materials.size(), 1u);
+  EXPECT_THROW(load(R"(<shape type="instance"><ref id="x"/></shape><bsdf type="diffuse" id="x"/>)"), SceneError);
+}
+
 TEST(MitsubaObjects, FlipNormalsTurnsTheFront) {
   const Scene s = load(R"(<shape type="rectangle"><boolean name="flip_normals" value="true"/></shape>)");
   test::expect_near(normalize(s.meshes[0].face_normal(0)), {0, 0, -1});

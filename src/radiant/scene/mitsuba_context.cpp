@@ -15,7 +15,8 @@ const MitsubaElement& MitsubaContext::resolve(const MitsubaElement& e) const {
 }
 
 Transform MitsubaContext::placement(const MitsubaElement& object) const {
-  const Transform to_world = mitsuba_to_world(object).value_or(Transform{});
+  Transform to_world = mitsuba_to_world(object).value_or(Transform{});
+  if (instance) to_world = *instance * to_world;
   return world ? *world * to_world : to_world;
 }
 

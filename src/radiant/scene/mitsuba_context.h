@@ -27,10 +27,14 @@ struct MitsubaContext {
   // Set when the sensor's to_world mirrors (negative determinant): applied to everything in
   // the world so that the camera becomes an ordinary one and the image is not mirrored.
   std::optional<Transform> world;
+  // While the shapes of a shapegroup are added for an instance: the instance's to_world.
+  std::optional<Transform> instance;
+  int instances = 0;  // shapes added through instances, capped against hostile input
 
   // The element a <ref id> names, or the element itself if it is no <ref>.
   const MitsubaElement& resolve(const MitsubaElement& e) const;
-  // An object's to_world (identity if absent) with the world mirroring applied after it.
+  // An object's to_world (identity if absent), then the enclosing instance's, then the world
+  // mirroring.
   Transform placement(const MitsubaElement& object) const;
   // A file name found relative to the scene's folder or else to the folder of the XML file
   // the element came from (Mitsuba searches both).

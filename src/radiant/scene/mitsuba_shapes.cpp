@@ -159,8 +159,48 @@ void attach_emitter(const MitsubaElement& emitter, const MitsubaElement& shape, 
 
 }  // namespace
 
+namespace {
+
+constexpr int kMaxInstancedShapes = 100000;
+
+// <shape type="instance"> with a <ref> to a shapegroup: the group's shapes, each placed by its
+// own to_world and then the instance's.
+void add_instance(const MitsubaElement& instance, MitsubaContext& ctx) {
+  if (ctx.instance) instance.fail("an instance inside a shapegroup");
+  const MitsubaElement* group = nullptr;
+  for (const MitsubaElement& c : instance.children) {
+    if (c.tag != "ref" && c.tag != "shape") continue;
+    const MitsubaElement& target = ctx.resolve(c);
+    if (target.tag != "shape" || target.type() != "shapegroup") c.fail("an instance needs a shapegroup");
+    if (group) c.fail("an instance takes one shapegroup");
+    c.used = true;
+    group = &target;
+  }
+  if (!group) instance.fail("an instance needs a <ref> to a shapegroup");
+  group->used = true;
+  ctx.instance = mitsuba_to_world(instance).value_or(Transform{});
+  for (const MitsubaElement& member : group->children) {
+    if (member.tag != "shape") continue;
+    member.used = true;
+    if (++ctx.instances > kMaxInstancedShapes) member.fail("more than 100000 instanced shapes");
+    add_mitsuba_shape(member, ctx);
+  }
+  ctx.instance.reset();
+  note_unused(instance, ctx.warnings);
+}
+
+}  // namespace
+
 void add_mitsuba_shape(const MitsubaElement& shape, MitsubaContext& ctx) {
   shape.used = true;
+  if (shape.type() == "instance") return add_instance(shape, ctx);
+  if (shape.type() == "shapegroup") {
+    if (ctx.instance) shape.fail("a shapegroup inside a shapegroup");
+    // Drawn only through instances; its shapes are checked there.
+    for (const MitsubaElement& c : shape.children) c.used = c.used || c.tag == "shape";
+    note_unused(shape, ctx.warnings);
+    return;
+  }
   Transform local;
   bool is_sphere = false;
   TriangleMesh mesh = geometry(shape, ctx, local, is_sphere);
