@@ -187,6 +187,42 @@ TEST(PbrtImport, Materials) {
   }
 }
 
+TEST(PbrtImport, PbrtV3MaterialNames) {
+  {
+    const auto s = import(kPlainCamera + "Material \"matte\" \"rgb Kd\" [0.3 0.4 0.5] \"float sigma\" 20\n").scene;
+    const auto& o = std::get<OrenNayar>(only_bsdf(s));
+    EXPECT_EQ(o.reflectance, Rgb(0.3f, 0.4f, 0.5f));
+    EXPECT_NEAR(o.sigma, radians(20), 1e-6f);
+    EXPECT_EQ(std::get<Lambert>(only_bsdf(import(kPlainCamera + "Material \"matte\"\n").scene)).reflectance, Rgb(0.5f));
+  }
+  {
+    // pbrt-v3's metal: roughness 0.01 by default, remapped by v3's quartic in x = ln(roughness).
+    const auto s = import(kPlainCamera + "Material \"metal\" \"spectrum eta\" \"spds/metals/Au.eta.spd\" "
+                                         "\"spectrum k\" \"spds/metals/Au.k.spd\"\n").scene;
+    const auto& c = std::get<Conductor>(only_bsdf(s));
+    EXPECT_EQ(c.eta, find_conductor_ior("gold")->eta);
+    EXPECT_EQ(c.k, find_conductor_ior("gold")->k);
+    const double x = std::log(0.01);
+    const double alpha = 1.62142 + 0.819955 * x + 0.1734 * x * x + 0.0171201 * x * x * x + 0.000640711 * x * x * x * x;
+    EXPECT_NEAR(c.roughness, alpha, 1e-6);
+  }
+  {
+    const auto s = import(kPlainCamera + "Material \"glass\" \"float index\" 1.33\n");
+    EXPECT_NEAR(std::get<Dielectric>(only_bsdf(s.scene)).eta, 1.33f, 1e-6f);
+    EXPECT_TRUE(s.warnings.empty());
+    EXPECT_EQ(std::get<Mirror>(only_bsdf(import(kPlainCamera + "Material \"mirror\" \"rgb Kr\" [0.8 0.7 0.6]\n").scene))
+                  .reflectance,
+              Rgb(0.8f, 0.7f, 0.6f));
+  }
+  {
+    const auto r = import(kPlainCamera + "Material \"plastic\" \"rgb Kd\" [0.2 0.3 0.4] \"float roughness\" 0\n");
+    const auto& p = std::get<Plastic>(only_bsdf(r.scene));
+    EXPECT_EQ(p.diffuse, Rgb(0.2f, 0.3f, 0.4f));
+    EXPECT_EQ(p.roughness, 0.0f);
+    EXPECT_NE(r.warnings.at(0).find("Material \"plastic\" (pbrt-v3; Ks ignored"), std::string::npos);
+  }
+}
+
 TEST(PbrtImport, NamedMaterialsAndAttributeScope) {
   const auto s = import(kPlainCamera +
                         "MakeNamedMaterial \"red\" \"string type\" \"diffuse\" \"rgb reflectance\" [0.8 0 0]\n"
