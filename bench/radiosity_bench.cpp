@@ -8,6 +8,9 @@
 //                 (every shot visits every receiver), for sizes where converging takes too long
 //                 here. Converging needs about 4.5 shots per element (2332 -> 10448, 8818 -> 39321),
 //                 so n^2 growth: the reason for hierarchical radiosity.
+//   patches/...   1k or 4k patches each split twice (16 elements a patch: 16k and 64k elements),
+//                 converged: patches shoot, elements receive, so the shots follow the patch
+//                 count and each shot costs what the element count makes it.
 // Counters: elements, shots, unshot (fraction left), ms_per_shot, and peak_rss_MB (the
 // process's high-water mark so far, so read it in case order).
 //
@@ -17,6 +20,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <vector>
 
 #include "radiant/radiosity/elements.h"
 #include "radiant/radiosity/solver.h"
@@ -38,7 +42,8 @@ double peak_rss_mb() {
   return double(usage.ru_maxrss) / 1024.0;  // Linux reports KiB
 }
 
-void run(benchmark::State& state, float element_size, FormFactorMethod method, std::size_t max_shots) {
+void run(benchmark::State& state, float element_size, FormFactorMethod method, std::size_t max_shots,
+         int levels = 0) {
   SolveOptions options;
   options.form_factors = method;
   options.max_shots = max_shots;
@@ -46,11 +51,13 @@ void run(benchmark::State& state, float element_size, FormFactorMethod method, s
   Solution solution;
   std::size_t elements = 0;
   for (auto _ : state) {
-    const Elements el = make_elements(cornell(), {.element_size = element_size, .max_elements = 0});
+    Elements el = make_elements(cornell(), {.element_size = element_size, .max_elements = 0});
+    for (int level = 0; level < levels; ++level) refine_elements(el, std::vector<bool>(el.size(), true), levels);
     elements = el.size();
     solution = solve(el, options);
   }
   state.counters["elements"] = double(elements);
+  state.counters["patches"] = double(make_elements(cornell(), {.element_size = element_size, .max_elements = 0}).patches.size());
   state.counters["shots"] = double(solution.steps);
   state.counters["unshot"] = solution.unshot_fraction;
   state.counters["ms_per_shot"] = solution.steps ? 1e3 * solution.seconds / double(solution.steps) : 0;
@@ -69,6 +76,10 @@ void register_all() {
     for (auto [label, size] : {std::pair{"16k", k16k}, std::pair{"64k", k64k}})
       benchmark::RegisterBenchmark((std::string("shots/") + name + "/" + label).c_str(),
                                    [=](benchmark::State& s) { run(s, size, method, 200); })
+          ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+    for (auto [label, size] : {std::pair{"1k-16k", k1k}, std::pair{"4k-64k", k4k}})
+      benchmark::RegisterBenchmark((std::string("patches/") + name + "/" + label).c_str(),
+                                   [=](benchmark::State& s) { run(s, size, method, 0, 2); })
           ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
   }
 }

@@ -239,3 +239,17 @@ TEST(Adaptive, ASavedRefinedSolutionLoadsOntoAFreshMesh) {
   EXPECT_EQ(loaded.radiosity, s.radiosity);
   std::filesystem::remove(path);
 }
+
+TEST(Adaptive, RegatheringNewElementsMatchesSolvingAgain) {
+  // One shot from the light makes the floor's radiosity, so gathering from the patches is
+  // exact here, and so is solving again: the two must agree element by element.
+  const PeakScene peak;
+  Elements gathered = make_elements(peak.scene, {.element_size = 0.5f});
+  Elements solved = make_elements(peak.scene, {.element_size = 0.5f});
+  const Solution g = solve_adaptive(gathered, ray_cast(), {.passes = 3, .threshold = 0.1});
+  const Solution s = solve_adaptive(solved, ray_cast(), {.passes = 3, .threshold = 0.1, .resolve = true});
+  ASSERT_EQ(gathered.size(), solved.size());
+  ASSERT_GT(gathered.size(), 4 * gathered.patches.size());
+  for (std::size_t i = 0; i < gathered.size(); ++i)
+    EXPECT_NEAR(g.radiosity[i].g, s.radiosity[i].g, 1e-4f + 1e-4f * s.radiosity[i].g) << i;
+}

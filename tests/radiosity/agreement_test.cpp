@@ -67,7 +67,7 @@ TEST(Agreement, GatheredRadiosityMatchesThePathTracerPerSurface) {
   // Two passes of adaptive subdivision: without them the floor elements that straddle the
   // blocks' footprints (dark centroid underneath, visible part lit) darken what the blocks'
   // faces gather, and the tall block comes out 5% dark (docs/radiosity.md).
-  const Solution solution = solve_adaptive(el, so, {.passes = 2, .threshold = 0.4});
+  const Solution solution = solve_adaptive(el, so, {.passes = 3, .threshold = 0.4});
   std::printf("%zu patches, %zu elements\n", el.patches.size(), el.size());
   DisplayOptions d;
   d.width = d.height = kSize;

@@ -1,8 +1,11 @@
 #include "radiant/radiosity/adaptive.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <unordered_map>
+
+#include "radiant/math/rng.h"
 
 namespace radiant::radiosity {
 
@@ -51,13 +54,65 @@ std::vector<bool> elements_to_split(const Elements& elements, const std::vector<
   return split;
 }
 
+namespace {
+
+// Identifies a triangle of the derived scene across refinements: its mesh and its corners
+// (vertex indices survive refinement; new vertices are appended).
+std::uint64_t triangle_key(std::uint32_t mesh, std::array<std::uint32_t, 3> v) {
+  std::sort(v.begin(), v.end());
+  std::uint64_t h = mix_bits(mesh);
+  for (const std::uint32_t i : v) h = mix_bits(h ^ i);
+  return h;
+}
+
+// The solution on the refined elements: unchanged elements keep their values, new ones gather
+// from the patches' radiosity.
+Solution carry_over(const Elements& before, const Solution& old, const Elements& after, const SolveOptions& options) {
+  std::vector<Rgb> patch_b(before.patches.size());
+  for (std::size_t p = 0; p < before.patches.size(); ++p) {
+    const Patch& patch = before.patches[p];
+    Rgb sum(0);
+    for (std::uint32_t k = patch.first; k < patch.first + patch.count; ++k) sum += old.radiosity[k] * before.elements[k].area;
+    patch_b[p] = patch.area > 0 ? sum / patch.area : Rgb(0);
+  }
+  std::unordered_map<std::uint64_t, std::uint32_t> old_ids;
+  for (std::uint32_t i = 0; i < before.size(); ++i) {
+    const Element& e = before.elements[i];
+    old_ids.emplace(triangle_key(e.mesh, before.scene.meshes[e.mesh].triangles[e.face]), i);
+  }
+  Solution s = old;
+  const std::size_t n = after.size();
+  s.radiosity.assign(n, Rgb(0));
+  s.irradiance.assign(n, Rgb(0));
+  s.unshot.assign(n, Rgb(0));
+  std::vector<std::uint32_t> receivers;
+  for (std::uint32_t j = 0; j < n; ++j) {
+    const Element& e = after.elements[j];
+    const auto it = old_ids.find(triangle_key(e.mesh, after.scene.meshes[e.mesh].triangles[e.face]));
+    if (it == old_ids.end()) {
+      receivers.push_back(j);
+      continue;
+    }
+    s.radiosity[j] = old.radiosity[it->second];
+    s.irradiance[j] = old.irradiance[it->second];
+    s.unshot[j] = old.unshot[it->second];
+  }
+  const auto start = std::chrono::steady_clock::now();
+  regather(after, options, patch_b, receivers, s);
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return s;
+}
+
+}  // namespace
+
 Solution solve_adaptive(Elements& elements, const SolveOptions& solve_options, const RefinementOptions& options) {
   Solution solution = solve(elements, solve_options);
   double seconds = solution.seconds;
   for (int pass = 0; pass < options.passes && !solution.interrupted; ++pass) {
     const std::vector<bool> split = elements_to_split(elements, solution.displayed(elements), options);
+    const Elements before = options.resolve ? Elements{} : elements;
     if (refine_elements(elements, split, options.max_level) == 0) break;
-    solution = solve(elements, solve_options);
+    solution = options.resolve ? solve(elements, solve_options) : carry_over(before, solution, elements, solve_options);
     seconds += solution.seconds;
   }
   solution.seconds = seconds;

@@ -1,8 +1,10 @@
 #pragma once
 // Adaptive subdivision driven by the solution (Cohen et al. 1986): solve on the patches, split
 // the elements across whose edges the radiosity jumps (shadow boundaries, corners, the bright
-// pool under a light), solve again, a given number of times. Patches keep shooting; only the
-// receivers get finer, so each pass costs shots x elements with the same number of shots.
+// pool under a light), and find the new elements' radiosity, a given number of times: by
+// gathering from the patches' radiosity (regather(), cheap: one form-factor row per new
+// element), or by solving again from scratch (patches keep shooting; only the receivers are
+// finer, so a solve costs the same number of shots, each over more elements).
 
 #include <cstddef>
 #include <vector>
@@ -20,6 +22,7 @@ struct RefinementOptions {
   double threshold = 0.1;
   int max_level = 4;        // splits below the patch
   std::size_t max_elements = 200000;
+  bool resolve = false;     // solve from scratch after each split instead of regathering
 };
 
 // One flag per element: the elements whose radiosity differs from an edge neighbour's by more
@@ -27,7 +30,7 @@ struct RefinementOptions {
 std::vector<bool> elements_to_split(const Elements& elements, const std::vector<Rgb>& radiosity,
                                     const RefinementOptions& options);
 
-// solve(), then passes x (split, solve again). `elements` is refined in place.
+// solve(), then passes x (split, regather or solve again). `elements` is refined in place.
 Solution solve_adaptive(Elements& elements, const SolveOptions& solve_options, const RefinementOptions& options);
 
 }  // namespace radiant::radiosity

@@ -58,6 +58,21 @@ class FormFactors {
     for (std::uint32_t k = 0; k < patch.count; ++k) out[patch.first + k] = 0;
   }
 
+  // F_jp for every patch p, from element j (a gathering row over patches).
+  void patch_row(std::uint32_t j, std::vector<float>& out) {
+    out.assign(elements_.patches.size(), 0.0f);
+    if (hemicube_) {
+      std::vector<float> row;
+      hemicube_->row(elements_, j, turn(j), row);
+      for (std::size_t k = 0; k < row.size(); ++k) out[elements_.elements[k].patch] += row[k];
+    } else {
+      for (std::size_t p = 0; p < out.size(); ++p) {
+        Rng rng(mix_bits(options_.seed ^ (std::uint64_t(j) << 32) ^ p), 2);
+        out[p] = p == elements_.elements[j].patch ? 0 : (*ray_)(j, elements_.patches[p], rng);
+      }
+    }
+  }
+
   // F_ij for every j, from element i (a gathering row).
   void row(std::uint32_t i, std::vector<float>& out) {
     if (hemicube_) {
@@ -221,6 +236,27 @@ Solution solve(const Elements& elements, const SolveOptions& options) {
   }
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
+}
+
+void regather(const Elements& elements, const SolveOptions& options, const std::vector<Rgb>& patch_radiosity,
+              const std::vector<std::uint32_t>& receivers, Solution& solution) {
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    FormFactors ff(elements, options);
+    tbb::parallel_for(std::size_t(0), receivers.size(), [&](std::size_t r) {
+      const std::uint32_t j = receivers[r];
+      // Not thread_local: a hemicube row rasterizes in parallel (see gauss_seidel).
+      std::vector<float> row;
+      ff.patch_row(j, row);
+      Rgb h(0);
+      for (std::size_t p = 0; p < row.size(); ++p)
+        if (row[p] > 0) h += patch_radiosity[p] * row[p];
+      const Element& e = elements.elements[j];
+      solution.irradiance[j] = h;
+      solution.radiosity[j] = e.exitance + e.reflectance * h;
+      solution.unshot[j] = Rgb(0);
+    });
+  });
 }
 
 Rgb absorbed_power(const Elements& elements, const Solution& solution) {

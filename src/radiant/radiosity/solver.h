@@ -57,6 +57,14 @@ struct Solution {
 
 Solution solve(const Elements& elements, const SolveOptions& options);
 
+// Gathering for refined elements (Cohen et al. 1986): each receiver's irradiance becomes
+// sum_p F_jp B_p over the patches (B_p with whatever ambient term the caller put in), through
+// the receiver's own form factors. The receivers' radiosity
+// follows (E + rho H); their unshot power is zero. What they now reflect differently is not
+// propagated further: a second-order change, which is what makes this cheaper than a solve.
+void regather(const Elements& elements, const SolveOptions& options, const std::vector<Rgb>& patch_radiosity,
+              const std::vector<std::uint32_t>& receivers, Solution& solution);
+
 // Power absorbed by the elements, sum of A (1 - rho) H, per channel.
 Rgb absorbed_power(const Elements& elements, const Solution& solution);
 Rgb emitted_power(const Elements& elements);
