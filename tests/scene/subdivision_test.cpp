@@ -336,6 +336,25 @@ TEST(Subdivision, RefusesBadInput) {
   EXPECT_EQ(subdivided_face_count(cube, kLoop, 8), 12u * 65536u);
 }
 
+TEST(Subdivision, TwoFansTouchingAtAVertexKeepTheirOwnNormals) {
+  // A non-manifold vertex (two squares meeting at one corner, one tilted up) is refined as a
+  // corner of both; each fan gets its own vertex there with its own normal.
+  PolygonMesh bowtie;
+  bowtie.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {-1, 0, 0}, {-1, -1, 1}, {0, -1, 1}};
+  bowtie.indices = {0, 1, 2, 3, 0, 4, 5, 6};
+  bowtie.face_sizes = {4, 4};
+  const TriangleMesh m = subdivide(bowtie, options(kCatmark, 2, false));
+  std::vector<Vec3> at_origin;
+  for (std::size_t v = 0; v < m.positions.size(); ++v)
+    if (m.positions[v] == Vec3(0, 0, 0)) at_origin.push_back(m.normals[v]);
+  ASSERT_EQ(at_origin.size(), 2u);
+  // The flat square's side is exactly +z; the tilted one's is its own plane's normal.
+  const Vec3 tilted = normalize(cross(Vec3(-1, 0, 0), Vec3(0, -1, 1)));
+  const bool flat_first = std::abs(at_origin[0].z - 1) < 1e-6f;
+  test::expect_near(at_origin[flat_first ? 0 : 1], {0, 0, 1}, 1e-6f);
+  test::expect_near(at_origin[flat_first ? 1 : 0], tilted, 1e-5f);
+}
+
 // ---------------------------------------------------------------- JSON
 
 namespace {
@@ -386,11 +405,21 @@ TEST(SubdivisionJson, TriangleShapesAreWeldedAtTheirSeams) {
       {"shape": "sphere", "kind": "ico", "resolution": 0, "material": "m",
        "subdivide": {"scheme": "loop", "levels": 2}},
       {"shape": "quad", "material": "m", "subdivide": {"levels": 1}},
-      {"shape": "cylinder", "resolution": 8, "material": "m", "subdivide": {"levels": 1}})"), "s", "");
+      {"shape": "cylinder", "resolution": 8, "material": "m", "subdivide": {"levels": 1}},
+      {"shape": "sphere", "resolution": 8, "material": "m", "subdivide": {"levels": 2}},
+      {"shape": "torus", "resolution": 8, "material": "m", "subdivide": {"levels": 1}})"), "s", "");
   expect_closed_sphere(s.meshes[0]);
   EXPECT_EQ(s.meshes[0].triangle_count(), 20u * 16u);
   EXPECT_EQ(s.meshes[1].positions.size(), 9u);  // the quad stays one quad: 3 x 3 vertices
   expect_closed_sphere(s.meshes[2]);
+  // The uv sphere's seam column is computed at 2 pi, a rounding away from the one at 0: it is
+  // welded all the same, and the surface is closed with outward normals.
+  expect_closed_sphere(s.meshes[3]);
+  expect_outward_unit_normals(s.meshes[3]);
+  // A torus: V - E + F = 0, every edge with two faces.
+  const auto edges = edges_of(s.meshes[4]);
+  for (const auto& [edge, faces] : edges) ASSERT_EQ(faces.size(), 2u);
+  EXPECT_EQ(long(distinct_positions(s.meshes[4])) - long(edges.size()) + long(s.meshes[4].triangle_count()), 0);
 }
 
 TEST(SubdivisionJson, BadValuesNameTheirPlace) {
@@ -407,6 +436,10 @@ TEST(SubdivisionJson, BadValuesNameTheirPlace) {
   EXPECT_NE(error_of(box + R"({"crease_angle": 200}})").find("/objects/0/subdivide/crease_angle: value 200"),
             std::string::npos);
   EXPECT_NE(error_of(box + R"(3})").find("/objects/0/subdivide: expected an object"), std::string::npos);
+  // 65024 triangles of a fine sphere would become 3 x 65024 x 4^7 quads at level 8.
+  const std::string big = R"({"shape": "sphere", "resolution": 256, "material": "m", "subdivide": {"levels": 8}})";
+  EXPECT_NE(error_of(big).find("/objects/0/subdivide/levels: 8 levels would make more than 4194304 faces from 65024"),
+            std::string::npos) << error_of(big);
 
   const std::string fin = R"({"shape": "polygons", "material": "m",
       "positions": [[0,0,0], [1,0,0], [0,1,0], [0,-1,0], [0,0,1]],

@@ -1,9 +1,10 @@
 #include "radiant/scene/polygon_mesh.h"
 
 #include <algorithm>
-#include <map>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
-#include <tuple>
+#include <unordered_map>
 
 namespace radiant {
 
@@ -27,16 +28,56 @@ PolygonMesh make_polygon_box(Vec3 lo, Vec3 hi) {
   return m;
 }
 
+namespace {
+
+// Cells of a uniform grid, `cell` wide, over the box from `lo`; a key packs 21 bits per axis.
+struct WeldGrid {
+  Vec3 lo;
+  float cell;
+  std::uint64_t key(int x, int y, int z) const {
+    return (std::uint64_t(x) << 42) | (std::uint64_t(y) << 21) | std::uint64_t(z);
+  }
+  int coordinate(float v, float origin) const { return static_cast<int>((v - origin) / cell); }
+};
+
+}  // namespace
+
 PolygonMesh polygons_from_triangles(const TriangleMesh& mesh) {
   PolygonMesh out;
   out.name = mesh.name;
-  std::map<std::tuple<float, float, float>, std::uint32_t> index_of;
+  if (mesh.positions.empty()) return out;
+  Vec3 lo = mesh.positions.front(), hi = lo;
+  for (const Vec3& p : mesh.positions) lo = min(lo, p), hi = max(hi, p);
+  // 1e-5 of the size: far above the rounding of a tessellator's sin and cos (a seam computed
+  // at 2 pi instead of 0), far below any spacing a cage meant to have.
+  const float extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  const float tolerance = extent > 0 ? 1e-5f * extent : 1;
+  const WeldGrid grid{lo, tolerance};
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
   std::vector<std::uint32_t> merged(mesh.positions.size());
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
     const Vec3 p = mesh.positions[v];
-    const auto [it, inserted] = index_of.try_emplace({p.x, p.y, p.z}, static_cast<std::uint32_t>(out.positions.size()));
-    if (inserted) out.positions.push_back(p);
-    merged[v] = it->second;
+    const int cx = grid.coordinate(p.x, lo.x), cy = grid.coordinate(p.y, lo.y), cz = grid.coordinate(p.z, lo.z);
+    // The first earlier vertex within the tolerance (in every axis) in this or a neighbouring cell.
+    std::uint32_t found = std::numeric_limits<std::uint32_t>::max();
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          if (cx + dx < 0 || cy + dy < 0 || cz + dz < 0) continue;
+          const auto it = cells.find(grid.key(cx + dx, cy + dy, cz + dz));
+          if (it == cells.end()) continue;
+          for (const std::uint32_t i : it->second) {
+            const Vec3 d = out.positions[i] - p;
+            if (std::abs(d.x) <= tolerance && std::abs(d.y) <= tolerance && std::abs(d.z) <= tolerance)
+              found = std::min(found, i);
+          }
+        }
+    if (found == std::numeric_limits<std::uint32_t>::max()) {
+      found = static_cast<std::uint32_t>(out.positions.size());
+      out.positions.push_back(p);
+      cells[grid.key(cx, cy, cz)].push_back(found);
+    }
+    merged[v] = found;
   }
   for (const auto& t : mesh.triangles) {
     const std::uint32_t a = merged[t[0]], b = merged[t[1]], c = merged[t[2]];

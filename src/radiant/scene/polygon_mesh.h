@@ -26,8 +26,9 @@ struct PolygonMesh {
 // The axis-aligned box lo..hi as 6 outward-facing quads on 8 shared vertices.
 PolygonMesh make_polygon_box(Vec3 lo, Vec3 hi);
 
-// The triangles of a mesh as polygons, with vertices of bit-identical position merged, so that
-// faces split apart at normal or uv seams (or a box's flat faces) become one connected surface.
+// The triangles of a mesh as polygons, with vertices closer than 1e-5 of the mesh's size (in
+// every axis) merged, so that faces split apart at normal or uv seams (or a box's flat faces)
+// become one connected surface. Triangles that merging collapses are dropped.
 PolygonMesh polygons_from_triangles(const TriangleMesh& mesh);
 
 // Fan triangulation of every face (corner 0 to each other edge); no normals. A convex or

@@ -153,10 +153,43 @@ std::unique_ptr<Far::TopologyRefiner> make_refiner(const PolygonMesh& cage,
 }
 
 // ---------------------------------------------------------------- normals across creases
-// Union-find over the (few) faces around one vertex.
 int find_root(std::vector<int>& parent, int i) {
   while (parent[std::size_t(i)] != i) i = parent[std::size_t(i)] = parent[std::size_t(parent[std::size_t(i)])];
   return i;
+}
+
+// Sorts the faces around vertex v into the sides that infinitely sharp edges (or a
+// non-manifold vertex's separate fans) divide them into: group[i] is the side of the vertex's
+// i-th face, numbered from 0; returns how many sides there are.
+int group_faces_around(const Far::TopologyLevel& level, int v, std::vector<int>& group) {
+  const auto vfaces = level.GetVertexFaces(v);
+  const auto m = std::size_t(vfaces.size());
+  group.assign(m, 0);
+  bool sharp = level.IsVertexNonManifold(v);
+  for (const int e : level.GetVertexEdges(v))
+    sharp = sharp || (level.GetEdgeFaces(e).size() == 2 && Sdc::Crease::IsInfinite(level.GetEdgeSharpness(e)));
+  if (!sharp) return 1;  // the common case: one smooth side
+  // Faces stay together across every edge at v that is not infinitely sharp (union-find).
+  std::vector<int> parent(m);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const int e : level.GetVertexEdges(v)) {
+    const auto ef = level.GetEdgeFaces(e);
+    if (ef.size() != 2 || Sdc::Crease::IsInfinite(level.GetEdgeSharpness(e))) continue;
+    int a = -1, b = -1;
+    for (int i = 0; i < vfaces.size(); ++i) {
+      if (vfaces[i] == ef[0]) a = i;
+      if (vfaces[i] == ef[1]) b = i;
+    }
+    if (a >= 0 && b >= 0) parent[std::size_t(find_root(parent, a))] = find_root(parent, b);
+  }
+  std::vector<int> number_of_root(m, -1);
+  int groups = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const auto root = std::size_t(find_root(parent, int(i)));
+    if (number_of_root[root] < 0) number_of_root[root] = groups++;
+    group[i] = number_of_root[root];
+  }
+  return groups;
 }
 
 }  // namespace
@@ -262,46 +295,28 @@ TriangleMesh subdivide(const PolygonMesh& input, const SubdivisionOptions& optio
 
   TriangleMesh out;
   out.name = input.name;
-  std::vector<int> parent;
+  std::vector<int> group;  // per face around the current vertex: which side of the creases
   for (std::size_t v = 0; v < vertex_count; ++v) {
     const auto vi = static_cast<int>(v);
     const auto vfaces = level.GetVertexFaces(vi);
     const auto vcorner = level.GetVertexFaceLocalIndices(vi);
-    const auto m = std::size_t(vfaces.size());
-    // Faces around v stay together across every edge at v that is not infinitely sharp.
-    parent.resize(m);
-    std::iota(parent.begin(), parent.end(), 0);
-    for (const int e : level.GetVertexEdges(vi)) {
-      const auto ef = level.GetEdgeFaces(e);
-      if (ef.size() != 2 || Sdc::Crease::IsInfinite(level.GetEdgeSharpness(e))) continue;
-      int a = -1, b = -1;
-      for (int i = 0; i < vfaces.size(); ++i) {
-        if (vfaces[i] == ef[0]) a = i;
-        if (vfaces[i] == ef[1]) b = i;
-      }
-      if (a >= 0 && b >= 0) parent[std::size_t(find_root(parent, a))] = find_root(parent, b);
-    }
-    std::vector<int> roots;
-    for (std::size_t i = 0; i < m; ++i) {
-      const int r = find_root(parent, int(i));
-      if (std::find(roots.begin(), roots.end(), r) == roots.end()) roots.push_back(r);
-    }
-    // OpenSubdiv's tangents are oriented so that du x dv faces the side the faces wind towards.
+    const int groups = group_faces_around(level, vi, group);
+    // OpenSubdiv's tangents are oriented so that du x dv faces the side the faces wind towards
+    // (the tests check that every normal is on the front of its faces).
     const Vec3 limit_normal = cross_d(du[v], dv[v]);
-    for (const int r : roots) {
+    for (int g = 0; g < groups; ++g) {
       Vec3 n = limit_normal;
-      if (roots.size() > 1 || length_squared(n) == 0) {  // a side of a crease, or no tangents
+      if (groups > 1 || length_squared(n) == 0) {  // one side of a crease, or no tangents
         n = Vec3(0, 0, 0);
-        for (std::size_t i = 0; i < m; ++i)
-          if (find_root(parent, int(i)) == r) n += face_normal(vfaces[int(i)]) * corner_angle(vfaces[int(i)], vcorner[int(i)]);
+        for (int i = 0; i < vfaces.size(); ++i)
+          if (group[std::size_t(i)] == g) n += face_normal(vfaces[i]) * corner_angle(vfaces[i], vcorner[i]);
       }
       const float len = length(n);
       const auto index = static_cast<std::uint32_t>(out.positions.size());
       out.positions.push_back(positions[v]);
       out.normals.push_back(len > 0 ? n / len : Vec3(0, 0, 1));
-      for (std::size_t i = 0; i < m; ++i)
-        if (find_root(parent, int(i)) == r)
-          corner_vertex[corner_start[std::size_t(vfaces[int(i)])] + std::size_t(vcorner[int(i)])] = index;
+      for (int i = 0; i < vfaces.size(); ++i)
+        if (group[std::size_t(i)] == g) corner_vertex[corner_start[std::size_t(vfaces[i])] + std::size_t(vcorner[i])] = index;
     }
   }
 
