@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 
 #include "radiant/scene/scene_error.h"
@@ -460,6 +461,18 @@ TEST(SubdivisionJson, BadValuesNameTheirPlace) {
       "indices": [[0, 1, 2]], "crease_angle": 30, "subdivide": {}})";
   EXPECT_NE(error_of(normals).find("/objects/0/crease_angle: crease_angle does not apply to a subdivision surface"),
             std::string::npos) << error_of(normals);
+  const std::string crease = R"({"shape": "polygons", "material": "m",
+      "positions": [[0,0,0], [1,0,0], [1,1,0], [0,1,0]], "faces": [[0, 1, 2, 3]], "subdivide": {"creases": )";
+  EXPECT_NE(error_of(crease + R"([[0, 2, 1]]}})").find("/objects/0/subdivide: crease 0: vertices 0 and 2 are not joined by an edge"),
+            std::string::npos) << error_of(crease + R"([[0, 2, 1]]}})");
+  EXPECT_NE(error_of(crease + R"([[0, 1, -1]]}})").find("/objects/0/subdivide/creases/0/2: value -1 must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(crease + R"([[0, 4, 1]]}})").find("/objects/0/subdivide/creases/0/1: value 4 must be in [0, 3]"),
+            std::string::npos);
+  EXPECT_EQ(error_of(crease + R"([[0, 1, 1.5], [1, 2, 10]]}})"), "(no error)");
+  EXPECT_NE(error_of(R"({"shape": "box", "material": "m", "subdivide": {"creases": [[0, 1, 1]]}})")
+                .find("/objects/0/subdivide/creases: creases name cage vertices"),
+            std::string::npos);
 }
 
 TEST(SubdivisionJson, CreasedPyramidFromTheFormatDocument) {
@@ -487,4 +500,35 @@ TEST(SubdivisionJson, CreasedPyramidFromTheFormatDocument) {
       "positions": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 1]],
       "faces": [[3, 2, 1, 0], [0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]], "subdivide": {"levels": 4}})"), "s", "");
   for (const Vec3& p : smooth.meshes[0].positions) EXPECT_GT(p.z, 1e-3f);
+}
+
+TEST(Subdivision, SemiSharpCreasesFollowTheSharpRuleForTheirSharpness) {
+  // An edge of sharpness s uses the sharp rule for s levels: with integer s >= the level, the
+  // refined points equal those of an infinitely sharp edge; with less, they do not. The limit
+  // point at the edge's middle approaches the cube's edge as s grows, and s = 0 is no crease.
+  const PolygonMesh cube = make_polygon_box({-1, -1, -1}, {1, 1, 1});
+  auto creased = [&](float s, int levels, bool limit) {
+    PolygonMesh c = cube;
+    c.creases = {{6, 7, s}};  // the edge y = z = 1
+    return subdivide(c, options(kCatmark, levels, limit));
+  };
+  // (An infinitely sharp edge also splits its vertices for the normals: compare point sets.)
+  auto points = [](const TriangleMesh& m) {
+    std::set<std::tuple<float, float, float>> out;
+    for (const Vec3& p : m.positions) out.insert({p.x, p.y, p.z});
+    return out;
+  };
+  EXPECT_EQ(points(creased(2, 2, false)), points(creased(kInfiniteSharpness, 2, false)));
+  EXPECT_NE(points(creased(1, 2, false)), points(creased(kInfiniteSharpness, 2, false)));
+  EXPECT_EQ(creased(0, 3, true).positions, subdivide(cube, options(kCatmark, 3)).positions);
+  double last = 1e9;
+  for (const float s : {0.0f, 0.5f, 1.0f, 2.0f, 3.0f, kInfiniteSharpness}) {
+    const TriangleMesh m = creased(s, 4, true);
+    // The vertex nearest the middle of the edge, (0, 1, 1): its distance from that edge line.
+    double nearest = 1e9;
+    for (const Vec3& p : m.positions)
+      if (std::abs(p.x) < 1e-6f && p.y > 0 && p.z > 0) nearest = std::min(nearest, double(length(Vec3(0, 1, 1) - p)));
+    EXPECT_LT(nearest, last) << "sharpness " << s;
+    last = nearest;
+  }
 }

@@ -124,6 +124,9 @@ void check_polygon_mesh(const PolygonMesh& mesh) {
     first += n;
   }
   if (first != mesh.indices.size()) fail("the index list is longer than the faces need");
+  for (std::size_t c = 0; c < mesh.creases.size(); ++c)
+    if (!(mesh.creases[c].sharpness >= 0 && std::isfinite(mesh.creases[c].sharpness)))
+      fail("crease " + std::to_string(c) + " has a sharpness that is negative or not finite");
 }
 
 }  // namespace radiant

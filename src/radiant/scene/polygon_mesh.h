@@ -12,11 +12,20 @@
 
 namespace radiant {
 
+// A sharpened edge of a subdivision cage: sharpness s keeps the edge's sharp rule for s levels
+// (fractional s blends), then it relaxes smoothly; s >= kInfiniteSharpness never relaxes.
+struct EdgeCrease {
+  std::uint32_t v0 = 0, v1 = 0;  // the edge's two vertices
+  float sharpness = 0;
+};
+inline constexpr float kInfiniteSharpness = 10;  // OpenSubdiv's convention
+
 struct PolygonMesh {
   std::string name;
   std::vector<Vec3> positions;
   std::vector<std::uint32_t> face_sizes;  // corners of each face, >= 3
   std::vector<std::uint32_t> indices;     // the corners of every face in turn, counter-clockwise
+  std::vector<EdgeCrease> creases;        // only subdivision reads them
 
   std::size_t face_count() const { return face_sizes.size(); }
   bool all_triangles() const;
@@ -36,7 +45,9 @@ PolygonMesh polygons_from_triangles(const TriangleMesh& mesh);
 TriangleMesh triangulate(const PolygonMesh& mesh);
 
 // Throws std::invalid_argument naming the first face with fewer than 3 corners, an index out of
-// range or a repeated corner, or a non-finite position; or if there are no faces.
+// range or a repeated corner, a non-finite position, or a crease with a negative or non-finite
+// sharpness; or if there are no faces. (Whether a crease's vertices share an edge is checked by
+// subdivide().)
 void check_polygon_mesh(const PolygonMesh& mesh);
 
 }  // namespace radiant

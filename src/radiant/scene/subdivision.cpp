@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <numeric>
@@ -58,49 +59,64 @@ struct EdgeUse {
   bool first_forward = false;  // the first face runs from the lower vertex index to the higher
 };
 
+// A crease as OpenSubdiv takes it: (lower vertex, higher vertex) and a sharpness.
+struct SharpEdge {
+  std::uint64_t key;  // lower vertex << 32 | higher vertex
+  float sharpness;
+};
+
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+}
+
+std::string edge_name(std::uint64_t key) {
+  return "edge between vertices " + std::to_string(key >> 32) + " and " + std::to_string(key & 0xffffffffu);
+}
+
 // Checks that every edge has one or two faces traversing it in opposite directions, and returns
-// the vertex pairs of the edges to make infinitely sharp (faces meeting at more than
-// `crease_angle`).
-std::vector<int> check_edges_and_find_creases(const PolygonMesh& m, float crease_angle) {
-  std::vector<std::size_t> face_first(m.face_count());
+// the edges to sharpen: the cage's own creases (which must be edges), and infinitely sharp ones
+// where faces meet at more than `crease_angle`; sorted by edge, the sharper kept where both name one.
+std::vector<SharpEdge> check_edges_and_find_creases(const PolygonMesh& m, float crease_angle) {
   std::vector<Vec3> normal(m.face_count());
   std::unordered_map<std::uint64_t, EdgeUse> edges;
   std::size_t first = 0;
   for (std::size_t f = 0; f < m.face_count(); ++f) {
     const std::uint32_t n = m.face_sizes[f];
-    face_first[f] = first;
     normal[f] = polygon_normal(m, first, n);
     for (std::uint32_t k = 0; k < n; ++k) {
       const std::uint32_t a = m.indices[first + k], b = m.indices[first + (k + 1) % n];
-      const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+      const std::uint64_t key = edge_key(a, b);
       EdgeUse& use = edges[key];
-      const std::string edge = "edge between vertices " + std::to_string(std::min(a, b)) + " and " +
-                               std::to_string(std::max(a, b));
-      if (use.faces == 2) fail(edge + " has more than two faces (non-manifold)");
+      if (use.faces == 2) fail(edge_name(key) + " has more than two faces (non-manifold)");
       if (use.faces == 1 && use.first_forward == (a < b))
-        fail("faces " + std::to_string(use.first_face) + " and " + std::to_string(f) +
-             " traverse the " + edge + " the same way (their windings disagree)");
+        fail("faces " + std::to_string(use.first_face) + " and " + std::to_string(f) + " traverse the " +
+             edge_name(key) + " the same way (their windings disagree)");
       (use.faces == 0 ? use.first_face : use.second_face) = f;
       if (use.faces == 0) use.first_forward = a < b;
       ++use.faces;
     }
     first += n;
   }
-  if (crease_angle >= kPi) return {};
-  std::vector<std::uint64_t> sharp;
-  for (const auto& [key, use] : edges) {
-    if (use.faces != 2) continue;
-    const Vec3 n0 = normal[use.first_face], n1 = normal[use.second_face];
-    if (length_squared(n0) == 0 || length_squared(n1) == 0) continue;  // degenerate: no opinion
-    if (angle_between(n0, n1) > crease_angle) sharp.push_back(key);
+  std::map<std::uint64_t, float> sharp;  // ordered: hash order must not reach the output
+  for (std::size_t c = 0; c < m.creases.size(); ++c) {
+    const EdgeCrease& crease = m.creases[c];
+    const std::uint64_t key = edge_key(crease.v0, crease.v1);
+    if (!edges.count(key))
+      fail("crease " + std::to_string(c) + ": vertices " + std::to_string(crease.v0) + " and " +
+           std::to_string(crease.v1) + " are not joined by an edge");
+    sharp[key] = std::max(sharp[key], crease.sharpness);
   }
-  std::sort(sharp.begin(), sharp.end());  // unordered_map order must not reach the output
-  std::vector<int> creases;
-  for (const std::uint64_t key : sharp) {
-    creases.push_back(static_cast<int>(key >> 32));
-    creases.push_back(static_cast<int>(key & 0xffffffffu));
-  }
-  return creases;
+  if (crease_angle < kPi)
+    for (const auto& [key, use] : edges) {
+      if (use.faces != 2) continue;
+      const Vec3 n0 = normal[use.first_face], n1 = normal[use.second_face];
+      if (length_squared(n0) == 0 || length_squared(n1) == 0) continue;  // degenerate: no opinion
+      if (angle_between(n0, n1) > crease_angle) sharp[key] = kInfiniteSharpness;
+    }
+  std::vector<SharpEdge> out;
+  for (const auto& [key, s] : sharp)
+    if (s > 0) out.push_back({key, s});
+  return out;
 }
 
 // ---------------------------------------------------------------- refinement
@@ -123,10 +139,16 @@ Vec3 cross_d(const Point& a, const Point& b) {
 
 std::unique_ptr<Far::TopologyRefiner> make_refiner(const PolygonMesh& cage,
                                                    const SubdivisionOptions& options,
-                                                   const std::vector<int>& creases) {
+                                                   const std::vector<SharpEdge>& sharp_edges) {
   std::vector<int> sizes(cage.face_sizes.begin(), cage.face_sizes.end());
   std::vector<int> indices(cage.indices.begin(), cage.indices.end());
-  const std::vector<float> sharpness(creases.size() / 2, Sdc::Crease::SHARPNESS_INFINITE);
+  std::vector<int> creases;
+  std::vector<float> sharpness;
+  for (const SharpEdge& e : sharp_edges) {
+    creases.push_back(static_cast<int>(e.key >> 32));
+    creases.push_back(static_cast<int>(e.key & 0xffffffffu));
+    sharpness.push_back(e.sharpness >= kInfiniteSharpness ? Sdc::Crease::SHARPNESS_INFINITE : e.sharpness);
+  }
 
   Far::TopologyDescriptor desc;
   desc.numVertices = static_cast<int>(cage.positions.size());
@@ -222,13 +244,13 @@ TriangleMesh subdivide(const PolygonMesh& input, const SubdivisionOptions& optio
     const TriangleMesh t = triangulate(input);
     triangulated.name = input.name;
     triangulated.positions = input.positions;
+    triangulated.creases = input.creases;
     for (const auto& tri : t.triangles) triangulated.indices.insert(triangulated.indices.end(), tri.begin(), tri.end());
     triangulated.face_sizes.assign(t.triangles.size(), 3);
   }
   const PolygonMesh& cage = triangulate_first ? triangulated : input;
 
-  const std::vector<int> creases = check_edges_and_find_creases(cage, options.crease_angle);
-  const auto refiner = make_refiner(cage, options, creases);
+  const auto refiner = make_refiner(cage, options, check_edges_and_find_creases(cage, options.crease_angle));
 
   // Catmull-Clark's limit masks assume quads around the vertex, so the limit is always taken
   // from a level >= 1. Refinement numbers the children of vertices first, in their parents'

@@ -45,7 +45,7 @@ TriangleMesh parse_polygons(const JsonNode& object) {
 namespace {
 
 SubdivisionOptions parse_subdivision_options(const JsonNode& node) {
-  node.allow_only({"scheme", "levels", "boundary", "crease_angle", "limit"});
+  node.allow_only({"scheme", "levels", "boundary", "crease_angle", "limit", "creases"});
   SubdivisionOptions o;
   if (const auto scheme = node.find("scheme"))
     o.scheme = scheme->choice({"catmull-clark", "loop"}) == 0 ? SubdivisionScheme::catmull_clark
@@ -97,6 +97,15 @@ TriangleMesh parse_subdivision_surface(const JsonNode& object, const JsonNode& n
     cage = polygons_from_triangles(tessellated);
   }
   cage.name = tessellated.name;
+  if (const auto creases = node.find("creases")) {
+    if (shape != "polygons") creases->fail("creases name cage vertices, so they need a \"polygons\" shape");
+    const int last = static_cast<int>(cage.positions.size()) - 1;
+    for (const JsonNode& c : creases->elements()) {
+      const auto e = c.elements(3);
+      cage.creases.push_back({static_cast<std::uint32_t>(e[0].integer(0, last)),
+                              static_cast<std::uint32_t>(e[1].integer(0, last)), e[2].number(kNonNegative)});
+    }
+  }
   if (subdivided_face_count(cage, options.scheme, options.levels) > kMaxSubdividedFaces)
     (node.has("levels") ? node.at("levels") : node).fail(std::to_string(options.levels) + " levels would make more than " +
                                 std::to_string(kMaxSubdividedFaces) + " faces from " +
