@@ -124,6 +124,35 @@ TEST(MitsubaObjects, MeshFilesResolveAgainstTheSceneThenTheIncludingFile) {
   EXPECT_THROW(load(R"(<include filename="/dev/zero"/>)"), SceneError);
 }
 
+// tests/data/mitsuba/features.xml uses one of each supported shape, BSDF and light: it loads
+// with no warning at all.
+TEST(MitsubaObjects, FeatureSceneLoadsWithoutWarnings) {
+  std::ostringstream captured;
+  std::streambuf* old = std::clog.rdbuf(captured.rdbuf());
+  Scene s;
+  try {
+    s = load_mitsuba_file(std::string(RADIANT_TEST_DATA) + "/mitsuba/features.xml");
+  } catch (...) {
+    std::clog.rdbuf(old);
+    throw;
+  }
+  std::clog.rdbuf(old);
+  EXPECT_EQ(captured.str(), "");
+  EXPECT_EQ(s.meshes.size(), 7u);
+  EXPECT_EQ(s.materials.size(), 7u);  // 4 by id, 2 nested, Mitsuba's default for the lamp
+  ASSERT_EQ(s.lights.size(), 5u);
+  EXPECT_TRUE(std::holds_alternative<AreaLight>(s.lights[0]));
+  EXPECT_TRUE(std::holds_alternative<SpotLight>(s.lights[1]));
+  EXPECT_TRUE(std::holds_alternative<DistantLight>(s.lights[2]));
+  EXPECT_TRUE(std::holds_alternative<PointLight>(s.lights[3]));
+  EXPECT_TRUE(std::holds_alternative<EnvironmentLight>(s.lights[4]));
+  EXPECT_EQ(s.settings.spp, 16);
+  EXPECT_EQ(s.settings.max_depth, 7);
+  EXPECT_EQ(s.settings.width, 480);
+  // The floor faces up after its turn about x.
+  test::expect_near(normalize(s.meshes[0].face_normal(0)), {0, 1, 0});
+}
+
 TEST(MitsubaObjects, BsdfsMapToRadiantModels) {
   const Scene s = load(R"(
       <bsdf type="conductor" id="gold"><string name="material" value="Au"/></bsdf>
