@@ -340,6 +340,12 @@ TEST(PbrtImport, ConstantInfiniteLightIsUniform) {
   const auto& env = std::get<EnvironmentLight>(s.lights[0]);
   for (const Vec3 w : {Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(1, 0, 0), normalize(Vec3(-1, 2, -3))})
     EXPECT_EQ(env.le(w), Rgb(1, 2, 4));
+  // An image map cannot be used: the light is dropped (and listed), not made uniform white.
+  for (const char* map : {"\"string filename\" \"sky.exr\"", "\"string mapname\" \"sky.exr\""}) {
+    const auto r = import(kPlainCamera + "LightSource \"infinite\" " + map + "\n");
+    EXPECT_TRUE(r.scene.lights.empty());
+    EXPECT_NE(r.warnings.at(0).find("LightSource \"infinite\" image map (light dropped) x1"), std::string::npos);
+  }
 }
 
 TEST(PbrtImport, SphereEmittersAreSampledAsSpheres) {

@@ -109,9 +109,14 @@ std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& param
     // to a surface facing it.
     light = DistantLight{direction(params.find("to"), to_world, from, to), irradiance};
   } else if (type == "infinite") {
-    if (params.has("filename")) {
+    if (params.has("filename") || params.has("mapname")) {
+      // pbrt-v4's maps are equal-area octahedral images, pbrt-v3's ("mapname") z-up lat-long
+      // ones under an arbitrary light transform: neither is Radiant's y-up lat-long map.
       params.find("filename");
-      unsupported.add(context + " \"filename\" (equal-area environment maps; light dropped)");
+      params.find("mapname");
+      params.find("L");
+      params.find("scale");
+      unsupported.add(context + " image map (light dropped)");
     } else {
       // A constant environment: one lat-long pixel of radiance L over the whole sphere.
       Film map(1, 1);
