@@ -343,6 +343,10 @@ TEST(MitsubaObjects, BadValuesAreErrorsNamingThePlace) {
       <shape type="cube"><ref id="x"/></shape>)").find("unknown material"), std::string::npos);
   EXPECT_NE(error_of(R"(<sensor type="perspective"><float name="fov" value="180"/></sensor>)").find("fov must be"),
             std::string::npos);
+  EXPECT_NE(error_of(R"(<shape type="cube"><bsdf type="roughconductor"><float name="alpha_u" value="-1"/></bsdf></shape>)")
+                .find("alpha must be >= 0"), std::string::npos);
+  EXPECT_NE(error_of(R"(<sensor type="perspective"><string name="fov_axis" value="z"/><float name="fov" value="30"/></sensor>)")
+                .find("fov_axis \"z\""), std::string::npos);
   EXPECT_NE(error_of(R"(<shape type="cube"><emitter type="area"><rgb name="radiance" value="1, 2"/></emitter></shape>)")
                 .find("expected 3 numbers"), std::string::npos);
   EXPECT_NE(error_of(R"(<shape type="cube"><integer name="flip_normals" value="1"/></shape>)").find("expected <boolean>"),

@@ -57,7 +57,7 @@ float alpha_parameter(const MitsubaElement& bsdf, MitsubaContext& ctx) {
   }
   const std::string distribution = string_parameter(bsdf, "distribution", "ggx");
   if (distribution != "ggx") ctx.warnings.note(plugin_name(bsdf) + ": distribution '" + distribution + "' (GGX is used)");
-  if (alpha < 0) find_parameter(bsdf, "alpha")->fail("alpha must be >= 0");
+  if (!(alpha >= 0)) bsdf.fail("alpha must be >= 0");
   if (alpha > 1) ctx.warnings.note(plugin_name(bsdf) + ": alpha above 1 clamped");
   return std::min(alpha, 1.0f);
 }

@@ -58,9 +58,13 @@ float vertical_fov(const MitsubaElement& sensor, float aspect) {
   } else if (axis == "diagonal") {
     tan_half_vertical = t / std::sqrt(1 + aspect * aspect);
   } else {
-    find_parameter(sensor, "fov_axis")->fail("fov_axis \"" + axis + "\" is not x, y, diagonal, smaller or larger");
+    sensor.fail("fov_axis \"" + axis + "\" is not x, y, diagonal, smaller or larger");
   }
-  return 2 * std::atan(tan_half_vertical);
+  const float vfov = 2 * std::atan(tan_half_vertical);
+  // A tall film can turn a horizontal fov just under 180 degrees into a vertical one of 180.
+  if (!(vfov > 0 && vfov < kPi && std::isfinite(std::tan(vfov / 2))))
+    sensor.fail("the vertical field of view for this film is not in (0, 180) degrees");
+  return vfov;
 }
 
 void read_film(const MitsubaElement& film, MitsubaContext& ctx) {
@@ -105,7 +109,7 @@ void apply_mitsuba_sensor(const MitsubaElement& sensor, MitsubaContext& ctx) {
   Camera camera;
   camera.vfov = vertical_fov(sensor, aspect);
   camera.near = float_parameter(sensor, "near_clip", 0.01f);
-  if (!(camera.near > 0)) find_parameter(sensor, "near_clip")->fail("near_clip must be > 0");
+  if (!(camera.near > 0)) sensor.fail("near_clip must be > 0");
   if (const MitsubaElement* far = find_parameter(sensor, "far_clip")) {
     camera.far = float_parameter(sensor, "far_clip", 0);
     if (!(camera.far > camera.near)) far->fail("far_clip must exceed near_clip");
