@@ -33,6 +33,8 @@ struct RenderArgs {
   int threads = 0;
   int supersample = 2;
   int light_samples = 16;
+  std::string shadows = "on";
+  int shadow_map_resolution = 512;
   std::optional<int> spp;  // default: the scene's
   double time_limit = 0;
   std::uint64_t seed = 0;
@@ -128,8 +130,10 @@ int run(const RenderArgs& args) {
     options.threads = args.threads;
     options.supersample = args.supersample;
     options.light_samples = args.light_samples;
+    options.shadows = args.shadows == "on";
+    options.shadow_map_resolution = args.shadow_map_resolution;
     film = raster::render(scene, options);
-    what = std::string("raster, ") + shading_mode_name(settings.shading) + " shading";
+    what = std::string("raster, ") + shading_mode_name(settings.shading) + " shading" + (options.shadows ? ", shadow maps" : "");
   } else if (args.renderer == "radiosity") {
     film = render_radiosity(scene, args.radiosity,
                             {settings.width, settings.height, args.supersample, settings.spp, settings.max_depth, args.seed,
@@ -198,6 +202,10 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}))->group(raster);
   r->add_option("--supersample", a.supersample, "Anti-aliasing: N x N samples per pixel (1 to 8)")
       ->check(CLI::Range(1, 8))->capture_default_str()->group(raster);
+  r->add_option("--shadows", a.shadows, "Rasterizer shadows from depth maps drawn from every light: on or off")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str()->group(raster);
+  r->add_option("--shadow-map-res", a.shadow_map_resolution, "Texels along each side of a shadow map (16 to 8192)")
+      ->check(CLI::Range(16, 8192))->capture_default_str()->group(raster);
   r->add_option("--light-samples", a.light_samples,
                 "Point sources standing in for each area, line or sky light (rasterizer and whitted)")
       ->check(CLI::Range(1, 4096))->capture_default_str()->group(raster);

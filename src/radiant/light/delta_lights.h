@@ -3,6 +3,8 @@
 // shading loops run without dispatch: what the rasterizer lights with. Lights with extent
 // become several delta sources that share their power equally.
 
+#include <cstddef>
+#include <type_traits>
 #include <vector>
 
 #include "radiant/light/light.h"
@@ -14,12 +16,20 @@ struct DeltaLights {
   std::vector<DistantLight> distants;
   std::vector<SpotLight> spots;
 
-  // Calls fn(LightSample) with what every source sends towards `receiver` (normal n).
+  std::size_t size() const { return points.size() + distants.size() + spots.size(); }
+
+  // Calls fn(LightSample) with what every source sends towards `receiver` (normal n), or
+  // fn(LightSample, index) with the source's index in the order points, distants, spots.
   template <class Fn>
   void for_each_sample(Vec3 receiver, Vec3 n, Fn&& fn) const {
-    for (const PointLight& l : points) fn(l.sample_li(receiver, n));
-    for (const DistantLight& l : distants) fn(l.sample_li(receiver, n));
-    for (const SpotLight& l : spots) fn(l.sample_li(receiver, n));
+    std::size_t index = 0;
+    auto call = [&](const LightSample& ls) {
+      if constexpr (std::is_invocable_v<Fn&, const LightSample&, std::size_t>) fn(ls, index++);
+      else fn(ls);
+    };
+    for (const PointLight& l : points) call(l.sample_li(receiver, n));
+    for (const DistantLight& l : distants) call(l.sample_li(receiver, n));
+    for (const SpotLight& l : spots) call(l.sample_li(receiver, n));
   }
 };
 

@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "radiant/image/downsample.h"
 #include "radiant/raster/rasterize.h"
 #include "radiant/raster/shade.h"
+#include "radiant/raster/shadow_maps.h"
 #include "radiant/scene/camera_rays.h"
 
 namespace radiant::raster {
@@ -31,6 +33,8 @@ class Renderer {
       : scene_(scene), options_(options), lights_(delta_lights_of(scene.lights, options.light_samples)), eye_(scene.camera.position) {
     for (const Light& l : scene.lights)
       if (std::holds_alternative<SkyLight>(l) || std::holds_alternative<EnvironmentLight>(l)) infinite_lights_.push_back(&l);
+    if (options.shadows && lights_.size() > 0)
+      shadows_ = std::make_unique<ShadowMaps>(scene, lights_, options.shadow_map_resolution);
   }
 
   Film run() {
@@ -76,7 +80,7 @@ class Renderer {
   }
 
   Rgb shade_at(const Material& material, Vec3 p, Vec3 ns, Vec3 ng) const {
-    return shade(material, {p, ns, ng}, normalize(eye_ - p), lights_, options_.ambient);
+    return shade(material, {p, ns, ng}, normalize(eye_ - p), lights_, options_.ambient, shadows_.get());
   }
 
   void pre_shade() {
@@ -169,6 +173,7 @@ class Renderer {
   const Scene& scene_;
   RasterOptions options_;
   DeltaLights lights_;
+  std::unique_ptr<ShadowMaps> shadows_;
   std::vector<const Light*> infinite_lights_;
   Vec3 eye_;
   std::vector<std::vector<Vec4>> clip_vertices_;

@@ -21,6 +21,10 @@ struct RasterOptions {
   // cosine point sources of equal power on a stratified grid (N x N cells on a quad when N is
   // a square), line lights as N points, skies as N distant sources. 1: one point per emitter.
   int light_samples = 16;
+  // Shadows from depth maps drawn from every delta source (shadow_maps.h); off here, so the
+  // library's callers choose, on in the command line.
+  bool shadows = false;
+  int shadow_map_resolution = 512;  // texels along a map's side
 };
 
 // Options as the scene's render settings ask for them.

@@ -1,13 +1,14 @@
 #include "radiant/raster/shade.h"
 
 #include "radiant/math/frame.h"
+#include "radiant/raster/shadow_maps.h"
 
 namespace radiant::raster {
 namespace {
 
 // Only the shading normal decides whether a light is above the surface: with interpolated
 // normals a coarse mesh then shades like the smooth surface it stands for, instead of showing
-// its facets along the terminator. (Without shadows nothing can leak through.)
+// its facets along the terminator. (Shadow maps then decide what the geometry hides.)
 Rgb reflect_delta(const Bsdf& bsdf, const Frame& frame, Vec3 wo_local, const LightSample& ls) {
   if (!ls.valid()) return Rgb(0);
   const Vec3 wi = frame.to_local(ls.wi);
@@ -18,7 +19,7 @@ Rgb reflect_delta(const Bsdf& bsdf, const Frame& frame, Vec3 wo_local, const Lig
 }  // namespace
 
 Rgb shade(const Material& material, const SurfacePoint& sp, Vec3 to_eye, const DeltaLights& lights,
-          Rgb ambient) {
+          Rgb ambient, const ShadowMaps* shadows) {
   Vec3 ns = sp.shading_normal;
   // The viewer is behind the face; transmissive models tell the sides apart themselves.
   if (dot(sp.geometric_normal, to_eye) < 0 && !handles_both_sides(material.bsdf)) {
@@ -30,8 +31,10 @@ Rgb shade(const Material& material, const SurfacePoint& sp, Vec3 to_eye, const D
   // Uniform ambient radiance times the albedo at normal incidence (the only light that reaches
   // delta lobes here); skipped when black, as estimating some albedos costs a few hundred samples.
   Rgb radiance = ambient.is_black() ? Rgb(0) : ambient * albedo(material.bsdf, {0, 0, 1});
-  lights.for_each_sample(sp.position, ns, [&](const LightSample& ls) {
-    radiance += reflect_delta(material.bsdf, frame, wo, ls);
+  lights.for_each_sample(sp.position, ns, [&](const LightSample& ls, std::size_t source) {
+    const Rgb r = reflect_delta(material.bsdf, frame, wo, ls);
+    if (r.is_black()) return;
+    radiance += shadows ? r * shadows->visibility(source, sp.position, sp.geometric_normal) : r;
   });
   return radiance;
 }

@@ -13,8 +13,10 @@ struct SurfacePoint {
   Vec3 geometric_normal;  // unit, decides which face is seen and lit
 };
 
-// Radiance leaving the point towards `to_eye` (unit, world). No shadows.
+class ShadowMaps;
+
+// Radiance leaving the point towards `to_eye` (unit, world); shadowed by `shadows` when given.
 Rgb shade(const Material& material, const SurfacePoint& sp, Vec3 to_eye, const DeltaLights& lights,
-          Rgb ambient);
+          Rgb ambient, const ShadowMaps* shadows = nullptr);
 
 }  // namespace radiant::raster
