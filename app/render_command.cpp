@@ -222,7 +222,7 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::IsMember({"box", "tent", "gaussian", "point"}))->capture_default_str()->group(trace);
   r->add_option("--sampler", a.sampler, "Sample generator: sobol (Owen-scrambled, stratified) or independent")
       ->check(CLI::IsMember({"sobol", "independent"}))->capture_default_str()->group(trace);
-  r->add_option("--max-depth", a.max_depth, "Longest path (path), or specular recursion depth (default: the scene's, 64)")
+  r->add_option("--max-depth", a.max_depth, "Most bounces of a path (path; 1 = direct light), or specular recursion depth (default: the scene's, 64)")
       ->check(CLI::Range(1, 1024))->group(trace);
   r->add_option("--checkpoint", a.checkpoint, "Write the accumulated samples to FILE periodically")->group(trace);
   r->add_option("--checkpoint-interval", a.checkpoint_interval, "Seconds between checkpoints")

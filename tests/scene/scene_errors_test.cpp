@@ -198,6 +198,11 @@ TEST(SceneSyntaxErrors, MalformedJsonGivesLineAndColumn) {
   EXPECT_EQ(message.find("[json.exception"), std::string::npos) << message;  // our words only
 }
 
+TEST(SceneSyntaxErrors, AnErrorInTheFirstCharacterOfALongerFileIsAtLine1Column1) {
+  const std::string message = error_of("x\n{}\n");
+  EXPECT_EQ(message.rfind("bad.json:1:1: invalid JSON", 0), 0u) << message;
+}
+
 TEST(SceneSyntaxErrors, TruncatedJsonPointsAtTheEnd) {
   const std::string message = error_of("{\"camera\":\n[1, 2");
   EXPECT_EQ(message.rfind("bad.json:2:6: invalid JSON", 0), 0u) << message;

@@ -21,7 +21,8 @@ namespace {
 // "file:line:column" for a 0-based byte offset into text.
 std::string text_position(const std::string& file, const std::string& text, std::size_t offset) {
   offset = std::min(offset, text.size());
-  const auto line_start = text.rfind('\n', offset == 0 ? std::string::npos : offset - 1);
+  if (offset == 0) return file + ":1:1";  // rfind from npos would search the whole text
+  const auto line_start = text.rfind('\n', offset - 1);
   const auto newlines = std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n');
   const std::size_t line = 1 + static_cast<std::size_t>(newlines);
   const std::size_t column = line_start == std::string::npos ? offset + 1 : offset - line_start;

@@ -18,7 +18,7 @@ enum class IntegratorKind { kWhitted, kDirect, kPath };
 
 struct IntegratorSettings {
   IntegratorKind kind = IntegratorKind::kPath;
-  int max_depth = 64;           // path segments; whitted/direct: specular recursion depth
+  int max_depth = 64;           // path: bounces (1 = direct light only); whitted/direct: specular recursion depth
   int roulette_depth = 3;       // path: Russian roulette from this depth on
   Rgb ambient{0};               // whitted only
   int light_samples = 16;       // whitted: point sources per area, line or sky light
