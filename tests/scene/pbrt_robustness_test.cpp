@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 
 #include "radiant/scene/pbrt_importer.h"
@@ -80,8 +81,15 @@ TEST(PbrtRobustness, RandomMutations) {
                                 "\"point3 P\" [ 1 ]", "Include \"/dev/zero\"", "Shape \"plymesh\" \"string filename\" \"/dev/zero\"",
                                 "Scale 0 1 1", "Scale 1e30 1e30 1e30", "Transform [0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0]",
                                 "ReverseOrientation", "\"bool twosided\" \"maybe\"", "\n", " "};
+  // RADIANT_PBRT_MUTATIONS=N runs N mutations instead of the quick default (for long runs,
+  // under sanitizers); RADIANT_PBRT_SEED picks another sequence.
+  const char* count = std::getenv("RADIANT_PBRT_MUTATIONS");
+  const char* seed = std::getenv("RADIANT_PBRT_SEED");
+  const long mutations = count ? std::strtol(count, nullptr, 10) : 1500;
   Rng rng;
-  for (int i = 0; i < 1500; ++i) {
+  if (seed) rng.s ^= std::strtoull(seed, nullptr, 10) * 0x2545f4914f6cdd1dull;
+  if (rng.s == 0) rng.s = 1;
+  for (long i = 0; i < mutations; ++i) {
     std::string text = kSeed;
     const int edits = 1 + int(rng.below(4));
     for (int e = 0; e < edits; ++e) {
