@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure radiant build render test bench gallery clean
+.PHONY: all deps configure radiant build render test bench gallery fuzz clean
 
 all: build
 
@@ -33,6 +33,16 @@ bench: build
 # The README's gallery images.
 gallery: radiant
 	@scripts/make-gallery $(BUILD)/radiant docs/gallery
+
+# libFuzzer targets of the scene parsers, with ASan and UBSan (clang only; docs/fuzzing.md).
+# Not part of `build` or CI; run them with scripts/run-fuzzers.
+FUZZ_BUILD ?= build-fuzz
+fuzz: deps
+	@command -v clang++ >/dev/null || { echo "make fuzz needs clang and libclang-rt-dev (libFuzzer)" >&2; exit 1; }
+	@test -f $(FUZZ_BUILD)/CMakeCache.txt || CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DRADIANT_FUZZ=ON \
+	  -DRADIANT_BUILD_TESTS=OFF -DRADIANT_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" >/dev/null
+	@cmake --build $(FUZZ_BUILD) --target fuzzers -j$(JOBS)
 
 clean:
 	rm -rf $(BUILD)

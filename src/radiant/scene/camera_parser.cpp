@@ -1,5 +1,7 @@
 // The "camera" and "render" sections.
 
+#include <cmath>
+
 #include "radiant/scene/scene_parsers.h"
 
 namespace radiant {
@@ -11,9 +13,15 @@ Camera parse_camera(const JsonNode& node) {
   c.look_at = node.at("look_at").vec3();
   c.up = node.vec3_or("up", {0, 1, 0});
   if (c.look_at == c.position) node.at("look_at").fail("look_at equals the camera position");
-  // The same test Transform::look_at makes, so that a camera accepted here never throws later.
+  // Transform::look_at normalises the view direction and the side vector with normalize(), so
+  // their squared lengths must be positive and finite floats; with that and the parallel test
+  // it makes itself, a camera accepted here never throws or turns NaN later.
+  const float distance2 = length_squared(c.position - c.look_at);
+  if (!(distance2 > 0) || !std::isfinite(distance2))
+    node.at("look_at").fail("look_at is too close to or too far from the camera position for single precision");
   const Vec3 back = normalize(c.position - c.look_at);
-  if (length_squared(c.up) == 0 || length_squared(cross(c.up, back)) < 1e-12f * length_squared(c.up))
+  const float up2 = length_squared(c.up), side2 = length_squared(cross(c.up, back));
+  if (!(up2 > 0) || !std::isfinite(up2) || !(side2 > 0) || side2 < 1e-12f * up2)
     (node.has("up") ? node.at("up") : node).fail("up vector is zero or parallel to the view direction");
 
   c.vfov = radians(node.number_or("fov", 40, {0, 180, true, true}));

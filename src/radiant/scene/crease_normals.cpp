@@ -4,12 +4,18 @@
 #include <utility>
 
 #include "radiant/scene/scene.h"
+#include "radiant/scene/unit_direction.h"
 
 namespace radiant {
 
 namespace {
 
-float angle_between(Vec3 a, Vec3 b) { return std::atan2(length(cross(a, b)), dot(a, b)); }
+// Of unit-scaled edges, so that long edges (1e20) cannot overflow the products.
+float angle_between(Vec3 a, Vec3 b) {
+  a = unit_direction(a);
+  b = unit_direction(b);
+  return std::atan2(length(cross(a, b)), dot(a, b));
+}
 
 // Rebuilds the vertex arrays from (old vertex, normal) pairs, one per triangle corner.
 struct VertexSplitter {
@@ -39,9 +45,10 @@ struct VertexSplitter {
   }
 };
 
-Vec3 unit_or_z(Vec3 v) {
-  const float len = length(v);
-  return len > 0 ? v / len : Vec3(0, 0, 1);
+// The face's unit normal, or +z for a face without area (which gets no weight anyway).
+Vec3 unit_normal_or_z(const TriangleMesh& m, std::size_t face) {
+  const Vec3 n = unit_triangle_normal(m.vertex(face, 0), m.vertex(face, 1), m.vertex(face, 2));
+  return n == Vec3(0, 0, 0) ? Vec3(0, 0, 1) : n;
 }
 
 }  // namespace
@@ -51,7 +58,7 @@ void apply_crease_normals(TriangleMesh& mesh, float crease_angle) {
   std::vector<Vec3> face_normal(face_count);
   std::vector<std::array<float, 3>> corner_angle(face_count);
   for (std::size_t f = 0; f < face_count; ++f) {
-    face_normal[f] = unit_or_z(mesh.face_normal(f));
+    face_normal[f] = unit_normal_or_z(mesh, f);
     for (int c = 0; c < 3; ++c) {
       const Vec3 p = mesh.vertex(f, c);
       corner_angle[f][c] = angle_between(mesh.vertex(f, (c + 1) % 3) - p, mesh.vertex(f, (c + 2) % 3) - p);
@@ -97,7 +104,7 @@ void apply_flat_normals(TriangleMesh& mesh) {
   positions.reserve(3 * m.triangles.size());
   normals.reserve(3 * m.triangles.size());
   for (std::size_t f = 0; f < m.triangles.size(); ++f) {
-    const Vec3 n = unit_or_z(m.face_normal(f));
+    const Vec3 n = unit_normal_or_z(m, f);
     for (int c = 0; c < 3; ++c) {
       const std::uint32_t old = m.triangles[f][c];
       positions.push_back(m.positions[old]);

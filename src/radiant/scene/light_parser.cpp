@@ -6,6 +6,7 @@
 
 #include "radiant/image/image_io.h"
 #include "radiant/scene/scene_parsers.h"
+#include "radiant/scene/unit_direction.h"
 
 namespace radiant {
 
@@ -14,9 +15,9 @@ namespace {
 // A direction: not zero; normalised silently, since only the direction is meant.
 Vec3 direction_at(const JsonNode& node, const std::string& key) {
   const JsonNode d = node.at(key);
-  const Vec3 v = d.vec3();
-  if (length_squared(v) == 0) d.fail(key + " is the zero vector");
-  return normalize(v);
+  const Vec3 unit = unit_direction(d.vec3());
+  if (unit == Vec3(0, 0, 0)) d.fail(key + " is the zero vector");
+  return unit;
 }
 
 PointLight parse_point_light(const JsonNode& node) {

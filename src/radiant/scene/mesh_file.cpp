@@ -9,10 +9,14 @@
 #include <cctype>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "radiant/math/transform.h"
+#include "radiant/scene/memory_files_io.h"
+#include "radiant/scene/ply_header.h"
 #include "radiant/scene/scene_error.h"
+#include "radiant/scene/unit_direction.h"
 
 namespace radiant {
 
@@ -34,8 +38,9 @@ std::vector<Vec3> file_normals(const aiMesh& in, const Transform& to_file) {
   if (!in.HasNormals()) return normals;
   for (unsigned v = 0; v < in.mNumVertices; ++v) {
     const Vec3 n = to_file.normal({in.mNormals[v].x, in.mNormals[v].y, in.mNormals[v].z});
-    if (!is_finite(n) || length_squared(n) == 0) return {};
-    normals.push_back(normalize(n));
+    const Vec3 unit = unit_direction(n);
+    if (unit == Vec3(0, 0, 0)) return {};
+    normals.push_back(unit);
   }
   return normals;
 }
@@ -84,6 +89,9 @@ struct MeshAssembler {
       if (!is_finite(q)) fail("vertex " + std::to_string(v) + " of mesh '" + in.mName.C_Str() +
                               "' has a non-finite coordinate");
       part.positions.push_back(to_file.point(q));
+      if (!is_finite(part.positions.back()))
+        fail("a node transform takes vertex " + std::to_string(v) + " of mesh '" + in.mName.C_Str() +
+             "' beyond the float range");
     }
     const bool flip = to_file.swaps_handedness();
     for (unsigned f = 0; f < in.mNumFaces; ++f) {
@@ -93,6 +101,9 @@ struct MeshAssembler {
         continue;
       }
       std::array<std::uint32_t, 3> t{face.mIndices[0], face.mIndices[1], face.mIndices[2]};
+      for (std::uint32_t i : t)
+        if (i >= in.mNumVertices) fail("face " + std::to_string(f) + " of mesh '" + in.mName.C_Str() +
+                                       "' names vertex " + std::to_string(i) + " of " + std::to_string(in.mNumVertices));
       if (flip) std::swap(t[1], t[2]);
       part.triangles.push_back(t);
     }
@@ -120,10 +131,15 @@ struct MeshAssembler {
     }
   }
 
-  void visit(const aiNode& node, const Transform& parent) {
+  void visit(const aiNode& node, const Transform& parent, int depth = 0) {
+    // Deeper than any real file; a node graph that loops would otherwise exhaust the stack.
+    if (depth > 1000) fail("the node hierarchy is more than 1000 levels deep");
     const Transform to_file = parent * to_transform(node.mTransformation);
-    for (unsigned i = 0; i < node.mNumMeshes; ++i) append(*scene.mMeshes[node.mMeshes[i]], to_file);
-    for (unsigned i = 0; i < node.mNumChildren; ++i) visit(*node.mChildren[i], to_file);
+    for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+      if (node.mMeshes[i] >= scene.mNumMeshes) fail("a node names mesh " + std::to_string(node.mMeshes[i]) + " of " + std::to_string(scene.mNumMeshes));
+      append(*scene.mMeshes[node.mMeshes[i]], to_file);
+    }
+    for (unsigned i = 0; i < node.mNumChildren; ++i) visit(*node.mChildren[i], to_file, depth + 1);
   }
 
   bool has_all_uvs = true;
@@ -160,17 +176,55 @@ std::string removal_summary(const LoadedMesh& loaded) {
   return parts.empty() ? "" : "removed " + parts + " triangle(s)";
 }
 
-LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& options) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw SceneError(path, "", "mesh file not found");
+namespace {
+
+// No aiProcess_GenNormals: missing normals are computed by angle weighting with a crease
+// angle, which unlike assimp's area weighting does not depend on how polygons were split.
+constexpr unsigned kImportSteps = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices;
+
+// assimp's readers do not all check face indices (its PLY reader takes them as they come) and
+// its post-processing then reads out of bounds, so faces are checked between the two.
+void check_faces(const aiScene& scene, const std::string& path) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[m];
+    if (mesh.mNumVertices > 0 && mesh.mVertices == nullptr)
+      throw SceneError(path, "", "mesh '" + std::string(mesh.mName.C_Str()) + "' has no vertex positions");
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      for (unsigned c = 0; c < face.mNumIndices; ++c)
+        if (face.mIndices[c] >= mesh.mNumVertices)
+          throw SceneError(path, "", "face " + std::to_string(f) + " of mesh '" + mesh.mName.C_Str() +
+                                         "' names vertex " + std::to_string(face.mIndices[c]) + " of " +
+                                         std::to_string(mesh.mNumVertices));
+    }
+  }
+}
+
+// Reads with no post-processing, checks the faces, then post-processes.
+const aiScene* read_checked(Assimp::Importer& importer, const std::string& path) {
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (scene == nullptr) return nullptr;
+  check_faces(*scene, path);
+  return importer.ApplyPostProcessing(kImportSteps);
+}
+
+void check_options(const std::string& path, const MeshFileOptions& options) {
   if (!(options.crease_angle_degrees >= 0 && options.crease_angle_degrees <= 180))
     throw SceneError(path, "", "crease angle must be in [0, 180] degrees");
+}
 
-  Assimp::Importer importer;
-  // No aiProcess_GenNormals: missing normals are computed by angle weighting with a crease
-  // angle, which unlike assimp's area weighting does not depend on how polygons were split.
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+// PLY files by name or by content (assimp recognises them by either) have their header
+// checked first (see ply_header.h). `head` holds the file's first bytes.
+void check_if_ply(const std::string& path, std::string_view head, std::uintmax_t file_size) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool ply_content = head.size() > 3 && head.substr(0, 3) == "ply" && std::isspace(static_cast<unsigned char>(head[3]));
+  if (ext == ".ply" || ply_content) check_ply_header(head, file_size, path);
+}
+
+// What load_mesh_file and load_mesh_memory share once assimp has read the file at `path`.
+LoadedMesh assemble(Assimp::Importer& importer, const aiScene* scene, const std::string& path,
+                    const MeshFileOptions& options) {
   if (scene == nullptr || scene->mRootNode == nullptr)
     throw SceneError(path, "", std::string("cannot read mesh: ") + importer.GetErrorString());
 
@@ -196,6 +250,36 @@ LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& option
   result.duplicate_triangles_removed = remove_duplicate_triangles(result.mesh);
   if (result.mesh.triangles.empty()) throw SceneError(path, "", "mesh file contains no triangles");
   return result;
+}
+
+}  // namespace
+
+LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw SceneError(path, "", "mesh file not found");
+  check_options(path, options);
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::string head(kPlyHeaderLimit, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    check_if_ply(path, head, std::filesystem::file_size(path, ec));
+  }
+  Assimp::Importer importer;
+  const aiScene* scene = read_checked(importer, path);
+  return assemble(importer, scene, path, options);
+}
+
+LoadedMesh load_mesh_memory(std::span<const MemoryFile> files, const MeshFileOptions& options) {
+  if (files.empty()) throw SceneError("(memory)", "", "no mesh file given");
+  const std::string& path = files.front().name;
+  check_options(path, options);
+  const std::string_view bytes = files.front().bytes;
+  check_if_ply(path, bytes.substr(0, kPlyHeaderLimit), bytes.size());
+  Assimp::Importer importer;
+  importer.SetIOHandler(new MemoryFilesIO(files));  // the importer owns and deletes it
+  const aiScene* scene = read_checked(importer, path);
+  return assemble(importer, scene, path, options);
 }
 
 }  // namespace radiant

@@ -2,7 +2,9 @@
 // Reading triangle meshes from files (OBJ, PLY, glTF, ... whatever assimp reads).
 
 #include <cstddef>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "radiant/scene/crease_normals.h"
@@ -35,6 +37,17 @@ struct LoadedMesh {
 // after the file's stem. Throws SceneError naming the file if it is missing, unreadable,
 // holds no triangles, or has a non-finite coordinate or emission.
 LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& options = {});
+
+// A file held in memory: its name (whose extension gives the format) and its bytes.
+struct MemoryFile {
+  std::string name;
+  std::string_view bytes;
+};
+
+// load_mesh_file() for bytes already in memory, with the same checks and post-processing:
+// files[0] is the mesh and the others are files it may name (an OBJ's MTL library), matched by
+// name without folder. Nothing is read from disk. Messages name files[0].name.
+LoadedMesh load_mesh_memory(std::span<const MemoryFile> files, const MeshFileOptions& options = {});
 
 // The removal counts as one warning line ("removed 2 degenerate and 1 duplicate triangle(s)"),
 // or empty when nothing was removed.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "radiant/scene/scene_error.h"
 #include "radiant/scene/shapes.h"
 
 namespace radiant {
@@ -159,6 +160,9 @@ Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, std::vecto
 
   const bool has_emitters = !scene.lights.empty();
   const Box box = bounds(scene.meshes);
+  // The framing below squares the box's size; beyond about 1e19 that leaves the float range.
+  if (!std::isfinite(length_squared(box.hi - box.lo)))
+    throw SceneError(source, "", "the mesh is too large to frame in single precision (extent beyond 1e19)");
   scene.camera.vfov = radians(40);
   if (const auto side = has_emitters ? open_side(scene.meshes) : std::nullopt) {
     frame_open_side(scene, box, *side);

@@ -1,7 +1,10 @@
 // One entry of the "objects" array: geometry, placement, material and emission.
 
+#include <cmath>
+
 #include "radiant/scene/scene_parsers.h"
 #include "radiant/scene/shapes.h"
+#include "radiant/scene/unit_direction.h"
 
 namespace radiant {
 
@@ -11,7 +14,7 @@ namespace {
 // transform would turn counter-clockwise triangles clockwise, so their winding is restored.
 void bake(TriangleMesh& m, const Transform& to_world) {
   for (Vec3& p : m.positions) p = to_world.point(p);
-  for (Vec3& n : m.normals) n = normalize(to_world.normal(n));
+  for (Vec3& n : m.normals) n = unit_direction(to_world.normal(n));
   if (to_world.swaps_handedness())
     for (auto& t : m.triangles) std::swap(t[1], t[2]);
 }
@@ -52,6 +55,10 @@ void parse_object(const JsonNode& object, const MaterialIndex& materials,
     for (const Vec3& p : mesh.positions)
       if (!is_finite(p)) transform->fail("the transform takes a vertex beyond the float range");
   }
+  // Normals computed from coordinates near the float range can overflow on the way.
+  for (const Vec3& n : mesh.normals)
+    if (!(std::abs(length(n) - 1) < 1e-3f))
+      object.fail("a vertex normal is not representable in single precision (coordinates too large?)");
   assign_material(mesh, resolve_material(object, materials));
 
   const auto emission = object.find("emission");

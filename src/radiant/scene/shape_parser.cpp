@@ -10,6 +10,7 @@
 #include "radiant/scene/scene_error.h"
 #include "radiant/scene/scene_parsers.h"
 #include "radiant/scene/shapes.h"
+#include "radiant/scene/unit_direction.h"
 #include "radiant/scene/subdivision_parser.h"
 
 namespace radiant {
@@ -66,9 +67,9 @@ TriangleMesh parse_triangles(const JsonNode& object) {
   if (m.triangles.empty()) indices.fail("an object needs at least one triangle");
   if (const auto normals = object.find("normals")) {
     for (const JsonNode& n : normals->elements(m.positions.size())) {
-      const Vec3 v = n.vec3();
-      if (length_squared(v) == 0) n.fail("normal is the zero vector");
-      m.normals.push_back(normalize(v));
+      const Vec3 unit = unit_direction(n.vec3());
+      if (unit == Vec3(0, 0, 0)) n.fail("normal is the zero vector");
+      m.normals.push_back(unit);
     }
   }
   if (const auto uvs = object.find("uvs")) {
@@ -114,7 +115,7 @@ TriangleMesh parse_quad(const JsonNode& object) {
   Vec3 normal{0, 0, 1};
   if (const auto n = object.find("normal")) {
     normal = n->vec3();
-    if (length_squared(normal) == 0) n->fail("normal is the zero vector");
+    if (unit_direction(normal) == Vec3(0, 0, 0)) n->fail("normal is the zero vector");
   }
   return make_quad(center, size, normal);
 }
@@ -164,7 +165,7 @@ TriangleMesh parse_disk(const JsonNode& object) {
   Vec3 normal{0, 0, 1};
   if (const auto n = object.find("normal")) {
     normal = n->vec3();
-    if (length_squared(normal) == 0) n->fail("normal is the zero vector");
+    if (unit_direction(normal) == Vec3(0, 0, 0)) n->fail("normal is the zero vector");
   }
   return make_disk(center, normal, radius, inner, parse_segments(object));
 }

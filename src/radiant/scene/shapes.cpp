@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "radiant/math/transform.h"
+#include "radiant/scene/unit_direction.h"
 
 namespace radiant {
 
@@ -59,7 +60,7 @@ TriangleMesh make_quad(Vec3 p0, Vec3 p1, Vec3 p2, Vec3 p3) {
 }
 
 TriangleMesh make_quad(Vec3 center, Vec2 size, Vec3 normal) {
-  const Vec3 n = normalize(normal);
+  const Vec3 n = unit_direction(normal);
   const Transform to_world = Transform::translate(center) * rotation_from_z(n) *
                              Transform::scale({size.x, size.y, 1});
   TriangleMesh m = make_quad();
@@ -282,7 +283,7 @@ TriangleMesh make_disk(float radius, float inner_radius, int segments) {
 }
 
 TriangleMesh make_disk(Vec3 center, Vec3 normal, float radius, float inner_radius, int segments) {
-  const Vec3 n = normalize(normal);
+  const Vec3 n = unit_direction(normal);
   const Transform to_world = Transform::translate(center) * rotation_from_z(n);
   TriangleMesh m = make_disk(radius, inner_radius, segments);
   for (Vec3& p : m.positions) p = to_world.point(p);

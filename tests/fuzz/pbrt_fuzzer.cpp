@@ -1,0 +1,27 @@
+// libFuzzer target for the pbrt-v4 importer (load_pbrt_text). The bytes are the .pbrt text;
+// Include, Import and PLY file names resolve against an empty folder. As for the JSON loader,
+// SceneError is the only accepted failure and a loaded scene must pass check_scene.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "fuzz_support.h"
+#include "radiant/scene/pbrt_loader.h"
+#include "radiant/scene/scene_error.h"
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  radiant::fuzz::silence_warnings();
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const radiant::Scene scene = radiant::load_pbrt_text(text, "fuzz.pbrt", radiant::fuzz::empty_folder());
+    radiant::fuzz::check_scene(scene);
+  } catch (const radiant::SceneError& e) {
+    radiant::fuzz::refused(e);
+  }
+  return 0;
+}

@@ -1,0 +1,28 @@
+// libFuzzer target for the JSON scene loader (load_scene_json). The bytes are the scene text;
+// file names in it resolve against an empty folder, so mesh, patch and image references fail
+// with their SceneError. SceneError is the loader's one documented failure: any other exception
+// escapes, terminates the run and is recorded as a finding (docs/fuzzing.md).
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "fuzz_support.h"
+#include "radiant/scene/scene_error.h"
+#include "radiant/scene/scene_loader.h"
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  radiant::fuzz::silence_warnings();
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const radiant::Scene scene = radiant::load_scene_json(text, "fuzz.json", radiant::fuzz::empty_folder());
+    radiant::fuzz::check_scene(scene);
+  } catch (const radiant::SceneError& e) {
+    radiant::fuzz::refused(e);
+  }
+  return 0;
+}
