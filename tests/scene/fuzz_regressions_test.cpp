@@ -51,8 +51,17 @@ TEST(FuzzRegressions, StlWithMismatchedNormalsIsRefused) {
 
 // assimp's PLY reader takes face indices as they come and its post-processing then read out
 // of bounds (SEGV in JoinIdenticalVertices); faces are now checked before post-processing.
+// The fuzzer's input (whose third face names vertices up to 2^26 of 5) is now refused at its
+// first face, which has no vertices; the hand-made file isolates the index check.
 TEST(FuzzRegressions, PlyFaceIndexBeyondTheVerticesIsRefused) {
-  expect_refused("ply-face-index-out-of-range.ply", "face 2 of mesh '' names vertex 63 of 5");
+  expect_refused("ply-face-index-out-of-range.ply", "face 0 of mesh '' has no vertices");
+  expect_refused("ply-face-index-beyond-vertices.ply", "face 0 of mesh '' names vertex 63 of 3");
+}
+
+// Faces with no vertices (a binary PLY list of length 0) made assimp's Triangulate step abort
+// on an internal assertion ("numOut != pMesh->mNumFaces").
+TEST(FuzzRegressions, PlyFacesWithoutVerticesAreRefused) {
+  expect_refused("ply-faces-without-vertices.ply", "face 0 of mesh '' has no vertices");
 }
 
 // The same checks apply to bytes in memory (the mesh fuzzer's path).

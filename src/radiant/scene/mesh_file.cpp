@@ -182,8 +182,9 @@ namespace {
 // angle, which unlike assimp's area weighting does not depend on how polygons were split.
 constexpr unsigned kImportSteps = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices;
 
-// assimp's readers do not all check face indices (its PLY reader takes them as they come) and
-// its post-processing then reads out of bounds, so faces are checked between the two.
+// assimp's readers do not all check faces (its PLY reader takes them as they come) and its
+// post-processing then reads out of bounds on indices beyond the vertices, or aborts on an
+// assertion for faces without any; so faces are checked between the two.
 void check_faces(const aiScene& scene, const std::string& path) {
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh& mesh = *scene.mMeshes[m];
@@ -191,6 +192,8 @@ void check_faces(const aiScene& scene, const std::string& path) {
       throw SceneError(path, "", "mesh '" + std::string(mesh.mName.C_Str()) + "' has no vertex positions");
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices == 0 || face.mIndices == nullptr)
+        throw SceneError(path, "", "face " + std::to_string(f) + " of mesh '" + mesh.mName.C_Str() + "' has no vertices");
       for (unsigned c = 0; c < face.mNumIndices; ++c)
         if (face.mIndices[c] >= mesh.mNumVertices)
           throw SceneError(path, "", "face " + std::to_string(f) + " of mesh '" + mesh.mName.C_Str() +
