@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "radiant/color/cie.h"
 #include "radiant/color/rgb.h"
-#include "radiant/math/vec.h"
 
 namespace radiant {
 
@@ -26,15 +26,5 @@ enum class SpectrumUse { kReflectance, kEmission };
 
 // Samples must be in increasing wavelength order and not empty.
 Rgb spectrum_to_rgb(const std::vector<SpectrumSample>& samples, SpectrumUse use);
-
-// The CIE 1931 2-degree colour matching functions (x-bar, y-bar, z-bar) at a wavelength, from the
-// analytic fit (within a few percent of the tabulated functions).
-Vec3 cie_1931_fit(float wavelength_nm);
-
-// Linear sRGB (Rec.709 primaries, D65 white) of CIE XYZ.
-Rgb xyz_to_linear_srgb(Vec3 xyz);
-
-// Planck's spectral radiance at a temperature, relative units (for the daylight weight).
-double blackbody(double wavelength_nm, double kelvin);
 
 }  // namespace radiant
