@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "radiant/scene/memory_files_io.h"
 #include "radiant/scene/mesh_file.h"
 #include "radiant/scene/ply_header.h"
 #include "radiant/scene/scene_error.h"
@@ -62,6 +63,26 @@ TEST(FuzzRegressions, PlyFaceIndexBeyondTheVerticesIsRefused) {
 // on an internal assertion ("numOut != pMesh->mNumFaces").
 TEST(FuzzRegressions, PlyFacesWithoutVerticesAreRefused) {
   expect_refused("ply-faces-without-vertices.ply", "face 0 of mesh '' has no vertices");
+}
+
+// assimp 5.2's MTL reader writes an 'a' (anisotropy) statement through the current material,
+// which is null before the first newmtl: SEGV. Such statements are now dropped before assimp
+// sees the file, so the OBJ loads with its one material.
+TEST(FuzzRegressions, MtlStatementBeforeNewmtlNoLongerCrashes) {
+  const Scene scene = load_scene_file(kRegressions + "mtl-statement-before-newmtl.obj");
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  EXPECT_EQ(scene.meshes[0].triangle_count(), 1u);
+  ASSERT_EQ(scene.materials.size(), 1u);
+  const auto* lambert = std::get_if<Lambert>(&scene.materials[0].bsdf);
+  ASSERT_NE(lambert, nullptr);
+  EXPECT_FLOAT_EQ(lambert->reflectance.g, 0.25f);  // the file's Kd 0.5 0.25 0.125
+}
+
+TEST(FuzzRegressions, MtlTextLosesOnlyWhatPrecedesTheFirstNewmtl) {
+  EXPECT_EQ(without_statements_before_newmtl("# c\n a \nKd 1 1 1\n  newmtl x\nKd 0 0 0\nnewmtl y\n"),
+            "  newmtl x\nKd 0 0 0\nnewmtl y\n");
+  EXPECT_EQ(without_statements_before_newmtl("Kd 1 1 1\n"), "");
+  EXPECT_EQ(without_statements_before_newmtl("newmtl a"), "newmtl a");
 }
 
 // The same checks apply to bytes in memory (the mesh fuzzer's path).

@@ -1,15 +1,25 @@
 #pragma once
-// An assimp IOSystem that serves files held in memory, so that load_mesh_memory() reads a mesh
-// and the files it names (an OBJ's MTL library) without touching the disk. Internal to
-// mesh_file.cpp; include only where assimp's headers are wanted.
+// The assimp IOSystems of the mesh loader (internal to mesh_file.cpp; include only where
+// assimp's headers are wanted). MemoryFilesIO serves files held in memory, so that
+// load_mesh_memory() reads a mesh and the files it names (an OBJ's MTL library) without
+// touching the disk; CheckedDiskIO reads from disk. Both serve MTL files without the statements
+// that come before their first newmtl: assimp 5.2 applies some of those (an 'a' line) to a
+// material that does not exist yet and crashes writing through a null pointer, and no
+// material could have them anyway.
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/IOSystem.hpp>
 
 #include <span>
+#include <string>
+#include <string_view>
 
 #include "radiant/scene/mesh_file.h"
 
 namespace radiant {
+
+// The MTL text without the statement lines before its first newmtl line.
+std::string without_statements_before_newmtl(std::string_view mtl);
 
 class MemoryFilesIO : public Assimp::IOSystem {
  public:
@@ -26,6 +36,12 @@ class MemoryFilesIO : public Assimp::IOSystem {
   const MemoryFile* find(const char* name) const;
 
   std::span<const MemoryFile> files_;
+};
+
+class CheckedDiskIO : public Assimp::DefaultIOSystem {
+ public:
+  Assimp::IOStream* Open(const char* name, const char* mode) override;
+  void Close(Assimp::IOStream* stream) override;
 };
 
 }  // namespace radiant

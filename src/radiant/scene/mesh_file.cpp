@@ -269,6 +269,7 @@ LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& option
     check_if_ply(path, head, std::filesystem::file_size(path, ec));
   }
   Assimp::Importer importer;
+  importer.SetIOHandler(new CheckedDiskIO);  // the importer owns and deletes it
   const aiScene* scene = read_checked(importer, path);
   return assemble(importer, scene, path, options);
 }
