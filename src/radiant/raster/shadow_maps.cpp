@@ -30,16 +30,19 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
   const float near = radius * 1e-4f;
   // `behind`: a direction the source does not shine into (a cosine emitter's back), whose
   // face needs no map; lookups there say "lit" and the light's own falloff gives zero.
+  // The point sources that stand for an area light (cosine emitters) soften each other's
+  // edges; a lone isotropic point or spot light gets maps of twice the resolution.
   auto add_cube = [&](Vec3 position, std::optional<Vec3> behind) {
     Source s;
     s.position = position;
-    s.texel_per_depth = 2 / float(resolution_);
+    const int size = behind ? resolution_ : std::min(2 * resolution_, 8192);
+    s.texel_per_depth = 2 / float(size);
     for (int f = 0; f < 6; ++f) {
       if (behind && dot(kCubeAxes[f], *behind) > 0.999f) {
         s.faces.push_back({});
         continue;
       }
-      s.faces.push_back(draw(scene, position, kCubeAxes[f], cube_up(f), radians(90), near));
+      s.faces.push_back(draw(scene, position, kCubeAxes[f], cube_up(f), radians(90), near, size));
     }
     sources_.push_back(std::move(s));
   };
@@ -53,14 +56,16 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
     s.position = bounds.center - l.direction * distance;
     const Vec3 up = std::abs(l.direction.y) < 0.9f ? Vec3(0, 1, 0) : Vec3(1, 0, 0);
     const float fov = 2 * std::asin(std::min(1.0f, 1.001f * radius / distance));
-    s.texel_per_depth = 2 * std::tan(fov / 2) / float(resolution_);
-    s.faces.push_back(draw(scene, s.position, l.direction, up, fov, distance - 2 * radius));
+    const int size = std::min(2 * resolution_, 8192);
+    s.texel_per_depth = 2 * std::tan(fov / 2) / float(size);
+    s.faces.push_back(draw(scene, s.position, l.direction, up, fov, distance - 2 * radius, size));
     sources_.push_back(std::move(s));
   }
   for (const SpotLight& l : lights.spots) add_cube(l.position, std::nullopt);
 }
 
-ShadowMaps::Face ShadowMaps::draw(const Scene& scene, Vec3 eye, Vec3 forward, Vec3 up, float fov, float near) const {
+ShadowMaps::Face ShadowMaps::draw(const Scene& scene, Vec3 eye, Vec3 forward, Vec3 up, float fov, float near,
+                                  int size) const {
   Camera view;
   view.position = eye;
   view.look_at = eye + forward;
@@ -69,6 +74,7 @@ ShadowMaps::Face ShadowMaps::draw(const Scene& scene, Vec3 eye, Vec3 forward, Ve
   view.near = near;
   Face face;
   face.view_projection = view.view_projection(1);
+  face.size = size;
   std::vector<std::vector<Vec4>> clip(scene.meshes.size());
   std::vector<ClipSpaceMesh> meshes;
   std::uint32_t first = 0;
@@ -79,7 +85,7 @@ ShadowMaps::Face ShadowMaps::draw(const Scene& scene, Vec3 eye, Vec3 forward, Ve
     meshes.push_back({clip[m], mesh.triangles, first});
     first += std::uint32_t(mesh.triangle_count());
   }
-  const VisibilityBuffer vis = rasterize(meshes, resolution_, resolution_, {.clip_far = false});
+  const VisibilityBuffer vis = rasterize(meshes, size, size, {.clip_far = false});
   face.inv_w.assign(vis.inv_w.begin(), vis.inv_w.end());
   return face;
 }
@@ -89,7 +95,7 @@ float ShadowMaps::lookup(const Face& face, Vec3 p) const {
   const Vec4 c = face.view_projection * Vec4(p.x, p.y, p.z, 1);
   if (!(c.w > 0)) return 1;
   const float receiver = 1 / c.w;
-  const int r = resolution_;
+  const int r = face.size;
   // Continuous texel coordinates, centres at +0.5, row 0 at the top (as the rasterizer's).
   const float tx = (c.x / c.w + 1) * 0.5f * float(r) - 0.5f;
   const float ty = (1 - c.y / c.w) * 0.5f * float(r) - 0.5f;

@@ -20,7 +20,9 @@ namespace radiant::raster {
 
 class ShadowMaps {
  public:
-  // `resolution`: texels along a face's side.
+  // `resolution`: texels along a side of the maps of the point sources that stand for an area
+  // light; a lone point or spot light's cube faces and a distant light's single map (which spans
+  // the whole scene) get twice as many.
   ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolution);
 
   // The fraction of source `index` (counted as DeltaLights::for_each_sample counts: points,
@@ -30,7 +32,8 @@ class ShadowMaps {
  private:
   struct Face {
     Mat4 view_projection;
-    std::vector<float> inv_w;  // resolution^2, 0 where nothing was drawn
+    int size = 0;              // texels along a side
+    std::vector<float> inv_w;  // size^2, 0 where nothing was drawn
   };
   struct Source {
     Vec3 position;  // for distant lights the far-away viewpoint
@@ -38,7 +41,7 @@ class ShadowMaps {
     float texel_per_depth = 0;  // a texel's width at unit distance, 2 tan(fov / 2) / resolution
     std::vector<Face> faces;  // 6 (+x, -x, +y, -y, +z, -z) or 1
   };
-  Face draw(const Scene& scene, Vec3 eye, Vec3 forward, Vec3 up, float fov, float near) const;
+  Face draw(const Scene& scene, Vec3 eye, Vec3 forward, Vec3 up, float fov, float near, int size) const;
   float lookup(const Face& face, Vec3 p) const;
 
   int resolution_;
