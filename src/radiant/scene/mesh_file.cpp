@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <fstream>
 #include <set>
 
@@ -164,6 +165,13 @@ std::size_t remove_duplicate_triangles(TriangleMesh& mesh) {
     }
     return seen.insert(key).second;
   });
+}
+
+TriangleMesh load_mesh_reporting_removals(const std::string& path, const MeshFileOptions& options) {
+  LoadedMesh loaded = load_mesh_file(path, options);
+  if (const std::string removed = removal_summary(loaded); !removed.empty())
+    std::clog << "radiant: warning: " << path << ": " << removed << "\n";
+  return std::move(loaded.mesh);
 }
 
 std::string removal_summary(const LoadedMesh& loaded) {

@@ -53,6 +53,10 @@ LoadedMesh load_mesh_memory(std::span<const MemoryFile> files, const MeshFileOpt
 // or empty when nothing was removed.
 std::string removal_summary(const LoadedMesh& loaded);
 
+// load_mesh_file()'s mesh, with removal_summary() printed as a warning naming the file: for
+// scene formats that place a mesh file as one of their shapes.
+TriangleMesh load_mesh_reporting_removals(const std::string& path, const MeshFileOptions& options = {});
+
 // Removes triangles whose three corner positions (as a set, bit for bit) equal an earlier
 // triangle's; returns how many. Coplanar duplicates would z-fight and count twice as emitters.
 std::size_t remove_duplicate_triangles(TriangleMesh& mesh);

@@ -29,10 +29,7 @@ TriangleMesh mesh_file(const MitsubaElement& shape, MitsubaContext& ctx) {
   find_parameter(shape, "flip_tex_coords");  // Radiant does not texture, so uv orientation does not matter
   const std::string path = ctx.resolve_path(name, *file);
   try {
-    LoadedMesh loaded = load_mesh_file(path, options);
-    if (const std::string removed = removal_summary(loaded); !removed.empty())
-      std::clog << "radiant: warning: " << path << ": " << removed << "\n";
-    return std::move(loaded.mesh);
+    return load_mesh_reporting_removals(path, options);
   } catch (const SceneError& e) {
     file->fail(e.what());
   }
