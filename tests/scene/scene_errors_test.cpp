@@ -198,6 +198,12 @@ TEST(SceneSyntaxErrors, MalformedJsonGivesLineAndColumn) {
   EXPECT_EQ(message.find("[json.exception"), std::string::npos) << message;  // our words only
 }
 
+TEST(SceneFiles, ADeviceOrAMissingFileIsRefusedNotRead) {
+  EXPECT_THROW(load_scene_file("/dev/zero"), SceneError);  // would be read for ever
+  EXPECT_THROW(load_scene_file("/no/such/scene.json"), SceneError);
+  EXPECT_THROW(load_scene_file("/tmp"), SceneError);
+}
+
 TEST(SceneSyntaxErrors, AnErrorInTheFirstCharacterOfALongerFileIsAtLine1Column1) {
   const std::string message = error_of("x\n{}\n");
   EXPECT_EQ(message.rfind("bad.json:1:1: invalid JSON", 0), 0u) << message;

@@ -187,6 +187,7 @@ TEST(Bezier, MalformedFilesNameTheLine) {
   EXPECT_NE(message("1\n1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1\n1\n0,nan,0\n").find("bad.bpt:4"), std::string::npos);
   EXPECT_NE(message("1\n1,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1\n2\n0,0,0\n").find("end of file"), std::string::npos);
   EXPECT_THROW(load_bezier_file("/no/such/teapot"), SceneError);
+  EXPECT_THROW(load_bezier_file("/dev/zero"), SceneError);  // would be read for ever
 }
 
 TEST(Bezier, FlatPatchIsExactAndSharedEdgesCoincideBitForBit) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -148,6 +149,9 @@ BezierPatches parse_bezier_patches(const std::string& text, const std::string& s
 }
 
 BezierPatches load_bezier_file(const std::string& path) {
+  std::error_code ec;
+  // A device or a pipe (/dev/zero) could be read for ever.
+  if (!std::filesystem::is_regular_file(path, ec)) throw SceneError(path, "", "patch file not found or not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path, "", "patch file not found or unreadable");
   std::ostringstream text;

@@ -106,7 +106,10 @@ Scene load_scene_file(const std::string& path) {
   if (ext == ".pbrt") return load_pbrt_file(path);
   if (ext == ".xml") return load_mitsuba_file(path);
   std::error_code ec;
-  if (std::filesystem::is_regular_file(path, ec) && !is_json_file(path)) {
+  if (!std::filesystem::exists(path, ec)) throw SceneError(path, "", "cannot open scene file: no such file");
+  // A device or a pipe (/dev/zero, a FIFO) could be read for ever: only files are scenes.
+  if (!std::filesystem::is_regular_file(path, ec)) throw SceneError(path, "", "not a regular file");
+  if (!is_json_file(path)) {
     LoadedMesh loaded = load_mesh_file(path);
     std::vector<std::string> warnings;
     if (std::string removed = removal_summary(loaded); !removed.empty()) warnings.push_back(removed);
