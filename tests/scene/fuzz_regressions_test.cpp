@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "radiant/scene/memory_files_io.h"
+#include "radiant/scene/pbrt_loader.h"
 #include "radiant/scene/mesh_file.h"
 #include "radiant/scene/ply_header.h"
 #include "radiant/scene/scene_error.h"
@@ -40,6 +41,21 @@ void expect_refused(const std::string& name, const std::string& reason) {
 
 // assimp 5.2.5's PLY reader loops forever on this header (an unknown type "itn" in a property
 // list, then a truncated header); the header check refuses it at the line of the bad property.
+TEST(FuzzRegressions, PbrtDiskRadiiEqualOnlyAsFloatsAreASceneError) {
+  // Different doubles, the same float: the disk would be built with inner = outer radius, and
+  // the shape code's std::invalid_argument escaped the importer.
+  const std::string text = R"(WorldBegin
+Shape "disk" "float radius" [1.00000001] "float innerradius" [1]
+)";
+  try {
+    load_pbrt_text(text, "disk.pbrt", "");
+    FAIL() << "loaded";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("innerradius"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_pbrt_text("WorldBegin\nShape \"disk\" \"float radius\" [1e-60]\n", "disk.pbrt", ""), SceneError);
+}
+
 TEST(FuzzRegressions, PlyHeaderWithUnknownTypeIsRefusedInsteadOfHanging) {
   expect_refused("ply-hang-bad-property-type.ply", "ply-hang-bad-property-type.ply:8: PLY header:");
 }

@@ -154,12 +154,15 @@ TriangleMesh sphere(const PbrtParams& params, PbrtUnsupported& unsupported) {
 
 // pbrt's disk lies in the plane z = height facing +z.
 TriangleMesh disk(const PbrtParams& params, PbrtUnsupported& unsupported) {
-  const double r = positive(params, "radius", 1);
-  const double inner = params.number("innerradius", 0);
-  if (inner < 0 || inner >= r) fail(*params.find("innerradius"), "must be in [0, radius)");
+  // Compared as the floats the disk is made of: radii that differ only in double precision
+  // would pass a double check and then meet (found by the pbrt fuzzer).
+  const float r = static_cast<float>(positive(params, "radius", 1));
+  if (!(r > 0 && std::isfinite(r))) fail(*params.find("radius"), "must be > 0 and within float range");
+  const float inner = static_cast<float>(params.number("innerradius", 0));
+  if (!(inner >= 0 && inner < r)) fail(*params.find("innerradius"), "must be in [0, radius)");
   warn_partial(params, "disk", "phimax", 360, unsupported);
   const float h = static_cast<float>(params.number("height", 0));
-  return make_disk({0, 0, h}, {0, 0, 1}, static_cast<float>(r), static_cast<float>(inner), kSegments);
+  return make_disk({0, 0, h}, {0, 0, 1}, r, inner, kSegments);
 }
 
 // pbrt's cylinder runs along z from zmin to zmax, open at both ends.
