@@ -65,21 +65,32 @@ std::uint64_t triangle_key(std::uint32_t mesh, std::array<std::uint32_t, 3> v) {
   return h;
 }
 
+// What a pass keeps of the solution before it refines: each patch's radiosity, and which
+// element each triangle was. Taken before the split, so the old elements need not be copied.
+struct Before {
+  std::vector<Rgb> patch_radiosity;
+  std::unordered_map<std::uint64_t, std::uint32_t> element_of;  // triangle_key -> old element id
+};
+
+Before remember(const Elements& el, const Solution& s) {
+  Before b;
+  b.patch_radiosity.resize(el.patches.size());
+  for (std::size_t p = 0; p < el.patches.size(); ++p) {
+    const Patch& patch = el.patches[p];
+    Rgb sum(0);
+    for (std::uint32_t k = patch.first; k < patch.first + patch.count; ++k) sum += s.radiosity[k] * el.elements[k].area;
+    b.patch_radiosity[p] = patch.area > 0 ? sum / patch.area : Rgb(0);
+  }
+  for (std::uint32_t i = 0; i < el.size(); ++i) {
+    const Element& e = el.elements[i];
+    b.element_of.emplace(triangle_key(e.mesh, el.scene.meshes[e.mesh].triangles[e.face]), i);
+  }
+  return b;
+}
+
 // The solution on the refined elements: unchanged elements keep their values, new ones gather
 // from the patches' radiosity.
-Solution carry_over(const Elements& before, const Solution& old, const Elements& after, const SolveOptions& options) {
-  std::vector<Rgb> patch_b(before.patches.size());
-  for (std::size_t p = 0; p < before.patches.size(); ++p) {
-    const Patch& patch = before.patches[p];
-    Rgb sum(0);
-    for (std::uint32_t k = patch.first; k < patch.first + patch.count; ++k) sum += old.radiosity[k] * before.elements[k].area;
-    patch_b[p] = patch.area > 0 ? sum / patch.area : Rgb(0);
-  }
-  std::unordered_map<std::uint64_t, std::uint32_t> old_ids;
-  for (std::uint32_t i = 0; i < before.size(); ++i) {
-    const Element& e = before.elements[i];
-    old_ids.emplace(triangle_key(e.mesh, before.scene.meshes[e.mesh].triangles[e.face]), i);
-  }
+Solution carry_over(const Before& before, const Solution& old, const Elements& after, const SolveOptions& options) {
   Solution s = old;
   const std::size_t n = after.size();
   s.radiosity.assign(n, Rgb(0));
@@ -88,8 +99,8 @@ Solution carry_over(const Elements& before, const Solution& old, const Elements&
   std::vector<std::uint32_t> receivers;
   for (std::uint32_t j = 0; j < n; ++j) {
     const Element& e = after.elements[j];
-    const auto it = old_ids.find(triangle_key(e.mesh, after.scene.meshes[e.mesh].triangles[e.face]));
-    if (it == old_ids.end()) {
+    const auto it = before.element_of.find(triangle_key(e.mesh, after.scene.meshes[e.mesh].triangles[e.face]));
+    if (it == before.element_of.end()) {
       receivers.push_back(j);
       continue;
     }
@@ -98,7 +109,7 @@ Solution carry_over(const Elements& before, const Solution& old, const Elements&
     s.unshot[j] = old.unshot[it->second];
   }
   const auto start = std::chrono::steady_clock::now();
-  regather(after, options, patch_b, receivers, s);
+  regather(after, options, before.patch_radiosity, receivers, s);
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }
@@ -110,7 +121,7 @@ Solution solve_adaptive(Elements& elements, const SolveOptions& solve_options, c
   double seconds = solution.seconds;
   for (int pass = 0; pass < options.passes && !solution.interrupted; ++pass) {
     const std::vector<bool> split = elements_to_split(elements, solution.displayed(elements), options);
-    const Elements before = options.resolve ? Elements{} : elements;
+    const Before before = options.resolve ? Before{} : remember(elements, solution);
     if (refine_elements(elements, split, options.max_level) == 0) break;
     solution = options.resolve ? solve(elements, solve_options) : carry_over(before, solution, elements, solve_options);
     seconds += solution.seconds;
