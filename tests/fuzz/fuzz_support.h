@@ -5,6 +5,8 @@
 // input it cannot represent hands the renderers a scene that breaks them later.
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -15,6 +17,7 @@
 #include <variant>
 
 #include "radiant/scene/scene.h"
+#include "radiant/scene/scene_error.h"
 
 namespace radiant::fuzz {
 
@@ -106,6 +109,20 @@ inline void check_scene(const Scene& scene) {
   const RenderSettings& s = scene.settings;
   if (s.width < 1 || s.height < 1 || s.width > kMaxImageSide || s.height > kMaxImageSide)
     violated("image size out of range");
+}
+
+// One fuzz input for a loader of scene text (JSON, pbrt, Mitsuba): the bytes are the text,
+// file names resolve against an empty folder, a SceneError is a clean refusal and a loaded
+// scene must pass check_scene; any other exception escapes and is a finding.
+template <class LoadText>
+int run_text_loader(const std::uint8_t* data, std::size_t size, const char* source_name, LoadText load) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    check_scene(load(text, source_name, empty_folder()));
+  } catch (const SceneError& e) {
+    refused(e);
+  }
+  return 0;
 }
 
 }  // namespace radiant::fuzz

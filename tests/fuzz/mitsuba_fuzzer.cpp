@@ -16,12 +16,5 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  try {
-    const radiant::Scene scene = radiant::load_mitsuba_text(text, "fuzz.xml", radiant::fuzz::empty_folder());
-    radiant::fuzz::check_scene(scene);
-  } catch (const radiant::SceneError& e) {
-    radiant::fuzz::refused(e);
-  }
-  return 0;
+  return radiant::fuzz::run_text_loader(data, size, "fuzz.xml", radiant::load_mitsuba_text);
 }

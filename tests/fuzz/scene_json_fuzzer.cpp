@@ -17,12 +17,5 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  try {
-    const radiant::Scene scene = radiant::load_scene_json(text, "fuzz.json", radiant::fuzz::empty_folder());
-    radiant::fuzz::check_scene(scene);
-  } catch (const radiant::SceneError& e) {
-    radiant::fuzz::refused(e);
-  }
-  return 0;
+  return radiant::fuzz::run_text_loader(data, size, "fuzz.json", radiant::load_scene_json);
 }
