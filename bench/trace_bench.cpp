@@ -17,8 +17,8 @@
 //            camera, offset with spawn_ray.
 // Each batch is traced by three loops over the same rays:
 //   radiant  EmbreeScene::intersect (primary, bounce) / EmbreeScene::occluded (shadow);
-//   raw      rtcIntersect1 / rtcOccluded1 on a scene built with the same flags (robust, high
-//            quality) from the same meshes, rays pre-converted to RTCRay: the ceiling.
+//   raw      rtcIntersect1 / rtcOccluded1 on a scene built with the same flags (robust, low
+//            quality: Embree's two-level build) from the same meshes, rays pre-converted to RTCRay: the ceiling.
 // Threads: 1 and 2 through tbb::task_arena, tbb::parallel_for over chunks of 1024 rays.
 //
 // Path tracing: trace::render of the built-in Cornell box at 512x512, path integrator, max depth
@@ -91,7 +91,7 @@ class RawEmbree {
     if (!device_) throw std::runtime_error("cannot create an Embree device");
     scene_ = rtcNewScene(device_);
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_LOW);
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
       const TriangleMesh& mesh = scene.meshes[m];
       if (mesh.triangles.empty()) continue;

@@ -68,7 +68,12 @@ EmbreeScene::EmbreeScene(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   impl_->scene = rtcNewScene(impl_->device);
   // Robust mode: watertight traversal, so rays do not slip through shared edges.
   rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
-  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+  // Low build quality makes Embree build one BVH per mesh and a BVH over those (its two-level
+  // builder) instead of one SAH tree with spatial splits over all triangles. Measured in
+  // bench/trace_bench (pinned to one core, raw Embree rates): Cornell bounce rays 10.0 -> 15.3
+  // Mrays/s, shadow rays 17.6 -> 33.1; the 69k-triangle bunny scene bounce 6.5 -> 8.2; with
+  // all meshes merged into one, low and high quality trace at the same rate. See BENCHMARKS.md.
+  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_LOW);
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
     const TriangleMesh& mesh = scene.meshes[m];
     if (mesh.triangles.empty()) continue;

@@ -21,25 +21,25 @@ class PixelSampler {
  public:
   PixelSampler(int x, int y, std::uint32_t sample_index, std::uint64_t seed,
                SamplerKind kind = SamplerKind::kIndependent)
-      : kind_(kind), index_(sample_index),
+      : kind_(kind), reversed_index_(reverse_bits(sample_index)),
         pixel_seed_(std::uint32_t(mix_bits(seed ^ ((std::uint64_t(std::uint32_t(y)) << 32) | std::uint32_t(x))))),
         rng_(mix_bits(seed ^ (std::uint64_t(sample_index) << 32)),
              mix_bits((std::uint64_t(std::uint32_t(y)) << 32) | std::uint32_t(x))) {}
 
   float get_1d() {
     if (kind_ == SamplerKind::kIndependent) return rng_.next_float();
-    return owen_sobol_1d(index_, hash_combine(pixel_seed_, dimension_++));
+    return owen_sobol_1d(reversed_index_, pair_seeds(pixel_seed_, dimension_++));
   }
   Vec2 get_2d() {
     if (kind_ == SamplerKind::kIndependent) return rng_.next_vec2();
     float x, y;
-    owen_sobol_2d(index_, hash_combine(pixel_seed_, dimension_++), x, y);
+    owen_sobol_2d(reversed_index_, pair_seeds(pixel_seed_, dimension_++), x, y);
     return {x, y};
   }
 
  private:
   SamplerKind kind_;
-  std::uint32_t index_;
+  std::uint32_t reversed_index_;  // the sample index, bit-reversed once for all dimensions
   std::uint32_t pixel_seed_;
   std::uint32_t dimension_ = 0;  // pairs of dimensions used so far
   Rng rng_;

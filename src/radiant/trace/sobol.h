@@ -11,12 +11,12 @@
 
 namespace radiant::trace {
 
+// Bits within each byte, then the bytes with one bswap.
 inline std::uint32_t reverse_bits(std::uint32_t v) {
   v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
   v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
   v = ((v >> 4) & 0x0F0F0F0Fu) | ((v & 0x0F0F0F0Fu) << 4);
-  v = ((v >> 8) & 0x00FF00FFu) | ((v & 0x00FF00FFu) << 8);
-  return (v >> 16) | (v << 16);
+  return __builtin_bswap32(v);
 }
 
 // Sobol dimension 0 is the van der Corput sequence; dimension 1 has the Pascal matrix mod 2
@@ -44,16 +44,29 @@ constexpr SobolDimension1Tables make_sobol_dimension1_tables() {
 }
 inline constexpr SobolDimension1Tables kSobolDimension1 = make_sobol_dimension1_tables();
 
-inline std::uint32_t sobol_dimension1(std::uint32_t index) {
-  return kSobolDimension1.byte[0][index & 0xFFu] ^ kSobolDimension1.byte[1][(index >> 8) & 0xFFu] ^
-         kSobolDimension1.byte[2][(index >> 16) & 0xFFu] ^ kSobolDimension1.byte[3][index >> 24];
+// Dimension 1 with its bits already reversed (reversal is linear over GF(2), so the tables
+// can hold reversed column sums): the Owen scramble below starts by reversing, and the two
+// reversals cancel.
+constexpr SobolDimension1Tables reversed_tables(SobolDimension1Tables t) {
+  for (auto& b : t.byte)
+    for (auto& v : b) {
+      std::uint32_t r = 0;
+      for (int k = 0; k < 32; ++k) r |= ((v >> k) & 1u) << (31 - k);
+      v = r;
+    }
+  return t;
+}
+inline constexpr SobolDimension1Tables kSobolDimension1Reversed = reversed_tables(kSobolDimension1);
+
+inline std::uint32_t sobol_dimension1_reversed(std::uint32_t index) {
+  const auto& t = kSobolDimension1Reversed.byte;
+  return t[0][index & 0xFFu] ^ t[1][(index >> 8) & 0xFFu] ^ t[2][(index >> 16) & 0xFFu] ^ t[3][index >> 24];
 }
 
 // A nested uniform scramble of the bits of x, most significant first: flipping each bit
 // depends only on the bits above it, as Owen's scrambling requires. The hash is Laine and
-// Karras's, with the constants Burley's paper gives.
-// On bit-reversed values it is the Laine-Karras permutation itself, which lets callers skip
-// a pair of reversals that cancel.
+// Karras's, with the constants Burley's paper gives. It works on bit-reversed values: callers
+// that hold reversed values skip a pair of reversals that would cancel.
 inline std::uint32_t laine_karras_permutation(std::uint32_t x, std::uint32_t seed) {
   x ^= x * 0x3d20adeau;
   x += seed;
@@ -66,35 +79,49 @@ inline std::uint32_t owen_scramble(std::uint32_t x, std::uint32_t seed) {
   return reverse_bits(laine_karras_permutation(reverse_bits(x), seed));
 }
 
-inline std::uint32_t hash_combine(std::uint32_t seed, std::uint32_t v) {
+inline std::uint64_t hash64(std::uint32_t seed, std::uint32_t v) {
   std::uint64_t h = (std::uint64_t(seed) << 32) | v;
   h ^= h >> 33;
   h *= 0xff51afd7ed558ccdULL;
   h ^= h >> 33;
   h *= 0xc4ceb9fe1a85ec53ULL;
   h ^= h >> 33;
-  return std::uint32_t(h);
+  return h;
+}
+
+// The three scramble seeds of one dimension pair (index shuffle, first and second coordinate)
+// from one 64-bit hash: its two halves, and their xor, which is independent of either half
+// alone. One hash per pair instead of one per seed: the seeds were a third of a sample's
+// sampler time.
+struct PairSeeds {
+  std::uint32_t shuffle, x, y;
+};
+inline PairSeeds pair_seeds(std::uint32_t pixel_seed, std::uint32_t pair) {
+  const std::uint64_t h = hash64(pixel_seed, pair);
+  const auto lo = std::uint32_t(h), hi = std::uint32_t(h >> 32);
+  return {lo, hi, lo ^ hi};
 }
 
 inline float to_unit_float(std::uint32_t bits) { return float(bits >> 8) * 0x1p-24f; }
 
-// The shuffled index of sample `index` for the dimension pair identified by `seed`.
-inline std::uint32_t shuffled_index(std::uint32_t index, std::uint32_t seed) {
-  return owen_scramble(index, hash_combine(seed, 0x5eedu));
+// The shuffled index of a sample for one dimension pair, from the index's reversed bits: a
+// nested uniform scramble of the index ("padding" the pairs against each other).
+inline std::uint32_t shuffled_index(std::uint32_t reversed_index, std::uint32_t seed) {
+  return reverse_bits(laine_karras_permutation(reversed_index, seed));
 }
 
 // First coordinate only. Dimension 0 is reverse_bits(i), and owen_scramble starts by reversing
 // again, so the two reversals cancel.
-inline float owen_sobol_1d(std::uint32_t index, std::uint32_t seed) {
-  const std::uint32_t i = shuffled_index(index, seed);
-  return to_unit_float(reverse_bits(laine_karras_permutation(i, hash_combine(seed, 1))));
+inline float owen_sobol_1d(std::uint32_t reversed_index, PairSeeds s) {
+  const std::uint32_t i = shuffled_index(reversed_index, s.shuffle);
+  return to_unit_float(reverse_bits(laine_karras_permutation(i, s.x)));
 }
 
-// Point `index` of the scrambled sequence for one dimension pair, identified by `seed`.
-inline void owen_sobol_2d(std::uint32_t index, std::uint32_t seed, float& x, float& y) {
-  const std::uint32_t i = shuffled_index(index, seed);
-  x = to_unit_float(reverse_bits(laine_karras_permutation(i, hash_combine(seed, 1))));
-  y = to_unit_float(owen_scramble(sobol_dimension1(i), hash_combine(seed, 2)));
+// Point `index` (given bit-reversed) of the scrambled sequence of one dimension pair.
+inline void owen_sobol_2d(std::uint32_t reversed_index, PairSeeds s, float& x, float& y) {
+  const std::uint32_t i = shuffled_index(reversed_index, s.shuffle);
+  x = to_unit_float(reverse_bits(laine_karras_permutation(i, s.x)));
+  y = to_unit_float(reverse_bits(laine_karras_permutation(sobol_dimension1_reversed(i), s.y)));
 }
 
 }  // namespace radiant::trace
