@@ -116,4 +116,60 @@ bool EmbreeScene::occluded(const Ray& ray) const {
   return r.tfar < 0;  // Embree sets tfar to -inf when it finds a hit
 }
 
+namespace {
+
+// The active lanes of a packet into Embree's structure-of-arrays layout.
+template <class RayN>
+void fill_packet(RayN& r, int (&valid)[EmbreeScene::kPacket], const Ray* const (&rays)[EmbreeScene::kPacket]) {
+  for (int i = 0; i < EmbreeScene::kPacket; ++i) {
+    const Ray* ray = rays[i];
+    valid[i] = ray ? -1 : 0;
+    if (!ray) continue;
+    r.org_x[i] = ray->origin.x;
+    r.org_y[i] = ray->origin.y;
+    r.org_z[i] = ray->origin.z;
+    r.dir_x[i] = ray->direction.x;
+    r.dir_y[i] = ray->direction.y;
+    r.dir_z[i] = ray->direction.z;
+    r.tnear[i] = 0;
+    r.tfar[i] = ray->t_max;
+    r.time[i] = 0;
+    r.mask[i] = 0xFFFFFFFFu;
+    r.id[i] = 0;
+    r.flags[i] = 0;
+  }
+}
+
+}  // namespace
+
+void EmbreeScene::intersect(const Ray* const (&rays)[kPacket], std::optional<Hit> (&hits)[kPacket]) const {
+  static_assert(kPacket == 16, "the packet queries below are Embree's 16-wide ones");
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  alignas(64) RTCRayHit16 rh;
+  alignas(64) int valid[kPacket];
+  fill_packet(rh.ray, valid, rays);
+  for (int i = 0; i < kPacket; ++i) {
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect16(valid, impl_->scene, &context, &rh);
+  for (int i = 0; i < kPacket; ++i) {
+    if (!rays[i]) continue;
+    if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) hits[i].reset();
+    else hits[i] = Hit{rh.ray.tfar[i], rh.hit.geomID[i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i]};
+  }
+}
+
+void EmbreeScene::occluded(const Ray* const (&rays)[kPacket], bool (&blocked)[kPacket]) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  alignas(64) RTCRay16 r;
+  alignas(64) int valid[kPacket];
+  fill_packet(r, valid, rays);
+  rtcOccluded16(valid, impl_->scene, &context, &r);
+  for (int i = 0; i < kPacket; ++i)
+    if (rays[i]) blocked[i] = r.tfar[i] < 0;
+}
+
 }  // namespace radiant::trace

@@ -10,6 +10,7 @@
 #include "radiant/light/delta_lights.h"
 #include "radiant/scene/scene.h"
 #include "radiant/trace/embree_scene.h"
+#include "radiant/trace/path_state.h"
 #include "radiant/trace/sampler.h"
 
 namespace radiant::trace {
@@ -19,7 +20,7 @@ enum class IntegratorKind { kWhitted, kDirect, kPath };
 struct IntegratorSettings {
   IntegratorKind kind = IntegratorKind::kPath;
   int max_depth = 64;           // path: bounces (1 = direct light only); whitted/direct: specular recursion depth
-  int roulette_depth = 3;       // path: Russian roulette from this depth on
+  int roulette_depth = 2;       // path: Russian roulette from this bounce on
   Rgb ambient{0};               // whitted only
   int light_samples = 16;       // whitted: point sources per area, line or sky light
 };
@@ -30,9 +31,18 @@ class Integrator {
 
   Rgb radiance(const Ray& ray, PixelSampler& sampler) const;
 
+  // The path and direct integrators, one vertex at a time, for the packet render loop:
+  // given what s.ray hit (nullptr: nothing), adds what the vertex sees to s.radiance, leaves
+  // its shadow ray in s (if any) and the next ray in s.ray, or clears s.alive.
+  bool traces_paths() const { return settings_.kind != IntegratorKind::kWhitted; }
+  void path_step(PathState& s, const Hit* hit) const {
+    path_step(s, hit, settings_.kind == IntegratorKind::kDirect);
+  }
+
  private:
   Rgb whitted(const Ray& ray, PixelSampler& sampler, int depth) const;
-  Rgb path(Ray ray, PixelSampler& sampler, bool direct_only) const;
+  Rgb path(const Ray& ray, PixelSampler& sampler, bool direct_only) const;
+  void path_step(PathState& s, const Hit* hit, bool direct_only) const;
   Rgb whitted_direct(const struct SurfaceHit& hit, const struct ShadingFrame& sf) const;
 
   const Scene& scene_;

@@ -12,6 +12,8 @@
 #include "radiant/trace/accumulator.h"
 #include "radiant/scene/camera_rays.h"
 #include "radiant/trace/embree_scene.h"
+#include "radiant/trace/path_packets.h"
+#include "radiant/trace/tile_samples.h"
 #include "radiant/util/interrupt.h"
 #include "radiant/util/progress_bar.h"
 
@@ -47,6 +49,7 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
     const EmbreeScene accel(scene);
     const Integrator integrator(scene, accel, o.integrator);
     const CameraRays camera(scene.camera, o.width, o.height);
+    const SampleSettings samples{camera, o.filter, o.sampler, o.seed};
     const std::uint64_t fp = fingerprint(scene, o);
     Accumulator acc = o.resume ? Accumulator::load(o.checkpoint, fp, o.width, o.height)
                                : Accumulator(o.width, o.height);
@@ -70,22 +73,17 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
       tbb::parallel_for(
           tbb::blocked_range2d<int>(0, o.height, kTile, 0, o.width, kTile), [&](const tbb::blocked_range2d<int>& r) {
             if (stop_requested()) return;
+            TileSamples tile(samples, acc, r.cols().begin(), r.cols().end(), r.rows().begin(), r.rows().end(),
+                             pass_spp);
             std::uint64_t tile_samples = 0;
-            for (int y = r.rows().begin(); y < r.rows().end(); ++y)
-              for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
-                const std::size_t i = acc.index(x, y);
-                for (std::uint32_t s = acc.count(i); s < pass_spp; ++s) {
-                  PixelSampler sampler(x, y, s, o.seed, o.sampler);
-                  const Vec2 offset = filter_offset(o.filter, sampler.get_2d());
-                  Rgb L = integrator.radiance(camera.ray(float(x) + 0.5f + offset.x, float(y) + 0.5f + offset.y), sampler);
-                  if (!L.is_finite() || L.min_component() < 0) {
-                    ++discarded;
-                    L = Rgb(0);
-                  }
-                  acc.add(i, L);
-                  ++tile_samples;
-                }
+            if (integrator.traces_paths() && o.packets) {
+              tile_samples = render_paths(integrator, accel, tile, acc, discarded);
+            } else {
+              while (auto cs = tile.next()) {
+                record_sample(acc, cs->pixel, integrator.radiance(cs->ray, cs->sampler), discarded);
+                ++tile_samples;
               }
+            }
             done += tile_samples;
             progress.update(unlimited ? seconds_since(start) : double(done.load()));
           });
