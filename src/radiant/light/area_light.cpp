@@ -73,7 +73,7 @@ LightSample AreaLight::sample_li(Vec3 receiver, Vec3 /*receiver_normal*/, Vec2 u
   const float r2 = length_squared(d);
   if (r2 == 0) return {};
   const float r = std::sqrt(r2);
-  const Vec3 wi = d / r;
+  const Vec3 wi = d * (1 / r);
   const float cos_light = -dot(p.normal, wi);
   if (cos_light == 0 || (!two_sided && cos_light < 0)) return {};
   // Area density 1/A becomes solid-angle density r^2 / (|cos| A).
@@ -125,7 +125,7 @@ LightSample AreaLight::sample_sphere_cone(Vec3 receiver, Vec2 u) const {
   const Vec3 d = point - receiver;
   const float r = length(d);
   if (r == 0) return {};
-  const Vec3 wi = d / r;
+  const Vec3 wi = d * (1 / r);
   return {emitted(normal, -wi), wi, r, 1 / (2 * kPi * one_minus_cos_max), false};
 }
 

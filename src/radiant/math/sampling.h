@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "radiant/math/turns.h"
 #include "radiant/math/vec.h"
 
 namespace radiant {
@@ -11,8 +12,8 @@ namespace radiant {
 // Cosine-weighted hemisphere around +z (Malley's method); pdf = cos(theta) / pi.
 inline Vec3 sample_cosine_hemisphere(Vec2 u) {
   const float r = std::sqrt(u.x);
-  const float phi = 2 * kPi * u.y;
-  return {r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0f, 1 - u.x))};
+  const SinCos phi = sincos_turns(u.y);
+  return {r * phi.cos, r * phi.sin, std::sqrt(std::max(0.0f, 1 - u.x))};
 }
 inline float cosine_hemisphere_pdf(float cos_theta) { return cos_theta > 0 ? cos_theta * kInvPi : 0; }
 
@@ -20,8 +21,8 @@ inline float cosine_hemisphere_pdf(float cos_theta) { return cos_theta > 0 ? cos
 inline Vec3 sample_power_cosine(Vec2 u, float n) {
   const float cos_theta = std::pow(u.x, 1 / (n + 1));
   const float sin_theta = std::sqrt(std::max(0.0f, 1 - cos_theta * cos_theta));
-  const float phi = 2 * kPi * u.y;
-  return {sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta};
+  const SinCos phi = sincos_turns(u.y);
+  return {sin_theta * phi.cos, sin_theta * phi.sin, cos_theta};
 }
 inline float power_cosine_pdf(float cos_theta, float n) {
   return cos_theta > 0 ? (n + 1) * (0.5f * kInvPi) * std::pow(cos_theta, n) : 0;

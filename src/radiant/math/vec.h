@@ -40,7 +40,7 @@ constexpr Vec3 cross(Vec3 a, Vec3 b) {
 }
 constexpr float length_squared(Vec3 v) { return dot(v, v); }
 inline float length(Vec3 v) { return std::sqrt(dot(v, v)); }
-inline Vec3 normalize(Vec3 v) { return v / length(v); }
+inline Vec3 normalize(Vec3 v) { return v * (1 / length(v)); }  // one division, not three
 constexpr Vec3 lerp(float t, Vec3 a, Vec3 b) { return a * (1 - t) + b * t; }
 constexpr Vec3 min(Vec3 a, Vec3 b) {
   return {a.x < b.x ? a.x : b.x, a.y < b.y ? a.y : b.y, a.z < b.z ? a.z : b.z};

@@ -30,7 +30,7 @@ inline SurfaceHit surface_at(const Scene& scene, const Hit& hit) {
   s.geometric_normal = normalize(cross(p1 - p0, p2 - p0));  // TriangleMesh::face_normal, unit
   const Vec3 n = mesh.normals[tri[0]] * w0 + mesh.normals[tri[1]] * hit.u + mesh.normals[tri[2]] * hit.v;
   const float len = length(n);
-  s.shading_normal = len > 0 ? n / len : s.geometric_normal;
+  s.shading_normal = len > 0 ? n * (1 / len) : s.geometric_normal;
   s.material = &scene.materials[mesh.face_material[hit.face]];
   s.area_light = mesh.area_light;
   return s;
