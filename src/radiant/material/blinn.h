@@ -48,6 +48,7 @@ struct Blinn {
     return (1 - ps) * cosine_hemisphere_pdf(wi.z) + ps * lobe_pdf;
   }
 
+  static constexpr bool kPicksLobe = true;
   BsdfSample sample(Vec3 wo, float u_lobe, Vec2 u) const {
     if (wo.z <= 0) return {};
     const Vec3 wi = u_lobe < specular_probability() ? reflect(wo, sample_power_cosine(u, exponent))

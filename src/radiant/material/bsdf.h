@@ -6,6 +6,8 @@
 //   float pdf(Vec3 wo, Vec3 wi) const       solid-angle density of sample(); 0 for delta lobes
 //   BsdfSample sample(Vec3 wo, float u_lobe, Vec2 u) const
 //                                            u_lobe picks a lobe, u warps the direction
+//   static constexpr bool kPicksLobe         whether sample() reads u_lobe (more than one
+//                                            lobe); integrators draw the number only then
 //   Rgb albedo(Vec3 wo) const                directional albedo: integral of f |cos theta_i|
 //   std::uint8_t flags() const               the union of the lobes' BsdfFlags
 

@@ -33,6 +33,7 @@ struct Conductor {
     if (smooth() || wo.z <= 0 || wi.z <= 0) return 0;
     return distribution().reflection_pdf(wo, wi);
   }
+  static constexpr bool kPicksLobe = false;
   BsdfSample sample(Vec3 wo, float /*u_lobe*/, Vec2 u) const {
     if (wo.z <= 0) return {};
     if (smooth()) return {mirror_about_normal(wo), fresnel(wo.z), 1, flags()};

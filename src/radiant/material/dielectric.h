@@ -23,6 +23,7 @@ struct Dielectric {
   Rgb eval(Vec3, Vec3) const { return Rgb(0); }
   float pdf(Vec3, Vec3) const { return 0; }
 
+  static constexpr bool kPicksLobe = true;
   BsdfSample sample(Vec3 wo, float u_lobe, Vec2 /*u*/) const {
     if (wo.z == 0) return {};
     const float r = fresnel_dielectric(wo.z, eta);

@@ -27,6 +27,7 @@ struct Glossy {
     if (wo.z <= 0 || wi.z <= 0) return 0;
     return distribution().reflection_pdf(wo, wi);
   }
+  static constexpr bool kPicksLobe = false;
   BsdfSample sample(Vec3 wo, float /*u_lobe*/, Vec2 u) const {
     if (wo.z <= 0) return {};
     const Ggx g = distribution();

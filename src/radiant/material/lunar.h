@@ -58,6 +58,7 @@ struct Lunar {
   float pdf(Vec3 wo, Vec3 wi) const {
     return wo.z > 0 && wi.z > 0 ? cosine_hemisphere_pdf(wi.z) : 0;
   }
+  static constexpr bool kPicksLobe = false;
   BsdfSample sample(Vec3 wo, float /*u_lobe*/, Vec2 u) const {
     if (wo.z <= 0) return {};
     const Vec3 wi = sample_cosine_hemisphere(u);

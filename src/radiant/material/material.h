@@ -40,6 +40,11 @@ inline float pdf(const Bsdf& bsdf, Vec3 wo, Vec3 wi) {
 inline BsdfSample sample(const Bsdf& bsdf, Vec3 wo, float u_lobe, Vec2 u) {
   return std::visit([&](const auto& m) { return m.sample(wo, u_lobe, u); }, bsdf);
 }
+// Whether sample() reads its u_lobe number: integrators draw it only for models with more
+// than one lobe.
+inline bool picks_lobe(const Bsdf& bsdf) {
+  return std::visit([](const auto& m) { return std::decay_t<decltype(m)>::kPicksLobe; }, bsdf);
+}
 // Directional albedo: the fraction of uniform incident radiance reflected towards wo
 // (radiosity, the rasterizer's ambient term, tests).
 inline Rgb albedo(const Bsdf& bsdf, Vec3 wo) {

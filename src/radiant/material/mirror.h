@@ -11,6 +11,7 @@ struct Mirror {
 
   Rgb eval(Vec3, Vec3) const { return Rgb(0); }
   float pdf(Vec3, Vec3) const { return 0; }
+  static constexpr bool kPicksLobe = false;
   BsdfSample sample(Vec3 wo, float /*u_lobe*/, Vec2 /*u*/) const {
     if (wo.z <= 0) return {};
     return {mirror_about_normal(wo), reflectance, 1, flags()};

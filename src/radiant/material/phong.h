@@ -44,6 +44,7 @@ struct Phong {
            ps * power_cosine_pdf(dot(mirror_about_normal(wo), wi), exponent);
   }
 
+  static constexpr bool kPicksLobe = true;
   BsdfSample sample(Vec3 wo, float u_lobe, Vec2 u) const {
     if (wo.z <= 0) return {};
     const Vec3 wi = u_lobe < specular_probability()

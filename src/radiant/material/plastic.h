@@ -55,6 +55,7 @@ struct Plastic {
     const float body_pdf = (1 - pc) * cosine_hemisphere_pdf(wi.z);
     return smooth() ? body_pdf : body_pdf + pc * distribution().reflection_pdf(wo, wi);
   }
+  static constexpr bool kPicksLobe = true;
   BsdfSample sample(Vec3 wo, float u_lobe, Vec2 u) const {
     if (wo.z <= 0) return {};
     const float pc = coat_probability(wo);

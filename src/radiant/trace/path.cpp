@@ -56,8 +56,10 @@ void Integrator::path_step(PathState& s, const Hit* h, bool direct_only) const {
   const Bsdf& bsdf = hit.material->bsdf;
   const bool delta = is_delta(bsdf);
   // The vertex's two discrete choices, the light to sample and the BSDF lobe, share one
-  // dimension pair: stratified jointly, and one sampler call instead of two.
-  const Vec2 u_choice = sampler.get_2d();
+  // dimension pair (stratified jointly, one sampler call instead of two), drawn only when
+  // there is a choice: one light and a one-lobe BSDF need no number.
+  const bool choose_light = !delta && lights.size() > 1;
+  const Vec2 u_choice = choose_light || picks_lobe(bsdf) ? sampler.get_2d() : Vec2(0.5f, 0.5f);
 
   if (!delta && !lights.empty()) {  // next-event estimation
     const std::size_t pick = std::min(lights.size() - 1, std::size_t(u_choice.x * float(lights.size())));
