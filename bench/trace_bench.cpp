@@ -23,9 +23,9 @@
 // Threads: 1 and 2 through tbb::task_arena, tbb::parallel_for over chunks of 1024 rays.
 //
 // Path tracing: trace::render of the built-in Cornell box at 512x512, path integrator, max depth
-// 64, 16 spp, Owen-scrambled Sobol, tent filter, seed 0, 1 and 2 threads, paths traced in
-// packets (the default) or one at a time (packets:0). The time includes the BVH build
-// (negligible for 36 triangles) and the film; samples = 512 * 512 * 16 camera samples.
+// 64, 16 spp, Owen-scrambled Sobol, tent filter, seed 0, 1 and 2 threads. The time includes
+// the BVH build (negligible for 36 triangles) and the film; samples = 512 * 512 * 16 camera
+// samples.
 //
 // Reported: wall-clock time (UseRealTime); "Mrays/s" or "Msamples/s" counters (kIsRate, divided
 // by wall time); "Mrays/cpu-s" or "Msamples/cpu-s", the same work per CPU-second of the whole
@@ -377,7 +377,6 @@ void BM_PathCornell(benchmark::State& state) {
   o.integrator.kind = trace::IntegratorKind::kPath;
   o.integrator.max_depth = 64;
   o.threads = int(state.range(0));
-  o.packets = state.range(2) != 0;
   o.progress = false;
   std::uint64_t samples = 0;
   const double cpu0 = process_cpu_seconds();
@@ -410,11 +409,9 @@ void register_all() {
     }
   }
   benchmark::RegisterBenchmark("PathCornell512/depth64", BM_PathCornell)
-      ->ArgNames({"threads", "spp", "packets"})
-      ->Args({1, 16, 1})
-      ->Args({2, 16, 1})
-      ->Args({1, 16, 0})
-      ->Args({2, 16, 0})
+      ->ArgNames({"threads", "spp"})
+      ->Args({1, 16})
+      ->Args({2, 16})
       ->UseRealTime()
       ->Iterations(1)
       ->Unit(benchmark::kMillisecond);

@@ -4,9 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <thread>
 
@@ -48,28 +46,6 @@ TEST(RenderLoop, SameSeedSameImageForAnyThreadCount) {
   o.seed = 6;
   const Film other = trace::render(cornell, o);
   EXPECT_NE(one.pixels()[300], other.pixels()[300]);  // a different seed is a different image
-}
-
-TEST(RenderLoop, PacketsOfPathsRenderTheImageOfOnePathAtATime) {
-  // Same samples, same paths: only the order in which a pixel's samples are summed and
-  // Embree's packet arithmetic differ, so pixels agree to float rounding, not to noise.
-  const Scene cornell = *builtin_scene("cornell");
-  for (auto kind : {trace::IntegratorKind::kPath, trace::IntegratorKind::kDirect}) {
-    trace::TraceOptions o = small(8);
-    o.integrator.kind = kind;
-    const Film packets = trace::render(cornell, o);
-    o.packets = false;
-    const Film single = trace::render(cornell, o);
-    ASSERT_EQ(packets.pixels().size(), single.pixels().size());
-    double worst = 0, mean = 0;
-    for (std::size_t i = 0; i < packets.pixels().size(); ++i) {
-      const Rgb a = packets.pixels()[i], b = single.pixels()[i];
-      mean += (b.r + b.g + b.b) / 3 / double(packets.pixels().size());
-      worst = std::max({worst, double(std::abs(a.r - b.r)), double(std::abs(a.g - b.g)), double(std::abs(a.b - b.b))});
-    }
-    ASSERT_GT(mean, 0.05);  // a lit image, not two black ones
-    EXPECT_LT(worst, 1e-4 * 20) << "integrator " << int(kind);  // 20: the light's radiance scale
-  }
 }
 
 TEST(RenderLoop, ResumingFromACheckpointGivesTheUninterruptedImage) {

@@ -22,13 +22,6 @@ class EmbreeScene {
   // Whether anything lies on the ray with t in (0, ray.t_max).
   bool occluded(const Ray& ray) const;
 
-  // Up to kPacket rays traced together by Embree's SIMD packet traversal (rtcIntersect16 /
-  // rtcOccluded16; emulated where the CPU lacks 16-wide SIMD). rays[i] == nullptr marks an
-  // inactive lane, whose result is left alone. Same answers as the one-ray queries.
-  static constexpr int kPacket = 16;
-  void intersect(const Ray* const (&rays)[kPacket], std::optional<Hit> (&hits)[kPacket]) const;
-  void occluded(const Ray* const (&rays)[kPacket], bool (&blocked)[kPacket]) const;
-
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

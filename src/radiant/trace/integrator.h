@@ -31,17 +31,12 @@ class Integrator {
 
   Rgb radiance(const Ray& ray, PixelSampler& sampler) const;
 
-  // The path and direct integrators, one vertex at a time, for the packet render loop:
-  // given what s.ray hit (nullptr: nothing), adds what the vertex sees to s.radiance, leaves
-  // its shadow ray in s (if any) and the next ray in s.ray, or clears s.alive.
-  bool traces_paths() const { return settings_.kind != IntegratorKind::kWhitted; }
-  void path_step(PathState& s, const Hit* hit) const {
-    path_step(s, hit, settings_.kind == IntegratorKind::kDirect);
-  }
-
  private:
   Rgb whitted(const Ray& ray, PixelSampler& sampler, int depth) const;
   Rgb path(const Ray& ray, PixelSampler& sampler, bool direct_only) const;
+  // One vertex of a path: given what s.ray hit (nullptr: nothing), adds what the vertex sees
+  // to s.radiance, leaves its shadow ray in s (if any) and the next ray in s.ray, or clears
+  // s.alive.
   void path_step(PathState& s, const Hit* hit, bool direct_only) const;
   Rgb whitted_direct(const struct SurfaceHit& hit, const struct ShadingFrame& sf) const;
 

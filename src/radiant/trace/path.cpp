@@ -5,8 +5,9 @@
 // light-sampling density, so each way of finding the light counts where it is better.
 //
 // path_step() advances a path by one vertex given what its ray hit, and leaves the shadow
-// ray of that vertex for the caller to trace: the render loop traces the rays of a packet of
-// paths together (render_paths.cpp), path() traces one path by itself.
+// ray of that vertex for the caller to trace; path() traces one path with it. (A render loop
+// that traced 16 paths' rays per Embree packet query was built on the same step, measured
+// 3-5% slower than one path at a time on the Cornell box, and removed: docs/BENCHMARKS.md.)
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,6 @@
 #pragma once
 // One path of the path tracer between two ray casts. The integrator advances it one vertex at
-// a time (Integrator::path_step), so the render loop can trace the rays of many paths together
-// in one Embree packet query, and a single path is the same steps with one ray at a time.
+// a time (Integrator::path_step): the estimator is written once, whoever traces its rays.
 
 #include "radiant/color/rgb.h"
 #include "radiant/math/ray.h"

@@ -1,8 +1,8 @@
 #pragma once
 // The camera samples of one image tile in one progressive pass: pixel by pixel, row by row,
-// each pixel's samples from the count it already has up to the pass's target. Both render
-// loops (one path at a time, packets of paths) take their samples in this order, and a sample
-// is fully determined by its pixel, index and seed, so images do not depend on the loop.
+// each pixel's samples from the count it already has up to the pass's target. A sample is
+// fully determined by its pixel, index and seed, so images do not depend on the order tiles
+// are rendered in.
 
 #include <atomic>
 #include <cstdint>

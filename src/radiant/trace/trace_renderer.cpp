@@ -12,7 +12,6 @@
 #include "radiant/trace/accumulator.h"
 #include "radiant/scene/camera_rays.h"
 #include "radiant/trace/embree_scene.h"
-#include "radiant/trace/path_packets.h"
 #include "radiant/trace/tile_samples.h"
 #include "radiant/util/interrupt.h"
 #include "radiant/util/progress_bar.h"
@@ -76,13 +75,9 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
             TileSamples tile(samples, acc, r.cols().begin(), r.cols().end(), r.rows().begin(), r.rows().end(),
                              pass_spp);
             std::uint64_t tile_samples = 0;
-            if (integrator.traces_paths() && o.packets) {
-              tile_samples = render_paths(integrator, accel, tile, acc, discarded);
-            } else {
-              while (auto cs = tile.next()) {
-                record_sample(acc, cs->pixel, integrator.radiance(cs->ray, cs->sampler), discarded);
-                ++tile_samples;
-              }
+            while (auto cs = tile.next()) {
+              record_sample(acc, cs->pixel, integrator.radiance(cs->ray, cs->sampler), discarded);
+              ++tile_samples;
             }
             done += tile_samples;
             progress.update(unlimited ? seconds_since(start) : double(done.load()));

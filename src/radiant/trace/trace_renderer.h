@@ -27,8 +27,6 @@ struct TraceOptions {
   double checkpoint_interval = 30;  // seconds
   bool resume = false;       // continue from `checkpoint`
   bool progress = true;      // progress bar on stderr when it is a terminal
-  bool packets = true;       // path/direct: trace packets of paths together (path_packets.h);
-                             // false: one path at a time. The same image up to float rounding.
 };
 
 struct TraceReport {
