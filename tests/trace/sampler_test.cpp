@@ -31,6 +31,28 @@ TEST(Sobol, EveryPrefixOfPowerOfTwoPointsIsStratifiedInEveryDimensionPair) {
     }
 }
 
+TEST(Sobol, FastPathsEqualTheDefinition) {
+  // owen_sobol_2d skips reversals that cancel and reads dimension 1 from reversed tables; it
+  // must equal the plain construction: Owen-scramble the index, then each Sobol coordinate.
+  auto dimension1 = [](std::uint32_t index) {  // the Pascal matrix mod 2, bit by bit
+    std::uint32_t r = 0, v = 1u << 31;
+    for (int k = 0; k < 32; ++k, v ^= v >> 1)
+      if ((index >> k) & 1u) r ^= v;
+    return r;
+  };
+  radiant::Rng rng(3, 5);
+  for (int n = 0; n < 100000; ++n) {
+    const std::uint32_t index = rng.next_u32(), pixel_seed = rng.next_u32(), pair = rng.next_u32() % 64;
+    const PairSeeds seeds = pair_seeds(pixel_seed, pair);
+    float x, y;
+    owen_sobol_2d(reverse_bits(index), seeds, x, y);
+    const std::uint32_t i = owen_scramble(index, seeds.shuffle);
+    ASSERT_EQ(x, to_unit_float(owen_scramble(sobol_dimension0(i), seeds.x)));
+    ASSERT_EQ(y, to_unit_float(owen_scramble(dimension1(i), seeds.y)));
+    ASSERT_EQ(owen_sobol_1d(reverse_bits(index), seeds), x);
+  }
+}
+
 TEST(Sobol, DimensionPairsAndPixelsAreDecorrelated) {
   // Without per-pair index shuffling, pair 0 and pair 1 would repeat the same points.
   int same_pairs = 0, same_pixels = 0;

@@ -91,8 +91,8 @@ inline std::uint64_t hash64(std::uint32_t seed, std::uint32_t v) {
 
 // The three scramble seeds of one dimension pair (index shuffle, first and second coordinate)
 // from one 64-bit hash: its two halves, and their xor, which is independent of either half
-// alone. One hash per pair instead of one per seed: the seeds were a third of a sample's
-// sampler time.
+// alone. One hash per pair instead of one per seed (with the reversed tables above: 1.08x on
+// the path-traced Cornell box, docs/BENCHMARKS.md).
 struct PairSeeds {
   std::uint32_t shuffle, x, y;
 };
