@@ -49,8 +49,12 @@ void Integrator::path_step(PathState& s, const Hit* h, bool direct_only) const {
     }
   }
   // Direct lighting ends after the first non-specular vertex has gathered its light.
+  if (s.depth >= settings_.max_depth || (direct_only && !s.prev.specular)) {
+    s.alive = false;
+    return;
+  }
   const ShadingFrame sf = shading_frame(hit, wo_world);
-  if (s.depth >= settings_.max_depth || (direct_only && !s.prev.specular) || !sf.reflects) {
+  if (!sf.reflects) {
     s.alive = false;
     return;
   }

@@ -12,7 +12,7 @@
 namespace radiant::trace {
 
 // Bits within each byte, then the bytes with one bswap.
-inline std::uint32_t reverse_bits(std::uint32_t v) {
+constexpr std::uint32_t reverse_bits(std::uint32_t v) {
   v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
   v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
   v = ((v >> 4) & 0x0F0F0F0Fu) | ((v & 0x0F0F0F0Fu) << 4);
@@ -49,11 +49,7 @@ inline constexpr SobolDimension1Tables kSobolDimension1 = make_sobol_dimension1_
 // reversals cancel.
 constexpr SobolDimension1Tables reversed_tables(SobolDimension1Tables t) {
   for (auto& b : t.byte)
-    for (auto& v : b) {
-      std::uint32_t r = 0;
-      for (int k = 0; k < 32; ++k) r |= ((v >> k) & 1u) << (31 - k);
-      v = r;
-    }
+    for (auto& v : b) v = reverse_bits(v);
   return t;
 }
 inline constexpr SobolDimension1Tables kSobolDimension1Reversed = reversed_tables(kSobolDimension1);

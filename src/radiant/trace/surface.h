@@ -1,6 +1,6 @@
 #pragma once
 // What a ray tracer needs to know about the point a ray hit, and how rays leave it.
-// Inline: they run at every path vertex, for every lane of a packet of paths.
+// Inline: they run at every path vertex.
 
 #include <algorithm>
 #include <cmath>
@@ -23,11 +23,10 @@ inline SurfaceHit surface_at(const Scene& scene, const Hit& hit) {
   const TriangleMesh& mesh = scene.meshes[hit.mesh];
   const auto& tri = mesh.triangles[hit.face];
   const float w0 = 1 - hit.u - hit.v;
-  const Vec3 p0 = mesh.positions[tri[0]], p1 = mesh.positions[tri[1]], p2 = mesh.positions[tri[2]];
   SurfaceHit s;
   // Interpolating the vertices is more accurate than o + t d far from the origin.
-  s.position = p0 * w0 + p1 * hit.u + p2 * hit.v;
-  s.geometric_normal = normalize(cross(p1 - p0, p2 - p0));  // TriangleMesh::face_normal, unit
+  s.position = mesh.positions[tri[0]] * w0 + mesh.positions[tri[1]] * hit.u + mesh.positions[tri[2]] * hit.v;
+  s.geometric_normal = normalize(mesh.face_normal(hit.face));
   const Vec3 n = mesh.normals[tri[0]] * w0 + mesh.normals[tri[1]] * hit.u + mesh.normals[tri[2]] * hit.v;
   const float len = length(n);
   s.shading_normal = len > 0 ? n * (1 / len) : s.geometric_normal;
