@@ -18,6 +18,7 @@
 #include "radiant/light/point_light.h"
 #include "radiant/light/sky_light.h"
 #include "radiant/light/spot_light.h"
+#include "radiant/util/visit.h"
 
 namespace radiant {
 
@@ -25,10 +26,10 @@ using Light = std::variant<PointLight, DistantLight, AreaLight, SpotLight, LineL
 
 // Named apart from the members so they never compete with other overloads (is_delta(Bsdf)).
 inline Rgb light_power(const Light& light) {
-  return std::visit([](const auto& l) { return l.power(); }, light);
+  return switch_visit([](const auto& l) { return l.power(); }, light);
 }
 inline bool light_is_delta(const Light& light) {
-  return std::visit([](const auto& l) { return l.is_delta(); }, light);
+  return switch_visit([](const auto& l) { return l.is_delta(); }, light);
 }
 
 // The bounding sphere of the meshes (a unit sphere at the origin if there are none).

@@ -15,6 +15,7 @@
 #include "radiant/material/oren_nayar.h"
 #include "radiant/material/phong.h"
 #include "radiant/material/plastic.h"
+#include "radiant/util/visit.h"
 
 namespace radiant {
 
@@ -31,27 +32,27 @@ struct Material {
   bool two_sided = true;
 };
 
-inline Rgb eval(const Bsdf& bsdf, Vec3 wo, Vec3 wi) {
-  return std::visit([&](const auto& m) { return m.eval(wo, wi); }, bsdf);
+[[gnu::always_inline]] inline Rgb eval(const Bsdf& bsdf, Vec3 wo, Vec3 wi) {
+  return switch_visit([&](const auto& m) { return m.eval(wo, wi); }, bsdf);
 }
-inline float pdf(const Bsdf& bsdf, Vec3 wo, Vec3 wi) {
-  return std::visit([&](const auto& m) { return m.pdf(wo, wi); }, bsdf);
+[[gnu::always_inline]] inline float pdf(const Bsdf& bsdf, Vec3 wo, Vec3 wi) {
+  return switch_visit([&](const auto& m) { return m.pdf(wo, wi); }, bsdf);
 }
-inline BsdfSample sample(const Bsdf& bsdf, Vec3 wo, float u_lobe, Vec2 u) {
-  return std::visit([&](const auto& m) { return m.sample(wo, u_lobe, u); }, bsdf);
+[[gnu::always_inline]] inline BsdfSample sample(const Bsdf& bsdf, Vec3 wo, float u_lobe, Vec2 u) {
+  return switch_visit([&](const auto& m) { return m.sample(wo, u_lobe, u); }, bsdf);
 }
 // Whether sample() reads its u_lobe number: integrators draw it only for models with more
 // than one lobe.
 inline bool picks_lobe(const Bsdf& bsdf) {
-  return std::visit([](const auto& m) { return std::decay_t<decltype(m)>::kPicksLobe; }, bsdf);
+  return switch_visit([](const auto& m) { return std::decay_t<decltype(m)>::kPicksLobe; }, bsdf);
 }
 // Directional albedo: the fraction of uniform incident radiance reflected towards wo
 // (radiosity, the rasterizer's ambient term, tests).
 inline Rgb albedo(const Bsdf& bsdf, Vec3 wo) {
-  return std::visit([&](const auto& m) { return m.albedo(wo); }, bsdf);
+  return switch_visit([&](const auto& m) { return m.albedo(wo); }, bsdf);
 }
 inline std::uint8_t flags(const Bsdf& bsdf) {
-  return std::visit([](const auto& m) { return m.flags(); }, bsdf);
+  return switch_visit([](const auto& m) { return m.flags(); }, bsdf);
 }
 // Every lobe is a delta lobe: eval() and pdf() are 0 everywhere, only sample() reflects.
 inline bool is_delta(const Bsdf& bsdf) {

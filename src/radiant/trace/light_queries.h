@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "radiant/light/light.h"
+#include "radiant/util/visit.h"
 
 namespace radiant::trace {
 
@@ -15,16 +16,16 @@ concept InfiniteLight = requires(const L& l, Vec3 v) {
 };
 
 inline bool is_infinite_light(const Light& light) {
-  return std::visit([](const auto& l) { return InfiniteLight<std::decay_t<decltype(l)>>; }, light);
+  return switch_visit([](const auto& l) { return InfiniteLight<std::decay_t<decltype(l)>>; }, light);
 }
 
 inline LightSample sample_light(const Light& light, Vec3 p, Vec3 n, Vec2 u) {
-  return std::visit([&](const auto& l) { return l.sample_li(p, n, u); }, light);
+  return switch_visit([&](const auto& l) { return l.sample_li(p, n, u); }, light);
 }
 
 // Radiance an escaping ray sees from this light (0 unless it is infinite).
 inline Rgb escaped_radiance(const Light& light, Vec3 direction) {
-  return std::visit([&](const auto& l) -> Rgb {
+  return switch_visit([&](const auto& l) -> Rgb {
     if constexpr (InfiniteLight<std::decay_t<decltype(l)>>) return l.le(direction);
     else return Rgb(0);
   }, light);
@@ -32,7 +33,7 @@ inline Rgb escaped_radiance(const Light& light, Vec3 direction) {
 
 // Solid-angle density with which sample_light would pick direction wi towards an infinite light.
 inline float infinite_light_pdf(const Light& light, Vec3 p, Vec3 n, Vec3 wi) {
-  return std::visit([&](const auto& l) -> float {
+  return switch_visit([&](const auto& l) -> float {
     if constexpr (InfiniteLight<std::decay_t<decltype(l)>>) return l.pdf_li(p, n, wi);
     else return 0.0f;
   }, light);
