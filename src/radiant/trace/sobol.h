@@ -19,44 +19,48 @@ constexpr std::uint32_t reverse_bits(std::uint32_t v) {
   return __builtin_bswap32(v);
 }
 
+// Two 32-bit reversals in one 64-bit one: the low half of the result is a reversed, the high
+// half b reversed (the same instructions as one 32-bit reversal).
+constexpr std::uint64_t reverse_bits_pair(std::uint32_t a, std::uint32_t b) {
+  std::uint64_t v = (std::uint64_t(a) << 32) | b;
+  v = ((v >> 1) & 0x5555555555555555ull) | ((v & 0x5555555555555555ull) << 1);
+  v = ((v >> 2) & 0x3333333333333333ull) | ((v & 0x3333333333333333ull) << 2);
+  v = ((v >> 4) & 0x0F0F0F0F0F0F0F0Full) | ((v & 0x0F0F0F0F0F0F0F0Full) << 4);
+  return __builtin_bswap64(v);
+}
+
 // Sobol dimension 0 is the van der Corput sequence; dimension 1 has the Pascal matrix mod 2
 // as its generator.
 inline std::uint32_t sobol_dimension0(std::uint32_t index) { return reverse_bits(index); }
 // The product is linear over GF(2), so it is the XOR of four byte-indexed tables of column
 // sums (4 KiB): the same bits as the bit-serial loop without its 32 unpredictable branches
 // (scrambled indices use all 32 bits; the loop was a third of a path-traced sample's time).
+// Reversal is linear too, so the tables take the index bit-reversed and hold the reversed
+// sums: the scramble below works on reversed values, and both reversals it would need cancel.
 struct SobolDimension1Tables {
   std::uint32_t byte[4][256];
 };
-constexpr SobolDimension1Tables make_sobol_dimension1_tables() {
+constexpr SobolDimension1Tables make_sobol_dimension1_reversed_tables() {
   SobolDimension1Tables t{};
-  std::uint32_t column[32] = {};
+  std::uint32_t column[32] = {};  // column k: the contribution of index bit k
   std::uint32_t v = 1u << 31;
   for (int k = 0; k < 32; ++k, v ^= v >> 1) column[k] = v;
   for (int b = 0; b < 4; ++b)
     for (std::uint32_t value = 0; value < 256; ++value) {
       std::uint32_t r = 0;
-      for (int j = 0; j < 8; ++j)
-        if ((value >> j) & 1u) r ^= column[8 * b + j];
-      t.byte[b][value] = r;
+      for (int j = 0; j < 8; ++j)  // bit 8b + j of the reversed index is index bit 31 - 8b - j
+        if ((value >> j) & 1u) r ^= column[31 - (8 * b + j)];
+      t.byte[b][value] = reverse_bits(r);
     }
   return t;
 }
-inline constexpr SobolDimension1Tables kSobolDimension1 = make_sobol_dimension1_tables();
+inline constexpr SobolDimension1Tables kSobolDimension1Reversed = make_sobol_dimension1_reversed_tables();
 
-// Dimension 1 with its bits already reversed (reversal is linear over GF(2), so the tables
-// can hold reversed column sums): the Owen scramble below starts by reversing, and the two
-// reversals cancel.
-constexpr SobolDimension1Tables reversed_tables(SobolDimension1Tables t) {
-  for (auto& b : t.byte)
-    for (auto& v : b) v = reverse_bits(v);
-  return t;
-}
-inline constexpr SobolDimension1Tables kSobolDimension1Reversed = reversed_tables(kSobolDimension1);
-
-inline std::uint32_t sobol_dimension1_reversed(std::uint32_t index) {
+// reverse_bits(dimension 1 of index), from reverse_bits(index).
+inline std::uint32_t sobol_dimension1_reversed(std::uint32_t reversed_index) {
   const auto& t = kSobolDimension1Reversed.byte;
-  return t[0][index & 0xFFu] ^ t[1][(index >> 8) & 0xFFu] ^ t[2][(index >> 16) & 0xFFu] ^ t[3][index >> 24];
+  return t[0][reversed_index & 0xFFu] ^ t[1][(reversed_index >> 8) & 0xFFu] ^
+         t[2][(reversed_index >> 16) & 0xFFu] ^ t[3][reversed_index >> 24];
 }
 
 // A nested uniform scramble of the bits of x, most significant first: flipping each bit
@@ -100,24 +104,28 @@ inline PairSeeds pair_seeds(std::uint32_t pixel_seed, std::uint32_t pair) {
 
 inline float to_unit_float(std::uint32_t bits) { return float(bits >> 8) * 0x1p-24f; }
 
-// The shuffled index of a sample for one dimension pair, from the index's reversed bits: a
-// nested uniform scramble of the index ("padding" the pairs against each other).
-inline std::uint32_t shuffled_index(std::uint32_t reversed_index, std::uint32_t seed) {
-  return reverse_bits(laine_karras_permutation(reversed_index, seed));
+// The shuffled index of a sample for one dimension pair, bit-reversed, from the index's
+// reversed bits: a nested uniform scramble of the index ("padding" the pairs against each
+// other).
+inline std::uint32_t shuffled_index_reversed(std::uint32_t reversed_index, std::uint32_t seed) {
+  return laine_karras_permutation(reversed_index, seed);
 }
 
 // First coordinate only. Dimension 0 is reverse_bits(i), and owen_scramble starts by reversing
 // again, so the two reversals cancel.
 inline float owen_sobol_1d(std::uint32_t reversed_index, PairSeeds s) {
-  const std::uint32_t i = shuffled_index(reversed_index, s.shuffle);
+  const std::uint32_t i = reverse_bits(shuffled_index_reversed(reversed_index, s.shuffle));
   return to_unit_float(reverse_bits(laine_karras_permutation(i, s.x)));
 }
 
-// Point `index` (given bit-reversed) of the scrambled sequence of one dimension pair.
+// Point `index` (given bit-reversed) of the scrambled sequence of one dimension pair. Each
+// coordinate is scrambled in reversed form; one 64-bit reversal turns both back.
 inline void owen_sobol_2d(std::uint32_t reversed_index, PairSeeds s, float& x, float& y) {
-  const std::uint32_t i = shuffled_index(reversed_index, s.shuffle);
-  x = to_unit_float(reverse_bits(laine_karras_permutation(i, s.x)));
-  y = to_unit_float(reverse_bits(laine_karras_permutation(sobol_dimension1_reversed(i), s.y)));
+  const std::uint32_t r = shuffled_index_reversed(reversed_index, s.shuffle);
+  const std::uint64_t xy = reverse_bits_pair(laine_karras_permutation(reverse_bits(r), s.x),
+                                             laine_karras_permutation(sobol_dimension1_reversed(r), s.y));
+  x = to_unit_float(std::uint32_t(xy));
+  y = to_unit_float(std::uint32_t(xy >> 32));
 }
 
 }  // namespace radiant::trace
