@@ -26,7 +26,7 @@ inline SurfaceHit surface_at(const Scene& scene, const Hit& hit) {
   SurfaceHit s;
   // Interpolating the vertices is more accurate than o + t d far from the origin.
   s.position = mesh.positions[tri[0]] * w0 + mesh.positions[tri[1]] * hit.u + mesh.positions[tri[2]] * hit.v;
-  s.geometric_normal = normalize(mesh.face_normal(hit.face));
+  s.geometric_normal = normalize(hit.ng);  // Embree's: the same as mesh.face_normal(hit.face)
   const Vec3 n = mesh.normals[tri[0]] * w0 + mesh.normals[tri[1]] * hit.u + mesh.normals[tri[2]] * hit.v;
   const float len = length(n);
   s.shading_normal = len > 0 ? n * (1 / len) : s.geometric_normal;

@@ -1,0 +1,82 @@
+// The Embree scene: what a hit reports, and watertight traversal.
+
+#include "radiant/trace/embree_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "radiant/math/rng.h"
+#include "trace/trace_test_scenes.h"
+
+using namespace radiant;
+using namespace radiant::trace;
+
+namespace {
+
+Vec3 random_point(Rng& rng, float scale) {
+  return {scale * (rng.next_float() - 0.5f), scale * (rng.next_float() - 0.5f), scale * (rng.next_float() - 0.5f)};
+}
+
+}  // namespace
+
+TEST(EmbreeScene, HitsReportTheTriangleItsBarycentricsAndItsWindingNormal) {
+  // Random triangles, each alone in a scene, hit by rays aimed at a random interior point
+  // from either side: the hit names the triangle, u and v rebuild the aimed-at point, and
+  // the normal is the winding's (p1 - p0) x (p2 - p0), which the shading relies on to tell
+  // front from back (a flipped sign would light one-sided emitters from behind).
+  Rng rng(11, 3);
+  for (int n = 0; n < 2000; ++n) {
+    Scene scene;
+    TriangleMesh mesh;
+    mesh.positions = {random_point(rng, 10), random_point(rng, 10), random_point(rng, 10)};
+    mesh.triangles = {{0, 1, 2}};
+    mesh.normals.assign(3, Vec3(0, 0, 1));
+    const Vec3 fn = mesh.face_normal(0);
+    if (length(fn) < 1) continue;  // skip slivers: the aimed-at point would be ill-defined
+    test::add_mesh(scene, mesh, test::add_material(scene, Material{}));
+    const EmbreeScene accel(scene);
+
+    const float b1 = 0.05f + 0.45f * rng.next_float(), b2 = 0.05f + 0.45f * rng.next_float() * (1 - b1);
+    const Vec3 target = mesh.positions[0] * (1 - b1 - b2) + mesh.positions[1] * b1 + mesh.positions[2] * b2;
+    const Vec3 origin = target + normalize(random_point(rng, 2) + normalize(fn) * (n % 2 ? 1.5f : -1.5f)) * 7.0f;
+    const auto hit = accel.intersect({origin, normalize(target - origin)});
+    ASSERT_TRUE(hit) << "ray " << n;
+    EXPECT_EQ(hit->mesh, 0u);
+    EXPECT_EQ(hit->face, 0u);
+    EXPECT_NEAR(hit->u, b1, 1e-4f) << "ray " << n;
+    EXPECT_NEAR(hit->v, b2, 1e-4f) << "ray " << n;
+    EXPECT_GT(dot(normalize(hit->ng), normalize(fn)), 1 - 1e-5f) << "ray " << n;
+  }
+}
+
+TEST(EmbreeScene, RaysThroughASharedEdgeOrVertexDoNotSlipThrough) {
+  // A fan of 8 triangles closes an octagon away from the origin (where rounding is coarser):
+  // rays aimed at the shared edges and the centre vertex must hit one of them (robust,
+  // watertight traversal). Without Embree's robust flag about 5% of them slip through.
+  Scene scene;
+  TriangleMesh fan;
+  const Vec3 c(300.3f, -200.7f, 100.1f);
+  fan.positions.push_back(c);
+  for (int k = 0; k < 8; ++k) {
+    const float a = float(k) * kPi / 4;
+    fan.positions.push_back(c + Vec3(std::cos(a), 0.3f * std::sin(a), std::sin(a)));
+  }
+  for (std::uint32_t k = 0; k < 8; ++k) fan.triangles.push_back({0, 1 + k, 1 + (k + 1) % 8});
+  fan.normals.assign(fan.positions.size(), Vec3(0, 0, 1));
+  test::add_mesh(scene, fan, test::add_material(scene, Material{}));
+  const EmbreeScene accel(scene);
+  Rng rng(5, 7);
+  int missed = 0;
+  for (int n = 0; n < 200000; ++n) {
+    // A point on a spoke (the shared edge from the centre to vertex k), or the centre itself.
+    const int k = n % 8;
+    const float s = n % 97 == 0 ? 0.0f : 0.9f * rng.next_float();
+    const Vec3 target = c + (fan.positions[1 + k] - c) * s;
+    const Vec3 origin = target + Vec3(rng.next_float() - 0.5f, 1.0f, rng.next_float() - 0.5f) * 3.0f;
+    const Vec3 d = normalize(target - origin);
+    missed += !accel.intersect({origin, d});
+    missed += !accel.occluded({origin, d, 10.0f});
+  }
+  EXPECT_EQ(missed, 0);
+}
