@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "radiant/math/rng.h"
+#include "radiant/scene/builtin_scenes.h"
 #include "trace/trace_test_scenes.h"
 
 using namespace radiant;
@@ -79,4 +81,53 @@ TEST(EmbreeScene, RaysThroughASharedEdgeOrVertexDoNotSlipThrough) {
     missed += !accel.occluded({origin, d, 10.0f});
   }
   EXPECT_EQ(missed, 0);
+}
+
+TEST(EmbreeScene, PacketQueriesEqualOneRayAtATime) {
+  // The render loop traces camera rays and first shadow rays 16 at a time; each lane must
+  // report exactly what the single-ray query reports (images stay bit-identical), for full
+  // and partial packets and for shadow rays switched off.
+  const Scene scene = *builtin_scene("materials");
+  const EmbreeScene accel(scene);
+  Rng rng(21, 4);
+  int hit_count = 0, blocked_count = 0, lanes = 0;
+  for (int packet = 0; packet < 400; ++packet) {
+    const int n = 1 + packet % EmbreeScene::kPacket;
+    Ray rays[EmbreeScene::kPacket];
+    bool active[EmbreeScene::kPacket];
+    // Rays between random points inside the scene's bounds, some short (occluded tests
+    // both outcomes), from one origin per packet half so that lanes agree and differ.
+    const Vec3 origin = scene.camera.position + random_point(rng, 0.2f);
+    for (int i = 0; i < n; ++i) {
+      const Vec3 o = i % 2 ? origin : scene.camera.position + random_point(rng, 0.5f);
+      const Vec3 d = normalize(scene.camera.look_at - o + random_point(rng, 4.0f));
+      rays[i] = {o, d, i % 3 == 0 ? 0.5f + 10 * rng.next_float() : std::numeric_limits<float>::infinity()};
+      active[i] = i % 5 != 4;
+    }
+    std::optional<Hit> hits[EmbreeScene::kPacket];
+    bool blocked[EmbreeScene::kPacket];
+    accel.intersect(rays, n, hits);
+    accel.occluded(rays, active, n, blocked);
+    for (int i = 0; i < n; ++i) {
+      const auto single = accel.intersect(rays[i]);
+      ASSERT_EQ(bool(hits[i]), bool(single)) << "packet " << packet << " lane " << i;
+      if (single) {
+        EXPECT_EQ(hits[i]->t, single->t);
+        EXPECT_EQ(hits[i]->mesh, single->mesh);
+        EXPECT_EQ(hits[i]->face, single->face);
+        EXPECT_EQ(hits[i]->u, single->u);
+        EXPECT_EQ(hits[i]->v, single->v);
+        EXPECT_EQ(hits[i]->ng, single->ng);
+      }
+      EXPECT_EQ(blocked[i], active[i] && accel.occluded(rays[i])) << "packet " << packet << " lane " << i;
+      hit_count += bool(single);
+      blocked_count += blocked[i];
+      ++lanes;
+    }
+  }
+  // Both outcomes of both queries occur often enough to be compared.
+  EXPECT_GT(hit_count, lanes / 5);
+  EXPECT_LT(hit_count, lanes - lanes / 5);
+  EXPECT_GT(blocked_count, lanes / 10);
+  EXPECT_LT(blocked_count, lanes - lanes / 10);
 }

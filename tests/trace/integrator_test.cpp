@@ -13,6 +13,8 @@
 #include "radiant/image/metrics.h"
 #include "radiant/raster/raster_renderer.h"
 #include "radiant/scene/builtin_scenes.h"
+#include "radiant/trace/embree_scene.h"
+#include "radiant/trace/integrator.h"
 #include "trace_test_scenes.h"
 
 using namespace radiant;
@@ -210,4 +212,43 @@ TEST(Consistency, DirectLightingMatchesThePhongRasterizerAwayFromSilhouettes) {
       ++compared;
     }
   EXPECT_GT(compared, w * h / 2);
+}
+
+TEST(Integrator, CameraSamplesInPacketsGiveWhatEachGivesAlone) {
+  // The render loop hands the integrator 16 camera samples at once (their first rays go to
+  // Embree as packets); every sample's radiance and the state of its random numbers must be
+  // bit-identical to tracing it alone, for every integrator, on scenes with glass, mirrors,
+  // metals and several lights.
+  for (const char* name : {"cornell", "materials"}) {
+    const Scene scene = *builtin_scene(name);
+    const trace::EmbreeScene accel(scene);
+    const CameraRays camera(scene.camera, 40, 30);
+    for (IntegratorKind kind : {IntegratorKind::kPath, IntegratorKind::kDirect, IntegratorKind::kWhitted}) {
+      trace::IntegratorSettings settings;
+      settings.kind = kind;
+      const trace::Integrator integrator(scene, accel, settings);
+      int lit = 0;
+      for (int start = 0; start < 40 * 30; start += 13) {
+        const int n = 1 + start % trace::EmbreeScene::kPacket;
+        trace::CameraSample batch[trace::EmbreeScene::kPacket];
+        for (int i = 0; i < n; ++i) {
+          const int p = (start + i / 4) % (40 * 30), x = p % 40, y = p / 40;  // 4 samples per pixel
+          batch[i].pixel = std::size_t(p);
+          batch[i].sampler = trace::PixelSampler(x, y, std::uint32_t(i % 4), 7, trace::SamplerKind::kSobol);
+          batch[i].ray = camera.ray(float(x) + 0.5f, float(y) + 0.5f);
+        }
+        trace::CameraSample alone[trace::EmbreeScene::kPacket];
+        std::copy(batch, batch + n, alone);
+        Rgb together[trace::EmbreeScene::kPacket];
+        integrator.radiance(batch, n, together);
+        for (int i = 0; i < n; ++i) {
+          const Rgb single = integrator.radiance(alone[i].ray, alone[i].sampler);
+          ASSERT_EQ(together[i], single) << name << " kind " << int(kind) << " sample " << start + i;
+          ASSERT_EQ(batch[i].sampler.get_1d(), alone[i].sampler.get_1d());
+          lit += !single.is_black();
+        }
+      }
+      EXPECT_GT(lit, 100) << name;
+    }
+  }
 }

@@ -59,6 +59,22 @@ void fill_rtc(RTCRay& r, const Ray& ray) {
 #endif
 }
 
+// Lane i of a 16-ray packet; unused lanes are masked off by `valid`.
+void fill_rtc16(RTCRay16& r, int i, const Ray& ray) {
+  r.org_x[i] = ray.origin.x;
+  r.org_y[i] = ray.origin.y;
+  r.org_z[i] = ray.origin.z;
+  r.dir_x[i] = ray.direction.x;
+  r.dir_y[i] = ray.direction.y;
+  r.dir_z[i] = ray.direction.z;
+  r.tnear[i] = 0;
+  r.tfar[i] = ray.t_max;
+  r.time[i] = 0;
+  r.mask[i] = 0xFFFFFFFFu;
+  r.id[i] = 0;
+  r.flags[i] = 0;
+}
+
 }  // namespace
 
 EmbreeScene::EmbreeScene(const Scene& scene) : impl_(std::make_unique<Impl>()) {
@@ -114,6 +130,43 @@ bool EmbreeScene::occluded(const Ray& ray) const {
   fill_rtc(r, ray);
   rtcOccluded1(impl_->scene, &context, &r);
   return r.tfar < 0;  // Embree sets tfar to -inf when it finds a hit
+}
+
+void EmbreeScene::intersect(const Ray* rays, int n, std::optional<Hit>* hits) const {
+  alignas(64) int valid[kPacket];
+  RTCRayHit16 rh;
+  for (int i = 0; i < kPacket; ++i) {
+    valid[i] = i < n ? -1 : 0;
+    if (i < n) fill_rtc16(rh.ray, i, rays[i]);
+    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcIntersect16(valid, impl_->scene, &context, &rh);
+  for (int i = 0; i < n; ++i) {
+    if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
+      hits[i].reset();
+      continue;
+    }
+    hits[i] = Hit{rh.ray.tfar[i], rh.hit.geomID[i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i],
+                  {rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]}};
+  }
+}
+
+void EmbreeScene::occluded(const Ray* rays, const bool* active, int n, bool* blocked) const {
+  alignas(64) int valid[kPacket];
+  RTCRay16 r;
+  for (int i = 0; i < kPacket; ++i) {
+    valid[i] = i < n && active[i] ? -1 : 0;
+    if (valid[i]) fill_rtc16(r, i, rays[i]);
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  rtcOccluded16(valid, impl_->scene, &context, &r);
+  for (int i = 0; i < n; ++i) blocked[i] = valid[i] && r.tfar[i] < 0;
 }
 
 }  // namespace radiant::trace

@@ -22,6 +22,13 @@ class EmbreeScene {
   // Whether anything lies on the ray with t in (0, ray.t_max).
   bool occluded(const Ray& ray) const;
 
+  // The same queries for up to kPacket rays at once, as one Embree packet: faster per ray
+  // where the rays are coherent (a pixel's camera rays, their shadow rays towards one light),
+  // with the same results as one ray at a time. occluded() skips rays whose `active` is false.
+  static constexpr int kPacket = 16;
+  void intersect(const Ray* rays, int n, std::optional<Hit>* hits) const;
+  void occluded(const Ray* rays, const bool* active, int n, bool* blocked) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -20,4 +20,12 @@ Rgb Integrator::radiance(const Ray& ray, PixelSampler& sampler) const {
   return Rgb(0);
 }
 
+void Integrator::radiance(CameraSample* samples, int n, Rgb* out) const {
+  if (settings_.kind == IntegratorKind::kWhitted) {
+    for (int i = 0; i < n; ++i) out[i] = whitted(samples[i].ray, samples[i].sampler, 0);
+    return;
+  }
+  paths(samples, n, settings_.kind == IntegratorKind::kDirect, out);
+}
+
 }  // namespace radiant::trace

@@ -9,6 +9,7 @@
 
 #include "radiant/light/delta_lights.h"
 #include "radiant/scene/scene.h"
+#include "radiant/trace/camera_sample.h"
 #include "radiant/trace/embree_scene.h"
 #include "radiant/trace/path_state.h"
 #include "radiant/trace/sampler.h"
@@ -30,10 +31,17 @@ class Integrator {
   Integrator(const Scene& scene, const EmbreeScene& accel, const IntegratorSettings& settings);
 
   Rgb radiance(const Ray& ray, PixelSampler& sampler) const;
+  // The radiance of n <= EmbreeScene::kPacket camera samples at once: the path tracers trace
+  // their camera rays, and the first vertices' shadow rays, as Embree packets (coherent rays,
+  // faster together), then each path on its own; the same result as one sample at a time.
+  void radiance(CameraSample* samples, int n, Rgb* out) const;
 
  private:
   Rgb whitted(const Ray& ray, PixelSampler& sampler, int depth) const;
   Rgb path(const Ray& ray, PixelSampler& sampler, bool direct_only) const;
+  void paths(CameraSample* samples, int n, bool direct_only, Rgb* out) const;
+  // Traces s to its end, one ray at a time.
+  void finish_path(PathState& s, bool direct_only) const;
   // One vertex of a path: given what s.ray hit (nullptr: nothing), adds what the vertex sees
   // to s.radiance, leaves its shadow ray in s (if any) and the next ray in s.ray, or clears
   // s.alive.

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "radiant/trace/integrator.h"
 #include "radiant/trace/light_queries.h"
@@ -106,15 +107,45 @@ void Integrator::path_step(PathState& s, const Hit* h, bool direct_only) const {
   }
 }
 
-Rgb Integrator::path(const Ray& ray, PixelSampler& sampler, bool direct_only) const {
-  PathState s(ray, sampler);
+void Integrator::finish_path(PathState& s, bool direct_only) const {
   while (s.alive) {
     const auto h = accel_.intersect(s.ray);
     path_step(s, h ? &*h : nullptr, direct_only);
     if (s.has_shadow_ray && !accel_.occluded(s.shadow_ray)) s.radiance += s.shadow_contribution;
   }
+}
+
+Rgb Integrator::path(const Ray& ray, PixelSampler& sampler, bool direct_only) const {
+  PathState s(ray, sampler);
+  finish_path(s, direct_only);
   sampler = s.sampler;
   return s.radiance;
+}
+
+// The first vertex of every path in lock-step, its two queries as packets; then each path on
+// its own. (Lock-step at every vertex was slower: docs/BENCHMARKS.md, "Session C".)
+void Integrator::paths(CameraSample* samples, int n, bool direct_only, Rgb* out) const {
+  constexpr int kMax = EmbreeScene::kPacket;
+  Ray rays[kMax];
+  std::optional<Hit> hits[kMax];
+  for (int i = 0; i < n; ++i) rays[i] = samples[i].ray;
+  accel_.intersect(rays, n, hits);
+  std::optional<PathState> states[kMax];
+  bool active[kMax], blocked[kMax];
+  for (int i = 0; i < n; ++i) {
+    PathState& s = states[i].emplace(samples[i].ray, samples[i].sampler);
+    path_step(s, hits[i] ? &*hits[i] : nullptr, direct_only);
+    active[i] = s.has_shadow_ray;
+    rays[i] = s.shadow_ray;
+  }
+  accel_.occluded(rays, active, n, blocked);
+  for (int i = 0; i < n; ++i) {
+    PathState& s = *states[i];
+    if (active[i] && !blocked[i]) s.radiance += s.shadow_contribution;
+    finish_path(s, direct_only);
+    samples[i].sampler = s.sampler;
+    out[i] = s.radiance;
+  }
 }
 
 }  // namespace radiant::trace

@@ -20,6 +20,7 @@ enum class SamplerKind { kIndependent, kSobol };
 
 class PixelSampler {
  public:
+  PixelSampler() = default;  // a placeholder, e.g. in an array to be filled
   PixelSampler(int x, int y, std::uint32_t sample_index, std::uint64_t seed,
                SamplerKind kind = SamplerKind::kIndependent)
       : kind_(kind), reversed_index_(reverse_bits(sample_index)),
@@ -44,9 +45,9 @@ class PixelSampler {
   // on the Cornell box at 16 spp (6 seeds): the same RMSE as Sobol in every dimension, ~9%
   // faster (an Owen-scrambled point costs five times the instructions of a PCG draw).
   static constexpr std::uint32_t kSobolPairs = 6;
-  SamplerKind kind_;
-  std::uint32_t reversed_index_;  // the sample index, bit-reversed once for all dimensions
-  std::uint32_t pixel_seed_;
+  SamplerKind kind_ = SamplerKind::kIndependent;
+  std::uint32_t reversed_index_ = 0;  // the sample index, bit-reversed once for all dimensions
+  std::uint32_t pixel_seed_ = 0;
   std::uint32_t dimension_ = 0;  // pairs of dimensions used so far
   Rng rng_;
 };

@@ -10,16 +10,11 @@
 
 #include "radiant/scene/camera_rays.h"
 #include "radiant/trace/accumulator.h"
+#include "radiant/trace/camera_sample.h"
 #include "radiant/trace/filter.h"
 #include "radiant/trace/sampler.h"
 
 namespace radiant::trace {
-
-struct CameraSample {
-  std::size_t pixel;  // index into the accumulator
-  PixelSampler sampler;
-  Ray ray;
-};
 
 struct SampleSettings {
   const CameraRays& camera;

@@ -75,9 +75,17 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
             TileSamples tile(samples, acc, r.cols().begin(), r.cols().end(), r.rows().begin(), r.rows().end(),
                              pass_spp);
             std::uint64_t tile_samples = 0;
-            while (auto cs = tile.next()) {
-              record_sample(acc, cs->pixel, integrator.radiance(cs->ray, cs->sampler), discarded);
-              ++tile_samples;
+            CameraSample batch[EmbreeScene::kPacket];
+            Rgb radiance[EmbreeScene::kPacket];
+            for (;;) {
+              int n = 0;
+              while (n < EmbreeScene::kPacket)
+                if (auto cs = tile.next()) batch[n++] = *cs;
+                else break;
+              if (n == 0) break;
+              integrator.radiance(batch, n, radiance);
+              for (int i = 0; i < n; ++i) record_sample(acc, batch[i].pixel, radiance[i], discarded);
+              tile_samples += std::uint64_t(n);
             }
             done += tile_samples;
             progress.update(unlimited ? seconds_since(start) : double(done.load()));
