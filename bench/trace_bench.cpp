@@ -306,7 +306,11 @@ std::size_t parallel_count(tbb::task_arena& arena, std::size_t n, const Body& bo
   return total.load();
 }
 
-void BM_Rays(benchmark::State& state, const std::string& scene_name, Batch batch, bool raw) {
+// How a batch is traced: Radiant's one-ray queries, its 16-ray packet queries (what the
+// render loop uses for camera rays and first shadow rays), or Embree's rtcIntersect1 directly.
+enum class Mode { kRadiant, kRadiantPacket, kEmbreeRaw };
+
+void BM_Rays(benchmark::State& state, const std::string& scene_name, Batch batch, Mode mode) {
   const int threads = int(state.range(0));
   BenchScene* b = scene_named(scene_name);
   if (!b) {
@@ -327,6 +331,24 @@ void BM_Rays(benchmark::State& state, const std::string& scene_name, Batch batch
       for (std::size_t i = begin; i < end; ++i) c += accel.occluded(rays.rays[i]);
     } else {
       for (std::size_t i = begin; i < end; ++i) c += accel.intersect(rays.rays[i]).has_value();
+    }
+    return c;
+  };
+  auto packet_body = [&](std::size_t begin, std::size_t end) {
+    constexpr int kPacket = trace::EmbreeScene::kPacket;
+    std::size_t c = 0;
+    bool active[kPacket], blocked[kPacket];
+    std::optional<trace::Hit> hit[kPacket];
+    std::fill(active, active + kPacket, true);
+    for (std::size_t i = begin; i < end; i += kPacket) {
+      const int k = int(std::min<std::size_t>(kPacket, end - i));
+      if (shadow) {
+        accel.occluded(&rays.rays[i], active, k, blocked);
+        c += std::size_t(std::count(blocked, blocked + k, true));
+      } else {
+        accel.intersect(&rays.rays[i], k, hit);
+        c += std::size_t(std::count_if(hit, hit + k, [](const auto& h) { return h.has_value(); }));
+      }
     }
     return c;
   };
@@ -354,7 +376,9 @@ void BM_Rays(benchmark::State& state, const std::string& scene_name, Batch batch
   };
   const double cpu0 = process_cpu_seconds();
   for (auto _ : state) {
-    hits = raw ? parallel_count(arena, n, raw_body) : parallel_count(arena, n, radiant_body);
+    hits = mode == Mode::kEmbreeRaw       ? parallel_count(arena, n, raw_body)
+           : mode == Mode::kRadiantPacket ? parallel_count(arena, n, packet_body)
+                                          : parallel_count(arena, n, radiant_body);
     benchmark::DoNotOptimize(hits);
   }
   const double cpu = process_cpu_seconds() - cpu0;
@@ -396,10 +420,10 @@ void register_all() {
   const char* batch_names[] = {"primary", "shadow", "bounce"};
   for (const char* scene : {"cornell", "bunny"}) {
     for (int batch = 0; batch < 3; ++batch) {
-      for (bool raw : {false, true}) {
-        const std::string name = std::string("Rays/") + scene + "/" + batch_names[batch] + "/" +
-                                 (raw ? "embree_raw" : "radiant");
-        benchmark::RegisterBenchmark(name.c_str(), BM_Rays, std::string(scene), Batch(batch), raw)
+      for (Mode mode : {Mode::kRadiant, Mode::kRadiantPacket, Mode::kEmbreeRaw}) {
+        const char* mode_name = mode == Mode::kRadiant ? "radiant" : mode == Mode::kRadiantPacket ? "radiant_packet16" : "embree_raw";
+        const std::string name = std::string("Rays/") + scene + "/" + batch_names[batch] + "/" + mode_name;
+        benchmark::RegisterBenchmark(name.c_str(), BM_Rays, std::string(scene), Batch(batch), mode)
             ->ArgName("threads")
             ->Arg(1)
             ->Arg(2)
