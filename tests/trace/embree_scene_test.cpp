@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "radiant/math/rng.h"
 #include "radiant/scene/builtin_scenes.h"
@@ -83,12 +85,15 @@ TEST(EmbreeScene, RaysThroughASharedEdgeOrVertexDoNotSlipThrough) {
   EXPECT_EQ(missed, 0);
 }
 
-TEST(EmbreeScene, PacketQueriesEqualOneRayAtATime) {
+class PacketQueries : public testing::TestWithParam<const char*> {};
+
+TEST_P(PacketQueries, EqualOneRayAtATime) {
   // The render loop traces camera rays and first shadow rays 16 at a time; each lane must
   // report exactly what the single-ray query reports (images stay bit-identical), for full
-  // and partial packets and for shadow rays switched off.
+  // and partial packets and for shadow rays switched off; also with the kernels Embree runs on
+  // CPUs without AVX-512 (which split the packet, and once asserted on unused lanes' rays).
   const Scene scene = *builtin_scene("materials");
-  const EmbreeScene accel(scene);
+  const EmbreeScene accel(scene, GetParam());
   Rng rng(21, 4);
   int hit_count = 0, blocked_count = 0, lanes = 0;
   for (int packet = 0; packet < 400; ++packet) {
@@ -131,3 +136,12 @@ TEST(EmbreeScene, PacketQueriesEqualOneRayAtATime) {
   EXPECT_GT(blocked_count, lanes / 10);
   EXPECT_LT(blocked_count, lanes - lanes / 10);
 }
+
+std::string isa_name(const testing::TestParamInfo<const char*>& param_info) {
+  if (!param_info.param) return "default";
+  std::string name = param_info.param + 4;  // after "isa="
+  name.erase(std::remove(name.begin(), name.end(), '.'), name.end());
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(EmbreeScene, PacketQueries, testing::Values(nullptr, "isa=avx2", "isa=sse4.2"), isa_name);

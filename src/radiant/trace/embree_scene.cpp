@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #if defined(__SSE2__)
@@ -77,8 +78,8 @@ void fill_rtc16(RTCRay16& r, int i, const Ray& ray) {
 
 }  // namespace
 
-EmbreeScene::EmbreeScene(const Scene& scene) : impl_(std::make_unique<Impl>()) {
-  impl_->device = rtcNewDevice(nullptr);
+EmbreeScene::EmbreeScene(const Scene& scene, const char* embree_config) : impl_(std::make_unique<Impl>()) {
+  impl_->device = rtcNewDevice(embree_config);
   if (!impl_->device) throw std::runtime_error("cannot create an Embree device");
   rtcSetDeviceErrorFunction(impl_->device, record_error, &impl_->error);
   impl_->scene = rtcNewScene(impl_->device);
@@ -135,9 +136,10 @@ bool EmbreeScene::occluded(const Ray& ray) const {
 void EmbreeScene::intersect(const Ray* rays, int n, std::optional<Hit>* hits) const {
   alignas(64) int valid[kPacket];
   RTCRayHit16 rh;
+  if (n <= 0) return;
   for (int i = 0; i < kPacket; ++i) {
     valid[i] = i < n ? -1 : 0;
-    if (i < n) fill_rtc16(rh.ray, i, rays[i]);
+    fill_rtc16(rh.ray, i, rays[i < n ? i : 0]);  // see occluded() on unused lanes
     rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
   }
@@ -158,9 +160,17 @@ void EmbreeScene::intersect(const Ray* rays, int n, std::optional<Hit>* hits) co
 void EmbreeScene::occluded(const Ray* rays, const bool* active, int n, bool* blocked) const {
   alignas(64) int valid[kPacket];
   RTCRay16 r;
+  int first = 0;
+  while (first < n && !active[first]) ++first;
+  if (first == n) {
+    std::fill(blocked, blocked + n, false);
+    return;
+  }
+  // Unused lanes hold a copy of a used one: Embree's AVX2 and SSE kernels split the packet and
+  // check the rays of lanes the mask leaves out (its assertion fails on garbage there).
   for (int i = 0; i < kPacket; ++i) {
     valid[i] = i < n && active[i] ? -1 : 0;
-    if (valid[i]) fill_rtc16(r, i, rays[i]);
+    fill_rtc16(r, i, rays[valid[i] ? i : first]);
   }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);

@@ -12,7 +12,9 @@ namespace radiant::trace {
 
 class EmbreeScene {
  public:
-  explicit EmbreeScene(const Scene& scene);
+  // embree_config: Embree's device configuration string (nullptr: its defaults); tests use
+  // "isa=avx2" or "isa=sse4.2" to run the kernels of CPUs without AVX-512.
+  explicit EmbreeScene(const Scene& scene, const char* embree_config = nullptr);
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
