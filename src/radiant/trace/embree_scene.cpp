@@ -134,9 +134,9 @@ bool EmbreeScene::occluded(const Ray& ray) const {
 }
 
 void EmbreeScene::intersect(const Ray* rays, int n, std::optional<Hit>* hits) const {
+  if (n <= 0) return;
   alignas(64) int valid[kPacket];
   RTCRayHit16 rh;
-  if (n <= 0) return;
   for (int i = 0; i < kPacket; ++i) {
     valid[i] = i < n ? -1 : 0;
     fill_rtc16(rh.ray, i, rays[i < n ? i : 0]);  // see occluded() on unused lanes

@@ -5,9 +5,8 @@
 // light-sampling density, so each way of finding the light counts where it is better.
 //
 // path_step() advances a path by one vertex given what its ray hit, and leaves the shadow
-// ray of that vertex for the caller to trace; path() traces one path with it. (A render loop
-// that traced 16 paths' rays per Embree packet query was built on the same step, measured
-// 3-5% slower than one path at a time on the Cornell box, and removed: docs/BENCHMARKS.md.)
+// ray of that vertex for the caller to trace; path() traces one path with it, paths() up to
+// 16 camera samples whose first vertex goes in lock-step, its rays as Embree packets.
 
 #include <algorithm>
 #include <cmath>
@@ -122,8 +121,9 @@ Rgb Integrator::path(const Ray& ray, PixelSampler& sampler, bool direct_only) co
   return s.radiance;
 }
 
-// The first vertex of every path in lock-step, its two queries as packets; then each path on
-// its own. (Lock-step at every vertex was slower: docs/BENCHMARKS.md, "Session C".)
+// The first vertex of every path in lock-step, its two queries as packets (coherent rays:
+// 2-3x faster per ray); then each path on its own. Lock-step at every vertex, or at the first
+// two, was slower: deeper rays are incoherent (docs/BENCHMARKS.md, sessions C and D).
 void Integrator::paths(CameraSample* samples, int n, bool direct_only, Rgb* out) const {
   constexpr int kMax = EmbreeScene::kPacket;
   Ray rays[kMax];
