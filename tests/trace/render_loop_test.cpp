@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <thread>
@@ -80,7 +81,8 @@ TEST(RenderLoop, ACheckpointForAnotherRenderIsRefused) {
 TEST(RenderLoop, AnInterruptedRenderKeepsWhatItHasAndResumesToTheSameImage) {
   const Scene cornell = *builtin_scene("cornell");
   const std::string checkpoint = temp_path("radiant-checkpoint-interrupt");
-  // Large enough that 200 ms cannot reach the 64 samples per pixel the resumed render stops at.
+  // Far more samples than 200 ms can reach; the resumed render then stops at a count above
+  // what the interrupted one reached, whatever the machine's speed.
   trace::TraceOptions o = small(4096);
   o.width = 128;
   o.height = 96;
@@ -96,7 +98,7 @@ TEST(RenderLoop, AnInterruptedRenderKeepsWhatItHasAndResumesToTheSameImage) {
   clear_interrupt();
   EXPECT_TRUE(report.interrupted);
   EXPECT_GT(report.samples, 0u);
-  EXPECT_LT(report.samples, 128u * 96u * 64u);
+  EXPECT_LT(report.samples, 128u * 96u * 4096u);
   double sum = 0;
   for (const Rgb& p : partial.pixels()) {
     ASSERT_TRUE(p.is_finite());
@@ -104,7 +106,10 @@ TEST(RenderLoop, AnInterruptedRenderKeepsWhatItHasAndResumesToTheSameImage) {
   }
   EXPECT_GT(sum, 0);  // a real (noisy) image, not an empty one
 
-  o.spp = 64;  // finish at a modest count and compare with a render that was never stopped
+  // Finish at a modest count and compare with a render that was never stopped. Passes double,
+  // so no pixel has more than twice the mean count (+1): four times the mean is out of reach.
+  const std::uint64_t mean = report.samples / (128u * 96u) + 1;
+  o.spp = int(std::max<std::uint64_t>(64, 4 * mean));
   o.resume = true;
   const Film resumed = trace::render(cornell, o);
   trace::TraceOptions fresh = o;
