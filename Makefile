@@ -37,8 +37,8 @@ gallery: radiant
 # libFuzzer targets of the scene parsers, with ASan and UBSan (clang only; docs/fuzzing.md).
 # Not part of `build` or CI; run them with scripts/run-fuzzers.
 FUZZ_BUILD ?= build-fuzz
-fuzz: deps
-	@command -v clang++ >/dev/null || { echo "make fuzz needs clang and libclang-rt-dev (libFuzzer)" >&2; exit 1; }
+fuzz:
+	@scripts/install-deps clang libclang-rt-14-dev
 	@test -f $(FUZZ_BUILD)/CMakeCache.txt || CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DRADIANT_FUZZ=ON \
 	  -DRADIANT_BUILD_TESTS=OFF -DRADIANT_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" >/dev/null
