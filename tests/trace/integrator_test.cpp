@@ -229,17 +229,18 @@ TEST(Integrator, CameraSamplesInPacketsGiveWhatEachGivesAlone) {
       const trace::Integrator integrator(scene, accel, settings);
       int lit = 0;
       for (int start = 0; start < 40 * 30; start += 13) {
-        const int n = 1 + start % trace::EmbreeScene::kPacket;
-        trace::CameraSample batch[trace::EmbreeScene::kPacket];
+        // 1 to 2 packets' worth: the call splits more than one packet's samples itself.
+        const int n = 1 + start % (2 * trace::EmbreeScene::kPacket);
+        trace::CameraSample batch[2 * trace::EmbreeScene::kPacket];
         for (int i = 0; i < n; ++i) {
           const int p = (start + i / 4) % (40 * 30), x = p % 40, y = p / 40;  // 4 samples per pixel
           batch[i].pixel = std::size_t(p);
           batch[i].sampler = trace::PixelSampler(x, y, std::uint32_t(i % 4), 7, trace::SamplerKind::kSobol);
           batch[i].ray = camera.ray(float(x) + 0.5f, float(y) + 0.5f);
         }
-        trace::CameraSample alone[trace::EmbreeScene::kPacket];
+        trace::CameraSample alone[2 * trace::EmbreeScene::kPacket];
         std::copy(batch, batch + n, alone);
-        Rgb together[trace::EmbreeScene::kPacket];
+        Rgb together[2 * trace::EmbreeScene::kPacket];
         integrator.radiance(batch, n, together);
         for (int i = 0; i < n; ++i) {
           const Rgb single = integrator.radiance(alone[i].ray, alone[i].sampler);

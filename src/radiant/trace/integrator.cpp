@@ -1,5 +1,7 @@
 #include "radiant/trace/integrator.h"
 
+#include <algorithm>
+
 #include "radiant/light/light.h"
 #include "radiant/trace/light_queries.h"
 
@@ -25,7 +27,9 @@ void Integrator::radiance(CameraSample* samples, int n, Rgb* out) const {
     for (int i = 0; i < n; ++i) out[i] = whitted(samples[i].ray, samples[i].sampler, 0);
     return;
   }
-  paths(samples, n, settings_.kind == IntegratorKind::kDirect, out);
+  for (int start = 0; start < n; start += EmbreeScene::kPacket)
+    paths(samples + start, std::min(EmbreeScene::kPacket, n - start), settings_.kind == IntegratorKind::kDirect,
+          out + start);
 }
 
 }  // namespace radiant::trace

@@ -31,9 +31,10 @@ class Integrator {
   Integrator(const Scene& scene, const EmbreeScene& accel, const IntegratorSettings& settings);
 
   Rgb radiance(const Ray& ray, PixelSampler& sampler) const;
-  // The radiance of n <= EmbreeScene::kPacket camera samples at once: the path tracers trace
-  // their camera rays, and the first vertices' shadow rays, as Embree packets (coherent rays,
-  // faster together), then each path on its own; the same result as one sample at a time.
+  // The radiance of n camera samples (best in groups of EmbreeScene::kPacket neighbours): the
+  // path tracers trace their camera rays, and the first vertices' shadow rays, as Embree
+  // packets (coherent rays, faster together), then each path on its own; the same result as
+  // one sample at a time.
   void radiance(CameraSample* samples, int n, Rgb* out) const;
 
  private:
