@@ -6,15 +6,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
+#include <unistd.h>
 
 #include "radiant/scene/scene_error.h"
 #include "radiant/scene/scene_loader.h"
 #include "radiant/scene/shapes.h"
+#include "radiant/scene/polygon_mesh.h"
 #include "radiant/scene/subdivision.h"
 #include "test_helpers.h"
 
@@ -531,4 +535,48 @@ TEST(Subdivision, SemiSharpCreasesFollowTheSharpRuleForTheirSharpness) {
     EXPECT_LT(nearest, last) << "sharpness " << s;
     last = nearest;
   }
+}
+
+TEST(SubdivisionJson, MeshFilesKeepTheirQuads) {
+  // A cube as an OBJ of 6 quads subdivides as the "box" shape's cage does: the quads reach
+  // Catmull-Clark as quads. (Triangulated first, the same cube subdivides to another surface:
+  // 12 triangular faces make a cage of different valences and 1.5x the triangles.)
+  const PolygonMesh box = make_polygon_box({-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f});
+  std::string obj;
+  for (const Vec3& p : box.positions)
+    obj += "v " + std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
+  for (std::size_t f = 0; f < box.face_count(); ++f) {
+    obj += "f";
+    for (int c = 0; c < 4; ++c) obj += " " + std::to_string(box.indices[4 * f + std::size_t(c)] + 1);
+    obj += "\n";
+  }
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("radiant-quads-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "cube.obj") << obj;
+  std::string triangles_obj = obj.substr(0, obj.find('f'));
+  for (std::size_t f = 0; f < box.face_count(); ++f) {
+    const auto i = [&](int c) { return std::to_string(box.indices[4 * f + std::size_t(c)] + 1); };
+    triangles_obj += "f " + i(0) + " " + i(1) + " " + i(2) + "\nf " + i(0) + " " + i(2) + " " + i(3) + "\n";
+  }
+  std::ofstream(dir / "cube-triangles.obj") << triangles_obj;
+
+  const Scene s = load_scene_json(scene_with(R"(
+      {"shape": "mesh", "file": "cube.obj", "material": "m", "subdivide": {"levels": 3}},
+      {"shape": "mesh", "file": "cube-triangles.obj", "material": "m", "subdivide": {"levels": 3}})"),
+                                  "s", dir.string());
+  std::filesystem::remove_all(dir);
+  const TriangleMesh direct = subdivide(box, options(kCatmark, 3));
+  ASSERT_EQ(s.meshes.size(), 2u);
+  const TriangleMesh& from_quads = s.meshes[0];
+  ASSERT_EQ(from_quads.triangle_count(), direct.triangle_count());
+  EXPECT_NEAR(from_quads.area(), direct.area(), 1e-5 * direct.area());
+  EXPECT_NEAR(volume(from_quads), volume(direct), 1e-5 * volume(direct));
+  auto sorted = [](std::vector<Vec3> v) {
+    std::sort(v.begin(), v.end(), [](Vec3 a, Vec3 b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); });
+    return v;
+  };
+  const auto a = sorted(from_quads.positions), b = sorted(direct.positions);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_LT(length(a[i] - b[i]), 1e-5f) << i;
+  EXPECT_NE(s.meshes[1].triangle_count(), direct.triangle_count());
 }

@@ -211,11 +211,50 @@ void check_faces(const aiScene& scene, const std::string& path) {
   }
 }
 
-// Reads with no post-processing, checks the faces, then post-processes.
-const aiScene* read_checked(Assimp::Importer& importer, const std::string& path) {
+// The file's polygons before triangulation, placed by the node transforms (winding reversed
+// where a transform mirrors) and welded; points and lines are skipped.
+PolygonMesh collect_cage(const aiScene& scene, const std::string& path) {
+  PolygonMesh cage;
+  auto visit = [&](auto& self, const aiNode& node, const Transform& parent, int depth) -> void {
+    if (depth > 1000) throw SceneError(path, "", "the node hierarchy is more than 1000 levels deep");
+    const Transform to_file = parent * to_transform(node.mTransformation);
+    const bool flip = to_file.swaps_handedness();
+    for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+      if (node.mMeshes[i] >= scene.mNumMeshes) continue;  // assemble() reports it
+      const aiMesh& in = *scene.mMeshes[node.mMeshes[i]];
+      const auto base = static_cast<std::uint32_t>(cage.positions.size());
+      for (unsigned v = 0; v < in.mNumVertices; ++v) {
+        const aiVector3D& p = in.mVertices[v];
+        cage.positions.push_back(to_file.point({p.x, p.y, p.z}));
+        if (!is_finite(cage.positions.back())) throw SceneError(path, "", "a cage vertex is not finite");
+      }
+      for (unsigned f = 0; f < in.mNumFaces; ++f) {
+        const aiFace& face = in.mFaces[f];
+        const unsigned n = face.mNumIndices;
+        if (n < 3) continue;
+        for (unsigned c = 0; c < n; ++c) cage.indices.push_back(base + face.mIndices[flip ? n - 1 - c : c]);
+        cage.face_sizes.push_back(n);
+      }
+    }
+    for (unsigned i = 0; i < node.mNumChildren; ++i) self(self, *node.mChildren[i], to_file, depth + 1);
+  };
+  if (scene.mRootNode == nullptr) return cage;
+  try {
+    visit(visit, *scene.mRootNode, Transform(), 0);
+  } catch (const std::invalid_argument&) {  // from Transform::from_matrix
+    throw SceneError(path, "", "a node transform is singular");
+  }
+  cage.name = std::filesystem::path(path).stem().string();
+  return weld_polygons(cage);
+}
+
+// Reads with no post-processing, checks the faces, keeps the polygons if asked (cage), then
+// post-processes.
+const aiScene* read_checked(Assimp::Importer& importer, const std::string& path, PolygonMesh* cage) {
   const aiScene* scene = importer.ReadFile(path, 0);
   if (scene == nullptr) return nullptr;
   check_faces(*scene, path);
+  if (cage) *cage = collect_cage(*scene, path);
   return importer.ApplyPostProcessing(kImportSteps);
 }
 
@@ -278,8 +317,11 @@ LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& option
   }
   Assimp::Importer importer;
   importer.SetIOHandler(new CheckedDiskIO);  // the importer owns and deletes it
-  const aiScene* scene = read_checked(importer, path);
-  return assemble(importer, scene, path, options);
+  PolygonMesh cage;
+  const aiScene* scene = read_checked(importer, path, options.keep_polygons ? &cage : nullptr);
+  LoadedMesh loaded = assemble(importer, scene, path, options);
+  loaded.cage = std::move(cage);
+  return loaded;
 }
 
 LoadedMesh load_mesh_memory(std::span<const MemoryFile> files, const MeshFileOptions& options) {
@@ -290,8 +332,11 @@ LoadedMesh load_mesh_memory(std::span<const MemoryFile> files, const MeshFileOpt
   check_if_ply(path, bytes.substr(0, kPlyHeaderLimit), bytes.size());
   Assimp::Importer importer;
   importer.SetIOHandler(new MemoryFilesIO(files));  // the importer owns and deletes it
-  const aiScene* scene = read_checked(importer, path);
-  return assemble(importer, scene, path, options);
+  PolygonMesh cage;
+  const aiScene* scene = read_checked(importer, path, options.keep_polygons ? &cage : nullptr);
+  LoadedMesh loaded = assemble(importer, scene, path, options);
+  loaded.cage = std::move(cage);
+  return loaded;
 }
 
 }  // namespace radiant

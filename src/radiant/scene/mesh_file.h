@@ -10,6 +10,7 @@
 #include "radiant/scene/crease_normals.h"
 #include "radiant/scene/mesh.h"
 #include "radiant/scene/mtl_materials.h"
+#include "radiant/scene/polygon_mesh.h"
 
 namespace radiant {
 
@@ -19,6 +20,9 @@ struct MeshFileOptions {
   float crease_angle_degrees = kDefaultCreaseAngleDegrees;
   // Faceted normals everywhere, even where the file has its own.
   bool flat_normals = false;
+  // Also keep the file's polygons as they are (quads stay quads) in LoadedMesh::cage: the
+  // control cage of a subdivision surface.
+  bool keep_polygons = false;
 };
 
 struct LoadedMesh {
@@ -29,6 +33,9 @@ struct LoadedMesh {
   std::size_t degenerate_triangles_removed = 0;  // repeated corners or zero area
   std::size_t duplicate_triangles_removed = 0;   // the same three corner positions as an earlier one
   std::size_t non_triangles_skipped = 0;         // points and lines, which have no area to draw
+  // With MeshFileOptions::keep_polygons: the faces before triangulation, placed like `mesh`,
+  // corners closer than 1e-5 of the size welded (weld_polygons); no normals or materials.
+  PolygonMesh cage;
 };
 
 // Loads every mesh of the file into one TriangleMesh, node transforms applied. Vertex normals

@@ -42,9 +42,10 @@ struct WeldGrid {
 
 }  // namespace
 
-PolygonMesh polygons_from_triangles(const TriangleMesh& mesh) {
+PolygonMesh weld_polygons(const PolygonMesh& mesh) {
   PolygonMesh out;
   out.name = mesh.name;
+  out.creases = mesh.creases;
   if (mesh.positions.empty()) return out;
   Vec3 lo = mesh.positions.front(), hi = lo;
   for (const Vec3& p : mesh.positions) lo = min(lo, p), hi = max(hi, p);
@@ -79,14 +80,34 @@ PolygonMesh polygons_from_triangles(const TriangleMesh& mesh) {
     }
     merged[v] = found;
   }
-  for (const auto& t : mesh.triangles) {
-    const std::uint32_t a = merged[t[0]], b = merged[t[1]], c = merged[t[2]];
+  for (EdgeCrease& c : out.creases) c.v0 = merged[c.v0], c.v1 = merged[c.v1];
+  std::size_t first = 0;
+  std::vector<std::uint32_t> face;
+  for (const std::uint32_t n : mesh.face_sizes) {
+    face.clear();
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const std::uint32_t v = merged[mesh.indices[first + k]];
+      if (face.empty() || face.back() != v) face.push_back(v);
+    }
+    first += n;
+    while (face.size() > 1 && face.back() == face.front()) face.pop_back();
     // Merging can collapse a sliver (a pole's fan, a cone's apex) to an edge: drop it.
-    if (a == b || b == c || a == c) continue;
-    out.indices.insert(out.indices.end(), {a, b, c});
-    out.face_sizes.push_back(3);
+    std::vector<std::uint32_t> sorted = face;
+    std::sort(sorted.begin(), sorted.end());
+    if (face.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;
+    out.indices.insert(out.indices.end(), face.begin(), face.end());
+    out.face_sizes.push_back(static_cast<std::uint32_t>(face.size()));
   }
   return out;
+}
+
+PolygonMesh polygons_from_triangles(const TriangleMesh& mesh) {
+  PolygonMesh faces;
+  faces.name = mesh.name;
+  faces.positions = mesh.positions;
+  for (const auto& t : mesh.triangles) faces.indices.insert(faces.indices.end(), t.begin(), t.end());
+  faces.face_sizes.assign(mesh.triangles.size(), 3);
+  return weld_polygons(faces);
 }
 
 TriangleMesh triangulate(const PolygonMesh& mesh) {

@@ -35,9 +35,11 @@ struct PolygonMesh {
 // The axis-aligned box lo..hi as 6 outward-facing quads on 8 shared vertices.
 PolygonMesh make_polygon_box(Vec3 lo, Vec3 hi);
 
-// The triangles of a mesh as polygons, with vertices closer than 1e-5 of the mesh's size (in
-// every axis) merged, so that faces split apart at normal or uv seams (or a box's flat faces)
-// become one connected surface. Triangles that merging collapses are dropped.
+// The mesh with vertices closer than 1e-5 of its size (in every axis) merged, so that faces
+// split apart at normal or uv seams (or a box's flat faces) become one connected surface.
+// Faces that merging leaves with fewer than 3 distinct corners are dropped.
+PolygonMesh weld_polygons(const PolygonMesh& mesh);
+// The triangles of a mesh as polygons, welded as above.
 PolygonMesh polygons_from_triangles(const TriangleMesh& mesh);
 
 // Fan triangulation of every face (corner 0 to each other edge); no normals. A convex or

@@ -29,17 +29,24 @@ void allow_object_keys(const JsonNode& object, std::initializer_list<std::string
 
 constexpr Bounds kCreaseDegrees{0, 180, false, false};
 
-TriangleMesh parse_mesh_file(const JsonNode& object, const std::string& base_dir) {
+// A mesh file's triangles; with `cage`, also its polygons as they are (for "subdivide": a
+// Catmull-Clark surface of the triangulated quads would be lumpy where the file has quads).
+TriangleMesh parse_mesh_file(const JsonNode& object, const std::string& base_dir, PolygonMesh* cage = nullptr) {
   allow_object_keys(object, {"file", "crease_angle", "flat_normals"});
   MeshFileOptions options;
   options.crease_angle_degrees = object.number_or("crease_angle", kDefaultCreaseAngleDegrees, kCreaseDegrees);
   options.flat_normals = object.boolean_or("flat_normals", false);
+  options.keep_polygons = cage != nullptr;
   const JsonNode file = object.at("file");
   const std::filesystem::path name = file.string();
   const bool as_given = name.is_absolute() || base_dir.empty();
   const std::string path = as_given ? name.string() : (std::filesystem::path(base_dir) / name).string();
   try {
-    return load_mesh_reporting_removals(path, options);
+    LoadedMesh loaded = load_mesh_file(path, options);
+    if (const std::string removed = removal_summary(loaded); !removed.empty())
+      std::clog << "radiant: warning: " << path << ": " << removed << "\n";
+    if (cage) *cage = std::move(loaded.cage);
+    return std::move(loaded.mesh);
   } catch (const SceneError& e) {
     file.fail(e.what());  // keeps the mesh file's own message, adds the scene file and place
   }
@@ -221,8 +228,13 @@ TriangleMesh parse_tessellated_shape(const JsonNode& object, const std::string& 
 }  // namespace
 
 TriangleMesh parse_shape(const JsonNode& object, const std::string& base_dir) {
-  TriangleMesh mesh = parse_tessellated_shape(object, base_dir);
   const auto subdivide = object.find("subdivide");
+  if (subdivide && object.at("shape").string() == "mesh") {
+    PolygonMesh cage;
+    const TriangleMesh mesh = parse_mesh_file(object, base_dir, &cage);
+    return parse_subdivision_surface(object, *subdivide, mesh, &cage);
+  }
+  TriangleMesh mesh = parse_tessellated_shape(object, base_dir);
   return subdivide ? parse_subdivision_surface(object, *subdivide, mesh) : mesh;
 }
 

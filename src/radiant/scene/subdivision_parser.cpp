@@ -77,7 +77,7 @@ PolygonMesh quad_cage(const TriangleMesh& t) {
 }  // namespace
 
 TriangleMesh parse_subdivision_surface(const JsonNode& object, const JsonNode& node,
-                                       const TriangleMesh& tessellated) {
+                                       const TriangleMesh& tessellated, const PolygonMesh* file_cage) {
   for (const char* key : {"normals", "crease_angle", "flat_normals", "uvs"})
     if (object.has(key))
       object.at(key).fail(std::string(key) +
@@ -86,7 +86,9 @@ TriangleMesh parse_subdivision_surface(const JsonNode& object, const JsonNode& n
   const SubdivisionOptions options = parse_subdivision_options(node);
   const std::string shape = object.at("shape").string();
   PolygonMesh cage;
-  if (shape == "polygons") {
+  if (file_cage) {
+    cage = *file_cage;
+  } else if (shape == "polygons") {
     cage = parse_polygon_mesh(object);
   } else if (shape == "box") {  // already checked by the box's own parser
     cage = make_polygon_box(object.vec3_or("min", {-0.5f, -0.5f, -0.5f}),

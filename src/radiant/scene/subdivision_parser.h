@@ -17,8 +17,9 @@ TriangleMesh parse_polygons(const JsonNode& object);
 
 // The object's subdivision surface as its "subdivide" key (`node`) describes it. `tessellated` is the
 // shape as it would be drawn without the key; the control cage is taken from it (welded at seams)
-// except for shapes with quads: "box" (6 quads), "quad" (1) and "polygons" (as written).
+// except for shapes with quads: "box" (6 quads), "quad" (1), "polygons" (as written), and a
+// "mesh" file's own polygons, which the caller passes as `file_cage`.
 TriangleMesh parse_subdivision_surface(const JsonNode& object, const JsonNode& node,
-                                       const TriangleMesh& tessellated);
+                                       const TriangleMesh& tessellated, const PolygonMesh* file_cage = nullptr);
 
 }  // namespace radiant
