@@ -17,6 +17,7 @@
 #include "radiant/scene/mesh_file.h"
 #include "radiant/scene/mesh_scene.h"
 #include "radiant/scene/scene_error.h"
+#include "radiant/scene/subdivision.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   radiant::fuzz::silence_warnings();
@@ -30,6 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   radiant::MeshFileOptions options;
   options.flat_normals = (selector >> 2) & 1u;
   options.crease_angle_degrees = float(selector >> 3) * (180.0f / 31.0f);
+  options.keep_polygons = (size & 1u) != 0;  // the subdivision cage path, for odd-sized inputs
 
   const std::string_view rest(reinterpret_cast<const char*>(data + 1), size - 1);
   std::vector<radiant::MemoryFile> files{{kNames[selector & 3u], rest}};
@@ -42,6 +44,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     radiant::LoadedMesh loaded = radiant::load_mesh_memory(files, options);
+    if (options.keep_polygons) {
+      // What "subdivide" does with a mesh file's cage: refused or subdivided, never a crash.
+      try {
+        radiant::SubdivisionOptions sub;
+        sub.levels = 1;
+        if (radiant::subdivided_face_count(loaded.cage, sub.scheme, sub.levels) < 100000)
+        {
+          const radiant::TriangleMesh m = radiant::subdivide(loaded.cage, sub);
+          for (const auto& t : m.triangles)
+            for (std::uint32_t v : t)
+              if (v >= m.positions.size()) radiant::fuzz::violated("subdivided cage: vertex index out of range");
+          for (const radiant::Vec3& p : m.positions)
+            if (!radiant::fuzz::finite(p)) radiant::fuzz::violated("subdivided cage: non-finite position");
+        }
+      } catch (const std::invalid_argument&) {
+      }
+    }
     std::vector<std::string> warnings{radiant::removal_summary(loaded)};
     const radiant::Scene scene = radiant::scene_around_mesh(std::move(loaded), "fuzz", warnings);
     radiant::fuzz::check_scene(scene);
