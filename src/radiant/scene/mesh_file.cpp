@@ -73,9 +73,44 @@ FileMaterial read_material(const aiMaterial& m, bool trusted) {
   return out;
 }
 
+// Vertex v of `in`, placed by the node transform; refuses non-finite coordinates.
+Vec3 placed_vertex(const aiMesh& in, unsigned v, const Transform& to_file, const std::string& path) {
+  const aiVector3D& p = in.mVertices[v];
+  const Vec3 q{p.x, p.y, p.z};
+  if (!is_finite(q))
+    throw SceneError(path, "", "vertex " + std::to_string(v) + " of mesh '" + in.mName.C_Str() +
+                                   "' has a non-finite coordinate");
+  const Vec3 placed = to_file.point(q);
+  if (!is_finite(placed))
+    throw SceneError(path, "", "a node transform takes vertex " + std::to_string(v) + " of mesh '" +
+                                   in.mName.C_Str() + "' beyond the float range");
+  return placed;
+}
+
+// Calls f(mesh, to_file) for every mesh the node graph places, with its accumulated transform.
+template <class F>
+void for_each_placed_mesh(const aiScene& scene, const std::string& path, F&& f) {
+  auto visit = [&](auto& self, const aiNode& node, const Transform& parent, int depth) -> void {
+    // Deeper than any real file; a node graph that loops would otherwise exhaust the stack.
+    if (depth > 1000) throw SceneError(path, "", "the node hierarchy is more than 1000 levels deep");
+    const Transform to_file = parent * to_transform(node.mTransformation);
+    for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+      if (node.mMeshes[i] >= scene.mNumMeshes)
+        throw SceneError(path, "", "a node names mesh " + std::to_string(node.mMeshes[i]) + " of " +
+                                       std::to_string(scene.mNumMeshes));
+      f(*scene.mMeshes[node.mMeshes[i]], to_file);
+    }
+    for (unsigned i = 0; i < node.mNumChildren; ++i) self(self, *node.mChildren[i], to_file, depth + 1);
+  };
+  try {
+    visit(visit, *scene.mRootNode, Transform(), 0);
+  } catch (const std::invalid_argument&) {  // from Transform::from_matrix
+    throw SceneError(path, "", "a node transform is singular");
+  }
+}
+
 struct MeshAssembler {
   const std::string& path;
-  const aiScene& scene;
   const MeshFileOptions& options;
   LoadedMesh result;
 
@@ -84,16 +119,7 @@ struct MeshAssembler {
   // Appends one assimp mesh, placed by the accumulated node transform.
   void append(const aiMesh& in, const Transform& to_file) {
     TriangleMesh part;
-    for (unsigned v = 0; v < in.mNumVertices; ++v) {
-      const aiVector3D& p = in.mVertices[v];
-      const Vec3 q{p.x, p.y, p.z};
-      if (!is_finite(q)) fail("vertex " + std::to_string(v) + " of mesh '" + in.mName.C_Str() +
-                              "' has a non-finite coordinate");
-      part.positions.push_back(to_file.point(q));
-      if (!is_finite(part.positions.back()))
-        fail("a node transform takes vertex " + std::to_string(v) + " of mesh '" + in.mName.C_Str() +
-             "' beyond the float range");
-    }
+    for (unsigned v = 0; v < in.mNumVertices; ++v) part.positions.push_back(placed_vertex(in, v, to_file, path));
     const bool flip = to_file.swaps_handedness();
     for (unsigned f = 0; f < in.mNumFaces; ++f) {
       const aiFace& face = in.mFaces[f];
@@ -132,17 +158,6 @@ struct MeshAssembler {
     }
   }
 
-  void visit(const aiNode& node, const Transform& parent, int depth = 0) {
-    // Deeper than any real file; a node graph that loops would otherwise exhaust the stack.
-    if (depth > 1000) fail("the node hierarchy is more than 1000 levels deep");
-    const Transform to_file = parent * to_transform(node.mTransformation);
-    for (unsigned i = 0; i < node.mNumMeshes; ++i) {
-      if (node.mMeshes[i] >= scene.mNumMeshes) fail("a node names mesh " + std::to_string(node.mMeshes[i]) + " of " + std::to_string(scene.mNumMeshes));
-      append(*scene.mMeshes[node.mMeshes[i]], to_file);
-    }
-    for (unsigned i = 0; i < node.mNumChildren; ++i) visit(*node.mChildren[i], to_file, depth + 1);
-  }
-
   bool has_all_uvs = true;
 };
 
@@ -167,10 +182,11 @@ std::size_t remove_duplicate_triangles(TriangleMesh& mesh) {
   });
 }
 
-TriangleMesh load_mesh_reporting_removals(const std::string& path, const MeshFileOptions& options) {
+TriangleMesh load_mesh_reporting_removals(const std::string& path, const MeshFileOptions& options, PolygonMesh* cage) {
   LoadedMesh loaded = load_mesh_file(path, options);
   if (const std::string removed = removal_summary(loaded); !removed.empty())
     std::clog << "radiant: warning: " << path << ": " << removed << "\n";
+  if (cage) *cage = std::move(loaded.cage);
   return std::move(loaded.mesh);
 }
 
@@ -215,48 +231,24 @@ void check_faces(const aiScene& scene, const std::string& path) {
 // where a transform mirrors) and welded; points and lines are skipped.
 PolygonMesh collect_cage(const aiScene& scene, const std::string& path) {
   PolygonMesh cage;
-  auto visit = [&](auto& self, const aiNode& node, const Transform& parent, int depth) -> void {
-    if (depth > 1000) throw SceneError(path, "", "the node hierarchy is more than 1000 levels deep");
-    const Transform to_file = parent * to_transform(node.mTransformation);
+  if (scene.mRootNode == nullptr) return cage;  // assemble() reports it
+  for_each_placed_mesh(scene, path, [&](const aiMesh& in, const Transform& to_file) {
+    const auto base = static_cast<std::uint32_t>(cage.positions.size());
+    for (unsigned v = 0; v < in.mNumVertices; ++v) cage.positions.push_back(placed_vertex(in, v, to_file, path));
     const bool flip = to_file.swaps_handedness();
-    for (unsigned i = 0; i < node.mNumMeshes; ++i) {
-      if (node.mMeshes[i] >= scene.mNumMeshes) continue;  // assemble() reports it
-      const aiMesh& in = *scene.mMeshes[node.mMeshes[i]];
-      const auto base = static_cast<std::uint32_t>(cage.positions.size());
-      for (unsigned v = 0; v < in.mNumVertices; ++v) {
-        const aiVector3D& p = in.mVertices[v];
-        cage.positions.push_back(to_file.point({p.x, p.y, p.z}));
-        if (!is_finite(cage.positions.back())) throw SceneError(path, "", "a cage vertex is not finite");
-      }
-      for (unsigned f = 0; f < in.mNumFaces; ++f) {
-        const aiFace& face = in.mFaces[f];
-        const unsigned n = face.mNumIndices;
-        if (n < 3) continue;
-        for (unsigned c = 0; c < n; ++c) cage.indices.push_back(base + face.mIndices[flip ? n - 1 - c : c]);
-        cage.face_sizes.push_back(n);
-      }
+    for (unsigned f = 0; f < in.mNumFaces; ++f) {
+      const aiFace& face = in.mFaces[f];
+      const unsigned n = face.mNumIndices;
+      if (n < 3) continue;
+      for (unsigned c = 0; c < n; ++c) cage.indices.push_back(base + face.mIndices[flip ? n - 1 - c : c]);
+      cage.face_sizes.push_back(n);
     }
-    for (unsigned i = 0; i < node.mNumChildren; ++i) self(self, *node.mChildren[i], to_file, depth + 1);
-  };
-  if (scene.mRootNode == nullptr) return cage;
-  try {
-    visit(visit, *scene.mRootNode, Transform(), 0);
-  } catch (const std::invalid_argument&) {  // from Transform::from_matrix
-    throw SceneError(path, "", "a node transform is singular");
-  }
+  });
   cage.name = std::filesystem::path(path).stem().string();
   return weld_polygons(cage);
 }
 
-// Reads with no post-processing, checks the faces, keeps the polygons if asked (cage), then
-// post-processes.
-const aiScene* read_checked(Assimp::Importer& importer, const std::string& path, PolygonMesh* cage) {
-  const aiScene* scene = importer.ReadFile(path, 0);
-  if (scene == nullptr) return nullptr;
-  check_faces(*scene, path);
-  if (cage) *cage = collect_cage(*scene, path);
-  return importer.ApplyPostProcessing(kImportSteps);
-}
+
 
 void check_options(const std::string& path, const MeshFileOptions& options) {
   if (!(options.crease_angle_degrees >= 0 && options.crease_angle_degrees <= 180))
@@ -278,12 +270,8 @@ LoadedMesh assemble(Assimp::Importer& importer, const aiScene* scene, const std:
   if (scene == nullptr || scene->mRootNode == nullptr)
     throw SceneError(path, "", std::string("cannot read mesh: ") + importer.GetErrorString());
 
-  MeshAssembler assembler{path, *scene, options, {}};
-  try {
-    assembler.visit(*scene->mRootNode, Transform());
-  } catch (const std::invalid_argument&) {  // from Transform::from_matrix
-    throw SceneError(path, "", "a node transform is singular");
-  }
+  MeshAssembler assembler{path, options, {}};
+  for_each_placed_mesh(*scene, path, [&](const aiMesh& in, const Transform& to_file) { assembler.append(in, to_file); });
   LoadedMesh result = std::move(assembler.result);
   // uvs are kept only if every part of the file had them; a partial set would misalign.
   if (!assembler.has_all_uvs) result.mesh.uvs.clear();
@@ -302,6 +290,21 @@ LoadedMesh assemble(Assimp::Importer& importer, const aiScene* scene, const std:
   return result;
 }
 
+// Reads the file at `path` with no post-processing, checks the faces, keeps the polygons as
+// they are if asked (the cage), then triangulates and assembles.
+LoadedMesh read_and_assemble(Assimp::Importer& importer, const std::string& path, const MeshFileOptions& options) {
+  const aiScene* scene = importer.ReadFile(path, 0);
+  PolygonMesh cage;
+  if (scene != nullptr) {
+    check_faces(*scene, path);
+    if (options.keep_polygons) cage = collect_cage(*scene, path);
+    scene = importer.ApplyPostProcessing(kImportSteps);
+  }
+  LoadedMesh loaded = assemble(importer, scene, path, options);
+  loaded.cage = std::move(cage);
+  return loaded;
+}
+
 }  // namespace
 
 LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& options) {
@@ -317,11 +320,7 @@ LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& option
   }
   Assimp::Importer importer;
   importer.SetIOHandler(new CheckedDiskIO);  // the importer owns and deletes it
-  PolygonMesh cage;
-  const aiScene* scene = read_checked(importer, path, options.keep_polygons ? &cage : nullptr);
-  LoadedMesh loaded = assemble(importer, scene, path, options);
-  loaded.cage = std::move(cage);
-  return loaded;
+  return read_and_assemble(importer, path, options);
 }
 
 LoadedMesh load_mesh_memory(std::span<const MemoryFile> files, const MeshFileOptions& options) {
@@ -332,11 +331,7 @@ LoadedMesh load_mesh_memory(std::span<const MemoryFile> files, const MeshFileOpt
   check_if_ply(path, bytes.substr(0, kPlyHeaderLimit), bytes.size());
   Assimp::Importer importer;
   importer.SetIOHandler(new MemoryFilesIO(files));  // the importer owns and deletes it
-  PolygonMesh cage;
-  const aiScene* scene = read_checked(importer, path, options.keep_polygons ? &cage : nullptr);
-  LoadedMesh loaded = assemble(importer, scene, path, options);
-  loaded.cage = std::move(cage);
-  return loaded;
+  return read_and_assemble(importer, path, options);
 }
 
 }  // namespace radiant

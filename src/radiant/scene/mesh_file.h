@@ -62,7 +62,9 @@ std::string removal_summary(const LoadedMesh& loaded);
 
 // load_mesh_file()'s mesh, with removal_summary() printed as a warning naming the file: for
 // scene formats that place a mesh file as one of their shapes.
-TriangleMesh load_mesh_reporting_removals(const std::string& path, const MeshFileOptions& options = {});
+// With `cage` (and options.keep_polygons), also hands over LoadedMesh::cage.
+TriangleMesh load_mesh_reporting_removals(const std::string& path, const MeshFileOptions& options = {},
+                                          PolygonMesh* cage = nullptr);
 
 // Removes triangles whose three corner positions (as a set, bit for bit) equal an earlier
 // triangle's; returns how many. Coplanar duplicates would z-fight and count twice as emitters.

@@ -82,7 +82,7 @@ PolygonMesh weld_polygons(const PolygonMesh& mesh) {
   }
   for (EdgeCrease& c : out.creases) c.v0 = merged[c.v0], c.v1 = merged[c.v1];
   std::size_t first = 0;
-  std::vector<std::uint32_t> face;
+  std::vector<std::uint32_t> face, sorted;
   for (const std::uint32_t n : mesh.face_sizes) {
     face.clear();
     for (std::uint32_t k = 0; k < n; ++k) {
@@ -92,7 +92,7 @@ PolygonMesh weld_polygons(const PolygonMesh& mesh) {
     first += n;
     while (face.size() > 1 && face.back() == face.front()) face.pop_back();
     // Merging can collapse a sliver (a pole's fan, a cone's apex) to an edge: drop it.
-    std::vector<std::uint32_t> sorted = face;
+    sorted = face;
     std::sort(sorted.begin(), sorted.end());
     if (face.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;
     out.indices.insert(out.indices.end(), face.begin(), face.end());

@@ -42,11 +42,7 @@ TriangleMesh parse_mesh_file(const JsonNode& object, const std::string& base_dir
   const bool as_given = name.is_absolute() || base_dir.empty();
   const std::string path = as_given ? name.string() : (std::filesystem::path(base_dir) / name).string();
   try {
-    LoadedMesh loaded = load_mesh_file(path, options);
-    if (const std::string removed = removal_summary(loaded); !removed.empty())
-      std::clog << "radiant: warning: " << path << ": " << removed << "\n";
-    if (cage) *cage = std::move(loaded.cage);
-    return std::move(loaded.mesh);
+    return load_mesh_reporting_removals(path, options, cage);
   } catch (const SceneError& e) {
     file.fail(e.what());  // keeps the mesh file's own message, adds the scene file and place
   }

@@ -9,7 +9,8 @@
 // bench/trace_bench: docs/BENCHMARKS.md, "Session D".
 //
 // The valueless-by-exception state cannot occur in Radiant's variants (their alternatives'
-// copies do not throw), and the chain maps it to the last alternative rather than throwing.
+// copies do not throw); unlike std::visit, this does not check for it (the last case would
+// read a null pointer instead of throwing std::bad_variant_access).
 
 #include <cstddef>
 #include <type_traits>
