@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <iostream>
 
-#include "radiant/radiosity/adaptive.h"
-#include "radiant/radiosity/display.h"
-#include "radiant/radiosity/elements.h"
-#include "radiant/radiosity/solution_file.h"
-#include "radiant/radiosity/solver.h"
+#include "radiant/render/radiosity/adaptive.h"
+#include "radiant/render/radiosity/display.h"
+#include "radiant/render/radiosity/elements.h"
+#include "radiant/render/radiosity/solution_file.h"
+#include "radiant/render/radiosity/solver.h"
 #include "radiant/util/interrupt.h"
 
 namespace radiant::app {

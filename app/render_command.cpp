@@ -12,11 +12,11 @@
 #include "radiosity_render.h"
 #include "radiant/image/image_format.h"
 #include "radiant/image/image_io.h"
-#include "radiant/raster/raster_renderer.h"
-#include "radiant/scene/builtin_scenes.h"
-#include "radiant/scene/crease_normals.h"
-#include "radiant/scene/scene_loader.h"
-#include "radiant/trace/trace_renderer.h"
+#include "radiant/render/raster/raster_renderer.h"
+#include "radiant/import/builtin_scenes.h"
+#include "radiant/geometry/crease_normals.h"
+#include "radiant/import/scene_loader.h"
+#include "radiant/render/trace/trace_renderer.h"
 #include "radiant/util/interrupt.h"
 
 namespace radiant::app {
@@ -83,7 +83,11 @@ Scene load(const std::string& name) {
     for (const auto& n : builtin_scene_names()) names += (names.empty() ? "" : ", ") + n;
     throw std::invalid_argument(name + ": no such file, and not a built-in scene (" + names + ")");
   }
-  return load_scene_file(name);
+  ImportReport report;
+  Scene scene = load_scene_file(name, &report);
+  // The library reports; the command line says it, one line per warning.
+  for (const std::string& w : report.warnings()) std::cerr << "radiant: warning: " << w << "\n";
+  return scene;
 }
 
 std::string default_output(const std::string& scene) {
@@ -111,7 +115,8 @@ int run(const RenderArgs& args) {
   image_format_from_path(output);  // refuse an unknown format before any work
   if (args.resume && args.checkpoint.empty()) throw std::invalid_argument("--resume needs --checkpoint FILE");
   Scene scene = load(args.scene);
-  if (args.flat_normals) use_flat_normals(scene);
+  if (args.flat_normals)
+    for (TriangleMesh& mesh : scene.meshes) apply_flat_normals(mesh);
   RenderSettings settings = scene.settings;
   if (args.shading) settings.shading = parse_shading(*args.shading);
   if (args.size) parse_size(*args.size, settings.width, settings.height);

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "commands.h"
-#include "radiant/scene/builtin_scenes.h"
+#include "radiant/import/builtin_scenes.h"
 
 namespace radiant::app {
 

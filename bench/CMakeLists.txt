@@ -8,8 +8,8 @@ foreach(src ${RADIANT_BENCH_SOURCES})
 endforeach()
 
 # trace_bench measures Embree's raw rate beside Radiant's (the ceiling), and finds the bunny in
-# the shared data folder next to the checkout.
+# tests/data/third_party (copied there with its SOURCE.md).
 if(TARGET trace_bench)
   target_link_libraries(trace_bench PRIVATE embree)
-  target_compile_definitions(trace_bench PRIVATE RADIANT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+  target_compile_definitions(trace_bench PRIVATE RADIANT_THIRD_PARTY_DATA="${PROJECT_SOURCE_DIR}/tests/data/third_party")
 endif()

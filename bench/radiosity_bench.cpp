@@ -22,9 +22,9 @@
 #include <chrono>
 #include <vector>
 
-#include "radiant/radiosity/elements.h"
-#include "radiant/radiosity/solver.h"
-#include "radiant/scene/builtin_scenes.h"
+#include "radiant/render/radiosity/elements.h"
+#include "radiant/render/radiosity/solver.h"
+#include "radiant/import/builtin_scenes.h"
 
 namespace {
 

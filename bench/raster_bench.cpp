@@ -21,9 +21,9 @@
 #include <string>
 #include <utility>
 
-#include "radiant/raster/raster_renderer.h"
-#include "radiant/scene/builtin_scenes.h"
-#include "radiant/scene/shapes.h"
+#include "radiant/render/raster/raster_renderer.h"
+#include "radiant/import/builtin_scenes.h"
+#include "radiant/geometry/shapes.h"
 
 namespace {
 

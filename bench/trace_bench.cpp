@@ -4,9 +4,9 @@
 // Scenes, each built once before any timing:
 //   cornell  the built-in Cornell box (36 triangles).
 //   bunny    the Cornell box with its two blocks replaced by the Stanford bunny
-//            (../shared/data/meshes/mitsuba-data/bunny.ply, 69,451 triangles) standing on the
+//            (tests/data/third_party/meshes/mitsuba-data/bunny.ply, 69,451 triangles) standing on the
 //            floor, about 330 units tall: the same camera and the same light. Skipped (with an
-//            error) when the shared data is missing.
+//            error) when the test data is missing.
 //
 // Ray batches, precomputed outside the timed loop from the scene's camera at 512x512, one ray per
 // pixel (jittered in the pixel) in scanline order, PCG32 with a fixed seed:
@@ -57,16 +57,16 @@
 #include "radiant/math/frame.h"
 #include "radiant/math/rng.h"
 #include "radiant/math/sampling.h"
-#include "radiant/scene/builtin_scenes.h"
+#include "radiant/import/builtin_scenes.h"
 #include "radiant/scene/camera_rays.h"
-#include "radiant/scene/mesh_file.h"
-#include "radiant/scene/shapes.h"
-#include "radiant/trace/embree_scene.h"
-#include "radiant/trace/surface.h"
-#include "radiant/trace/trace_renderer.h"
+#include "radiant/import/mesh/mesh_file.h"
+#include "radiant/geometry/shapes.h"
+#include "radiant/render/trace/embree_scene.h"
+#include "radiant/render/trace/surface.h"
+#include "radiant/render/trace/trace_renderer.h"
 
-#ifndef RADIANT_SHARED_DATA
-#define RADIANT_SHARED_DATA "../shared/data"
+#ifndef RADIANT_THIRD_PARTY_DATA
+#define RADIANT_THIRD_PARTY_DATA "tests/data/third_party"
 #endif
 
 namespace {
@@ -237,7 +237,7 @@ Scene load_cornell() {
   return std::move(*s);
 }
 
-std::string bunny_path() { return std::string(RADIANT_SHARED_DATA) + "/meshes/mitsuba-data/bunny.ply"; }
+std::string bunny_path() { return std::string(RADIANT_THIRD_PARTY_DATA) + "/meshes/mitsuba-data/bunny.ply"; }
 
 // The Cornell box with the bunny in place of the blocks; nullopt when the mesh is missing.
 std::optional<Scene> load_bunny_scene() {

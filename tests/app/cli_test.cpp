@@ -115,3 +115,14 @@ TEST_F(Cli, AFailedWriteKeepsTheOldImage) {
   EXPECT_NE(run("render " + scene + " -o " + out).exit_code, 0);
   EXPECT_EQ(fs::file_size(out), before);
 }
+
+// The library reports what an import changed; the command says it, one warning line per
+// report line, naming the file.
+TEST_F(Cli, ImportWarningsArePrintedOnceNamingTheFile) {
+  const std::string mesh = std::string(RADIANT_TEST_DATA) + "/scene/with_degenerate.obj";
+  const Result r = run("render " + mesh + " --size 16x16 -q -o " + path("m.png"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(line_count(r.output), 1) << r.output;
+  EXPECT_EQ(r.output.rfind("radiant: warning: " + mesh + ": removed ", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("degenerate"), std::string::npos) << r.output;
+}

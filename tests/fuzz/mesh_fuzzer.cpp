@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "fuzz_support.h"
-#include "radiant/scene/mesh_file.h"
-#include "radiant/scene/mesh_scene.h"
+#include "radiant/import/mesh/mesh_file.h"
+#include "radiant/import/mesh/mesh_scene.h"
 #include "radiant/scene/scene_error.h"
-#include "radiant/scene/subdivision.h"
+#include "radiant/geometry/subdivision.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   radiant::fuzz::silence_warnings();

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "fuzz_support.h"
-#include "radiant/scene/pbrt_loader.h"
+#include "radiant/import/pbrt/loader.h"
 #include "radiant/scene/scene_error.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {

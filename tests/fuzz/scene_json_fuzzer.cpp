@@ -9,7 +9,7 @@
 
 #include "fuzz_support.h"
 #include "radiant/scene/scene_error.h"
-#include "radiant/scene/scene_loader.h"
+#include "radiant/import/scene_loader.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   radiant::fuzz::silence_warnings();

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "light_test_helpers.h"
-#include "radiant/scene/shapes.h"
+#include "radiant/geometry/shapes.h"
 
 using namespace radiant;
 using namespace radiant::test;

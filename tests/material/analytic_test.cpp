@@ -105,8 +105,29 @@ TEST(Blinn, ExactNormalisationMakesTheAlbedoOneAtNormalIncidence) {
     EXPECT_NEAR(reflected_fraction(b, {0, 0, 1}, {0, 0, 1}), 1.000, 2e-3) << "n = " << n;
   }
   // The popular (n + 8) / (8 pi) is only an approximation: 1.59155 at n = 32, 4.6% too much.
-  EXPECT_NEAR(40 / (8 * kPi), 1.59155f, 1e-5f);
-  EXPECT_NEAR(Blinn::normalization(32) * 1.0458f, 1.59155f, 1e-3f);
+  // At normal incidence h = normalize(z + wi), so n.h = cos(theta_i / 2), and with
+  // u = cos(theta_i / 2) the lobe's cosine-weighted integral has the closed form
+  //   I(n) = 2 pi int_0^(pi/2) cos^n(t/2) cos t sin t dt = 8 pi (n + 2^(-n/2)) / ((n + 2)(n + 4)).
+  // The exact normalisation is 1 / I(n); the popular constant reflects (n + 8) / (8 pi) I(n),
+  // 1.045752 at n = 32.
+  const float n = 32;
+  const Bsdf b = Blinn{Rgb(0), Rgb(1), n};
+  const Vec3 normal{0, 0, 1};
+  const double integral = 8 * M_PI * (n + std::exp2(-n / 2)) / ((n + 2) * (n + 4));
+  const double popular = (n + 8) / (8 * M_PI);
+  // The BSDF: its peak (wi = wo = normal, so n.h = 1) is the exact normalisation, its lobe
+  // falls off as cos^n(theta_i / 2), and the popular constant in its place would reflect 4.6% more
+  // than the BSDF does (the BSDF's own reflected fraction integrated on the grid: 1 to 2e-3).
+  const double peak = eval(b, normal, normal).r;
+  EXPECT_NEAR(peak * integral, 1, 1e-5);
+  EXPECT_NEAR(popular / peak, 1.045752, 1e-5);
+  for (float t : {10.0f, 30.0f, 60.0f, 85.0f}) {
+    const double falloff = std::pow(std::cos(double(radians(t)) / 2), double(n));
+    EXPECT_NEAR(eval(b, normal, direction_at(t)).r / peak / falloff, 1, 1e-4) << t << " degrees";
+  }
+  const double reflected = reflected_fraction(b, normal, normal);
+  EXPECT_NEAR(reflected, 1, 2e-3);
+  EXPECT_NEAR(reflected * popular / peak, 1.045752, 2e-3);
 }
 
 TEST(Blinn, AsANormalDistributionItIntegratesToOneOverProjectedHalfVectors) {

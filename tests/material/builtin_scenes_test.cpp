@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "radiant/raster/raster_renderer.h"
-#include "radiant/scene/builtin_scenes.h"
+#include "radiant/render/raster/raster_renderer.h"
+#include "radiant/import/builtin_scenes.h"
 
 namespace radiant {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "radiant/light/piecewise_constant.h"
 #include "radiant/light/point_light.h"
-#include "radiant/scene/mesh.h"
+#include "radiant/geometry/mesh.h"
 
 namespace radiant {
 

@@ -7,7 +7,7 @@
 #include "radiant/light/light.h"
 #include "radiant/material/material.h"
 #include "radiant/scene/camera.h"
-#include "radiant/scene/mesh.h"
+#include "radiant/geometry/mesh.h"
 #include "radiant/scene/render_settings.h"
 
 namespace radiant {

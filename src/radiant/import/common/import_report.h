@@ -1,0 +1,36 @@
+#pragma once
+// What an import met and could not honour or had to change, handed back to whoever asked for
+// the import. The library prints nothing: the `radiant` command prints each warning as one line
+// on stderr; a program using the library decides for itself.
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace radiant {
+
+class ImportReport {
+ public:
+  // A warning about one file that stands alone: "file: what".
+  void warn(const std::string& file, const std::string& what) { warnings_.push_back(file + ": " + what); }
+  // A feature of the file's format that was ignored or approximated. Features are counted, so
+  // that a scene using one a thousand times makes one entry, and said together by summarize().
+  void count(const std::string& feature) { ++counts_[feature]; }
+  // Says the count in one warning, "file: heading: A (x2), B", features in alphabetical order;
+  // nothing if nothing was counted. Called once, when an import ends.
+  void summarize(const std::string& file, const std::string& heading);
+
+  // Adds another report's warnings after these, and its counts to these.
+  void append(const ImportReport& other);
+
+  bool empty() const { return warnings_.empty() && counts_.empty(); }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  // Every feature counted, with its count.
+  const std::map<std::string, int>& counts() const { return counts_; }
+
+ private:
+  std::vector<std::string> warnings_;
+  std::map<std::string, int> counts_;
+};
+
+}  // namespace radiant

@@ -1,0 +1,114 @@
+// The "lights" section: point, distant, spot, line, sky and environment lights (area lights
+// come from emitting objects). Units and meaning: docs/lights.md.
+
+#include <cmath>
+#include <filesystem>
+
+#include "radiant/image/image_io.h"
+#include "radiant/import/json/scene_parsers.h"
+#include "radiant/geometry/unit_direction.h"
+
+namespace radiant {
+
+namespace {
+
+// A direction: not zero; normalised silently, since only the direction is meant.
+Vec3 direction_at(const JsonNode& node, const std::string& key) {
+  const JsonNode d = node.at(key);
+  const Vec3 unit = unit_direction(d.vec3());
+  if (unit == Vec3(0, 0, 0)) d.fail(key + " is the zero vector");
+  return unit;
+}
+
+PointLight parse_point_light(const JsonNode& node) {
+  node.allow_only({"type", "position", "intensity"});
+  PointLight light;
+  light.position = node.at("position").vec3();
+  light.intensity = node.at("intensity").rgb(kNonNegative);
+  return light;
+}
+
+DistantLight parse_distant_light(const JsonNode& node) {
+  node.allow_only({"type", "direction", "irradiance"});
+  DistantLight light;
+  light.direction = direction_at(node, "direction");
+  light.irradiance = node.at("irradiance").rgb(kNonNegative);
+  return light;
+}
+
+SpotLight parse_spot_light(const JsonNode& node) {
+  node.allow_only({"type", "position", "direction", "intensity", "inner_angle", "outer_angle"});
+  SpotLight light;
+  light.position = node.at("position").vec3();
+  light.direction = direction_at(node, "direction");
+  light.intensity = node.at("intensity").rgb(kNonNegative);
+  const float outer = node.number_or("outer_angle", 30, {0, 180, true, false});
+  const float inner = node.number_or("inner_angle", 0.75f * outer, {0, 180, false, false});
+  if (inner > outer) node.at("inner_angle").fail("inner_angle " + format_number(inner) +
+                                                 " exceeds outer_angle " + format_number(outer));
+  light.cos_inner = std::cos(radians(inner));
+  light.cos_outer = std::cos(radians(outer));
+  return light;
+}
+
+LineLight parse_line_light(const JsonNode& node) {
+  node.allow_only({"type", "start", "end", "intensity"});
+  LineLight light;
+  light.p0 = node.at("start").vec3();
+  light.p1 = node.at("end").vec3();
+  if (!(length_squared(light.p1 - light.p0) > 0)) node.at("end").fail("the line has zero length (end equals start)");
+  light.intensity = node.at("intensity").rgb(kNonNegative);
+  return light;
+}
+
+SkyLight parse_sky_light(const JsonNode& node) {
+  node.allow_only({"type", "radiance", "model", "up"});
+  SkyLight light;
+  light.zenith_radiance = node.at("radiance").rgb(kNonNegative);
+  if (const auto model = node.find("model"))
+    light.model = model->choice({"uniform", "overcast"}) == 0 ? SkyModel::kUniform : SkyModel::kOvercast;
+  if (node.has("up")) light.up = direction_at(node, "up");
+  return light;
+}
+
+EnvironmentLight parse_environment_light(const JsonNode& node, const std::string& base_dir) {
+  node.allow_only({"type", "file", "scale", "rotate"});
+  const JsonNode file = node.at("file");
+  std::filesystem::path path(file.string());
+  if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
+  const Rgb scale = node.rgb_or("scale", Rgb(1), kNonNegative);
+  const float rotate = node.number_or("rotate", 0);
+  Film image;
+  try {
+    image = read_image(path.string());
+  } catch (const std::exception& e) {
+    file.fail(std::string("cannot read the environment map: ") + e.what());
+  }
+  if (image.width() < 1 || image.height() < 1) file.fail("the environment map " + path.string() + " is empty");
+  for (Rgb& p : image.pixels()) {
+    if (!p.is_finite() || p.min_component() < 0)
+      file.fail("the environment map " + path.string() + " has a negative or non-finite pixel");
+    p = p * scale;
+  }
+  return EnvironmentLight::from_image(std::move(image), radians(rotate));
+}
+
+}  // namespace
+
+std::vector<Light> parse_lights(const JsonNode& node, const std::string& base_dir) {
+  std::vector<Light> lights;
+  for (const JsonNode& l : node.elements()) {
+    l.expect_object();
+    switch (l.at("type").choice({"point", "distant", "spot", "line", "sky", "environment"})) {
+      case 0: lights.emplace_back(parse_point_light(l)); break;
+      case 1: lights.emplace_back(parse_distant_light(l)); break;
+      case 2: lights.emplace_back(parse_spot_light(l)); break;
+      case 3: lights.emplace_back(parse_line_light(l)); break;
+      case 4: lights.emplace_back(parse_sky_light(l)); break;
+      default: lights.emplace_back(parse_environment_light(l, base_dir)); break;
+    }
+  }
+  return lights;
+}
+
+}  // namespace radiant

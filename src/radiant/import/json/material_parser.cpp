@@ -1,0 +1,151 @@
+// The "materials" section: name -> {"type": MODEL, parameters...}, or {"type": "preset",
+// "name": PRESET}. Every model's keys and ranges are in docs/scene-format.md and
+// docs/materials.md; an unknown key or an out-of-range value fails naming the material.
+
+#include <string>
+
+#include "radiant/material/conductor_ior.h"
+#include "radiant/material/presets.h"
+#include "radiant/import/json/scene_parsers.h"
+
+namespace radiant {
+
+namespace {
+
+constexpr Bounds kSigmaDegrees{0, 90, false, false};
+
+Lambert parse_lambert(const JsonNode& node) {
+  node.allow_only({"type", "albedo", "two_sided"});
+  return Lambert{node.rgb_or("albedo", Lambert{}.reflectance, kUnitInterval)};
+}
+
+// kd + ks above 1 would reflect more energy than arrives. The slack absorbs decimal rounding
+// (0.7 + 0.3 need not be exactly 1 in float).
+void check_energy(const JsonNode& node, Rgb kd, Rgb ks) {
+  constexpr float kSlack = 1e-6f;
+  for (int c = 0; c < 3; ++c)
+    if (kd[c] + ks[c] > 1 + kSlack)
+      node.fail("kd + ks = " + format_number(kd[c] + ks[c]) + " in channel " + "rgb"[c] +
+                " exceeds 1 (the material would create energy)");
+}
+
+// "phong" with "lobe": "blinn" is the older spelling of "blinn".
+Bsdf parse_phong_or_blinn(const JsonNode& node, bool blinn) {
+  node.allow_only({"type", "kd", "ks", "exponent", "lobe", "two_sided"});
+  if (const auto lobe = node.find("lobe")) blinn = lobe->choice({"phong", "blinn"}) == 1;
+  const Rgb kd = node.rgb_or("kd", Rgb(0.5f), kUnitInterval);
+  const Rgb ks = node.rgb_or("ks", Rgb(0.5f), kUnitInterval);
+  const float exponent = node.number_or("exponent", 32, kNonNegative);
+  check_energy(node, kd, ks);
+  if (blinn) return Blinn{kd, ks, exponent};
+  return Phong{kd, ks, exponent};
+}
+
+Mirror parse_mirror(const JsonNode& node) {
+  node.allow_only({"type", "reflectance", "two_sided"});
+  return Mirror{node.rgb_or("reflectance", Mirror{}.reflectance, kUnitInterval)};
+}
+
+Glossy parse_glossy(const JsonNode& node) {
+  node.allow_only({"type", "reflectance", "roughness", "two_sided"});
+  const Glossy d;
+  return Glossy{node.rgb_or("reflectance", d.reflectance, kUnitInterval),
+                node.number_or("roughness", d.roughness, kUnitInterval)};
+}
+
+Plastic parse_plastic(const JsonNode& node) {
+  node.allow_only({"type", "albedo", "roughness", "ior", "two_sided"});
+  const Plastic d;
+  return Plastic{node.rgb_or("albedo", d.diffuse, kUnitInterval),
+                 node.number_or("roughness", d.roughness, kUnitInterval),
+                 node.number_or("ior", d.eta, kPositive)};
+}
+
+// Either a named metal ("preset") or an explicit complex IOR ("eta" and "k"), not both.
+Conductor parse_conductor(const JsonNode& node) {
+  node.allow_only({"type", "preset", "eta", "k", "roughness", "two_sided"});
+  Conductor c;
+  if (const auto preset = node.find("preset")) {
+    if (node.has("eta") || node.has("k")) node.fail("give either \"preset\" or \"eta\" and \"k\", not both");
+    const ConductorIor ior = kConductorIors[preset->choice({"gold", "copper", "silver", "aluminium"})];
+    c.eta = ior.eta;
+    c.k = ior.k;
+  } else {
+    c.eta = node.at("eta").rgb(kPositive);
+    c.k = node.at("k").rgb(kNonNegative);
+  }
+  c.roughness = node.number_or("roughness", c.roughness, kUnitInterval);
+  return c;
+}
+
+// Glass tells its two sides apart itself, so "two_sided" means nothing here and is refused.
+Dielectric parse_dielectric(const JsonNode& node) {
+  node.allow_only({"type", "ior"});
+  return Dielectric{node.number_or("ior", Dielectric{}.eta, kPositive)};
+}
+
+OrenNayar parse_oren_nayar(const JsonNode& node) {
+  node.allow_only({"type", "albedo", "sigma", "two_sided"});
+  const OrenNayar d;
+  return OrenNayar{node.rgb_or("albedo", d.reflectance, kUnitInterval),
+                   radians(node.number_or("sigma", 20, kSigmaDegrees))};
+}
+
+Lunar parse_lunar(const JsonNode& node) {
+  node.allow_only({"type", "albedo", "model", "opposition_amplitude", "opposition_width", "two_sided"});
+  Lunar l;
+  l.single_scattering_albedo = node.rgb_or("albedo", l.single_scattering_albedo, kUnitInterval);
+  if (const auto model = node.find("model")) l.hapke = model->choice({"lommel_seeliger", "hapke"}) == 1;
+  if (!l.hapke) {
+    for (const char* key : {"opposition_amplitude", "opposition_width"})
+      if (const auto k = node.find(key)) k->fail("only the \"hapke\" model has an opposition surge");
+    return l;
+  }
+  l.opposition_amplitude = node.number_or("opposition_amplitude", l.opposition_amplitude, kNonNegative);
+  l.opposition_width = node.number_or("opposition_width", l.opposition_width, kPositive);
+  return l;
+}
+
+Bsdf parse_preset(const JsonNode& node) {
+  node.allow_only({"type", "name", "two_sided"});
+  const JsonNode name = node.at("name");
+  if (const auto bsdf = material_preset(name.string())) return *bsdf;
+  std::string list;
+  for (std::string_view n : material_preset_names()) list += (list.empty() ? "" : ", ") + std::string(n);
+  name.fail("unknown preset \"" + name.string() + "\" (expected one of: " + list + ")");
+}
+
+Bsdf parse_bsdf(const JsonNode& m) {
+  switch (m.at("type").choice({"lambert", "phong", "blinn", "mirror", "glossy", "plastic", "conductor",
+                               "dielectric", "oren_nayar", "lunar", "preset"})) {
+    case 0: return parse_lambert(m);
+    case 1: return parse_phong_or_blinn(m, false);
+    case 2: return parse_phong_or_blinn(m, true);
+    case 3: return parse_mirror(m);
+    case 4: return parse_glossy(m);
+    case 5: return parse_plastic(m);
+    case 6: return parse_conductor(m);
+    case 7: return parse_dielectric(m);
+    case 8: return parse_oren_nayar(m);
+    case 9: return parse_lunar(m);
+    default: return parse_preset(m);
+  }
+}
+
+}  // namespace
+
+MaterialIndex parse_materials(const JsonNode& node, std::vector<Material>& out) {
+  MaterialIndex index;
+  for (const auto& [name, m] : node.members()) {
+    m.expect_object();
+    Material material;
+    material.name = name;
+    material.bsdf = parse_bsdf(m);
+    material.two_sided = m.boolean_or("two_sided", true);
+    index[name] = static_cast<std::uint32_t>(out.size());
+    out.push_back(std::move(material));
+  }
+  return index;
+}
+
+}  // namespace radiant

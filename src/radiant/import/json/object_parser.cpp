@@ -1,0 +1,67 @@
+// One entry of the "objects" array: geometry, placement, material and emission.
+
+#include <cmath>
+
+#include "radiant/geometry/shapes.h"
+#include "radiant/import/common/bake.h"
+#include "radiant/import/common/emitters.h"
+#include "radiant/import/json/scene_parsers.h"
+
+namespace radiant {
+
+namespace {
+
+std::uint32_t resolve_material(const JsonNode& object, const MaterialIndex& materials) {
+  const JsonNode name_node = object.at("material");
+  const std::string name = name_node.string();
+  const auto it = materials.find(name);
+  if (it != materials.end()) return it->second;
+  std::string known;
+  for (const auto& [n, i] : materials) known += (known.empty() ? "" : ", ") + n;
+  name_node.fail("unknown material \"" + name + "\" (defined: " + (known.empty() ? "none" : known) +
+                 ")");
+}
+
+// The centre of a "sphere" object in world space, where an emitter's cone is aimed.
+std::optional<Vec3> sphere_center(const JsonNode& object) {
+  if (object.at("shape").string() != "sphere") return std::nullopt;
+  Vec3 center = object.vec3_or("center", {0, 0, 0});
+  if (const auto transform = object.find("transform")) center = parse_transform(*transform).point(center);
+  return center;
+}
+
+}  // namespace
+
+void parse_object(const JsonNode& object, const MaterialIndex& materials,
+                  const std::string& base_dir, Scene& scene) {
+  object.expect_object();
+  TriangleMesh mesh = parse_shape(object, base_dir);
+  if (const auto name = object.find("name")) mesh.name = name->string();
+  if (const auto transform = object.find("transform")) {
+    if (!bake(mesh, parse_transform(*transform))) transform->fail("the transform takes a vertex beyond the float range");
+  }
+  // Normals computed from coordinates near the float range can overflow on the way.
+  for (const Vec3& n : mesh.normals)
+    if (!(std::abs(length(n) - 1) < 1e-3f))
+      object.fail("a vertex normal is not representable in single precision (coordinates too large?)");
+  assign_material(mesh, resolve_material(object, materials));
+
+  const auto emission = object.find("emission");
+  const bool two_sided = object.boolean_or("two_sided_emission", false);
+  if (!emission && object.has("two_sided_emission"))
+    object.at("two_sided_emission").fail("two_sided_emission without emission");
+  const int mesh_index = static_cast<int>(scene.meshes.size());
+  const Rgb radiance = emission ? emission->rgb(kNonNegative) : Rgb(0);
+  if (!radiance.is_black()) {
+    const auto center = sphere_center(object);
+    const auto sphere = center ? exact_sphere(mesh, *center) : std::nullopt;
+    try {
+      attach_area_light(mesh, mesh_index, {radiance, two_sided, sphere}, scene.lights);
+    } catch (const std::invalid_argument& e) {
+      emission->fail(e.what());
+    }
+  }
+  scene.meshes.push_back(std::move(mesh));
+}
+
+}  // namespace radiant

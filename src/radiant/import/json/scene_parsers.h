@@ -1,0 +1,40 @@
+#pragma once
+// The parts of the JSON scene loader, one per section of the file (internal to the loader).
+// Each reads a JsonNode, checks everything it reads, and fails with a SceneError naming the
+// place. The format is documented in docs/scene-format.md.
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "radiant/math/transform.h"
+#include "radiant/import/json/json_node.h"
+#include "radiant/scene/scene.h"
+
+namespace radiant {
+
+Camera parse_camera(const JsonNode& node);
+RenderSettings parse_render_settings(const JsonNode& node);
+
+// Material name -> index into Scene::materials.
+using MaterialIndex = std::map<std::string, std::uint32_t>;
+// Appends the materials of the "materials" object to `out` and indexes them by name.
+MaterialIndex parse_materials(const JsonNode& node, std::vector<Material>& out);
+
+// The lights of the "lights" array; relative environment-map files are resolved against base_dir.
+std::vector<Light> parse_lights(const JsonNode& node, const std::string& base_dir);
+
+// A list of transform steps, applied to the object in the order they are listed.
+Transform parse_transform(const JsonNode& list);
+
+// The geometry of one object, in its own (object) space, with unit vertex normals.
+// Relative mesh file names are resolved against base_dir.
+TriangleMesh parse_shape(const JsonNode& object, const std::string& base_dir);
+
+// Appends one object of the "objects" array to the scene: its mesh baked into world space,
+// its material resolved and, if it emits, its area light.
+void parse_object(const JsonNode& object, const MaterialIndex& materials,
+                  const std::string& base_dir, Scene& scene);
+
+}  // namespace radiant

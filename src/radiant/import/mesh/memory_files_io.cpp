@@ -1,0 +1,86 @@
+#include "radiant/import/mesh/memory_files_io.h"
+
+#include <assimp/MemoryIOWrapper.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <memory>
+
+namespace radiant {
+
+namespace {
+
+std::string_view without_folder(std::string_view name) {
+  const auto slash = name.find_last_of("/\\");
+  return slash == std::string_view::npos ? name : name.substr(slash + 1);
+}
+
+bool is_mtl(std::string_view name) {
+  if (name.size() < 4) return false;
+  std::string ext(name.substr(name.size() - 4));
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".mtl";
+}
+
+bool read_only(const char* mode) {
+  return mode == nullptr || !(std::strchr(mode, 'w') || std::strchr(mode, 'a') || std::strchr(mode, '+'));
+}
+
+// A stream that owns a copy of `text`.
+Assimp::IOStream* owned_stream(const std::string& text) {
+  auto* bytes = new std::uint8_t[text.size() + 1];  // never zero-sized, never null
+  std::memcpy(bytes, text.data(), text.size());
+  return new Assimp::MemoryIOStream(bytes, text.size(), true);
+}
+
+}  // namespace
+
+std::string without_statements_before_newmtl(std::string_view mtl) {
+  std::size_t at = 0;
+  while (at < mtl.size()) {
+    std::size_t end = mtl.find('\n', at);
+    if (end == std::string_view::npos) end = mtl.size();
+    std::string_view line = mtl.substr(at, end - at);
+    const auto first = line.find_first_not_of(" \t\r");
+    line = first == std::string_view::npos ? std::string_view() : line.substr(first);
+    if (line.substr(0, 6) == "newmtl") return std::string(mtl.substr(at));
+    at = end + 1;
+  }
+  return "";  // no material at all
+}
+
+const MemoryFile* MemoryFilesIO::find(const char* name) const {
+  if (name == nullptr) return nullptr;
+  const std::string_view wanted = without_folder(name);
+  for (const MemoryFile& f : files_)
+    if (without_folder(f.name) == wanted) return &f;
+  return nullptr;
+}
+
+Assimp::IOStream* MemoryFilesIO::Open(const char* name, const char* mode) {
+  // Read-only: importers never write, and a write must not pretend to succeed.
+  if (!read_only(mode)) return nullptr;
+  const MemoryFile* f = find(name);
+  if (f == nullptr) return nullptr;
+  if (is_mtl(f->name)) return owned_stream(without_statements_before_newmtl(f->bytes));
+  // An empty view may have no data pointer, which the stream would hand to memcpy.
+  static const std::uint8_t kNothing = 0;
+  const auto* bytes = f->bytes.empty() ? &kNothing : reinterpret_cast<const std::uint8_t*>(f->bytes.data());
+  return new Assimp::MemoryIOStream(bytes, f->bytes.size());
+}
+
+void MemoryFilesIO::Close(Assimp::IOStream* stream) { delete stream; }
+
+Assimp::IOStream* CheckedDiskIO::Open(const char* name, const char* mode) {
+  if (name == nullptr || !is_mtl(name) || !read_only(mode)) return DefaultIOSystem::Open(name, mode);
+  std::unique_ptr<Assimp::IOStream> file(DefaultIOSystem::Open(name, mode));
+  if (!file) return nullptr;
+  std::string text(file->FileSize(), '\0');
+  text.resize(text.empty() ? 0 : file->Read(text.data(), 1, text.size()));
+  return owned_stream(without_statements_before_newmtl(text));
+}
+
+void CheckedDiskIO::Close(Assimp::IOStream* stream) { delete stream; }
+
+}  // namespace radiant

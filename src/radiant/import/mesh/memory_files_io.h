@@ -1,0 +1,47 @@
+#pragma once
+// The assimp IOSystems of the mesh loader (internal to mesh_file.cpp; include only where
+// assimp's headers are wanted). MemoryFilesIO serves files held in memory, so that
+// load_mesh_memory() reads a mesh and the files it names (an OBJ's MTL library) without
+// touching the disk; CheckedDiskIO reads from disk. Both serve MTL files without the statements
+// that come before their first newmtl: assimp 5.2 applies some of those (an 'a' line) to a
+// material that does not exist yet and crashes writing through a null pointer, and no
+// material could have them anyway.
+
+#include <assimp/DefaultIOSystem.h>
+#include <assimp/IOSystem.hpp>
+
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "radiant/import/mesh/mesh_file.h"
+
+namespace radiant {
+
+// The MTL text without the statement lines before its first newmtl line.
+std::string without_statements_before_newmtl(std::string_view mtl);
+
+class MemoryFilesIO : public Assimp::IOSystem {
+ public:
+  // The files must outlive this object; they are found by name without the folder, since
+  // importers prefix the names they open with the mesh file's folder in their own ways.
+  explicit MemoryFilesIO(std::span<const MemoryFile> files) : files_(files) {}
+
+  bool Exists(const char* name) const override { return find(name) != nullptr; }
+  char getOsSeparator() const override { return '/'; }
+  Assimp::IOStream* Open(const char* name, const char* mode) override;
+  void Close(Assimp::IOStream* stream) override;
+
+ private:
+  const MemoryFile* find(const char* name) const;
+
+  std::span<const MemoryFile> files_;
+};
+
+class CheckedDiskIO : public Assimp::DefaultIOSystem {
+ public:
+  Assimp::IOStream* Open(const char* name, const char* mode) override;
+  void Close(Assimp::IOStream* stream) override;
+};
+
+}  // namespace radiant

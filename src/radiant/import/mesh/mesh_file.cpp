@@ -1,0 +1,336 @@
+#include "radiant/import/mesh/mesh_file.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "radiant/math/transform.h"
+#include "radiant/import/mesh/memory_files_io.h"
+#include "radiant/import/mesh/ply_header.h"
+#include "radiant/scene/scene_error.h"
+#include "radiant/geometry/unit_direction.h"
+
+namespace radiant {
+
+namespace {
+
+Transform to_transform(const aiMatrix4x4& a) {
+  Mat4 m;
+  const float rows[4][4] = {{a.a1, a.a2, a.a3, a.a4}, {a.b1, a.b2, a.b3, a.b4},
+                            {a.c1, a.c2, a.c3, a.c4}, {a.d1, a.d2, a.d3, a.d4}};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) m.m[i][j] = rows[i][j];
+  return Transform::from_matrix(m);
+}
+
+// The file's own vertex normals in file space, or none if it has none or any is unusable
+// (one broken normal makes the rest suspect too).
+std::vector<Vec3> file_normals(const aiMesh& in, const Transform& to_file) {
+  std::vector<Vec3> normals;
+  if (!in.HasNormals()) return normals;
+  for (unsigned v = 0; v < in.mNumVertices; ++v) {
+    const Vec3 n = to_file.normal({in.mNormals[v].x, in.mNormals[v].y, in.mNormals[v].z});
+    const Vec3 unit = unit_direction(n);
+    if (unit == Vec3(0, 0, 0)) return {};
+    normals.push_back(unit);
+  }
+  return normals;
+}
+
+Rgb colour(const aiMaterial& m, const char* key, unsigned type, unsigned index, Rgb fallback) {
+  aiColor3D c;
+  if (m.Get(key, type, index, c) != AI_SUCCESS) return fallback;
+  return {c.r, c.g, c.b};
+}
+
+// PLY and STL have no materials: assimp makes one up for them (unnamed, or its default).
+bool format_has_materials(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext != ".ply" && ext != ".stl";
+}
+
+FileMaterial read_material(const aiMaterial& m, bool trusted) {
+  FileMaterial out;
+  aiString name;
+  if (m.Get(AI_MATKEY_NAME, name) == AI_SUCCESS) out.name = name.C_Str();
+  out.from_file = trusted && out.name != AI_DEFAULT_MATERIAL_NAME;
+  if (!out.from_file) return out;
+  out.diffuse = colour(m, AI_MATKEY_COLOR_DIFFUSE, Rgb(0.8f));
+  out.specular = colour(m, AI_MATKEY_COLOR_SPECULAR, Rgb(0));
+  out.emission = colour(m, AI_MATKEY_COLOR_EMISSIVE, Rgb(0));
+  float shininess = 0;
+  if (m.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS) out.shininess = shininess;
+  return out;
+}
+
+// Vertex v of `in`, placed by the node transform; refuses non-finite coordinates.
+Vec3 placed_vertex(const aiMesh& in, unsigned v, const Transform& to_file, const std::string& path) {
+  const aiVector3D& p = in.mVertices[v];
+  const Vec3 q{p.x, p.y, p.z};
+  if (!is_finite(q))
+    throw SceneError(path, "", "vertex " + std::to_string(v) + " of mesh '" + in.mName.C_Str() +
+                                   "' has a non-finite coordinate");
+  const Vec3 placed = to_file.point(q);
+  if (!is_finite(placed))
+    throw SceneError(path, "", "a node transform takes vertex " + std::to_string(v) + " of mesh '" +
+                                   in.mName.C_Str() + "' beyond the float range");
+  return placed;
+}
+
+// Calls f(mesh, to_file) for every mesh the node graph places, with its accumulated transform.
+template <class F>
+void for_each_placed_mesh(const aiScene& scene, const std::string& path, F&& f) {
+  auto visit = [&](auto& self, const aiNode& node, const Transform& parent, int depth) -> void {
+    // Deeper than any real file; a node graph that loops would otherwise exhaust the stack.
+    if (depth > 1000) throw SceneError(path, "", "the node hierarchy is more than 1000 levels deep");
+    const Transform to_file = parent * to_transform(node.mTransformation);
+    for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+      if (node.mMeshes[i] >= scene.mNumMeshes)
+        throw SceneError(path, "", "a node names mesh " + std::to_string(node.mMeshes[i]) + " of " +
+                                       std::to_string(scene.mNumMeshes));
+      f(*scene.mMeshes[node.mMeshes[i]], to_file);
+    }
+    for (unsigned i = 0; i < node.mNumChildren; ++i) self(self, *node.mChildren[i], to_file, depth + 1);
+  };
+  try {
+    visit(visit, *scene.mRootNode, Transform(), 0);
+  } catch (const std::invalid_argument&) {  // from Transform::from_matrix
+    throw SceneError(path, "", "a node transform is singular");
+  }
+}
+
+struct MeshAssembler {
+  const std::string& path;
+  const MeshFileOptions& options;
+  LoadedMesh result;
+
+  [[noreturn]] void fail(const std::string& what) const { throw SceneError(path, "", what); }
+
+  // Appends one assimp mesh, placed by the accumulated node transform.
+  void append(const aiMesh& in, const Transform& to_file) {
+    TriangleMesh part;
+    for (unsigned v = 0; v < in.mNumVertices; ++v) part.positions.push_back(placed_vertex(in, v, to_file, path));
+    const bool flip = to_file.swaps_handedness();
+    for (unsigned f = 0; f < in.mNumFaces; ++f) {
+      const aiFace& face = in.mFaces[f];
+      if (face.mNumIndices != 3) {
+        ++result.non_triangles_skipped;
+        continue;
+      }
+      std::array<std::uint32_t, 3> t{face.mIndices[0], face.mIndices[1], face.mIndices[2]};
+      for (std::uint32_t i : t)
+        if (i >= in.mNumVertices) fail("face " + std::to_string(f) + " of mesh '" + in.mName.C_Str() +
+                                       "' names vertex " + std::to_string(i) + " of " + std::to_string(in.mNumVertices));
+      if (flip) std::swap(t[1], t[2]);
+      part.triangles.push_back(t);
+    }
+    if (in.HasTextureCoords(0))
+      for (unsigned v = 0; v < in.mNumVertices; ++v)
+        part.uvs.push_back({in.mTextureCoords[0][v].x, in.mTextureCoords[0][v].y});
+    else
+      has_all_uvs = false;
+    if (!options.flat_normals) part.normals = file_normals(in, to_file);
+    result.degenerate_triangles_removed += remove_degenerate_triangles(part);
+    if (part.triangles.empty()) return;
+    if (options.flat_normals)
+      apply_flat_normals(part);
+    else if (part.normals.empty())
+      apply_crease_normals(part, radians(options.crease_angle_degrees));
+
+    TriangleMesh& out = result.mesh;
+    const auto base = static_cast<std::uint32_t>(out.positions.size());
+    out.positions.insert(out.positions.end(), part.positions.begin(), part.positions.end());
+    out.normals.insert(out.normals.end(), part.normals.begin(), part.normals.end());
+    out.uvs.insert(out.uvs.end(), part.uvs.begin(), part.uvs.end());
+    for (auto t : part.triangles) {
+      out.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+      out.face_material.push_back(in.mMaterialIndex);
+    }
+  }
+
+  bool has_all_uvs = true;
+};
+
+}  // namespace
+
+std::size_t remove_duplicate_triangles(TriangleMesh& mesh) {
+  using Key = std::array<float, 9>;
+  std::set<Key> seen;
+  return keep_triangles_if(mesh, [&](const TriangleMesh& m, std::size_t f) {
+    std::array<Vec3, 3> p = {m.vertex(f, 0), m.vertex(f, 1), m.vertex(f, 2)};
+    std::sort(p.begin(), p.end(), [](Vec3 a, Vec3 b) {
+      return a.x != b.x ? a.x < b.x : (a.y != b.y ? a.y < b.y : a.z < b.z);
+    });
+    Key key;
+    for (int i = 0; i < 3; ++i) {
+      // +0.0f turns -0 into 0, so the two zeros compare as one corner.
+      key[3 * i] = p[i].x + 0.0f;
+      key[3 * i + 1] = p[i].y + 0.0f;
+      key[3 * i + 2] = p[i].z + 0.0f;
+    }
+    return seen.insert(key).second;
+  });
+}
+
+TriangleMesh load_mesh_reporting_removals(const std::string& path, ImportReport& report, const MeshFileOptions& options,
+                                          PolygonMesh* cage) {
+  LoadedMesh loaded = load_mesh_file(path, options);
+  if (const std::string removed = removal_summary(loaded); !removed.empty()) report.warn(path, removed);
+  if (cage) *cage = std::move(loaded.cage);
+  return std::move(loaded.mesh);
+}
+
+std::string removal_summary(const LoadedMesh& loaded) {
+  std::string parts;
+  if (loaded.degenerate_triangles_removed > 0)
+    parts = std::to_string(loaded.degenerate_triangles_removed) + " degenerate";
+  if (loaded.duplicate_triangles_removed > 0)
+    parts += (parts.empty() ? "" : " and ") + std::to_string(loaded.duplicate_triangles_removed) +
+             " duplicate";
+  return parts.empty() ? "" : "removed " + parts + " triangle(s)";
+}
+
+namespace {
+
+// No aiProcess_GenNormals: missing normals are computed by angle weighting with a crease
+// angle, which unlike assimp's area weighting does not depend on how polygons were split.
+constexpr unsigned kImportSteps = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices;
+
+// assimp's readers do not all check faces (its PLY reader takes them as they come) and its
+// post-processing then reads out of bounds on indices beyond the vertices, or aborts on an
+// assertion for faces without any; so faces are checked between the two.
+void check_faces(const aiScene& scene, const std::string& path) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[m];
+    if (mesh.mNumVertices > 0 && mesh.mVertices == nullptr)
+      throw SceneError(path, "", "mesh '" + std::string(mesh.mName.C_Str()) + "' has no vertex positions");
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices == 0 || face.mIndices == nullptr)
+        throw SceneError(path, "", "face " + std::to_string(f) + " of mesh '" + mesh.mName.C_Str() + "' has no vertices");
+      for (unsigned c = 0; c < face.mNumIndices; ++c)
+        if (face.mIndices[c] >= mesh.mNumVertices)
+          throw SceneError(path, "", "face " + std::to_string(f) + " of mesh '" + mesh.mName.C_Str() +
+                                         "' names vertex " + std::to_string(face.mIndices[c]) + " of " +
+                                         std::to_string(mesh.mNumVertices));
+    }
+  }
+}
+
+// The file's polygons before triangulation, placed by the node transforms (winding reversed
+// where a transform mirrors) and welded; points and lines are skipped.
+PolygonMesh collect_cage(const aiScene& scene, const std::string& path) {
+  PolygonMesh cage;
+  if (scene.mRootNode == nullptr) return cage;  // assemble() reports it
+  for_each_placed_mesh(scene, path, [&](const aiMesh& in, const Transform& to_file) {
+    const auto base = static_cast<std::uint32_t>(cage.positions.size());
+    for (unsigned v = 0; v < in.mNumVertices; ++v) cage.positions.push_back(placed_vertex(in, v, to_file, path));
+    const bool flip = to_file.swaps_handedness();
+    for (unsigned f = 0; f < in.mNumFaces; ++f) {
+      const aiFace& face = in.mFaces[f];
+      const unsigned n = face.mNumIndices;
+      if (n < 3) continue;
+      for (unsigned c = 0; c < n; ++c) cage.indices.push_back(base + face.mIndices[flip ? n - 1 - c : c]);
+      cage.face_sizes.push_back(n);
+    }
+  });
+  cage.name = std::filesystem::path(path).stem().string();
+  return weld_polygons(cage);
+}
+
+
+
+void check_options(const std::string& path, const MeshFileOptions& options) {
+  if (!(options.crease_angle_degrees >= 0 && options.crease_angle_degrees <= 180))
+    throw SceneError(path, "", "crease angle must be in [0, 180] degrees");
+}
+
+// PLY files by name or by content (assimp recognises them by either) have their header
+// checked first (see ply_header.h). `head` holds the file's first bytes.
+void check_if_ply(const std::string& path, std::string_view head, std::uintmax_t file_size) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool ply_content = head.size() > 3 && head.substr(0, 3) == "ply" && std::isspace(static_cast<unsigned char>(head[3]));
+  if (ext == ".ply" || ply_content) check_ply_header(head, file_size, path);
+}
+
+// What load_mesh_file and load_mesh_memory share once assimp has read the file at `path`.
+LoadedMesh assemble(Assimp::Importer& importer, const aiScene* scene, const std::string& path,
+                    const MeshFileOptions& options) {
+  if (scene == nullptr || scene->mRootNode == nullptr)
+    throw SceneError(path, "", std::string("cannot read mesh: ") + importer.GetErrorString());
+
+  MeshAssembler assembler{path, options, {}};
+  for_each_placed_mesh(*scene, path, [&](const aiMesh& in, const Transform& to_file) { assembler.append(in, to_file); });
+  LoadedMesh result = std::move(assembler.result);
+  // uvs are kept only if every part of the file had them; a partial set would misalign.
+  if (!assembler.has_all_uvs) result.mesh.uvs.clear();
+  result.mesh.name = std::filesystem::path(path).stem().string();
+  for (unsigned i = 0; i < scene->mNumMaterials; ++i) {
+    FileMaterial m = read_material(*scene->mMaterials[i], format_has_materials(path));
+    if (!m.emission.is_finite() || m.emission.min_component() < 0)
+      throw SceneError(path, "", "material '" + m.name + "' has a negative or non-finite emission");
+    result.materials.push_back(std::move(m));
+  }
+  if (result.materials.empty()) result.materials.push_back({});
+  for (std::uint32_t& f : result.mesh.face_material)
+    f = std::min<std::uint32_t>(f, static_cast<std::uint32_t>(result.materials.size() - 1));
+  result.duplicate_triangles_removed = remove_duplicate_triangles(result.mesh);
+  if (result.mesh.triangles.empty()) throw SceneError(path, "", "mesh file contains no triangles");
+  return result;
+}
+
+// Reads the file at `path` with no post-processing, checks the faces, keeps the polygons as
+// they are if asked (the cage), then triangulates and assembles.
+LoadedMesh read_and_assemble(Assimp::Importer& importer, const std::string& path, const MeshFileOptions& options) {
+  const aiScene* scene = importer.ReadFile(path, 0);
+  PolygonMesh cage;
+  if (scene != nullptr) {
+    check_faces(*scene, path);
+    if (options.keep_polygons) cage = collect_cage(*scene, path);
+    scene = importer.ApplyPostProcessing(kImportSteps);
+  }
+  LoadedMesh loaded = assemble(importer, scene, path, options);
+  loaded.cage = std::move(cage);
+  return loaded;
+}
+
+}  // namespace
+
+LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw SceneError(path, "", "mesh file not found");
+  check_options(path, options);
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::string head(kPlyHeaderLimit, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    check_if_ply(path, head, std::filesystem::file_size(path, ec));
+  }
+  Assimp::Importer importer;
+  importer.SetIOHandler(new CheckedDiskIO);  // the importer owns and deletes it
+  return read_and_assemble(importer, path, options);
+}
+
+LoadedMesh load_mesh_memory(std::span<const MemoryFile> files, const MeshFileOptions& options) {
+  if (files.empty()) throw SceneError("(memory)", "", "no mesh file given");
+  const std::string& path = files.front().name;
+  check_options(path, options);
+  const std::string_view bytes = files.front().bytes;
+  check_if_ply(path, bytes.substr(0, kPlyHeaderLimit), bytes.size());
+  Assimp::Importer importer;
+  importer.SetIOHandler(new MemoryFilesIO(files));  // the importer owns and deletes it
+  return read_and_assemble(importer, path, options);
+}
+
+}  // namespace radiant

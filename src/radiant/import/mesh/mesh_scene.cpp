@@ -1,0 +1,178 @@
+#include "radiant/import/mesh/mesh_scene.h"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "radiant/geometry/shapes.h"
+#include "radiant/import/common/emitters.h"
+#include "radiant/scene/scene_error.h"
+
+namespace radiant {
+
+namespace {
+
+struct Box {
+  Vec3 lo, hi;
+  Vec3 centre() const { return (lo + hi) * 0.5f; }
+  Vec3 half() const { return (hi - lo) * 0.5f; }
+};
+
+Box bounds(const std::vector<TriangleMesh>& meshes) {
+  Box b{meshes.at(0).positions.at(0), meshes.at(0).positions.at(0)};
+  for (const TriangleMesh& m : meshes)
+    for (const Vec3& p : m.positions) {
+      b.lo = min(b.lo, p);
+      b.hi = max(b.hi, p);
+    }
+  return b;
+}
+
+// Whether the ray o + t d (t > 0) meets the triangle (Moller-Trumbore, both faces).
+bool hits(Vec3 o, Vec3 d, Vec3 p0, Vec3 p1, Vec3 p2) {
+  const Vec3 e1 = p1 - p0, e2 = p2 - p0, q = cross(d, e2);
+  const float det = dot(e1, q);
+  if (det == 0) return false;
+  const float inv = 1 / det;
+  const Vec3 s = o - p0;
+  const float u = dot(s, q) * inv;
+  if (u < 0 || u > 1) return false;
+  const Vec3 r = cross(s, e1);
+  const float v = dot(d, r) * inv;
+  if (v < 0 || u + v > 1) return false;
+  return dot(e2, r) * inv > 0;
+}
+
+// Sets the camera (and, without emitters, the key light) of the scene around its meshes.
+void frame_three_quarter(Scene& scene, const Box& box, bool add_light) {
+  const Vec3 centre = box.centre();
+  const float radius = std::max(length(box.half()), 1e-6f);
+  // Far enough for the bounding sphere to fit the vertical field of view with a margin.
+  const float distance = 1.1f * radius / std::sin(scene.camera.vfov / 2);
+  scene.camera.position = centre + normalize(Vec3(0.4f, 0.35f, 1)) * distance;
+  scene.camera.look_at = centre;
+  scene.camera.near = std::max(distance - 1.5f * radius, 1e-3f * distance);
+  scene.camera.far = distance + 1.5f * radius;
+  if (!add_light) return;
+  // A key light up and to the left of the camera giving irradiance about 2 at the centre.
+  const Vec3 key = scene.camera.position + Vec3(-0.5f, 0.6f, 0) * distance;
+  scene.lights.emplace_back(PointLight{key, Rgb(2 * length_squared(key - centre)), std::nullopt, false});
+}
+
+// Looks in along -side: the opening (the box's cross-section across `side`) fills the frame.
+void frame_open_side(Scene& scene, const Box& box, Vec3 side) {
+  const Vec3 half = box.half();
+  const float depth = std::abs(dot(half, side));
+  const float across = std::abs(side.x) > 0 ? half.z : half.x;
+  const float extent = std::max(half.y, across);
+  const float distance = 1.02f * extent / std::tan(scene.camera.vfov / 2);
+  scene.camera.position = box.centre() + side * (depth + distance);
+  scene.camera.look_at = box.centre();
+  scene.camera.near = 0.5f * distance;
+  scene.camera.far = distance + 2 * depth + length(half);
+}
+
+}  // namespace
+
+std::optional<Vec3> open_side(const std::vector<TriangleMesh>& meshes) {
+  const Box box = bounds(meshes);
+  const Vec3 centre = box.centre(), half = box.half();
+  const Vec3 sides[4] = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {-1, 0, 0}};
+  std::optional<Vec3> best;
+  int best_escaped = 0;
+  constexpr int kGrid = 5;  // rays start on a kGrid x kGrid grid across the middle of the box
+  for (const Vec3& side : sides) {
+    const Vec3 across = std::abs(side.x) > 0 ? Vec3(0, 0, half.z) : Vec3(half.x, 0, 0);
+    const Vec3 up{0, half.y, 0};
+    int escaped = 0;
+    for (int i = 0; i < kGrid; ++i)
+      for (int j = 0; j < kGrid; ++j) {
+        const float a = 0.8f * (2 * (float(i) + 0.5f) / kGrid - 1), b = 0.8f * (2 * (float(j) + 0.5f) / kGrid - 1);
+        const Vec3 origin = centre + across * a + up * b;
+        bool blocked = false;
+        for (const TriangleMesh& m : meshes) {
+          for (std::size_t f = 0; f < m.triangle_count() && !blocked; ++f)
+            blocked = hits(origin, side, m.vertex(f, 0), m.vertex(f, 1), m.vertex(f, 2));
+          if (blocked) break;
+        }
+        if (!blocked) ++escaped;
+      }
+    if (escaped > best_escaped) {
+      best_escaped = escaped;
+      best = side;
+    }
+  }
+  if (2 * best_escaped < kGrid * kGrid) return std::nullopt;
+  return best;
+}
+
+Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, std::vector<std::string>& warnings) {
+  Scene scene;
+  scene.source = source;
+  const TriangleMesh& whole = loaded.mesh;
+
+  // One output mesh per file material that some face uses, in the file's material order.
+  std::map<std::uint32_t, std::vector<std::size_t>> faces_of;
+  for (std::size_t f = 0; f < whole.triangle_count(); ++f)
+    faces_of[whole.face_material.empty() ? 0 : whole.face_material[f]].push_back(f);
+  bool grey_added = false;
+  std::uint32_t grey = 0;
+  for (const auto& [file_index, faces] : faces_of) {
+    const FileMaterial& fm = loaded.materials.at(file_index);
+    std::uint32_t material = 0;
+    if (fm.from_file) {
+      material = static_cast<std::uint32_t>(scene.materials.size());
+      scene.materials.push_back(material_from_file(fm, warnings));
+    } else {
+      if (!grey_added) {
+        grey = static_cast<std::uint32_t>(scene.materials.size());
+        scene.materials.push_back({"default", Lambert{Rgb(0.8f)}, true});
+        grey_added = true;
+      }
+      material = grey;
+    }
+    TriangleMesh part;
+    part.name = faces_of.size() == 1 ? whole.name : whole.name + "/" + (fm.name.empty() ? "default" : fm.name);
+    std::vector<std::uint32_t> new_index(whole.positions.size(), UINT32_MAX);
+    for (std::size_t f : faces) {
+      std::array<std::uint32_t, 3> t{};
+      for (int c = 0; c < 3; ++c) {
+        const std::uint32_t old = whole.triangles[f][c];
+        if (new_index[old] == UINT32_MAX) {
+          new_index[old] = static_cast<std::uint32_t>(part.positions.size());
+          part.positions.push_back(whole.positions[old]);
+          part.normals.push_back(whole.normals[old]);
+          if (!whole.uvs.empty()) part.uvs.push_back(whole.uvs[old]);
+        }
+        t[c] = new_index[old];
+      }
+      part.triangles.push_back(t);
+    }
+    assign_material(part, material);
+    if (fm.from_file) {
+      try {
+        attach_area_light(part, static_cast<int>(scene.meshes.size()), {.radiance = fm.emission}, scene.lights);
+      } catch (const std::invalid_argument& e) {
+        throw SceneError(source, "material \"" + fm.name + "\"", e.what());
+      }
+    }
+    scene.meshes.push_back(std::move(part));
+  }
+
+  const bool has_emitters = !scene.lights.empty();
+  const Box box = bounds(scene.meshes);
+  // The framing below squares the box's size; beyond about 1e19 that leaves the float range.
+  if (!std::isfinite(length_squared(box.hi - box.lo)))
+    throw SceneError(source, "", "the mesh is too large to frame in single precision (extent beyond 1e19)");
+  scene.camera.vfov = radians(40);
+  if (const auto side = has_emitters ? open_side(scene.meshes) : std::nullopt) {
+    frame_open_side(scene, box, *side);
+  } else {
+    frame_three_quarter(scene, box, !has_emitters);
+  }
+  scene.settings.ambient = Rgb(has_emitters ? 0.0f : 0.05f);
+  fit_lights_to_scene(scene.lights, bounds_of(scene.meshes));
+  return scene;
+}
+
+}  // namespace radiant

@@ -1,0 +1,227 @@
+// Mitsuba BSDF plugins -> Radiant materials (mapping table: docs/import-mitsuba.md).
+// Mitsuba's plain BSDFs reflect from the front only; the "twosided" wrapper makes them
+// two-sided, which is Radiant's Material::two_sided.
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <string_view>
+
+#include "radiant/material/conductor_ior.h"
+#include "radiant/import/mitsuba/context.h"
+
+namespace radiant {
+
+namespace {
+
+// Mitsuba's named indices of refraction (its documentation's table).
+struct NamedIor {
+  std::string_view name;
+  float ior;
+};
+constexpr std::array<NamedIor, 24> kNamedIors{{
+    {"vacuum", 1.0f},          {"helium", 1.000036f},      {"hydrogen", 1.000132f},
+    {"air", 1.000277f},        {"carbon dioxide", 1.00045f}, {"water", 1.3330f},
+    {"acetone", 1.36f},        {"ethanol", 1.361f},        {"carbon tetrachloride", 1.461f},
+    {"glycerol", 1.4729f},     {"benzene", 1.501f},        {"silicone oil", 1.52045f},
+    {"bromine", 1.661f},       {"water ice", 1.31f},       {"fused quartz", 1.458f},
+    {"pyrex", 1.470f},         {"acrylic glass", 1.49f},   {"polypropylene", 1.49f},
+    {"bk7", 1.5046f},          {"sodium chloride", 1.544f}, {"amber", 1.55f},
+    {"pet", 1.5750f},          {"diamond", 2.419f},        {"glass", 1.5046f},
+}};
+
+// An IOR given as a number or by name; fails on an unknown name or a value <= 0.
+float ior_parameter(const MitsubaElement& bsdf, std::string_view name, float fallback) {
+  const MitsubaElement* p = find_parameter(bsdf, name);
+  if (!p) return fallback;
+  if (p->tag == "string") {
+    std::string v = p->attribute("value");
+    for (char& c : v) c = char(std::tolower(static_cast<unsigned char>(c)));
+    for (const NamedIor& n : kNamedIors)
+      if (n.name == v) return n.ior;
+    p->fail("unknown material \"" + v + "\" (known: vacuum, air, water, bk7, diamond, ... see docs/import-mitsuba.md)");
+  }
+  if (p->tag != "float" && p->tag != "integer") p->fail("expected <float> or <string>");
+  const float ior = parse_mitsuba_float(p->attribute("value"), *p);
+  if (!(ior > 0)) p->fail("the index of refraction must be > 0");
+  return ior;
+}
+
+// Microfacet roughness: alpha, or the mean of alpha_u and alpha_v (anisotropy is noted).
+float alpha_parameter(const MitsubaElement& bsdf, MitsubaContext& ctx) {
+  float alpha = float_parameter(bsdf, "alpha", 0.1f);
+  if (find_parameter(bsdf, "alpha_u") || find_parameter(bsdf, "alpha_v")) {
+    const float u = float_parameter(bsdf, "alpha_u", alpha), v = float_parameter(bsdf, "alpha_v", alpha);
+    if (u != v) ctx.warnings.count(plugin_name(bsdf) + ": anisotropic alpha_u/alpha_v (their mean is used)");
+    alpha = 0.5f * (u + v);
+  }
+  const std::string distribution = string_parameter(bsdf, "distribution", "ggx");
+  if (distribution != "ggx") ctx.warnings.count(plugin_name(bsdf) + ": distribution '" + distribution + "' (GGX is used)");
+  if (!(alpha >= 0)) bsdf.fail("alpha must be >= 0");
+  if (alpha > 1) ctx.warnings.count(plugin_name(bsdf) + ": alpha above 1 clamped");
+  return std::min(alpha, 1.0f);
+}
+
+void note_if_not_white(const MitsubaElement& bsdf, std::string_view name, MitsubaContext& ctx) {
+  if (!find_parameter(bsdf, name)) return;
+  if (color_parameter(bsdf, name, Rgb(1), ColorKind::kUnbounded, ctx.warnings) != Rgb(1))
+    ctx.warnings.count(plugin_name(bsdf) + ": parameter '" + std::string(name) + "' other than 1");
+}
+
+// The nested bsdf of a wrapper (twosided, mask, bumpmap, normalmap), resolved through refs.
+std::vector<const MitsubaElement*> nested_bsdfs(const MitsubaElement& wrapper, const MitsubaContext& ctx) {
+  std::vector<const MitsubaElement*> out;
+  for (const MitsubaElement& c : wrapper.children) {
+    if (c.tag != "bsdf" && c.tag != "ref") continue;
+    const MitsubaElement& target = ctx.resolve(c);
+    if (target.tag != "bsdf") continue;
+    c.used = true;
+    out.push_back(&target);
+  }
+  return out;
+}
+
+Material convert(const MitsubaElement& e, MitsubaContext& ctx, int depth);
+
+Material conductor(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
+  Material m;
+  m.two_sided = false;
+  const float alpha = rough ? alpha_parameter(e, ctx) : 0;
+  const bool explicit_ior = find_parameter(e, "eta") || find_parameter(e, "k");
+  const std::string material = string_parameter(e, "material", "none");
+  if (!explicit_ior && material == "none") {  // Mitsuba's ideal mirror (eta 0, k 1: R = 1)
+    const Rgb r = color_parameter(e, "specular_reflectance", Rgb(1), ColorKind::kReflectance, ctx.warnings);
+    if (rough) {
+      m.bsdf = Glossy{r, std::max(alpha, kMinAlpha)};
+    } else {
+      m.bsdf = Mirror{r};
+    }
+    return m;
+  }
+  note_if_not_white(e, "specular_reflectance", ctx);
+  Conductor c;
+  c.roughness = alpha;
+  if (explicit_ior) {
+    c.eta = color_parameter(e, "eta", Rgb(0), ColorKind::kUnbounded, ctx.warnings);
+    c.k = color_parameter(e, "k", Rgb(0), ColorKind::kUnbounded, ctx.warnings);
+    // Radiant's conductor Fresnel needs eta > 0; an eta of 0 is the limit of a tiny one.
+    c.eta = {std::max(c.eta.r, 1e-4f), std::max(c.eta.g, 1e-4f), std::max(c.eta.b, 1e-4f)};
+  } else {
+    static constexpr std::array<std::pair<std::string_view, std::string_view>, 4> kMetals{
+        {{"Au", "gold"}, {"Cu", "copper"}, {"Ag", "silver"}, {"Al", "aluminium"}}};
+    std::string_view preset;
+    for (const auto& [symbol, name] : kMetals)
+      if (symbol == material) preset = name;
+    if (preset.empty()) {
+      ctx.warnings.count(plugin_name(e) + ": material '" + material + "' (aluminium stands in)");
+      preset = "aluminium";
+    }
+    const ConductorIor ior = *find_conductor_ior(preset);
+    c.eta = ior.eta;
+    c.k = ior.k;
+  }
+  m.bsdf = c;
+  return m;
+}
+
+Material dielectric(const MitsubaElement& e, MitsubaContext& ctx) {
+  const std::string type = e.type();
+  if (type == "roughdielectric") {
+    for (const char* key : {"alpha", "alpha_u", "alpha_v", "distribution", "sample_visible"}) find_parameter(e, key);
+    ctx.warnings.count("bsdf 'roughdielectric' (rendered as a smooth dielectric)");
+  }
+  if (type == "thindielectric") ctx.warnings.count("bsdf 'thindielectric' (rendered as a solid dielectric)");
+  const float int_ior = ior_parameter(e, "int_ior", 1.5046f), ext_ior = ior_parameter(e, "ext_ior", 1.000277f);
+  note_if_not_white(e, "specular_reflectance", ctx);
+  note_if_not_white(e, "specular_transmittance", ctx);
+  Material m;
+  m.bsdf = Dielectric{int_ior / ext_ior};
+  return m;
+}
+
+Material plastic(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
+  Plastic p;
+  p.diffuse = color_parameter(e, "diffuse_reflectance", Rgb(0.5f), ColorKind::kReflectance, ctx.warnings);
+  p.eta = ior_parameter(e, "int_ior", 1.49f) / ior_parameter(e, "ext_ior", 1.000277f);
+  p.roughness = rough ? std::max(alpha_parameter(e, ctx), kMinAlpha) : 0;
+  if (boolean_parameter(e, "nonlinear", false)) ctx.warnings.count(plugin_name(e) + ": nonlinear");
+  note_if_not_white(e, "specular_reflectance", ctx);
+  Material m;
+  m.bsdf = p;
+  m.two_sided = false;
+  return m;
+}
+
+Material twosided(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
+  const auto inner = nested_bsdfs(e, ctx);
+  if (inner.empty()) e.fail("twosided needs a nested <bsdf>");
+  if (inner.size() > 1) ctx.warnings.count("bsdf 'twosided' with a separate back bsdf (the front one is used on both sides)");
+  Material m = convert(*inner.front(), ctx, depth + 1);
+  m.two_sided = true;
+  return m;
+}
+
+Material convert(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
+  if (depth > 8) e.fail("bsdfs nested more than 8 deep");
+  const std::string type = e.type();
+  Material m;
+  if (type == "diffuse") {
+    m.bsdf = Lambert{color_parameter(e, "reflectance", Rgb(0.5f), ColorKind::kReflectance, ctx.warnings)};
+    m.two_sided = false;
+  } else if (type == "twosided") {
+    m = twosided(e, ctx, depth);
+  } else if (type == "conductor" || type == "roughconductor") {
+    m = conductor(e, type == "roughconductor", ctx);
+  } else if (type == "dielectric" || type == "roughdielectric" || type == "thindielectric") {
+    m = dielectric(e, ctx);
+  } else if (type == "plastic" || type == "roughplastic") {
+    m = plastic(e, type == "roughplastic", ctx);
+  } else if ((type == "mask" || type == "bumpmap" || type == "normalmap") && !nested_bsdfs(e, ctx).empty()) {
+    ctx.warnings.count(plugin_name(e) + " (its nested bsdf is used alone)");
+    for (const MitsubaElement& c : e.children) c.used = true;
+    m = convert(*nested_bsdfs(e, ctx).front(), ctx, depth + 1);
+  } else if (type == "principled" || type == "principledthin") {
+    // Its base colour is the best one-lobe summary; sheen, clearcoat, metal and glass are lost.
+    ctx.warnings.count(plugin_name(e) + " (a diffuse of its base_color stands in)");
+    m.bsdf = Lambert{color_parameter(e, "base_color", Rgb(0.5f), ColorKind::kReflectance, ctx.warnings)};
+    m.two_sided = true;
+    for (const MitsubaElement& c : e.children) c.used = true;
+  } else {
+    ctx.warnings.count(plugin_name(e) + " (a grey diffuse stands in)");
+    for (const MitsubaElement& c : e.children) c.used = true;
+    m.bsdf = Lambert{Rgb(0.5f)};
+    m.two_sided = true;
+  }
+  note_unused(e, ctx.warnings);
+  return m;
+}
+
+}  // namespace
+
+std::uint32_t mitsuba_material(const MitsubaElement& element, MitsubaContext& ctx) {
+  const MitsubaElement& bsdf = ctx.resolve(element);
+  if (bsdf.tag != "bsdf") element.fail("expected a <bsdf>, found " + bsdf.describe());
+  bsdf.used = true;
+  if (const auto it = ctx.materials.find(&bsdf); it != ctx.materials.end()) return it->second;
+  Material m = convert(bsdf, ctx, 0);
+  const std::string id = bsdf.attribute_or("id", "");
+  m.name = id.empty() ? bsdf.type() + "@" + std::to_string(bsdf.line) : id;
+  const auto index = static_cast<std::uint32_t>(ctx.scene.materials.size());
+  ctx.scene.materials.push_back(std::move(m));
+  ctx.materials.emplace(&bsdf, index);
+  return index;
+}
+
+std::uint32_t mitsuba_default_material(MitsubaContext& ctx) {
+  if (!ctx.default_material) {
+    Material m;
+    m.name = "mitsuba-default-diffuse";
+    m.bsdf = Lambert{Rgb(0.5f)};
+    m.two_sided = false;
+    ctx.default_material = static_cast<std::uint32_t>(ctx.scene.materials.size());
+    ctx.scene.materials.push_back(std::move(m));
+  }
+  return *ctx.default_material;
+}
+
+}  // namespace radiant

@@ -1,0 +1,130 @@
+// Mitsuba emitter plugins that stand on their own -> Radiant lights: point, spot,
+// directional, constant (a uniform environment) and envmap. Area emitters belong to shapes
+// (shapes.cpp).
+
+#include <cmath>
+
+#include "radiant/image/image_io.h"
+#include "radiant/import/mitsuba/context.h"
+
+namespace radiant {
+
+namespace {
+
+// A direction the light shines along: the parameter if given, else to_world's +z.
+Vec3 shine_direction(const MitsubaElement& e, const MitsubaContext& ctx, const char* parameter) {
+  if (parameter) {
+    if (const auto d = vector_parameter(e, parameter)) {
+      if (!(length_squared(*d) > 0)) find_parameter(e, parameter)->fail("the direction is the zero vector");
+      const Vec3 world = ctx.world ? ctx.world->vector(*d) : *d;
+      return normalize(world);
+    }
+  }
+  const Vec3 d = ctx.placement(e).vector({0, 0, 1});
+  if (!(length_squared(d) > 0) || !is_finite(d)) e.fail("to_world gives no direction");
+  return normalize(d);
+}
+
+PointLight point(const MitsubaElement& e, MitsubaContext& ctx) {
+  PointLight light;
+  light.intensity = color_parameter(e, "intensity", Rgb(1), ColorKind::kUnbounded, ctx.warnings);
+  const auto position = vector_parameter(e, "position");
+  const Transform place = ctx.placement(e);
+  light.position = position ? (ctx.world ? ctx.world->point(*position) : *position) : place.point({0, 0, 0});
+  if (position && find_parameter(e, "to_world")) e.fail("give either position or to_world, not both");
+  return light;
+}
+
+// Mitsuba's spot has full intensity within beam_width of its axis and falls to 0 at
+// cutoff_angle (linearly in angle); Radiant eases between the same two angles along a
+// smoothstep in cos, which is close, not equal.
+SpotLight spot(const MitsubaElement& e, MitsubaContext& ctx) {
+  SpotLight light;
+  light.intensity = color_parameter(e, "intensity", Rgb(1), ColorKind::kUnbounded, ctx.warnings);
+  const Transform place = ctx.placement(e);
+  light.position = place.point({0, 0, 0});
+  light.direction = shine_direction(e, ctx, nullptr);
+  const float cutoff = float_parameter(e, "cutoff_angle", 20);
+  const float beam = float_parameter(e, "beam_width", 0.75f * cutoff);
+  if (!(cutoff > 0 && cutoff <= 180)) e.fail("cutoff_angle must be in (0, 180]");
+  if (!(beam >= 0 && beam <= cutoff)) e.fail("beam_width must be in [0, cutoff_angle]");
+  light.cos_outer = std::cos(radians(cutoff));
+  light.cos_inner = std::cos(radians(beam));
+  if (light.cos_inner <= light.cos_outer) light.cos_inner = std::nextafter(light.cos_outer, 2.0f);
+  if (find_parameter(e, "texture")) ctx.warnings.count("emitter 'spot': texture");
+  return light;
+}
+
+DistantLight directional(const MitsubaElement& e, MitsubaContext& ctx) {
+  DistantLight light;
+  light.irradiance = color_parameter(e, "irradiance", Rgb(1), ColorKind::kUnbounded, ctx.warnings);
+  light.direction = shine_direction(e, ctx, "direction");
+  return light;
+}
+
+// A uniform environment: a one-pixel map, which covers the whole sphere of directions.
+EnvironmentLight constant(const MitsubaElement& e, MitsubaContext& ctx) {
+  Film image(1, 1);
+  image.at(0, 0) = color_parameter(e, "radiance", Rgb(1), ColorKind::kUnbounded, ctx.warnings);
+  return EnvironmentLight::from_image(std::move(image));
+}
+
+// Mitsuba looks a direction d up at u = atan2(d.x, -d.z) / 2 pi in the map's frame; Radiant's
+// map centre looks along -z: the two differ by half a turn about +y. A to_world that turns
+// about +y by a adds -a to Radiant's rotation; other to_world transforms cannot be expressed.
+std::optional<EnvironmentLight> envmap(const MitsubaElement& e, MitsubaContext& ctx) {
+  const MitsubaElement* file = find_parameter(e, "filename");
+  if (!file) e.fail("missing parameter \"filename\"");
+  const std::string path = ctx.resolve_path(file->attribute("value"), *file);
+  const float scale = float_parameter(e, "scale", 1);
+  if (!(scale >= 0)) e.fail("scale must be >= 0");
+  float rotation = kPi;
+  const Transform place = ctx.placement(e);
+  const Vec3 x = place.vector({1, 0, 0}), y = place.vector({0, 1, 0});
+  if (place.swaps_handedness() || std::abs(y.x) > 1e-4f || std::abs(y.z) > 1e-4f || std::abs(y.y - 1) > 1e-4f ||
+      std::abs(length(x) - 1) > 1e-4f || std::abs(x.y) > 1e-4f)
+    ctx.warnings.count("emitter 'envmap': to_world other than a turn about +y, or a mirrored sensor (ignored)");
+  else
+    rotation -= std::atan2(-x.z, x.x);
+  for (const char* key : {"filter_type", "wrap_mode"}) find_parameter(e, key);
+  Film image;
+  try {
+    image = read_image(path);
+  } catch (const std::exception& error) {
+    file->fail(std::string("cannot read the environment map: ") + error.what());
+  }
+  if (image.width() < 1 || image.height() < 1) file->fail("the environment map is empty");
+  for (Rgb& p : image.pixels()) {
+    if (!p.is_finite() || p.min_component() < 0) file->fail("the environment map has a negative or non-finite pixel");
+    p = p * scale;
+  }
+  return EnvironmentLight::from_image(std::move(image), rotation);
+}
+
+}  // namespace
+
+void add_mitsuba_emitter(const MitsubaElement& e, MitsubaContext& ctx) {
+  e.used = true;
+  const std::string type = e.type();
+  auto& lights = ctx.scene.lights;
+  if (type == "point") {
+    lights.emplace_back(point(e, ctx));
+  } else if (type == "spot") {
+    lights.emplace_back(spot(e, ctx));
+  } else if (type == "directional") {
+    lights.emplace_back(directional(e, ctx));
+  } else if (type == "constant") {
+    lights.emplace_back(constant(e, ctx));
+  } else if (type == "envmap") {
+    if (auto env = envmap(e, ctx)) lights.emplace_back(std::move(*env));
+  } else if (type == "area") {
+    ctx.warnings.count("emitter 'area' not attached to a shape (ignored)");
+    for (const MitsubaElement& c : e.children) c.used = true;
+  } else {
+    ctx.warnings.count(plugin_name(e) + " (ignored)");
+    for (const MitsubaElement& c : e.children) c.used = true;
+  }
+  note_unused(e, ctx.warnings);
+}
+
+}  // namespace radiant

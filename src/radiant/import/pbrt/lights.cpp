@@ -1,0 +1,152 @@
+#include "radiant/import/pbrt/lights.h"
+
+#include <cmath>
+
+#include "radiant/import/pbrt/blackbody.h"
+#include "radiant/scene/scene_error.h"
+
+namespace radiant {
+
+namespace {
+
+[[noreturn]] void fail(const PbrtParam& p, const std::string& what) {
+  throw SceneError(p.place.str(), "", "parameter \"" + p.declaration() + "\": " + what);
+}
+
+// A light's spectrum times its "scale". pbrt-v4 turns "rgb L" into an illuminant spectrum
+// (the RGB times the colour space's illuminant, D65 for sRGB) and divides the light's scale by
+// that illuminant's luminance, so on an sRGB film the rendered RGB is the given RGB; Radiant
+// uses the RGB as is. The named illuminant "stdillum-D65" is white (1, 1, 1) for the same
+// reason; a "blackbody" is its colour at luminance 1 (blackbody.h); other spectra are
+// counted and white stands in.
+Rgb emitted(const PbrtParams& params, const std::string& name, const std::string& context,
+            ImportReport& unsupported) {
+  Rgb c(1);
+  if (params.has(name)) {
+    const PbrtParam& p = *params.find(name);
+    if (p.type == "rgb" || p.type == "color" || p.type == "float") {
+      c = *params.rgb(name);
+    } else if (p.type == "spectrum" && p.strings.size() == 1 && p.strings[0] == "stdillum-D65") {
+      c = Rgb(1);
+    } else if (p.type == "blackbody") {
+      if (p.numbers.size() != 1 || !(p.numbers[0] > 0)) fail(p, "expected one temperature > 0 (kelvin)");
+      c = pbrt_blackbody_rgb(p.numbers[0]);
+    } else {
+      unsupported.count(context + " \"" + p.declaration() + "\" (white used)");
+    }
+    if (c.min_component() < 0) fail(p, "emission must be >= 0");
+  }
+  const PbrtParam* s = params.find("scale");
+  const float scale = static_cast<float>(params.number("scale", 1));
+  if (s && scale < 0) fail(*s, "scale must be >= 0");
+  if (params.has("power")) {
+    params.find("power");
+    unsupported.count(context + " \"power\" (scale and spectrum used as given)");
+  }
+  const Rgb value = c * scale;
+  if (!value.is_finite()) {
+    const PbrtParam* at = s ? s : params.find(name);
+    throw SceneError(at ? at->place.str() : std::string("<pbrt>"), "", context + ": emission overflows the float range");
+  }
+  return value;
+}
+
+Vec3 point_param(const PbrtParams& params, const std::string& name, Vec3 fallback) {
+  const PbrtParam* p = params.find(name);
+  if (!p) return fallback;
+  const auto v = params.vec3s(name);
+  if (v.size() != 1) fail(*p, "expected one point");
+  return v[0];
+}
+
+Vec3 position(const PbrtParams& params, const Transform& to_world, Vec3 from) {
+  const Vec3 p = to_world.point(from);
+  if (!is_finite(p)) {
+    const PbrtParam* at = params.find("from");
+    throw SceneError(at ? at->place.str() : std::string("<pbrt>"), "", "light position beyond the float range");
+  }
+  return p;
+}
+
+Vec3 direction(const PbrtParam* at, const Transform& to_world, Vec3 from, Vec3 to) {
+  const Vec3 d = to_world.vector(to - from);
+  if (!(length_squared(d) > 0) || !is_finite(d)) {
+    const std::string where = at ? at->place.str() : std::string("<pbrt>");
+    throw SceneError(where, "", "light direction: \"from\" and \"to\" must differ");
+  }
+  return normalize(d);
+}
+
+}  // namespace
+
+std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& params, const Transform& to_world,
+                                ImportReport& unsupported) {
+  const std::string context = "LightSource \"" + type + "\"";
+  std::optional<Light> light;
+  if (type == "point") {
+    const Rgb intensity = emitted(params, "I", context, unsupported);
+    light = PointLight{position(params, to_world, point_param(params, "from", {0, 0, 0})), intensity, std::nullopt, false};
+  } else if (type == "spot") {
+    const Rgb intensity = emitted(params, "I", context, unsupported);
+    const Vec3 from = point_param(params, "from", {0, 0, 0}), to = point_param(params, "to", {0, 0, 1});
+    const double cone = params.number("coneangle", 30), delta = params.number("conedelta", 5);
+    if (!(cone > 0 && cone <= 180)) fail(*params.find("coneangle"), "coneangle must be in (0, 180]");
+    if (delta < 0) fail(*params.find("conedelta"), "conedelta must be >= 0");
+    // pbrt-v4's falloff is a smoothstep in cos between cos(coneangle) and
+    // cos(coneangle - conedelta): Radiant's spot light exactly.
+    SpotLight s;
+    s.position = position(params, to_world, from);
+    s.direction = direction(params.find("to"), to_world, from, to);
+    s.intensity = intensity;
+    s.cos_outer = static_cast<float>(std::cos(cone * kPi / 180));
+    s.cos_inner = static_cast<float>(std::cos(std::max(cone - delta, 0.0) * kPi / 180));
+    if (s.cos_inner <= s.cos_outer) s.cos_inner = std::nextafter(s.cos_outer, 2.0f);
+    light = s;
+  } else if (type == "distant") {
+    const Rgb irradiance = emitted(params, "L", context, unsupported);
+    const Vec3 from = point_param(params, "from", {0, 0, 0}), to = point_param(params, "to", {0, 0, 1});
+    // pbrt's light travels from "from" towards "to"; its L is the irradiance it delivers
+    // to a surface facing it.
+    light = DistantLight{direction(params.find("to"), to_world, from, to), irradiance};
+  } else if (type == "infinite") {
+    if (params.has("filename") || params.has("mapname")) {
+      // pbrt-v4's maps are equal-area octahedral images, pbrt-v3's ("mapname") z-up lat-long
+      // ones under an arbitrary light transform: neither is Radiant's y-up lat-long map.
+      params.find("filename");
+      params.find("mapname");
+      params.find("L");
+      params.find("scale");
+      unsupported.count(context + " image map (light dropped)");
+    } else {
+      // A constant environment: one lat-long pixel of radiance L over the whole sphere.
+      Film map(1, 1);
+      map.at(0, 0) = emitted(params, "L", context, unsupported);
+      if (!map.at(0, 0).is_black()) light = EnvironmentLight::from_image(std::move(map));
+    }
+  } else {
+    unsupported.count(context);
+    for (const PbrtParam* p : params.unused()) p->used = true;
+  }
+  count_unused(unsupported, context, params);
+  return light;
+}
+
+std::optional<PbrtEmission> pbrt_area_emission(const std::string& type, const PbrtParams& params,
+                                               ImportReport& unsupported) {
+  const std::string context = "AreaLightSource \"" + type + "\"";
+  if (type != "diffuse") {
+    unsupported.count(context);
+    for (const PbrtParam* p : params.unused()) p->used = true;
+    return std::nullopt;
+  }
+  PbrtEmission e{emitted(params, "L", context, unsupported), params.boolean("twosided", false)};
+  if (params.has("filename")) {
+    params.find("filename");
+    unsupported.count(context + " \"filename\" (image emission; L used)");
+  }
+  count_unused(unsupported, context, params);
+  if (e.radiance.is_black()) return std::nullopt;
+  return e;
+}
+
+}  // namespace radiant

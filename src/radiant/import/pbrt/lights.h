@@ -1,0 +1,30 @@
+#pragma once
+// pbrt-v4 light sources (`LightSource`, and the emission of `AreaLightSource`) as Radiant
+// lights (mapping table: docs/import-pbrt.md).
+
+#include <optional>
+#include <string>
+
+#include "radiant/light/light.h"
+#include "radiant/math/transform.h"
+#include "radiant/import/pbrt/params.h"
+#include "radiant/import/pbrt/unsupported.h"
+
+namespace radiant {
+
+// A `LightSource` of the given type under the current transform, or nullopt for a type
+// Radiant lacks (counted in `unsupported`).
+std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& params, const Transform& to_world,
+                                ImportReport& unsupported);
+
+// What an `AreaLightSource "diffuse"` makes the following shapes emit.
+struct PbrtEmission {
+  Rgb radiance;
+  bool two_sided = false;
+};
+
+// nullopt for another type than "diffuse" (counted) or a black emitter.
+std::optional<PbrtEmission> pbrt_area_emission(const std::string& type, const PbrtParams& params,
+                                               ImportReport& unsupported);
+
+}  // namespace radiant

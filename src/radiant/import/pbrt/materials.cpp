@@ -1,0 +1,67 @@
+#include "radiant/import/pbrt/materials.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "radiant/material/conductor_ior.h"
+#include "radiant/import/pbrt/material_params.h"
+#include "radiant/import/pbrt/materials_v3.h"
+
+namespace radiant {
+
+namespace {
+
+Conductor conductor(const PbrtParams& params, ImportReport& unsupported) {
+  const ConductorIor copper = *find_conductor_ior("copper");  // pbrt's default metal
+  Conductor c{copper.eta, copper.k, pbrt_alpha(params, "conductor", 0, PbrtRoughnessRemap::kV4, unsupported)};
+  if (params.has("reflectance") && !pbrt_is_texture(params, "reflectance", "conductor", unsupported)) {
+    // pbrt-v4's artist-friendly form: eta = 1 and the k that gives normal-incidence
+    // reflectance r, k = 2 sqrt(r) / sqrt(1 - r).
+    const Rgb r = pbrt_reflectance(params, "reflectance", Rgb(0), "conductor", unsupported);
+    auto k = [](float x) { return 2 * std::sqrt(x) / std::sqrt(std::max(1 - x, 1e-6f)); };
+    c.eta = Rgb(1);
+    c.k = Rgb(k(r.r), k(r.g), k(r.b));
+    return c;
+  }
+  c.eta = pbrt_conductor_term(params, "eta", copper.eta, true, "conductor", unsupported);
+  c.k = pbrt_conductor_term(params, "k", copper.k, false, "conductor", unsupported);
+  return c;
+}
+
+}  // namespace
+
+Material pbrt_default_material() { return {"pbrt-default", Lambert{Rgb(0.5f)}, true}; }
+
+Material pbrt_material(const std::string& name, const std::string& type, const PbrtParams& params,
+                       ImportReport& unsupported) {
+  // pbrt-v4's BSDFs reflect from both sides of a surface, so every opaque material is two-sided.
+  Material m{name, Lambert{Rgb(0.5f)}, true};
+  constexpr auto kV4 = PbrtRoughnessRemap::kV4;
+  if (type == "diffuse") {
+    m.bsdf = Lambert{pbrt_reflectance(params, "reflectance", Rgb(0.5f), type, unsupported)};
+  } else if (type == "coateddiffuse") {
+    const Rgb body = pbrt_reflectance(params, "reflectance", Rgb(0.5f), type, unsupported);
+    m.bsdf = Plastic{body, pbrt_alpha(params, type, 0, kV4, unsupported), pbrt_ior(params, "eta", type, unsupported)};
+    // The stochastic layer evaluation's controls: Radiant's plastic is evaluated in closed form.
+    params.find("maxdepth");
+    params.find("nsamples");
+  } else if (type == "conductor") {
+    m.bsdf = conductor(params, unsupported);
+  } else if (type == "dielectric") {
+    m.bsdf = Dielectric{pbrt_ior(params, "eta", type, unsupported)};
+    if (pbrt_alpha(params, type, 0, kV4, unsupported) > 0)
+      unsupported.count("Material \"dielectric\" roughness (rendered smooth)");
+  } else if (type == "interface") {
+    // Shapes wearing it are left out by the importer; the material itself is never drawn.
+    for (const PbrtParam* p : params.unused()) p->used = true;
+  } else if (auto v3 = pbrt_v3_material(name, type, params, unsupported)) {
+    m = std::move(*v3);
+  } else {
+    unsupported.count("Material \"" + type + "\" (grey diffuse used)");
+    for (const PbrtParam* p : params.unused()) p->used = true;  // the type itself is what is missing
+  }
+  count_unused(unsupported, "Material \"" + type + "\"", params);
+  return m;
+}
+
+}  // namespace radiant

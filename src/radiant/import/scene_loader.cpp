@@ -1,0 +1,129 @@
+#include "radiant/import/scene_loader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "radiant/import/mesh/mesh_file.h"
+#include "radiant/import/mesh/mesh_scene.h"
+#include "radiant/import/mitsuba/loader.h"
+#include "radiant/import/pbrt/loader.h"
+#include "radiant/scene/scene_error.h"
+#include "radiant/import/json/scene_parsers.h"
+
+namespace radiant {
+
+namespace {
+
+// "file:line:column" for a 0-based byte offset into text.
+std::string text_position(const std::string& file, const std::string& text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  if (offset == 0) return file + ":1:1";  // rfind from npos would search the whole text
+  const auto line_start = text.rfind('\n', offset - 1);
+  const auto newlines = std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n');
+  const std::size_t line = 1 + static_cast<std::size_t>(newlines);
+  const std::size_t column = line_start == std::string::npos ? offset + 1 : offset - line_start;
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+// nlohmann's messages start with "[json.exception...] parse error at line L, column C: ";
+// we print our own position, so keep only what follows.
+std::string without_prefix(const std::string& message) {
+  const auto at = message.find("column ");
+  const auto colon = at == std::string::npos ? std::string::npos : message.find(": ", at);
+  if (colon != std::string::npos) return message.substr(colon + 2);
+  const auto bracket = message.find("] ");
+  return bracket == std::string::npos ? message : message.substr(bracket + 2);
+}
+
+nlohmann::json parse_json(const std::string& text, const std::string& source_name) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte counts the characters read, the offending one included.
+    throw SceneError(text_position(source_name, text, e.byte == 0 ? 0 : e.byte - 1), "",
+                     "invalid JSON: " + without_prefix(e.what()));
+  } catch (const nlohmann::json::exception& e) {
+    // Numbers beyond double range (1e999) fail without a position; find the literal instead.
+    const std::string message = without_prefix(e.what());
+    const auto open = message.find('\''), close = message.rfind('\'');
+    std::string where = source_name;
+    if (open != std::string::npos && close > open) {
+      const auto found = text.find(message.substr(open + 1, close - open - 1));
+      if (found != std::string::npos) where = text_position(source_name, text, found);
+    }
+    throw SceneError(where, "", "invalid JSON: " + message);
+  }
+}
+
+}  // namespace
+
+Scene load_scene_json(const std::string& text, const std::string& source_name,
+                      const std::string& base_dir, ImportReport* report) {
+  const nlohmann::json document = parse_json(text, source_name);
+  ImportReport discarded;
+  const JsonNode root(document, "", source_name, report ? *report : discarded);
+  root.allow_only({"description", "camera", "render", "materials", "lights", "objects"});
+
+  Scene scene;
+  scene.source = source_name;
+  scene.camera = parse_camera(root.at("camera"));
+  if (const auto render = root.find("render")) scene.settings = parse_render_settings(*render);
+  MaterialIndex materials;
+  if (const auto m = root.find("materials")) materials = parse_materials(*m, scene.materials);
+  if (const auto lights = root.find("lights")) scene.lights = parse_lights(*lights, base_dir);
+  for (const JsonNode& object : root.at("objects").elements())
+    parse_object(object, materials, base_dir, scene);
+  fit_lights_to_scene(scene.lights, bounds_of(scene.meshes));
+  return scene;
+}
+
+namespace {
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// Scene files are JSON; anything else is taken for a mesh file (OBJ, PLY, glTF, ...). glTF is
+// JSON too, so its extensions decide before the content does.
+bool is_json_file(const std::string& path) {
+  const std::string ext = lowercase_extension(path);
+  if (ext == ".json") return true;
+  if (ext == ".gltf" || ext == ".glb") return false;
+  std::ifstream in(path, std::ios::binary);
+  char first = 0;
+  while (in.get(first) && std::isspace(static_cast<unsigned char>(first))) {}
+  return in && first == '{';
+}
+}  // namespace
+
+Scene load_scene_file(const std::string& path, ImportReport* report) {
+  // Third-party scene formats, told apart by extension (Mitsuba 3 scenes are .xml files).
+  const std::string ext = lowercase_extension(path);
+  if (ext == ".pbrt") return load_pbrt_file(path, report);
+  if (ext == ".xml") return load_mitsuba_file(path, report);
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw SceneError(path, "", "cannot open scene file: no such file");
+  // A device or a pipe (/dev/zero, a FIFO) could be read for ever: only files are scenes.
+  if (!std::filesystem::is_regular_file(path, ec)) throw SceneError(path, "", "not a regular file");
+  if (!is_json_file(path)) {
+    LoadedMesh loaded = load_mesh_file(path);
+    std::vector<std::string> warnings;
+    if (std::string removed = removal_summary(loaded); !removed.empty()) warnings.push_back(removed);
+    Scene scene = scene_around_mesh(std::move(loaded), path, warnings);
+    if (report)
+      for (const std::string& w : warnings) report->warn(path, w);
+    return scene;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path, "", "cannot open scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw SceneError(path, "", "cannot read scene file");
+  return load_scene_json(text.str(), path, std::filesystem::path(path).parent_path().string(), report);
+}
+
+}  // namespace radiant

@@ -1,0 +1,207 @@
+#include "radiant/render/raster/raster_renderer.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "radiant/image/downsample.h"
+#include "radiant/render/raster/rasterize.h"
+#include "radiant/render/raster/shade.h"
+#include "radiant/render/raster/shadow_maps.h"
+#include "radiant/scene/camera_rays.h"
+
+namespace radiant::raster {
+namespace {
+
+bool has_uniform_material(const TriangleMesh& m) {
+  return std::all_of(m.face_material.begin(), m.face_material.end(),
+                     [&](std::uint32_t i) { return i == m.face_material.front(); });
+}
+
+// Pre-shaded colours: per face (flat), or per vertex / per face corner (Gouraud).
+struct PreShaded {
+  std::vector<Rgb> colors;
+  bool per_corner = false;
+};
+
+class Renderer {
+ public:
+  Renderer(const Scene& scene, const RasterOptions& options)
+      : scene_(scene), options_(options), lights_(delta_lights_of(scene.lights, options.light_samples)), eye_(scene.camera.position) {
+    for (const Light& l : scene.lights)
+      if (std::holds_alternative<SkyLight>(l) || std::holds_alternative<EnvironmentLight>(l)) infinite_lights_.push_back(&l);
+    if (options.shadows && lights_.size() > 0)
+      shadows_ = std::make_unique<ShadowMaps>(scene, lights_, options.shadow_map_resolution);
+  }
+
+  Film run() {
+    const auto& meshes = scene_.meshes;
+    const Mat4 view_projection = scene_.camera.view_projection(float(options_.width) / float(options_.height));
+    clip_vertices_.resize(meshes.size());
+    first_ids_.resize(meshes.size());
+    std::vector<ClipSpaceMesh> clip_meshes(meshes.size());
+    std::uint32_t next_id = 0;
+    for (std::size_t m = 0; m < meshes.size(); ++m) {
+      const auto& positions = meshes[m].positions;
+      auto& clip = clip_vertices_[m];
+      clip.resize(positions.size());
+      tbb::parallel_for(std::size_t(0), positions.size(), [&](std::size_t v) {
+        const Vec3 p = positions[v];
+        clip[v] = view_projection * Vec4(p.x, p.y, p.z, 1);
+      });
+      first_ids_[m] = next_id;
+      clip_meshes[m] = {clip, meshes[m].triangles, next_id};
+      next_id += static_cast<std::uint32_t>(meshes[m].triangle_count());
+    }
+    if (options_.shading != ShadingMode::kPhong) pre_shade();
+
+    const VisibilityBuffer vis = rasterize(clip_meshes, options_.width, options_.height,
+                                           {.clip_far = std::isfinite(scene_.camera.far)});
+    Film film(options_.width, options_.height);
+    const CameraRays rays(scene_.camera, options_.width, options_.height);
+    tbb::parallel_for(0, options_.height, [&](int y) {
+      for (int x = 0; x < options_.width; ++x) {
+        const std::size_t i = vis.index(x, y);
+        if (vis.primitive[i] != kNoPrimitive)
+          film.at(x, y) = resolve(vis.primitive[i], vis.weights[i], rays.ray(float(x) + 0.5f, float(y) + 0.5f));
+        else if (!infinite_lights_.empty())
+          film.at(x, y) = background(rays.ray(float(x) + 0.5f, float(y) + 0.5f).direction);
+      }
+    });
+    return film;
+  }
+
+ private:
+  const Material& material_of(const TriangleMesh& mesh, std::size_t face) const {
+    return scene_.materials[mesh.face_material[face]];
+  }
+
+  Rgb shade_at(const Material& material, Vec3 p, Vec3 ns, Vec3 ng) const {
+    return shade(material, {p, ns, ng}, normalize(eye_ - p), lights_, options_.ambient, shadows_.get());
+  }
+
+  void pre_shade() {
+    pre_shaded_.resize(scene_.meshes.size());
+    for (std::size_t m = 0; m < scene_.meshes.size(); ++m) {
+      const TriangleMesh& mesh = scene_.meshes[m];
+      PreShaded& out = pre_shaded_[m];
+      if (options_.shading == ShadingMode::kFlat) {
+        out.colors.resize(mesh.triangle_count());
+        tbb::parallel_for(std::size_t(0), mesh.triangle_count(), [&](std::size_t f) {
+          const Vec3 c = (mesh.vertex(f, 0) + mesh.vertex(f, 1) + mesh.vertex(f, 2)) / 3;
+          const Vec3 n = normalize(mesh.face_normal(f));
+          out.colors[f] = shade_at(material_of(mesh, f), c, n, n);
+        });
+      } else if (has_uniform_material(mesh)) {
+        out.colors.resize(mesh.positions.size());
+        const Material& material = mesh.triangles.empty() ? scene_.materials.front() : material_of(mesh, 0);
+        tbb::parallel_for(std::size_t(0), mesh.positions.size(), [&](std::size_t v) {
+          out.colors[v] = shade_at(material, mesh.positions[v], mesh.normals[v], mesh.normals[v]);
+        });
+      } else {
+        out.per_corner = true;
+        out.colors.resize(3 * mesh.triangle_count());
+        tbb::parallel_for(std::size_t(0), mesh.triangle_count(), [&](std::size_t f) {
+          for (int c = 0; c < 3; ++c) {
+            const std::uint32_t v = mesh.triangles[f][c];
+            out.colors[3 * f + c] = shade_at(material_of(mesh, f), mesh.positions[v], mesh.normals[v], mesh.normals[v]);
+          }
+        });
+      }
+    }
+  }
+
+  // Rasterization found which triangle the pixel sees; where on it is recomputed exactly by
+  // meeting the pixel's ray with the triangle (Moller-Trumbore), as the ray tracer does. The
+  // weights the rasterizer interpolated carry the error of the 1/256-pixel vertex snap; these
+  // do not, so the two renderers shade the very same points.
+  static Vec2 exact_weights(const Ray& ray, Vec3 p0, Vec3 p1, Vec3 p2, Vec2 fallback) {
+    const Vec3 e1 = p1 - p0, e2 = p2 - p0;
+    const Vec3 pvec = cross(ray.direction, e2);
+    const float det = dot(e1, pvec);
+    if (std::abs(det) < 1e-20f) return fallback;  // seen edge-on
+    const float inv = 1 / det;
+    const Vec3 tvec = ray.origin - p0;
+    const Vec3 qvec = cross(tvec, e1);
+    return {dot(tvec, pvec) * inv, dot(ray.direction, qvec) * inv};
+  }
+
+  Rgb resolve(std::uint32_t id, Vec2 raster_weights, const Ray& ray) const {
+    const std::size_t m = std::size_t(std::upper_bound(first_ids_.begin(), first_ids_.end(), id) - first_ids_.begin()) - 1;
+    const TriangleMesh& mesh = scene_.meshes[m];
+    const std::size_t face = id - first_ids_[m];
+    const auto& tri = mesh.triangles[face];
+    const Vec3 p0 = mesh.positions[tri[0]], p1 = mesh.positions[tri[1]], p2 = mesh.positions[tri[2]];
+    const Vec2 w12 = exact_weights(ray, p0, p1, p2, raster_weights);
+    const float w[3] = {1 - w12.x - w12.y, w12.x, w12.y};
+    const Vec3 p = p0 * w[0] + p1 * w[1] + p2 * w[2];
+    const Vec3 ng = normalize(mesh.face_normal(face));
+
+    Rgb radiance(0);
+    if (mesh.area_light >= 0)
+      radiance = std::get<AreaLight>(scene_.lights[mesh.area_light]).emitted(ng, normalize(eye_ - p));
+    switch (options_.shading) {
+      case ShadingMode::kFlat:
+        return radiance + pre_shaded_[m].colors[face];
+      case ShadingMode::kGouraud: {
+        const PreShaded& ps = pre_shaded_[m];
+        for (int c = 0; c < 3; ++c) radiance += ps.colors[ps.per_corner ? 3 * face + c : tri[c]] * w[c];
+        return radiance;
+      }
+      case ShadingMode::kPhong: {
+        const Vec3 n = mesh.normals[tri[0]] * w[0] + mesh.normals[tri[1]] * w[1] + mesh.normals[tri[2]] * w[2];
+        const float len = length(n);
+        return radiance + shade_at(material_of(mesh, face), p, len > 0 ? n / len : ng, ng);
+      }
+    }
+    return radiance;
+  }
+
+  // What a camera ray that misses every surface sees: the sky or environment, if any.
+  Rgb background(Vec3 direction) const {
+    Rgb sum(0);
+    for (const Light* l : infinite_lights_) {
+      if (const auto* sky = std::get_if<SkyLight>(l)) sum += sky->le(direction);
+      else if (const auto* env = std::get_if<EnvironmentLight>(l)) sum += env->le(direction);
+    }
+    return sum;
+  }
+
+  const Scene& scene_;
+  RasterOptions options_;
+  DeltaLights lights_;
+  std::unique_ptr<ShadowMaps> shadows_;
+  std::vector<const Light*> infinite_lights_;
+  Vec3 eye_;
+  std::vector<std::vector<Vec4>> clip_vertices_;
+  std::vector<std::uint32_t> first_ids_;
+  std::vector<PreShaded> pre_shaded_;
+};
+
+}  // namespace
+
+RasterOptions options_from(const RenderSettings& s) {
+  RasterOptions o;
+  o.width = s.width;
+  o.height = s.height;
+  o.shading = s.shading;
+  o.ambient = s.ambient;
+  return o;
+}
+
+Film render(const Scene& scene, const RasterOptions& options) {
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  return arena.execute([&] {
+    const int s = std::max(1, options.supersample);
+    if (s == 1) return Renderer(scene, options).run();
+    RasterOptions fine = options;
+    fine.width *= s;
+    fine.height *= s;
+    return box_downsample(Renderer(scene, fine).run(), s);
+  });
+}
+
+}  // namespace radiant::raster

@@ -1,0 +1,166 @@
+#include "radiant/render/raster/rasterize.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "radiant/render/raster/clip.h"
+#include "radiant/render/raster/triangle_setup.h"
+#include "radiant/util/huge_page_allocator.h"
+
+namespace radiant::raster {
+namespace {
+
+constexpr int kTileSize = 64;
+constexpr std::size_t kChunkSize = 32768;  // triangles per setup task: ~2 MiB of setups, one huge page
+
+struct Chunk {
+  std::size_t mesh = 0, begin = 0, end = 0;
+  std::vector<SetupTriangle, HugePageAllocator<SetupTriangle>> setups;
+  std::vector<std::array<Vec3, 3>> weights;  // for clipped triangles
+  // Setups binned by tile in compressed-row form: tile t owns items[offsets[t] .. offsets[t+1]).
+  std::vector<std::uint32_t> offsets, items;
+};
+
+struct TileGrid {
+  int columns, rows;
+  int count() const { return columns * rows; }
+};
+
+void add_setup(Chunk& chunk, const std::array<Vec4, 3>& clip, const std::array<Vec3, 3>* weights,
+               std::uint32_t id, int width, int height) {
+  SetupTriangle t;
+  bool reordered = false;
+  if (!setup_triangle(clip, width, height, t, reordered)) return;
+  t.id = id;
+  if (weights) {
+    std::array<Vec3, 3> w = *weights;
+    if (reordered) std::swap(w[1], w[2]);
+    t.weights_index = static_cast<std::int32_t>(chunk.weights.size());
+    chunk.weights.push_back(w);
+  } else {
+    // An unclipped triangle needs no stored weights even when reordered (every back-facing
+    // one is): draw() swaps the two weights itself. For a closed mesh, half of whose
+    // triangles face away, that is a fifth less memory written per frame.
+    t.weights_index = reordered ? kSwappedWeights : kSourceWeights;
+  }
+  chunk.setups.push_back(t);
+}
+
+void set_up_chunk(Chunk& chunk, const ClipSpaceMesh& mesh, int width, int height, bool clip_far,
+                  const TileGrid& grid) {
+  // Nearly every source triangle yields at most one setup (only clipped ones can yield more),
+  // so reserve that much once: growing by push_back would copy the setups several times and
+  // touch fresh pages each time, and page faults are a large part of a frame's cost.
+  // Capacity that stays unused is never touched, so it costs address space only.
+  chunk.setups.reserve(chunk.end - chunk.begin);
+  for (std::size_t f = chunk.begin; f < chunk.end; ++f) {
+    const auto& tri = mesh.triangles[f];
+    const std::array<Vec4, 3> clip = {mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]};
+    const std::uint32_t id = mesh.first_id + static_cast<std::uint32_t>(f);
+    const std::uint32_t c0 = outcode(clip[0], clip_far), c1 = outcode(clip[1], clip_far),
+                        c2 = outcode(clip[2], clip_far);
+    if (c0 & c1 & c2) continue;  // wholly outside one plane
+    if ((c0 | c1 | c2) == 0) {
+      add_setup(chunk, clip, nullptr, id, width, height);
+      continue;
+    }
+    const ClipPolygon poly = clip_triangle(clip, clip_far);
+    for (int i = 1; i + 1 < poly.count; ++i) {  // fan
+      const auto& a = poly.vertices[0];
+      const auto& b = poly.vertices[i];
+      const auto& c = poly.vertices[i + 1];
+      const std::array<Vec3, 3> w = {a.weights, b.weights, c.weights};
+      add_setup(chunk, {a.position, b.position, c.position}, &w, id, width, height);
+    }
+  }
+  // Counting sort of (tile, setup) pairs.
+  chunk.offsets.assign(std::size_t(grid.count()) + 1, 0);
+  auto for_each_tile = [&](const SetupTriangle& t, auto&& fn) {
+    for (int ty = t.min_y / kTileSize; ty <= t.max_y / kTileSize; ++ty)
+      for (int tx = t.min_x / kTileSize; tx <= t.max_x / kTileSize; ++tx) fn(ty * grid.columns + tx);
+  };
+  for (const auto& t : chunk.setups) for_each_tile(t, [&](int tile) { ++chunk.offsets[tile + 1]; });
+  for (int i = 0; i < grid.count(); ++i) chunk.offsets[i + 1] += chunk.offsets[i];
+  chunk.items.resize(chunk.offsets.back());
+  std::vector<std::uint32_t> cursor(chunk.offsets.begin(), chunk.offsets.end() - 1);
+  for (std::uint32_t s = 0; s < chunk.setups.size(); ++s)
+    for_each_tile(chunk.setups[s], [&](int tile) { chunk.items[cursor[tile]++] = s; });
+}
+
+// Scan-converts one triangle within one tile's pixel rectangle. `weights` are the clipped
+// triangle's source weights, or null when t.weights_index says they are the source's own.
+void draw(const SetupTriangle& t, const std::array<Vec3, 3>* weights, int x0, int y0, int x1, int y1,
+          VisibilityBuffer& vis) {
+  const int min_x = std::max(x0, t.min_x), max_x = std::min(x1, t.max_x);
+  const int min_y = std::max(y0, t.min_y), max_y = std::min(y1, t.max_y);
+  if (min_x > max_x || min_y > max_y) return;
+  const EdgeFunction e[3] = {edge_function(t, 0), edge_function(t, 1), edge_function(t, 2)};
+  const float inv_area = 1.0f / float(t.double_area);
+  const std::int64_t half = kSubpixelOne / 2;
+  for (int y = min_y; y <= max_y; ++y) {
+    const std::int64_t py = y * kSubpixelOne + half, px = min_x * kSubpixelOne + half;
+    std::int64_t v0 = e[0].at(px, py) + t.bias[0];
+    std::int64_t v1 = e[1].at(px, py) + t.bias[1];
+    std::int64_t v2 = e[2].at(px, py) + t.bias[2];
+    const std::int64_t s0 = e[0].a * kSubpixelOne, s1 = e[1].a * kSubpixelOne, s2 = e[2].a * kSubpixelOne;
+    std::size_t index = vis.index(min_x, y);
+    for (int x = min_x; x <= max_x; ++x, ++index, v0 += s0, v1 += s1, v2 += s2) {
+      if ((v0 | v1 | v2) < 0) continue;
+      const float b0 = float(v0) * inv_area, b1 = float(v1) * inv_area, b2 = float(v2) * inv_area;
+      const float p0 = b0 * t.inv_w[0], p1 = b1 * t.inv_w[1], p2 = b2 * t.inv_w[2];
+      const float inv_w = p0 + p1 + p2;
+      if (!(inv_w > vis.inv_w[index])) continue;
+      vis.inv_w[index] = inv_w;
+      vis.primitive[index] = t.id;
+      const float norm = 1.0f / inv_w;
+      if (weights) {
+        const Vec3 w = (*weights)[0] * (p0 * norm) + (*weights)[1] * (p1 * norm) + (*weights)[2] * (p2 * norm);
+        vis.weights[index] = {w.y, w.z};
+      } else if (t.weights_index == kSwappedWeights) {
+        // Exactly what the weights (1,0,0), (0,0,1), (0,1,0) would give: the products with
+        // 0 and 1 and the sums with +0 are exact.
+        vis.weights[index] = {p2 * norm, p1 * norm};
+      } else {
+        vis.weights[index] = {p1 * norm, p2 * norm};
+      }
+    }
+  }
+}
+
+}  // namespace
+
+VisibilityBuffer rasterize(std::span<const ClipSpaceMesh> meshes, int width, int height,
+                           const RasterizeOptions& options) {
+  VisibilityBuffer vis(width, height);
+  const TileGrid grid{(width + kTileSize - 1) / kTileSize, (height + kTileSize - 1) / kTileSize};
+
+  std::vector<Chunk> chunks;
+  for (std::size_t m = 0; m < meshes.size(); ++m)
+    for (std::size_t b = 0; b < meshes[m].triangles.size(); b += kChunkSize) {
+      Chunk c;
+      c.mesh = m;
+      c.begin = b;
+      c.end = std::min(b + kChunkSize, meshes[m].triangles.size());
+      chunks.push_back(std::move(c));
+    }
+
+  tbb::parallel_for(std::size_t(0), chunks.size(), [&](std::size_t i) {
+    set_up_chunk(chunks[i], meshes[chunks[i].mesh], width, height, options.clip_far, grid);
+  });
+
+  tbb::parallel_for(0, grid.count(), [&](int tile) {
+    const int tx = tile % grid.columns, ty = tile / grid.columns;
+    const int x0 = tx * kTileSize, y0 = ty * kTileSize;
+    const int x1 = std::min(width, x0 + kTileSize) - 1, y1 = std::min(height, y0 + kTileSize) - 1;
+    for (const Chunk& c : chunks)
+      for (std::uint32_t k = c.offsets[tile]; k < c.offsets[tile + 1]; ++k) {
+        const SetupTriangle& t = c.setups[c.items[k]];
+        draw(t, t.weights_index >= 0 ? &c.weights[t.weights_index] : nullptr, x0, y0, x1, y1, vis);
+      }
+  });
+  return vis;
+}
+
+}  // namespace radiant::raster

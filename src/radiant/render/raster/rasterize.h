@@ -1,0 +1,29 @@
+#pragma once
+// Visibility: clip, set up, bin into tiles and scan-convert triangles with a depth test.
+// Deterministic for any thread count: each tile draws its triangles in submission order,
+// and on equal depth the first one drawn stays.
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "radiant/render/raster/visibility_buffer.h"
+
+namespace radiant::raster {
+
+// Triangles to draw, with vertices already in clip space. Triangle t of this mesh gets the
+// id first_id + t in the visibility buffer.
+struct ClipSpaceMesh {
+  std::span<const Vec4> vertices;
+  std::span<const std::array<std::uint32_t, 3>> triangles;
+  std::uint32_t first_id = 0;
+};
+
+struct RasterizeOptions {
+  bool clip_far = true;  // false for an infinite far plane
+};
+
+VisibilityBuffer rasterize(std::span<const ClipSpaceMesh> meshes, int width, int height,
+                           const RasterizeOptions& options = {});
+
+}  // namespace radiant::raster

@@ -1,0 +1,42 @@
+#include "radiant/render/raster/shade.h"
+
+#include "radiant/math/frame.h"
+#include "radiant/render/raster/shadow_maps.h"
+
+namespace radiant::raster {
+namespace {
+
+// Only the shading normal decides whether a light is above the surface: with interpolated
+// normals a coarse mesh then shades like the smooth surface it stands for, instead of showing
+// its facets along the terminator. (Shadow maps then decide what the geometry hides.)
+Rgb reflect_delta(const Bsdf& bsdf, const Frame& frame, Vec3 wo_local, const LightSample& ls) {
+  if (!ls.valid()) return Rgb(0);
+  const Vec3 wi = frame.to_local(ls.wi);
+  if (wi.z <= 0) return Rgb(0);
+  return eval(bsdf, wo_local, wi) * ls.value * (wi.z / ls.pdf);
+}
+
+}  // namespace
+
+Rgb shade(const Material& material, const SurfacePoint& sp, Vec3 to_eye, const DeltaLights& lights,
+          Rgb ambient, const ShadowMaps* shadows) {
+  Vec3 ns = sp.shading_normal;
+  // The viewer is behind the face; transmissive models tell the sides apart themselves.
+  if (dot(sp.geometric_normal, to_eye) < 0 && !handles_both_sides(material.bsdf)) {
+    if (!material.two_sided) return Rgb(0);
+    ns = -ns;
+  }
+  const Frame frame = Frame::from_normal(ns);
+  const Vec3 wo = frame.to_local(to_eye);
+  // Uniform ambient radiance times the albedo at normal incidence (the only light that reaches
+  // delta lobes here); skipped when black, as estimating some albedos costs a few hundred samples.
+  Rgb radiance = ambient.is_black() ? Rgb(0) : ambient * albedo(material.bsdf, {0, 0, 1});
+  lights.for_each_sample(sp.position, ns, [&](const LightSample& ls, std::size_t source) {
+    const Rgb r = reflect_delta(material.bsdf, frame, wo, ls);
+    if (r.is_black()) return;
+    radiance += shadows ? r * shadows->visibility(source, sp.position, sp.geometric_normal) : r;
+  });
+  return radiance;
+}
+
+}  // namespace radiant::raster

@@ -1,0 +1,63 @@
+#pragma once
+// What a ray tracer needs to know about the point a ray hit, and how rays leave it.
+// Inline: they run at every path vertex.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "radiant/scene/scene.h"
+#include "radiant/render/trace/ray.h"
+
+namespace radiant::trace {
+
+struct SurfaceHit {
+  Vec3 position;
+  Vec3 geometric_normal;  // unit, from the triangle's winding
+  Vec3 shading_normal;    // unit, interpolated from the vertex normals
+  const Material* material = nullptr;
+  int area_light = -1;  // index into Scene::lights when the surface emits
+};
+
+inline SurfaceHit surface_at(const Scene& scene, const Hit& hit) {
+  const TriangleMesh& mesh = scene.meshes[hit.mesh];
+  const auto& tri = mesh.triangles[hit.face];
+  const float w0 = 1 - hit.u - hit.v;
+  SurfaceHit s;
+  // Interpolating the vertices is more accurate than o + t d far from the origin.
+  s.position = mesh.positions[tri[0]] * w0 + mesh.positions[tri[1]] * hit.u + mesh.positions[tri[2]] * hit.v;
+  s.geometric_normal = normalize(hit.ng);  // Embree's: the same as mesh.face_normal(hit.face)
+  const Vec3 n = mesh.normals[tri[0]] * w0 + mesh.normals[tri[1]] * hit.u + mesh.normals[tri[2]] * hit.v;
+  const float len = length(n);
+  s.shading_normal = len > 0 ? n * (1 / len) : s.geometric_normal;
+  s.material = &scene.materials[mesh.face_material[hit.face]];
+  s.area_light = mesh.area_light;
+  return s;
+}
+
+// How far a ray's origin is pushed off a surface at p: ~32 float ulps of its largest coordinate.
+inline float spawn_offset(Vec3 p) {
+  const float m = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  return (1 + m) * 0x1p-18f;
+}
+
+// A ray leaving `p` in direction `d`, its origin pushed off the surface along the geometric
+// normal (to the side d goes) by a distance that scales with the coordinates' magnitude, so
+// that it does not hit the surface it leaves ("shadow acne").
+inline Ray spawn_ray(Vec3 p, Vec3 ng, Vec3 d, float t_max = std::numeric_limits<float>::infinity()) {
+  const Vec3 side = dot(ng, d) >= 0 ? ng : -ng;
+  return {p + side * spawn_offset(p), d, t_max};
+}
+
+// A shadow ray from p towards a point at distance `distance` along unit direction d (stopping
+// just short of it) or towards infinity.
+inline Ray spawn_shadow_ray(Vec3 p, Vec3 ng, Vec3 d, float distance) {
+  Ray r = spawn_ray(p, ng, d);
+  if (std::isfinite(distance)) {
+    const Vec3 target = p + d * distance;
+    r.t_max = std::max(0.0f, distance * (1 - 1e-5f) - 2 * spawn_offset(target));
+  }
+  return r;
+}
+
+}  // namespace radiant::trace

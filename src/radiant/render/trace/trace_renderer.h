@@ -1,0 +1,41 @@
+#pragma once
+// The ray tracer's render loop: progressive passes over the image in parallel tiles, each pixel
+// averaging its samples; stoppable (Ctrl-C, time budget) and resumable from a checkpoint.
+
+#include <cstdint>
+#include <string>
+
+#include "radiant/image/film.h"
+#include "radiant/scene/scene.h"
+#include "radiant/render/trace/filter.h"
+#include "radiant/render/trace/integrator.h"
+#include "radiant/render/trace/sampler.h"
+
+namespace radiant::trace {
+
+struct TraceOptions {
+  int width = 512;
+  int height = 512;
+  int spp = 16;              // samples per pixel to reach; 0 with a time limit: no limit
+  double time_limit = 0;     // seconds of rendering; 0: none
+  std::uint64_t seed = 0;
+  FilterKind filter = FilterKind::kTent;
+  SamplerKind sampler = SamplerKind::kSobol;
+  IntegratorSettings integrator;
+  int threads = 0;           // 0: all cores
+  std::string checkpoint;    // file for periodic checkpoints; empty: none
+  double checkpoint_interval = 30;  // seconds
+  bool resume = false;       // continue from `checkpoint`
+  bool progress = true;      // progress bar on stderr when it is a terminal
+};
+
+struct TraceReport {
+  std::uint64_t samples = 0;    // camera samples in the image, including resumed ones
+  std::uint64_t discarded = 0;  // samples that were NaN, infinite or negative (written as 0)
+  bool interrupted = false;     // stopped by a signal before reaching spp
+  double seconds = 0;
+};
+
+Film render(const Scene& scene, const TraceOptions& options, TraceReport* report = nullptr);
+
+}  // namespace radiant::trace

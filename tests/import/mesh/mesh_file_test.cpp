@@ -1,0 +1,144 @@
+#include "radiant/import/mesh/mesh_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "radiant/scene/scene_error.h"
+#include "radiant/import/scene_loader.h"
+#include "support/scene_test_helpers.h"
+
+using namespace radiant;
+using radiant::test::expect_near;
+using radiant::test::kSceneData;
+using radiant::test::TempDir;
+
+TEST(MeshFile, ObjQuadsAreTriangulatedAndCreasedAtTheCubeEdges) {
+  const LoadedMesh loaded = load_mesh_file(kSceneData + "/cube_quads.obj");
+  const TriangleMesh& m = loaded.mesh;
+  EXPECT_EQ(m.name, "cube_quads");
+  EXPECT_EQ(m.triangle_count(), 12u);
+  // The corners are shared in the file, but the 90 degree edges exceed the default 60 degree
+  // crease angle: every corner splits into three, one per face, each with the face's normal.
+  EXPECT_EQ(m.positions.size(), 24u);
+  EXPECT_EQ(loaded.degenerate_triangles_removed, 0u);
+  EXPECT_EQ(loaded.duplicate_triangles_removed, 0u);
+  EXPECT_EQ(m.face_material, std::vector<std::uint32_t>(12, 0));  // the default material
+  ASSERT_EQ(loaded.materials.size(), 1u);
+  EXPECT_FALSE(loaded.materials[0].from_file);
+  EXPECT_NEAR(m.area(), 6, 1e-5);
+  ASSERT_EQ(m.normals.size(), 24u);
+  const Vec3 centre{0.5f, 0.5f, 0.5f};
+  for (std::size_t f = 0; f < m.triangle_count(); ++f) {
+    EXPECT_GT(dot(m.face_normal(f), m.vertex(f, 0) - centre), 0);  // the file's winding is kept
+    for (int c = 0; c < 3; ++c) expect_near(m.normals[m.triangles[f][c]], normalize(m.face_normal(f)));
+  }
+}
+
+TEST(MeshFile, CreaseAngle180SmoothsTheCubeCorners) {
+  const TriangleMesh m = load_mesh_file(kSceneData + "/cube_quads.obj", {.crease_angle_degrees = 180}).mesh;
+  ASSERT_EQ(m.positions.size(), 8u);
+  const Vec3 centre{0.5f, 0.5f, 0.5f};
+  for (std::size_t v = 0; v < 8; ++v)  // a cube corner's normal is its diagonal
+    expect_near(m.normals[v], normalize(m.positions[v] - centre));
+}
+
+TEST(MeshFile, FlatNormalsOverrideTheFileNormals) {
+  const TriangleMesh m = load_mesh_file(kSceneData + "/triangle_with_normals.obj", {.flat_normals = true}).mesh;
+  ASSERT_EQ(m.normals.size(), 3u);
+  for (const Vec3& n : m.normals) expect_near(n, normalize(m.face_normal(0)));
+  EXPECT_EQ(m.uvs.size(), 3u);
+}
+
+TEST(MeshFile, FileNormalsAndUvsAreKept) {
+  const TriangleMesh m = load_mesh_file(kSceneData + "/triangle_with_normals.obj").mesh;
+  ASSERT_EQ(m.triangle_count(), 1u);
+  ASSERT_EQ(m.normals.size(), 3u);
+  for (const Vec3& n : m.normals) expect_near(n, {0, 0.6f, 0.8f});
+  ASSERT_EQ(m.uvs.size(), 3u);
+  EXPECT_FLOAT_EQ(m.uvs[1].x, 1);
+}
+
+TEST(MeshFile, DegenerateTrianglesAreDroppedAndCounted) {
+  const LoadedMesh loaded = load_mesh_file(kSceneData + "/with_degenerate.obj");
+  EXPECT_EQ(loaded.degenerate_triangles_removed, 1u);
+  EXPECT_EQ(loaded.mesh.triangle_count(), 2u);
+}
+
+TEST(MeshFile, MissingFileNamesTheFile) {
+  const std::string path = kSceneData + "/no_such_mesh.obj";
+  try {
+    load_mesh_file(path);
+    FAIL() << "expected a SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not found"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MeshFile, UnreadableFormatNamesTheFile) {
+  TempDir dir;
+  const std::string path = dir.write("mystery.xyzzy", "this is not a mesh in any format\n");
+  try {
+    load_mesh_file(path);
+    FAIL() << "expected a SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+TEST(MeshFile, NonFiniteCoordinateIsRejected) {
+  TempDir dir;
+  const std::string path = dir.write("huge.obj", "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n");
+  try {
+    load_mesh_file(path);
+    FAIL() << "expected a SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MeshFile, SharedDataMeshesLoad) {
+  const std::string dir = std::string(RADIANT_THIRD_PARTY_DATA) + "/meshes";
+  std::error_code ec;
+  ASSERT_TRUE(std::filesystem::is_directory(dir, ec)) << "missing test data: " << dir;
+  for (const char* name : {"common-3d-test-models/teapot.obj", "mitsuba-data/bunny_lowres.ply"}) {
+    const TriangleMesh m = load_mesh_file(dir + "/" + name).mesh;
+    EXPECT_GT(m.triangle_count(), 500u) << name;
+    ASSERT_EQ(m.normals.size(), m.positions.size()) << name;
+    for (const Vec3& n : m.normals) ASSERT_NEAR(length(n), 1, 1e-4) << name;
+  }
+}
+
+// Each format assimp reads comes in as the same kind of mesh: a tetrahedron with its corner at
+// the origin has area 3/2 + sqrt(3)/2 and outward faces, whether it was STL or PLY.
+TEST(MeshFile, StlAndPlyLoadWithTheirWinding) {
+  for (const char* name : {"/tetra.stl", "/tetra.ply"}) {
+    const LoadedMesh loaded = load_mesh_file(kSceneData + name);
+    const TriangleMesh& m = loaded.mesh;
+    ASSERT_EQ(m.triangle_count(), 4u) << name;
+    EXPECT_NEAR(m.area(), 1.5 + std::sqrt(3.0) / 2, 1e-5) << name;
+    const Vec3 centre{0.25f, 0.25f, 0.25f};
+    for (std::size_t f = 0; f < m.triangle_count(); ++f)
+      EXPECT_GT(dot(m.face_normal(f), m.vertex(f, 0) - centre), 0) << name << " face " << f;
+  }
+}
+
+TEST(MeshFile, GltfLoadsWithItsBufferEmbedded) {
+  const LoadedMesh loaded = load_mesh_file(kSceneData + "/quad_2x1.gltf");
+  const TriangleMesh& m = loaded.mesh;
+  ASSERT_EQ(m.triangle_count(), 2u);
+  EXPECT_NEAR(m.area(), 2, 1e-6);
+  for (std::size_t f = 0; f < m.triangle_count(); ++f) EXPECT_GT(m.face_normal(f).z, 0);  // facing +z
+  ASSERT_EQ(m.normals.size(), m.positions.size());
+  for (const Vec3& n : m.normals) expect_near(n, Vec3(0, 0, 1));
+}
+
+TEST(MeshFile, AGltfFileIsRenderedAsAMeshNotReadAsASceneFile) {
+  // glTF is JSON too: the extension, not the leading brace, must decide.
+  const Scene s = load_scene_file(kSceneData + "/quad_2x1.gltf");
+  ASSERT_EQ(s.meshes.size(), 1u);
+  EXPECT_EQ(s.triangle_count(), 2u);
+  EXPECT_FALSE(s.lights.empty());  // the default light of a bare mesh
+}

@@ -1,0 +1,167 @@
+// Mesh files with materials: MTL Kd/Ks/Ns/Ke mapped onto Radiant materials and area lights,
+// per-material meshes, duplicate faces, and the scene a bare file becomes (mesh_scene.h).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+
+#include "radiant/import/mesh/mesh_file.h"
+#include "radiant/import/mesh/mesh_scene.h"
+#include "radiant/import/mesh/mtl_materials.h"
+#include "radiant/import/scene_loader.h"
+#include "support/scene_test_helpers.h"
+
+using namespace radiant;
+using radiant::test::expect_near;
+using radiant::test::kSceneData;
+
+namespace {
+
+const TriangleMesh& mesh_named(const Scene& s, const std::string& name) {
+  for (const TriangleMesh& m : s.meshes)
+    if (m.name == name) return m;
+  ADD_FAILURE() << "no mesh named " << name;
+  return s.meshes.at(0);
+}
+
+void expect_rgb(Rgb a, Rgb b, float tol = 1e-6f) {
+  EXPECT_NEAR(a.r, b.r, tol);
+  EXPECT_NEAR(a.g, b.g, tol);
+  EXPECT_NEAR(a.b, b.b, tol);
+}
+
+}  // namespace
+
+TEST(MtlImport, MaterialsAreReadAndFacesKeepTheirs) {
+  const LoadedMesh loaded = load_mesh_file(kSceneData + "/mtl_room.obj");
+  // The floor quad listed a second time is dropped: two triangles.
+  EXPECT_EQ(loaded.duplicate_triangles_removed, 2u);
+  EXPECT_EQ(removal_summary(loaded), "removed 2 duplicate triangle(s)");
+  EXPECT_EQ(loaded.mesh.triangle_count(), 12u);
+  std::map<std::string, const FileMaterial*> by_name;
+  for (const FileMaterial& m : loaded.materials) by_name[m.name] = &m;
+  ASSERT_TRUE(by_name.count("white") && by_name.count("shiny") && by_name.count("lamp"));
+  expect_rgb(by_name["white"]->diffuse, Rgb(0.7f));
+  expect_rgb(by_name["shiny"]->specular, {0.6f, 0.3f, 0.2f});
+  EXPECT_FLOAT_EQ(by_name["shiny"]->shininess, 50);
+  expect_rgb(by_name["lamp"]->emission, {10, 8, 6});
+  EXPECT_TRUE(by_name["lamp"]->from_file);
+  std::map<std::string, int> faces;
+  for (std::uint32_t f : loaded.mesh.face_material) ++faces[loaded.materials.at(f).name];
+  EXPECT_EQ(faces["white"], 8);
+  EXPECT_EQ(faces["shiny"], 2);
+  EXPECT_EQ(faces["lamp"], 2);
+}
+
+TEST(MtlImport, KdAloneIsLambert) {
+  std::vector<std::string> warnings;
+  const Material m = material_from_file({"paint", {0.2f, 0.4f, 0.6f}, Rgb(0), 10, Rgb(0), true}, warnings);
+  ASSERT_TRUE(std::holds_alternative<Lambert>(m.bsdf));
+  expect_rgb(std::get<Lambert>(m.bsdf).reflectance, {0.2f, 0.4f, 0.6f});
+  EXPECT_EQ(m.name, "paint");
+  EXPECT_TRUE(warnings.empty());
+}
+
+TEST(MtlImport, KsAndNsMakePhong) {
+  std::vector<std::string> warnings;
+  const Material m = material_from_file({"gloss", Rgb(0.5f), Rgb(0.25f), 80, Rgb(0), true}, warnings);
+  ASSERT_TRUE(std::holds_alternative<Phong>(m.bsdf));
+  const Phong& p = std::get<Phong>(m.bsdf);
+  expect_rgb(p.kd, Rgb(0.5f));
+  expect_rgb(p.ks, Rgb(0.25f));
+  EXPECT_FLOAT_EQ(p.exponent, 80);
+  EXPECT_TRUE(warnings.empty());
+}
+
+TEST(MtlImport, KdPlusKsAboveOneIsRescaledPerChannelWithAWarning) {
+  std::vector<std::string> warnings;
+  const Material m = material_from_file({"hot", {0.6f, 0.5f, 0.2f}, {0.6f, 0.3f, 0.2f}, 50, Rgb(0), true}, warnings);
+  const Phong& p = std::get<Phong>(m.bsdf);
+  expect_rgb(p.kd, {0.5f, 0.5f, 0.2f});  // red: 0.6 / 1.2; green and blue sum to <= 1, kept
+  expect_rgb(p.ks, {0.5f, 0.3f, 0.2f});
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("hot"), std::string::npos);
+  EXPECT_NE(warnings[0].find("rescaled"), std::string::npos);
+}
+
+TEST(MtlImport, ReflectancesBeyondOneAreClamped) {
+  std::vector<std::string> warnings;
+  const Material m = material_from_file({"glow", {2, 0.5f, -1}, Rgb(0), 0, Rgb(0), true}, warnings);
+  expect_rgb(std::get<Lambert>(m.bsdf).reflectance, {1, 0.5f, 0});
+  EXPECT_EQ(warnings.size(), 1u);
+}
+
+TEST(MtlImport, BareRoomBecomesOneMeshPerMaterialLitByItsEmitter) {
+  const Scene s = load_scene_file(kSceneData + "/mtl_room.obj");
+  ASSERT_EQ(s.meshes.size(), 3u);
+  ASSERT_EQ(s.materials.size(), 3u);
+  const TriangleMesh& lamp = mesh_named(s, "mtl_room/lamp");
+  const TriangleMesh& shiny = mesh_named(s, "mtl_room/shiny");
+  EXPECT_EQ(mesh_named(s, "mtl_room/white").triangle_count(), 8u);
+  EXPECT_TRUE(std::holds_alternative<Phong>(s.materials.at(shiny.face_material.at(0)).bsdf));
+  // Exactly one light: the emitter's own, no default point light.
+  ASSERT_EQ(s.lights.size(), 1u);
+  ASSERT_GE(lamp.area_light, 0);
+  const auto* light = std::get_if<AreaLight>(&s.lights.at(std::size_t(lamp.area_light)));
+  ASSERT_NE(light, nullptr);
+  EXPECT_EQ(&s.meshes.at(std::size_t(light->mesh)), &lamp);
+  expect_rgb(light->radiance, {10, 8, 6});
+  EXPECT_FALSE(light->two_sided);
+  EXPECT_NEAR(light->area, 0.25f, 1e-6f);
+  expect_near(light->mean_normal, {0, -1, 0});  // it shines down into the room
+  for (const TriangleMesh& m : s.meshes)
+    if (&m != &lamp) {
+      EXPECT_EQ(m.area_light, -1);
+    }
+  // The camera looks in through the open side (+z), level, from outside the room.
+  EXPECT_GT(s.camera.position.z, 1);
+  expect_near(s.camera.look_at, {0, 1, 0});
+  EXPECT_NEAR(s.camera.position.y, 1, 1e-5f);
+  EXPECT_NEAR(s.camera.position.x, 0, 1e-5f);
+}
+
+TEST(MtlImport, OpenSideOfAClosedBoxIsNone) {
+  const LoadedMesh cube = load_mesh_file(kSceneData + "/cube_quads.obj");
+  EXPECT_FALSE(open_side({cube.mesh}).has_value());
+}
+
+TEST(MtlImport, McGuireCornellBox) {
+  const std::string path = std::string(RADIANT_THIRD_PARTY_DATA) + "/cornell-box-mcguire/CornellBox-Original.obj";
+  std::error_code ec;
+  ASSERT_TRUE(std::filesystem::is_regular_file(path, ec)) << "missing test data: " << path;
+  const LoadedMesh loaded = load_mesh_file(path);
+  EXPECT_EQ(loaded.duplicate_triangles_removed, 4u);  // the two blocks' repeated "bottom" quads
+  const Scene s = load_scene_file(path);
+  EXPECT_EQ(s.meshes.size(), 8u);
+  EXPECT_EQ(s.triangle_count(), 32u);
+  ASSERT_EQ(s.lights.size(), 1u);
+  const auto& light = std::get<AreaLight>(s.lights[0]);
+  expect_rgb(light.radiance, {17, 12, 4});
+  expect_near(light.mean_normal, {0, -1, 0});
+  EXPECT_NEAR(light.area, 0.47f * 0.38f, 1e-4f);
+  // Looking in through the open front (+z): the red left wall on the left of the image.
+  EXPECT_GT(s.camera.position.z, 1);
+  const TriangleMesh& red = mesh_named(s, "CornellBox-Original/leftWall");
+  const Vec2 r = s.camera.project_to_raster(red.positions[0], s.settings.width, s.settings.height);
+  EXPECT_LT(r.x, 0.5f * float(s.settings.width));
+  const auto& red_bsdf = std::get<Lambert>(s.materials.at(red.face_material[0]).bsdf);
+  expect_rgb(red_bsdf.reflectance, {0.63f, 0.065f, 0.05f});
+  // The boxes keep sharp edges: every vertex normal is its face's.
+  const TriangleMesh& tall = mesh_named(s, "CornellBox-Original/tallBox");
+  for (std::size_t f = 0; f < tall.triangle_count(); ++f)
+    for (int c = 0; c < 3; ++c) expect_near(tall.normals[tall.triangles[f][c]], normalize(tall.face_normal(f)), 1e-4f);
+}
+
+TEST(MtlImport, PlyGetsTheDefaultGreyAndAPointLight) {
+  const std::string path = std::string(RADIANT_THIRD_PARTY_DATA) + "/meshes/mitsuba-data/bunny_lowres.ply";
+  std::error_code ec;
+  ASSERT_TRUE(std::filesystem::is_regular_file(path, ec)) << "missing test data: " << path;
+  const Scene s = load_scene_file(path);
+  ASSERT_EQ(s.meshes.size(), 1u);
+  EXPECT_EQ(s.meshes[0].name, "bunny_lowres");
+  ASSERT_EQ(s.materials.size(), 1u);
+  expect_rgb(std::get<Lambert>(s.materials[0].bsdf).reflectance, Rgb(0.8f));
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<PointLight>(s.lights[0]));
+}

@@ -1,0 +1,172 @@
+// The XML layer of the Mitsuba importer: <default> and $name substitution, <include>, error
+// positions, version, and the limits that keep hostile input harmless.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "radiant/import/mitsuba/loader.h"
+#include "radiant/import/mitsuba/xml.h"
+#include "radiant/scene/scene_error.h"
+#include "support/scene_test_helpers.h"
+
+namespace radiant {
+namespace {
+
+// The message of the SceneError that loading `text` throws ("" if none is thrown).
+std::string load_error(const std::string& text, const std::string& name = "t.xml", const std::string& dir = "") {
+  try {
+    load_mitsuba_text(text, name, dir);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MitsubaDocument, DefaultsAreSubstitutedAndTheFirstDefinitionWins) {
+  const Scene s = load_mitsuba_text(R"(<scene version="3.0.0">
+      <default name="w" value="320"/>
+      <default name="w" value="999"/>
+      <default name="h_1" value="200"/>
+      <sensor type="perspective">
+        <film type="hdrfilm">
+          <integer name="width" value="$w"/>
+          <integer name="height" value="$h_1"/>
+        </film>
+      </sensor>
+    </scene>)", "t.xml", "");
+  EXPECT_EQ(s.settings.width, 320);
+  EXPECT_EQ(s.settings.height, 200);
+}
+
+TEST(MitsubaDocument, SubstitutionTakesTheLongestName) {
+  const MitsubaDocument d = read_mitsuba_document(R"(<scene version="3.0.0">
+      <default name="a" value="3"/>
+      <default name="ab" value="7"/>
+      <float name="x" value="$ab.5 $a $ cost$"/>
+    </scene>)", "t.xml", "");
+  ASSERT_EQ(d.root.children.size(), 1u);  // the defaults are gone
+  EXPECT_EQ(d.root.children[0].attribute("value"), "7.5 3 $ cost$");
+}
+
+TEST(MitsubaDocument, UndefinedParameterNamesItAndItsLine) {
+  const std::string e = load_error("<scene version=\"3.0.0\">\n  <integer name=\"w\" value=\"$nope\"/>\n</scene>");
+  EXPECT_NE(e.find("t.xml:2:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("$nope"), std::string::npos) << e;
+}
+
+TEST(MitsubaDocument, MalformedXmlGivesFileLineColumn) {
+  const std::string e = load_error("<scene version=\"3.0.0\">\n  <shape type=\"obj\">\n</scene>\n");
+  // pugixml stops at the mismatched end tag on line 3.
+  EXPECT_EQ(e.rfind("t.xml:3:", 0), 0u) << e;
+  EXPECT_NE(e.find("invalid XML"), std::string::npos) << e;
+  const std::string e2 = load_error("<scene version=\"3.0.0\">\n <float name=\"a\" value=\"1\"\n");
+  EXPECT_EQ(e2.rfind("t.xml:", 0), 0u) << e2;
+}
+
+TEST(MitsubaDocument, PositionsCountLinesAndByteColumns) {
+  EXPECT_EQ(mitsuba_text_position("f", "ab\ncd\nef", 0), "f:1:1");
+  EXPECT_EQ(mitsuba_text_position("f", "ab\ncd\nef", 4), "f:2:2");
+  EXPECT_EQ(mitsuba_text_position("f", "ab\ncd\nef", 6), "f:3:1");
+  EXPECT_EQ(mitsuba_text_position("f", "ab", 99), "f:1:3");
+}
+
+TEST(MitsubaDocument, SemanticErrorsNameTheElementsPlace) {
+  const std::string e = load_error(
+      "<scene version=\"3.0.0\">\n  <sensor type=\"perspective\">\n    <float name=\"fov\" value=\"abc\"/>\n"
+      "  </sensor>\n</scene>");
+  EXPECT_EQ(e.rfind("t.xml:3:5: <float name=\"fov\">", 0), 0u) << e;
+  EXPECT_NE(e.find("not a number"), std::string::npos) << e;
+}
+
+TEST(MitsubaDocument, NonFiniteNumbersAreErrors) {
+  for (const char* v : {"nan", "inf", "-inf", "1e39", "1e999"}) {
+    const std::string e = load_error(std::string("<scene version=\"3.0.0\"><sensor type=\"perspective\">"
+                                                 "<float name=\"fov\" value=\"") + v + "\"/></sensor></scene>");
+    EXPECT_NE(e.find("not finite"), std::string::npos) << v << ": " << e;
+  }
+}
+
+TEST(MitsubaDocument, VersionIsRequiredAndChecked) {
+  EXPECT_NE(load_error("<scene/>").find("version"), std::string::npos);
+  EXPECT_NE(load_error("<scene version=\"three\"/>").find("not of the form"), std::string::npos);
+  EXPECT_NE(load_error("<shape version=\"3.0.0\"/>").find("root element must be <scene>"), std::string::npos);
+  EXPECT_NE(load_error("").find("invalid XML"), std::string::npos);
+}
+
+TEST(MitsubaDocument, OldVersionsGetSnakeCaseNames) {
+  const MitsubaDocument d = read_mitsuba_document(R"(<scene version="0.6.0">
+      <sensor type="perspective"><transform name="toWorld"><lookAt origin="0,0,0" target="0,0,1" up="0,1,0"/></transform>
+        <float name="nearClip" value="1"/></sensor></scene>)", "t.xml", "");
+  const MitsubaElement& sensor = d.root.children.at(0);
+  EXPECT_EQ(sensor.children.at(0).name(), "to_world");
+  EXPECT_EQ(sensor.children.at(0).children.at(0).tag, "lookat");
+  EXPECT_EQ(sensor.children.at(1).name(), "near_clip");
+  EXPECT_EQ(d.major_version, 0);
+}
+
+TEST(MitsubaDocument, IncludesAreSplicedRelativeToTheIncludingFile) {
+  test::TempDir dir;
+  dir.write("main.xml", R"(<scene version="3.0.0">
+      <include filename="parts/materials.xml"/>
+      <sensor type="perspective"><film type="hdrfilm"><integer name="width" value="$res"/>
+        <integer name="height" value="$res"/></film></sensor>
+      <shape type="rectangle"><ref id="red"/></shape>
+    </scene>)");
+  std::filesystem::create_directories(dir.path() + "/parts");
+  dir.write("parts/materials.xml", R"(<scene version="3.0.0">
+      <default name="res" value="64"/>
+      <include filename="more/colour.xml"/>
+      <bsdf type="diffuse" id="red"><rgb name="reflectance" value="$red"/></bsdf>
+    </scene>)");
+  std::filesystem::create_directories(dir.path() + "/parts/more");
+  dir.write("parts/more/colour.xml", R"(<scene version="3.0.0"><default name="red" value="0.8, 0.1, 0.1"/></scene>)");
+  const Scene s = load_mitsuba_file(dir.path() + "/main.xml");
+  EXPECT_EQ(s.settings.width, 64);
+  ASSERT_EQ(s.materials.size(), 1u);
+  EXPECT_EQ(s.materials[0].name, "red");
+  const auto& lambert = std::get<Lambert>(s.materials[0].bsdf);
+  EXPECT_FLOAT_EQ(lambert.reflectance.r, 0.8f);
+  EXPECT_FLOAT_EQ(lambert.reflectance.b, 0.1f);
+}
+
+TEST(MitsubaDocument, IncludeCyclesAndMissingFilesAreErrors) {
+  test::TempDir dir;
+  const std::string a = dir.write("a.xml", R"(<scene version="3.0.0"><include filename="b.xml"/></scene>)");
+  dir.write("b.xml", R"(<scene version="3.0.0">
+  <include filename="a.xml"/></scene>)");
+  try {
+    load_mitsuba_file(a);
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("b.xml:2:3"), std::string::npos) << m;
+    EXPECT_NE(m.find("include cycle"), std::string::npos) << m;
+  }
+  const std::string self = dir.write("self.xml", R"(<scene version="3.0.0"><include filename="self.xml"/></scene>)");
+  EXPECT_THROW(load_mitsuba_file(self), SceneError);
+  const std::string missing = load_error(R"(<scene version="3.0.0"><include filename="nowhere.xml"/></scene>)",
+                                         "t.xml", dir.path());
+  EXPECT_NE(missing.find("cannot open included file"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("nowhere.xml"), std::string::npos) << missing;
+}
+
+TEST(MitsubaDocument, HostileInputFailsCleanly) {
+  std::string deep = "<scene version=\"3.0.0\">";
+  for (int i = 0; i < 5000; ++i) deep += "<bsdf type=\"twosided\">";
+  for (int i = 0; i < 5000; ++i) deep += "</bsdf>";
+  deep += "</scene>";
+  EXPECT_NE(load_error(deep).find("nested more than"), std::string::npos);
+  // A bsdf that contains a reference to itself.
+  EXPECT_NE(load_error(R"(<scene version="3.0.0"><bsdf type="twosided" id="a"><ref id="a"/></bsdf>
+      <shape type="cube"><ref id="a"/></shape></scene>)").find("nested more than"), std::string::npos);
+  EXPECT_NE(load_error(R"(<scene version="3.0.0"><shape type="cube"><ref id="zz"/></shape></scene>)").find("no object has id"),
+            std::string::npos);
+  EXPECT_NE(load_error(R"(<scene version="3.0.0"><bsdf type="diffuse" id="a"/><bsdf type="diffuse" id="a"/></scene>)")
+                .find("already used"), std::string::npos);
+  EXPECT_NE(load_error(R"(<scene version="3.0.0"><sensor type="perspective"><film type="hdrfilm">
+      <integer name="width" value="99999999999"/></film></sensor></scene>)").find("outside"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace radiant

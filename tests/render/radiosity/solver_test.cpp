@@ -1,0 +1,227 @@
+// Radiosity solvers against closed forms: furnace (B = E / (1 - rho)), the sphere with an
+// emitting cap (on a sphere F_ij = A_j / A), energy conservation; and meshing.
+
+#include "radiant/render/radiosity/solver.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <tuple>
+
+#include "radiant/import/builtin_scenes.h"
+#include "radiosity_test_scenes.h"
+
+using namespace radiant;
+using namespace radiant::radiosity;
+using namespace radiant::test;
+
+namespace {
+
+struct Config {
+  FormFactorMethod ff;
+  SolverKind solver;
+};
+
+SolveOptions options_for(Config c) {
+  SolveOptions o;
+  o.form_factors = c.ff;
+  o.solver = c.solver;
+  o.hemicube_resolution = 64;
+  o.visibility_rays = 4;
+  o.convergence = 1e-5;
+  return o;
+}
+
+std::string name_of(const testing::TestParamInfo<Config>& info) {
+  return std::string(info.param.ff == FormFactorMethod::kHemicube ? "Hemicube" : "RayCast") +
+         (info.param.solver == SolverKind::kProgressive ? "Progressive" : "GaussSeidel");
+}
+
+// An inward-facing cube of reflectance rho whose every face emits E.
+Scene furnace(Rgb rho, Rgb e) {
+  Scene s = closed_cube(1, rho);
+  for (std::size_t m = 0; m < s.meshes.size(); ++m) make_emitter(s, m, e);
+  return s;
+}
+
+// A sphere seen from inside: its highest triangles, 10% of the area (to a triangle), emit E;
+// all reflect rho.
+Scene sphere_with_cap(float rho, Rgb e) {
+  TriangleMesh sphere = make_ico_sphere({0, 0, 0}, 1, 2);
+  flip(sphere);
+  std::vector<std::size_t> order(sphere.triangle_count());
+  for (std::size_t f = 0; f < order.size(); ++f) order[f] = f;
+  auto height = [&](std::size_t f) { return sphere.vertex(f, 0).y + sphere.vertex(f, 1).y + sphere.vertex(f, 2).y; };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return height(a) > height(b); });
+  TriangleMesh cap, rest;
+  for (TriangleMesh* m : {&cap, &rest}) m->positions = sphere.positions, m->normals = sphere.normals;
+  const float total = sphere.area();
+  float cap_area = 0;
+  for (std::size_t f : order) {
+    const float a = 0.5f * length(sphere.face_normal(f));
+    const bool in_cap = cap_area + 0.5f * a < 0.1f * total;
+    if (in_cap) cap_area += a;
+    (in_cap ? cap : rest).triangles.push_back(sphere.triangles[f]);
+  }
+  Scene s;
+  const auto mat = add_material(s, Rgb(rho));
+  add_mesh(s, std::move(cap), mat);
+  add_mesh(s, std::move(rest), mat);
+  make_emitter(s, 0, e);
+  return s;
+}
+
+class Solvers : public testing::TestWithParam<Config> {};
+
+}  // namespace
+
+TEST(Meshing, AQuadBecomesAGridWithSharedVertices) {
+  Scene s;
+  add_mesh(s, make_quad({0, 0, 0}, {2, 1}, {0, 0, 1}), add_material(s, Rgb(0.5f)));
+  const Elements el = make_elements(s, {.element_size = 0.25f});
+  // The longest edge is the diagonal, sqrt(5) = 2.24: n = 9 splits per triangle.
+  ASSERT_EQ(el.splits[0], 9);
+  EXPECT_EQ(el.size(), 2u * 81u);
+  EXPECT_EQ(el.scene.meshes[0].positions.size(), 10u * 10u);  // no duplicates on the diagonal
+  EXPECT_NEAR(el.total_area(), 2.0, 1e-5);
+  for (const auto& e : el.elements) {
+    EXPECT_NEAR(e.normal.z, 1, 1e-6);
+    EXPECT_NEAR(e.area, 2.0 / 162, 1e-6);
+    EXPECT_NEAR(e.reflectance.g, 0.5, 1e-6);
+  }
+}
+
+TEST(Meshing, EmittersGetExitancePiL) {
+  Scene s = closed_cube(1, Rgb(0.5f));
+  make_emitter(s, 2, Rgb(3, 2, 1));
+  const Elements el = make_elements(s, {.element_size = 0.5f});
+  for (const auto& e : el.elements) {
+    const Rgb expected = e.mesh == 2 ? Rgb(3, 2, 1) : Rgb(0);
+    EXPECT_NEAR(e.exitance.r, expected.r, 1e-5);
+    EXPECT_NEAR(e.exitance.b, expected.b, 1e-5);
+  }
+}
+
+TEST(Meshing, TheElementBudgetIsKept) {
+  const Scene s = *builtin_scene("cornell");
+  const Elements el = make_elements(s, {.element_size = 1, .max_elements = 5000});
+  EXPECT_LE(el.size(), 5000u);
+  EXPECT_GT(el.size(), 1000u);
+  EXPECT_GT(el.element_size, 1);
+}
+
+TEST(Meshing, VertexAverageIsAreaWeighted) {
+  Scene s;
+  add_mesh(s, make_quad({0, 0, 0}, {1, 1}, {0, 0, 1}), add_material(s, Rgb(0.5f)));
+  const Elements el = make_elements(s, {.element_size = 2});  // two triangles sharing a diagonal
+  ASSERT_EQ(el.size(), 2u);
+  const auto v = vertex_average(el, {Rgb(1), Rgb(3)});
+  const auto& tri0 = el.scene.meshes[0].triangles[0];
+  const auto& tri1 = el.scene.meshes[0].triangles[1];
+  int shared = 0;
+  for (auto a : tri0)
+    for (auto b : tri1)
+      if (a == b) {
+        ++shared;
+        EXPECT_FLOAT_EQ(v[0][a].r, 2);
+      }
+  EXPECT_EQ(shared, 2);
+}
+
+TEST_P(Solvers, FurnaceGivesEOverOneMinusRho) {
+  for (float rho : {0.5f, 0.8f}) {
+    const Elements el = make_elements(furnace(Rgb(rho, 0.5f, 0), Rgb(1, 2, 3)), {.element_size = 0.3f});
+    SolveOptions o = options_for(GetParam());
+    const Solution s = solve(el, o);
+    const std::vector<Rgb> b = s.displayed(el);
+    // Shooting with hemicubes conserves power exactly, but a receiver's share comes from the
+    // shooter's point estimate through reciprocity, F_ji = F_ij A_i / A_j, which is off for
+    // receivers next to the shooter: on this mesh sum_i F_ji comes out 0.91 to 1.05 instead of
+    // 1 at any hemicube resolution, so elements are off by up to 5% at rho = 0.5 and 11% at
+    // rho = 0.8. Exact on average.
+    const bool shooting_hemicube = o.form_factors == FormFactorMethod::kHemicube && o.solver == SolverKind::kProgressive;
+    const double tol = shooting_hemicube ? (rho < 0.6f ? 0.07 : 0.15) : 0.01;
+    Rgb mean(0);
+    for (std::size_t i = 0; i < el.size(); ++i) {
+      mean += b[i] * (el.elements[i].area / el.total_area());
+      ASSERT_NEAR(b[i].r, 1 / (1 - rho), tol / (1 - rho)) << "rho " << rho << " element " << i;
+      ASSERT_NEAR(b[i].g, 4, 4 * tol) << "element " << i;
+      ASSERT_NEAR(b[i].b, 3, 1e-5) << "element " << i;
+    }
+    EXPECT_NEAR(mean.r, 1 / (1 - rho), 2e-3 / (1 - rho));
+    EXPECT_NEAR(mean.g, 4, 8e-3);
+  }
+}
+
+TEST_P(Solvers, SphereWithAnEmittingCap) {
+  const Elements el = make_elements(sphere_with_cap(0.5f, Rgb(1)), {.element_size = 1});
+  ASSERT_EQ(el.splits[0], 1);
+  double cap_area = 0;
+  for (const auto& e : el.elements)
+    if (e.mesh == 0) cap_area += e.area;
+  const double fraction = cap_area / el.total_area();
+  ASSERT_NEAR(fraction, 0.1, 0.003);
+  SolveOptions o = options_for(GetParam());
+  o.convergence = 1e-4;
+  const Solution s = solve(el, o);
+  const std::vector<Rgb> b = s.displayed(el);
+  // With this cap's exact area fraction f: elsewhere rho f E / (1 - rho), the cap E more.
+  const double rest = 0.5 * fraction / 0.5;
+  // On the polyhedron the facets near one another are nearly coplanar and see each other less
+  // than A_j / A says; all four methods agree on the difference, 2.5% of the reflected part.
+  double cap_mean = 0, rest_mean = 0, rest_area = 0;
+  for (std::size_t i = 0; i < el.size(); ++i) {
+    const auto& e = el.elements[i];
+    if (e.mesh == 0) cap_mean += e.area * b[i].g;
+    else rest_mean += e.area * b[i].g, rest_area += e.area;
+    EXPECT_NEAR(b[i].g, e.mesh == 0 ? 1 + rest : rest, 0.08 * rest) << "element " << i;
+  }
+  EXPECT_NEAR(cap_mean / cap_area, 1 + rest, 0.04 * rest);
+  EXPECT_NEAR(rest_mean / rest_area, rest, 0.02 * rest);
+  EXPECT_NEAR(cap_mean / cap_area, 1.1, 0.005);     // PHYSICS.md: 1.1 and 0.1 for a 10% cap
+  EXPECT_NEAR(rest_mean / rest_area, 0.1, 0.003);
+}
+
+TEST_P(Solvers, AbsorbedEqualsEmittedInAClosedScene) {
+  // One emitting face, the rest of different colours: all the power ends up absorbed.
+  Scene s = closed_cube(1, Rgb(0.7f, 0.5f, 0.2f));
+  s.materials.push_back({"red", Lambert{Rgb(0.6f, 0.1f, 0.05f)}, true});
+  assign_material(s.meshes[1], 1);
+  make_emitter(s, 2, Rgb(1, 1, 1));
+  const Elements el = make_elements(s, {.element_size = 0.3f});
+  const Solution sol = solve(el, options_for(GetParam()));
+  const Rgb emitted = emitted_power(el), absorbed = absorbed_power(el, sol);
+  Rgb unshot(0);
+  for (std::size_t i = 0; i < el.size(); ++i) unshot += sol.unshot[i] * el.elements[i].area;
+  const float tol = GetParam().ff == FormFactorMethod::kHemicube ? 2e-3f : 1e-2f;
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR((absorbed[c] + unshot[c]) / emitted[c], 1, tol) << "channel " << c;
+}
+
+INSTANTIATE_TEST_SUITE_P(Radiosity, Solvers,
+                         testing::Values(Config{FormFactorMethod::kHemicube, SolverKind::kProgressive},
+                                         Config{FormFactorMethod::kHemicube, SolverKind::kGaussSeidel},
+                                         Config{FormFactorMethod::kRayCast, SolverKind::kProgressive},
+                                         Config{FormFactorMethod::kRayCast, SolverKind::kGaussSeidel}),
+                         name_of);
+
+TEST(Progressive, StopsAtTheRequestedUnshotFractionWithAnAmbientTerm) {
+  Scene s = closed_cube(1, Rgb(0.5f));
+  make_emitter(s, 2, Rgb(1));
+  const Elements el = make_elements(s, {.element_size = 0.3f});
+  SolveOptions o;
+  o.hemicube_resolution = 64;
+  o.convergence = 0.05;
+  const Solution coarse = solve(el, o);
+  EXPECT_LE(coarse.unshot_fraction, 0.05);
+  EXPECT_GT(coarse.ambient.g, 0);
+  o.convergence = 1e-6;
+  const Solution fine = solve(el, o);
+  EXPECT_GT(fine.steps, coarse.steps);
+  // The ambient term makes the early display close to the converged one on average.
+  const auto a = coarse.displayed(el), b = fine.displayed(el);
+  double sa = 0, sb = 0, s0 = 0;
+  for (std::size_t i = 0; i < el.size(); ++i)
+    sa += a[i].g * el.elements[i].area, sb += b[i].g * el.elements[i].area, s0 += coarse.radiosity[i].g * el.elements[i].area;
+  EXPECT_NEAR(sa / sb, 1, 0.02);
+  EXPECT_LT(s0 / sb, 0.99);
+}

@@ -1,0 +1,102 @@
+// Rasterizer shadows from depth maps: where the geometry says the shadow is, and agreement
+// with the ray tracer's exact hard shadows.
+
+#include "radiant/render/raster/shadow_maps.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "radiant/render/raster/raster_renderer.h"
+#include "radiant/render/trace/trace_renderer.h"
+#include "raster_test_scenes.h"
+
+using namespace radiant;
+
+namespace {
+
+// A 8 x 8 floor at y = 0 and a 1 x 1 plate at height 1 above the origin.
+Scene floor_and_plate(std::vector<Light> lights) {
+  Scene s;
+  s.source = "test";
+  s.materials.push_back(test::lambert("white", Rgb(0.5f)));
+  TriangleMesh floor = make_quad(Vec3(0, 0, 0), {8, 8}, {0, 1, 0});
+  TriangleMesh plate = make_quad(Vec3(0, 1, 0), {1, 1}, {0, 1, 0});
+  assign_material(floor, 0);
+  assign_material(plate, 0);
+  s.meshes.push_back(std::move(floor));
+  s.meshes.push_back(std::move(plate));
+  s.lights = std::move(lights);
+  s.camera.position = {0, 6, 6};
+  s.camera.look_at = {0, 0, 0};
+  return s;
+}
+
+constexpr Vec3 kUp{0, 1, 0};
+
+}  // namespace
+
+TEST(ShadowMaps, APointLightsShadowHasTheSizeOfSimilarTriangles) {
+  // Light at height 2 over a plate of half-width 0.5 at height 1: the shadow's half-width on
+  // the floor is 0.5 * 2 / (2 - 1) = 1.
+  const Scene scene = floor_and_plate({PointLight{{0, 2, 0}, Rgb(1), std::nullopt}});
+  const DeltaLights lights = delta_lights_of(scene.lights);
+  const raster::ShadowMaps maps(scene, lights, 1024);
+  EXPECT_EQ(maps.visibility(0, {0, 0, 0}, kUp), 0.0f);
+  EXPECT_EQ(maps.visibility(0, {0.9f, 0, 0.3f}, kUp), 0.0f);
+  EXPECT_EQ(maps.visibility(0, {1.1f, 0, 0.3f}, kUp), 1.0f);
+  EXPECT_EQ(maps.visibility(0, {0.3f, 0, -1.1f}, kUp), 1.0f);
+  EXPECT_EQ(maps.visibility(0, {-2.5f, 0, 2.5f}, kUp), 1.0f);
+  // The plate's own top is lit (no acne), and so is a point beside the light.
+  EXPECT_EQ(maps.visibility(0, {0.2f, 1, 0.1f}, kUp), 1.0f);
+  EXPECT_EQ(maps.visibility(0, {3, 2, 0}, kUp), 1.0f);
+}
+
+TEST(ShadowMaps, ADistantLightsShadowIsThePlateShiftedAlongTheLight) {
+  // Light travelling down and along +x at 45 degrees: the shadow is the plate moved by 1 in x.
+  const Vec3 direction = normalize(Vec3(1, -1, 0));
+  const Scene scene = floor_and_plate({DistantLight{direction, Rgb(1)}});
+  const raster::ShadowMaps maps(scene, delta_lights_of(scene.lights), 1024);
+  EXPECT_EQ(maps.visibility(0, {1, 0, 0}, kUp), 0.0f);
+  EXPECT_EQ(maps.visibility(0, {1.4f, 0, 0.4f}, kUp), 0.0f);
+  EXPECT_EQ(maps.visibility(0, {0, 0, 0}, kUp), 1.0f);  // under the plate, but lit from the side
+  EXPECT_EQ(maps.visibility(0, {1.6f, 0, 0}, kUp), 1.0f);
+  EXPECT_EQ(maps.visibility(0, {1, 0, 0.6f}, kUp), 1.0f);
+  EXPECT_EQ(maps.visibility(0, {0, 1, 0}, kUp), 1.0f);  // the plate's top
+}
+
+TEST(ShadowMaps, TheShadowedRasterImageMatchesTheRayTracersHardShadows) {
+  // One light at a time (the direct tracer picks one light per sample); its delta lights make
+  // it deterministic, with exact hard shadows.
+  for (const Light& light : {Light(PointLight{{0.3f, 2.5f, 0.2f}, Rgb(4), std::nullopt}),
+                             Light(DistantLight{normalize(Vec3(1, -2, 0.5f)), Rgb(1)})}) {
+    const Scene scene = floor_and_plate({light});
+    const int size = 96;
+    raster::RasterOptions r;
+    r.width = r.height = size;
+    r.shadows = true;
+    r.shadow_map_resolution = 2048;
+    const Film raster = raster::render(scene, r);
+    r.shadows = false;
+    const Film unshadowed = raster::render(scene, r);
+    trace::TraceOptions t;
+    t.width = t.height = size;
+    t.spp = 1;
+    t.filter = trace::FilterKind::kPoint;  // pixel centres, as the rasterizer shades
+    t.integrator.kind = trace::IntegratorKind::kDirect;
+    t.progress = false;
+    const Film traced = trace::render(scene, t);
+    // Pixels that differ: only along the shadow's edges (a texel of filtering either way).
+    int differ = 0, shadowed = 0;
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x) {
+        const float a = raster.at(x, y).g, b = traced.at(x, y).g;
+        if (std::abs(a - b) > 1e-3f * std::max(b, 1e-3f) + 1e-5f) ++differ;
+        if (b < 0.999f * unshadowed.at(x, y).g) ++shadowed;
+      }
+    EXPECT_GT(shadowed, size * size / 100) << "the scene must have shadows to compare";
+    EXPECT_LT(differ, size / 4) << differ << " pixels differ, " << shadowed << " shadowed";
+    std::printf("%d shadowed pixels, %d differ\n", shadowed, differ);
+  }
+}
