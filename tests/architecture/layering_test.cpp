@@ -89,7 +89,7 @@ TEST(Layering, TheRuleCatchesAnUpwardInclude) {
   EXPECT_FALSE(allowed("render/raster", "render/trace"));
   EXPECT_TRUE(allowed("render/radiosity", "render/trace"));
   EXPECT_TRUE(allowed("import", "light"));
-  EXPECT_EQ(layer_of("import/pbrt/importer.cpp"), "import");
+  EXPECT_EQ(layer_of("import/pbrt/builder.cpp"), "import");
   EXPECT_EQ(layer_of("render/trace/path.cpp"), "render/trace");
 }
 

@@ -1,8 +1,6 @@
 #pragma once
-// The pbrt-v4 directive interpreter: it walks the token stream, keeps pbrt's graphics state
-// (transform, orientation, material, area light, attribute stack, named coordinate systems,
-// materials and object instances) and builds a Radiant Scene. What it cannot honour is
-// collected into an ImportReport rather than dropped silently.
+// Importing pbrt-v4 text into a Scene (the work is done by pbrt::Builder, builder.h). What it
+// cannot honour is collected into an ImportReport rather than dropped silently.
 
 #include <string>
 
