@@ -81,6 +81,23 @@ TEST(Layering, NoFolderIncludesOneAboveOrBesideIt) {
   }
 }
 
+// One concept per file, files that stay short: a file past 500 lines holds more than one idea.
+TEST(Layering, NoSourceFileIsLongerThan500Lines) {
+  std::size_t files = 0;
+  for (const char* folder : {"src", "app", "tests", "bench"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(fs::path(RADIANT_SOURCE_DIR) / folder)) {
+      const std::string ext = entry.path().extension().string();
+      if (!entry.is_regular_file() || (ext != ".cpp" && ext != ".h")) continue;
+      std::ifstream in(entry.path());
+      std::size_t lines = 0;
+      for (std::string text; std::getline(in, text);) ++lines;
+      EXPECT_LE(lines, 500u) << entry.path();
+      ++files;
+    }
+  }
+  EXPECT_GT(files, 300u);  // the scan found the tree
+}
+
 TEST(Layering, TheRuleCatchesAnUpwardInclude) {
   // The rule itself, on the cycles this layering ended: a light including the scene, geometry
   // including the scene, the rasterizer including the tracer.
