@@ -179,7 +179,7 @@ TEST(AreaLight, PdfLiIsTheDensityOfTheSampledDirections) {
         [&](Vec2 u) { return direction_of(quad.sample_li(receiver, kUp, u)); },
         [&](Vec3 w) {
           const auto hit = hit_triangles(quad, receiver, w);
-          return hit ? double(quad.pdf_li(receiver, hit->position, hit->normal)) : 0.0;
+          return hit ? double(quad.pdf_li(receiver, *hit)) : 0.0;
         },
         100000);
     EXPECT_GT(p, 0.01) << "parallelogram";
@@ -196,7 +196,7 @@ TEST(AreaLight, PdfLiIsTheDensityOfTheSampledDirections) {
         [&](Vec2 u) { return direction_of(mesh.sample_li(receiver, kUp, u)); },
         [&](Vec3 w) {
           const auto hit = hit_triangles(mesh, receiver, w);
-          return hit ? double(mesh.pdf_li(receiver, hit->position, hit->normal)) : 0.0;
+          return hit ? double(mesh.pdf_li(receiver, *hit)) : 0.0;
         },
         100000);
     EXPECT_GT(p, 0.01) << "mesh";
@@ -213,7 +213,7 @@ TEST(AreaLight, PdfLiIsTheDensityOfTheSampledDirections) {
         [&](Vec2 u) { return direction_of(ball.sample_li(receiver, kUp, u)); },
         [&](Vec3 w) {
           const auto hit = hit_sphere(c, R, receiver, w);
-          return hit ? double(ball.pdf_li(receiver, hit->position, hit->normal)) : 0.0;
+          return hit ? double(ball.pdf_li(receiver, *hit)) : 0.0;
         },
         100000);
     EXPECT_GT(p, 0.01) << "sphere";
@@ -229,6 +229,6 @@ TEST(AreaLight, SampledValuesAreTheEmittedRadiance) {
     EXPECT_FALSE(s.is_delta);
     EXPECT_FLOAT_EQ(s.value.r, 2.5f);
     EXPECT_NEAR(s.wi.z * s.distance, 1, 1e-5);  // the point lies on the emitter
-    EXPECT_NEAR(s.pdf, l.pdf_li({0, 0, 0}, s.wi * s.distance, {0, 0, -1}), 1e-4 * s.pdf);
+    EXPECT_NEAR(s.pdf, l.pdf_li({0, 0, 0}, EmitterPoint{s.wi * s.distance, {0, 0, -1}}), 1e-4 * s.pdf);
   }
 }

@@ -80,16 +80,16 @@ LightSample AreaLight::sample_li(Vec3 receiver, Vec3 /*receiver_normal*/, Vec2 u
   return {radiance, wi, r, r2 / (std::abs(cos_light) * area), false};
 }
 
-float AreaLight::pdf_li(Vec3 receiver, Vec3 light_point, Vec3 light_normal) const {
+float AreaLight::pdf_li(Vec3 receiver, const EmitterPoint& hit) const {
   if (sees_sphere_from_outside(receiver)) {
     const float d2 = length_squared(sphere->center - receiver);
     const float sin2_max = sphere->radius * sphere->radius / d2;
     const float one_minus_cos_max = sin2_max / (1 + std::sqrt(std::max(0.0f, 1 - sin2_max)));
     return 1 / (2 * kPi * one_minus_cos_max);
   }
-  const Vec3 d = light_point - receiver;
+  const Vec3 d = hit.position - receiver;
   const float r2 = length_squared(d);
-  const float cos_light = std::abs(dot(light_normal, d)) / std::sqrt(r2);
+  const float cos_light = std::abs(dot(hit.normal, d)) / std::sqrt(r2);
   if (cos_light == 0 || area == 0) return 0;
   return r2 / (cos_light * area);
 }

@@ -64,10 +64,11 @@ struct AreaLight {
   // A direction towards the emitter with the radiance arriving along it; pdf in solid angle.
   // Invalid (pdf 0) when the sampled point turns its back on a one-sided emitter's receiver.
   LightSample sample_li(Vec3 receiver, Vec3 receiver_normal, Vec2 u) const;
-  // The solid-angle density with which sample_li picks the direction from `receiver` to
-  // `light_point` (a point on this emitter with unit normal light_normal): for MIS when a
-  // BSDF-sampled ray hits the emitter.
-  float pdf_li(Vec3 receiver, Vec3 light_point, Vec3 light_normal) const;
+  // The solid-angle density with which sample_li picks the direction from `receiver` to `hit`,
+  // a point on this emitter: for MIS when a BSDF-sampled ray hits the emitter. (The point is
+  // one EmitterPoint, not two more Vec3s, so it cannot be confused with the infinite lights'
+  // pdf_li(receiver, receiver_normal, wi).)
+  float pdf_li(Vec3 receiver, const EmitterPoint& hit) const;
 
   // A uniformly distributed point on the surface (density 1 / area).
   EmitterPoint sample_point(Vec2 u) const;

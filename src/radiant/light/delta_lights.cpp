@@ -1,8 +1,16 @@
 #include "radiant/light/delta_lights.h"
 
 #include <algorithm>
+#include <type_traits>
+
+#include "radiant/light/light_queries.h"
 
 namespace radiant {
+
+namespace {
+template <class>
+inline constexpr bool kHasNoDeltaForm = false;
+}  // namespace
 
 std::vector<PointLight> points_along(const LineLight& line, int n) {
   n = std::max(1, n);
@@ -18,13 +26,17 @@ DeltaLights delta_lights_of(const std::vector<Light>& lights, int samples) {
   DeltaLights out;
   auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
   for (const Light& light : lights) {
-    if (const auto* p = std::get_if<PointLight>(&light)) out.points.push_back(*p);
-    else if (const auto* d = std::get_if<DistantLight>(&light)) out.distants.push_back(*d);
-    else if (const auto* s = std::get_if<SpotLight>(&light)) out.spots.push_back(*s);
-    else if (const auto* a = std::get_if<AreaLight>(&light)) append(out.points, a->as_point_lights(samples));
-    else if (const auto* l = std::get_if<LineLight>(&light)) append(out.points, points_along(*l, samples));
-    else if (const auto* sky = std::get_if<SkyLight>(&light)) append(out.distants, sky->as_distant_lights(samples));
-    else if (const auto* e = std::get_if<EnvironmentLight>(&light)) append(out.distants, e->as_distant_lights(samples));
+    switch_visit([&](const auto& l) {
+      using L = std::decay_t<decltype(l)>;
+      if constexpr (std::is_same_v<L, PointLight>) out.points.push_back(l);
+      else if constexpr (std::is_same_v<L, DistantLight>) out.distants.push_back(l);
+      else if constexpr (std::is_same_v<L, SpotLight>) out.spots.push_back(l);
+      else if constexpr (std::is_same_v<L, AreaLight>) append(out.points, l.as_point_lights(samples));
+      else if constexpr (std::is_same_v<L, LineLight>) append(out.points, points_along(l, samples));
+      else if constexpr (InfiniteLight<L>) append(out.distants, l.as_distant_lights(samples));
+      // A new light type must say how the rasterizer and Whitted see it, or fail to compile.
+      else static_assert(kHasNoDeltaForm<L>, "every light type needs a delta form (points, distants or spots)");
+    }, light);
   }
   return out;
 }

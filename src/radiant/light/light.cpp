@@ -19,11 +19,11 @@ SceneBounds bounds_of(const std::vector<TriangleMesh>& meshes) {
 }
 
 void fit_lights_to_scene(std::vector<Light>& lights, const SceneBounds& bounds) {
-  for (Light& light : lights) {
-    if (auto* d = std::get_if<DistantLight>(&light)) d->bounds = bounds;
-    else if (auto* s = std::get_if<SkyLight>(&light)) s->bounds = bounds;
-    else if (auto* e = std::get_if<EnvironmentLight>(&light)) e->bounds = bounds;
-  }
+  // Every light that keeps the scene's bounds (those at infinity) is given them.
+  for (Light& light : lights)
+    switch_visit([&](auto& l) {
+      if constexpr (requires { l.bounds = bounds; }) l.bounds = bounds;
+    }, light);
 }
 
 }  // namespace radiant

@@ -4,9 +4,10 @@
 //   LightSample L::sample_li(Vec3 receiver, Vec3 receiver_normal, Vec2 u) const;
 //   Rgb L::power() const;   // radiant flux, W per channel
 //   bool L::is_delta() const;
-// Lights with extent add pdf_li(): AreaLight::pdf_li(receiver, light_point, light_normal);
-// the infinite ones (sky, environment) le(direction) and pdf_li(receiver, receiver_normal, wi).
-// See docs/lights.md.
+// Lights with extent add pdf_li(): AreaLight::pdf_li(receiver, EmitterPoint hit); the infinite
+// ones (sky, environment) le(direction) and pdf_li(receiver, receiver_normal, wi). Renderers
+// reach them through light_queries.h, so that a light type no renderer handles is a compile
+// error, not a light silently dropped. See docs/lights.md.
 
 #include <variant>
 #include <vector>

@@ -28,4 +28,11 @@ inline float power_cosine_pdf(float cos_theta, float n) {
   return cos_theta > 0 ? (n + 1) * (0.5f * kInvPi) * std::pow(cos_theta, n) : 0;
 }
 
+// Power heuristic (beta = 2) for multiple importance sampling (Veach 1997): the weight of a
+// sample drawn with density pdf_a when pdf_b could also have drawn it.
+inline float power_heuristic(float pdf_a, float pdf_b) {
+  const float a = pdf_a * pdf_a, b = pdf_b * pdf_b;
+  return a + b > 0 ? a / (a + b) : 0;
+}
+
 }  // namespace radiant

@@ -11,7 +11,7 @@
 #include "radiant/render/raster/rasterize.h"
 #include "radiant/scene/camera_rays.h"
 #include "radiant/render/trace/embree_scene.h"
-#include "radiant/render/trace/light_queries.h"
+#include "radiant/light/light_queries.h"
 #include "radiant/render/trace/shading_frame.h"
 
 namespace radiant::radiosity {
@@ -71,7 +71,7 @@ class Gatherer {
     for (int depth = 0; depth <= options_.max_depth; ++depth) {
       const auto h = accel_.intersect(ray);
       if (!h) {
-        for (const auto& light : scene_.lights) total += throughput * trace::escaped_radiance(light, ray.direction);
+        for (const auto& light : scene_.lights) total += throughput * escaped_radiance(light, ray.direction);
         break;
       }
       const trace::SurfaceHit hit = trace::surface_at(scene_, *h);
@@ -99,7 +99,7 @@ class Gatherer {
   Rgb direct(const trace::SurfaceHit& hit, const trace::ShadingFrame& sf, const Bsdf& bsdf, Rng& rng) const {
     Rgb sum(0);
     for (const auto& light : scene_.lights) {
-      const LightSample ls = trace::sample_light(light, hit.position, sf.frame.n, rng.next_vec2());
+      const LightSample ls = sample_light(light, hit.position, sf.frame.n, rng.next_vec2());
       if (!ls.valid() || ls.value.is_black()) continue;
       const Vec3 wi = sf.frame.to_local(ls.wi);
       const Rgb f = eval(bsdf, sf.wo, wi);

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "radiant/image/downsample.h"
+#include "radiant/light/light_queries.h"
 #include "radiant/render/raster/rasterize.h"
 #include "radiant/render/raster/shade.h"
 #include "radiant/render/raster/shadow_maps.h"
@@ -32,7 +33,7 @@ class Renderer {
   Renderer(const Scene& scene, const RasterOptions& options)
       : scene_(scene), options_(options), lights_(delta_lights_of(scene.lights, options.light_samples)), eye_(scene.camera.position) {
     for (const Light& l : scene.lights)
-      if (std::holds_alternative<SkyLight>(l) || std::holds_alternative<EnvironmentLight>(l)) infinite_lights_.push_back(&l);
+      if (is_infinite_light(l)) infinite_lights_.push_back(&l);
     if (options.shadows && lights_.size() > 0)
       shadows_ = std::make_unique<ShadowMaps>(scene, lights_, options.shadow_map_resolution);
   }
@@ -163,10 +164,7 @@ class Renderer {
   // What a camera ray that misses every surface sees: the sky or environment, if any.
   Rgb background(Vec3 direction) const {
     Rgb sum(0);
-    for (const Light* l : infinite_lights_) {
-      if (const auto* sky = std::get_if<SkyLight>(l)) sum += sky->le(direction);
-      else if (const auto* env = std::get_if<EnvironmentLight>(l)) sum += env->le(direction);
-    }
+    for (const Light* l : infinite_lights_) sum += escaped_radiance(*l, direction);
     return sum;
   }
 

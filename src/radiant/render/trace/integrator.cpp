@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "radiant/light/light.h"
-#include "radiant/render/trace/light_queries.h"
+#include "radiant/light/light_queries.h"
 
 namespace radiant::trace {
 

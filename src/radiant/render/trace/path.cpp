@@ -13,7 +13,8 @@
 #include <optional>
 
 #include "radiant/render/trace/integrator.h"
-#include "radiant/render/trace/light_queries.h"
+#include "radiant/light/light_queries.h"
+#include "radiant/math/sampling.h"
 #include "radiant/render/trace/shading_frame.h"
 
 namespace radiant::trace {
@@ -44,7 +45,7 @@ void Integrator::path_step(PathState& s, const Hit* h, bool direct_only) const {
     if (!le.is_black()) {
       const float w = s.prev.specular ? 1
                       : power_heuristic(s.prev.bsdf_pdf, light_select_pdf *
-                                        area.pdf_li(s.prev.position, hit.position, hit.geometric_normal));
+                                        area.pdf_li(s.prev.position, EmitterPoint{hit.position, hit.geometric_normal}));
       s.radiance += s.throughput * le * w;
     }
   }

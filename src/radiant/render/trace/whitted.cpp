@@ -2,7 +2,7 @@
 // recursion into perfect mirrors and glass.
 
 #include "radiant/render/trace/integrator.h"
-#include "radiant/render/trace/light_queries.h"
+#include "radiant/light/light_queries.h"
 #include "radiant/render/trace/shading_frame.h"
 
 namespace radiant::trace {

@@ -1,12 +1,13 @@
 #pragma once
-// Uniform access to the lights of the variant for the integrators.
+// The queries every renderer makes of the lights, one visitor each over the Light variant:
+// a light type missing a query fails to compile here rather than being skipped by a renderer.
 
 #include <variant>
 
 #include "radiant/light/light.h"
 #include "radiant/util/visit.h"
 
-namespace radiant::trace {
+namespace radiant {
 
 // Lights that surround the scene (sky, environment): rays that escape see them.
 template <class L>
@@ -39,10 +40,4 @@ inline float infinite_light_pdf(const Light& light, Vec3 p, Vec3 n, Vec3 wi) {
   }, light);
 }
 
-// Power heuristic (beta = 2) for multiple importance sampling.
-inline float power_heuristic(float pdf_a, float pdf_b) {
-  const float a = pdf_a * pdf_a, b = pdf_b * pdf_b;
-  return a + b > 0 ? a / (a + b) : 0;
-}
-
-}  // namespace radiant::trace
+}  // namespace radiant
