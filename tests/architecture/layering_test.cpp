@@ -107,7 +107,7 @@ TEST(Layering, TheRuleCatchesAnUpwardInclude) {
   EXPECT_TRUE(allowed("render/radiosity", "render/trace"));
   EXPECT_TRUE(allowed("import", "light"));
   EXPECT_EQ(layer_of("import/pbrt/builder.cpp"), "import");
-  EXPECT_EQ(layer_of("render/trace/path.cpp"), "render/trace");
+  EXPECT_EQ(layer_of("render/trace/path_integrator.cpp"), "render/trace");
 }
 
 }  // namespace

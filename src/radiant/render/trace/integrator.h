@@ -2,58 +2,45 @@
 // The light transport algorithms of the ray tracer. Each returns the radiance arriving at
 // the camera along one ray, estimated with the sample's random numbers.
 //   whitted: hard shadows from point-like lights, perfect mirrors and glass by recursion,
-//            area lights by their point approximation (as in the rasterizer), an ambient term;
+//            area lights by their point approximation (as in the rasterizer), an ambient term
+//            (whitted.h);
 //   direct:  next-event estimation for every light with multiple importance sampling between
 //            light and BSDF sampling: soft shadows; specular surfaces are followed;
-//   path:    unbiased path tracing with next-event estimation, MIS and Russian roulette.
+//   path:    unbiased path tracing with next-event estimation, MIS and Russian roulette
+//            (path_integrator.h, which is also direct lighting, stopped after one bounce).
+// Integrator is the one the settings name; the render loop asks it for batches of samples.
 
-#include "radiant/light/delta_lights.h"
-#include "radiant/scene/scene.h"
-#include "radiant/render/trace/camera_sample.h"
-#include "radiant/render/trace/embree_scene.h"
-#include "radiant/render/trace/path_state.h"
-#include "radiant/render/trace/sampler.h"
+#include <variant>
+
+#include "radiant/render/trace/integrator_settings.h"
+#include "radiant/render/trace/path_integrator.h"
+#include "radiant/render/trace/whitted.h"
+#include "radiant/util/visit.h"
 
 namespace radiant::trace {
 
-enum class IntegratorKind { kWhitted, kDirect, kPath };
-
-struct IntegratorSettings {
-  IntegratorKind kind = IntegratorKind::kPath;
-  int max_depth = 64;           // path: bounces (1 = direct light only); whitted/direct: specular recursion depth
-  int roulette_depth = 2;       // path: Russian roulette from this bounce on
-  Rgb ambient{0};               // whitted only
-  int light_samples = 16;       // whitted: point sources per area, line or sky light
-};
-
 class Integrator {
  public:
-  Integrator(const Scene& scene, const EmbreeScene& accel, const IntegratorSettings& settings);
+  Integrator(const Scene& scene, const EmbreeScene& accel, const IntegratorSettings& settings)
+      : impl_(make(scene, accel, settings)) {}
 
-  Rgb radiance(const Ray& ray, PixelSampler& sampler) const;
-  // The radiance of n camera samples (best in groups of EmbreeScene::kPacket neighbours): the
-  // path tracers trace their camera rays, and the first vertices' shadow rays, as Embree
-  // packets (coherent rays, faster together), then each path on its own; the same result as
-  // one sample at a time.
-  void radiance(CameraSample* samples, int n, Rgb* out) const;
+  Rgb radiance(const Ray& ray, PixelSampler& sampler) const {
+    return switch_visit([&](const auto& i) { return i.radiance(ray, sampler); }, impl_);
+  }
+  // The radiance of n camera samples (best in groups of EmbreeScene::kPacket neighbours); the
+  // same result as one sample at a time.
+  void radiance(CameraSample* samples, int n, Rgb* out) const {
+    switch_visit([&](const auto& i) { i.radiance(samples, n, out); }, impl_);
+  }
 
  private:
-  Rgb whitted(const Ray& ray, PixelSampler& sampler, int depth) const;
-  Rgb path(const Ray& ray, PixelSampler& sampler, bool direct_only) const;
-  void paths(CameraSample* samples, int n, bool direct_only, Rgb* out) const;
-  // Traces s to its end, one ray at a time.
-  void finish_path(PathState& s, bool direct_only) const;
-  // One vertex of a path: given what s.ray hit (nullptr: nothing), adds what the vertex sees
-  // to s.radiance, leaves its shadow ray in s (if any) and the next ray in s.ray, or clears
-  // s.alive.
-  void path_step(PathState& s, const Hit* hit, bool direct_only) const;
-  Rgb whitted_direct(const struct SurfaceHit& hit, const struct ShadingFrame& sf) const;
+  using Impl = std::variant<WhittedIntegrator, PathIntegrator>;
+  static Impl make(const Scene& scene, const EmbreeScene& accel, const IntegratorSettings& settings) {
+    if (settings.kind == IntegratorKind::kWhitted) return WhittedIntegrator(scene, accel, settings);
+    return PathIntegrator(scene, accel, settings, settings.kind == IntegratorKind::kDirect);
+  }
 
-  const Scene& scene_;
-  const EmbreeScene& accel_;
-  IntegratorSettings settings_;
-  DeltaLights delta_lights_;            // for whitted
-  std::vector<int> infinite_lights_;    // indices of sky/environment lights
+  Impl impl_;
 };
 
 }  // namespace radiant::trace

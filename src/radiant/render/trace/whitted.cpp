@@ -1,13 +1,23 @@
 // Whitted-style ray tracing (1980): direct light from point-like sources with hard shadows,
 // recursion into perfect mirrors and glass.
 
-#include "radiant/render/trace/integrator.h"
+#include "radiant/render/trace/whitted.h"
 #include "radiant/light/light_queries.h"
 #include "radiant/render/trace/shading_frame.h"
 
 namespace radiant::trace {
 
-Rgb Integrator::whitted_direct(const SurfaceHit& hit, const ShadingFrame& sf) const {
+WhittedIntegrator::WhittedIntegrator(const Scene& scene, const EmbreeScene& accel, const IntegratorSettings& settings)
+    : scene_(scene), accel_(accel), settings_(settings), delta_lights_(delta_lights_of(scene.lights, settings.light_samples)) {
+  for (std::size_t i = 0; i < scene.lights.size(); ++i)
+    if (is_infinite_light(scene.lights[i])) infinite_lights_.push_back(int(i));
+}
+
+void WhittedIntegrator::radiance(CameraSample* samples, int n, Rgb* out) const {
+  for (int i = 0; i < n; ++i) out[i] = trace_ray(samples[i].ray, samples[i].sampler, 0);
+}
+
+Rgb WhittedIntegrator::direct(const SurfaceHit& hit, const ShadingFrame& sf) const {
   const Bsdf& bsdf = hit.material->bsdf;
   Rgb sum = settings_.ambient * albedo(bsdf, sf.wo);
   auto add = [&](const LightSample& ls) {
@@ -23,7 +33,7 @@ Rgb Integrator::whitted_direct(const SurfaceHit& hit, const ShadingFrame& sf) co
   return sum;
 }
 
-Rgb Integrator::whitted(const Ray& ray, PixelSampler& sampler, int depth) const {
+Rgb WhittedIntegrator::trace_ray(const Ray& ray, PixelSampler& sampler, int depth) const {
   const auto h = accel_.intersect(ray);
   if (!h) {
     Rgb sky(0);
@@ -38,14 +48,14 @@ Rgb Integrator::whitted(const Ray& ray, PixelSampler& sampler, int depth) const 
   const ShadingFrame sf = shading_frame(hit, wo_world);
   if (!sf.reflects) return radiance;
   const Bsdf& bsdf = hit.material->bsdf;
-  if (!is_delta(bsdf)) return radiance + whitted_direct(hit, sf);
+  if (!is_delta(bsdf)) return radiance + direct(hit, sf);
   if (depth + 1 >= settings_.max_depth) return radiance;
   // A delta BSDF: follow the lobe the sample picks (reflection or refraction for glass), the
   // stochastic form of Whitted's two-way branch; it converges over the pixel's samples.
   const BsdfSample bs = sample(bsdf, sf.wo, sampler.get_1d(), sampler.get_2d());
   if (!bs.valid()) return radiance;
   const Vec3 wi = sf.frame.to_world(bs.wi);
-  return radiance + bs.value * whitted(spawn_ray(hit.position, sf.geometric_normal, wi), sampler, depth + 1);
+  return radiance + bs.value * trace_ray(spawn_ray(hit.position, sf.geometric_normal, wi), sampler, depth + 1);
 }
 
 }  // namespace radiant::trace

@@ -5,21 +5,33 @@
 // light-sampling density, so each way of finding the light counts where it is better.
 //
 // path_step() advances a path by one vertex given what its ray hit, and leaves the shadow
-// ray of that vertex for the caller to trace; path() traces one path with it, paths() up to
+// ray of that vertex for the caller to trace; radiance() traces one path with it, paths() up to
 // 16 camera samples whose first vertex goes in lock-step, its rays as Embree packets.
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
-#include "radiant/render/trace/integrator.h"
+#include "radiant/render/trace/path_integrator.h"
 #include "radiant/light/light_queries.h"
 #include "radiant/math/sampling.h"
 #include "radiant/render/trace/shading_frame.h"
 
 namespace radiant::trace {
 
-void Integrator::path_step(PathState& s, const Hit* h, bool direct_only) const {
+PathIntegrator::PathIntegrator(const Scene& scene, const EmbreeScene& accel, const IntegratorSettings& settings,
+                               bool direct_only)
+    : scene_(scene), accel_(accel), settings_(settings), direct_only_(direct_only) {
+  for (std::size_t i = 0; i < scene.lights.size(); ++i)
+    if (is_infinite_light(scene.lights[i])) infinite_lights_.push_back(int(i));
+}
+
+void PathIntegrator::radiance(CameraSample* samples, int n, Rgb* out) const {
+  for (int start = 0; start < n; start += EmbreeScene::kPacket)
+    paths(samples + start, std::min(EmbreeScene::kPacket, n - start), out + start);
+}
+
+void PathIntegrator::path_step(PathState& s, const Hit* h) const {
   const auto& lights = scene_.lights;
   const float light_select_pdf = lights.empty() ? 0 : 1.0f / float(lights.size());
   PixelSampler& sampler = s.sampler;
@@ -50,7 +62,7 @@ void Integrator::path_step(PathState& s, const Hit* h, bool direct_only) const {
     }
   }
   // Direct lighting ends after the first non-specular vertex has gathered its light.
-  if (s.depth >= settings_.max_depth || (direct_only && !s.prev.specular)) {
+  if (s.depth >= settings_.max_depth || (direct_only_ && !s.prev.specular)) {
     s.alive = false;
     return;
   }
@@ -97,7 +109,7 @@ void Integrator::path_step(PathState& s, const Hit* h, bool direct_only) const {
   // Russian roulette: survival sqrt(throughput) rather than throughput itself keeps paths a
   // little longer, which costs less variance than it costs time (Cornell box, 16 spp, from
   // bounce 2: RMSE -1.8% and 2.7% faster than survival = min(0.95, throughput) from bounce 3).
-  if (!direct_only && s.depth >= settings_.roulette_depth) {
+  if (!direct_only_ && s.depth >= settings_.roulette_depth) {
     const float survive = std::min(1.0f, std::sqrt(s.throughput.max_component()));
     if (sampler.get_1d() >= survive) {
       s.alive = false;
@@ -107,17 +119,17 @@ void Integrator::path_step(PathState& s, const Hit* h, bool direct_only) const {
   }
 }
 
-void Integrator::finish_path(PathState& s, bool direct_only) const {
+void PathIntegrator::finish_path(PathState& s) const {
   while (s.alive) {
     const auto h = accel_.intersect(s.ray);
-    path_step(s, h ? &*h : nullptr, direct_only);
+    path_step(s, h ? &*h : nullptr);
     if (s.has_shadow_ray && !accel_.occluded(s.shadow_ray)) s.radiance += s.shadow_contribution;
   }
 }
 
-Rgb Integrator::path(const Ray& ray, PixelSampler& sampler, bool direct_only) const {
+Rgb PathIntegrator::radiance(const Ray& ray, PixelSampler& sampler) const {
   PathState s(ray, sampler);
-  finish_path(s, direct_only);
+  finish_path(s);
   sampler = s.sampler;
   return s.radiance;
 }
@@ -125,7 +137,7 @@ Rgb Integrator::path(const Ray& ray, PixelSampler& sampler, bool direct_only) co
 // The first vertex of every path in lock-step, its two queries as packets (coherent rays:
 // 2-3x faster per ray); then each path on its own. Lock-step at every vertex, or at the first
 // two, was slower: deeper rays are incoherent (docs/BENCHMARKS.md, sessions C and D).
-void Integrator::paths(CameraSample* samples, int n, bool direct_only, Rgb* out) const {
+void PathIntegrator::paths(CameraSample* samples, int n, Rgb* out) const {
   constexpr int kMax = EmbreeScene::kPacket;
   Ray rays[kMax];
   std::optional<Hit> hits[kMax];
@@ -135,7 +147,7 @@ void Integrator::paths(CameraSample* samples, int n, bool direct_only, Rgb* out)
   bool active[kMax], blocked[kMax];
   for (int i = 0; i < n; ++i) {
     PathState& s = states[i].emplace(samples[i].ray, samples[i].sampler);
-    path_step(s, hits[i] ? &*hits[i] : nullptr, direct_only);
+    path_step(s, hits[i] ? &*hits[i] : nullptr);
     active[i] = s.has_shadow_ray;
     rays[i] = s.shadow_ray;
   }
@@ -143,7 +155,7 @@ void Integrator::paths(CameraSample* samples, int n, bool direct_only, Rgb* out)
   for (int i = 0; i < n; ++i) {
     PathState& s = *states[i];
     if (active[i] && !blocked[i]) s.radiance += s.shadow_contribution;
-    finish_path(s, direct_only);
+    finish_path(s);
     samples[i].sampler = s.sampler;
     out[i] = s.radiance;
   }

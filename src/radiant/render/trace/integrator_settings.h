@@ -1,0 +1,18 @@
+#pragma once
+// What the ray tracer's light transport is asked to do.
+
+#include "radiant/color/rgb.h"
+
+namespace radiant::trace {
+
+enum class IntegratorKind { kWhitted, kDirect, kPath };
+
+struct IntegratorSettings {
+  IntegratorKind kind = IntegratorKind::kPath;
+  int max_depth = 64;           // path: bounces (1 = direct light only); whitted/direct: specular recursion depth
+  int roulette_depth = 2;       // path: Russian roulette from this bounce on
+  Rgb ambient{0};               // whitted only
+  int light_samples = 16;       // whitted: point sources per area, line or sky light
+};
+
+}  // namespace radiant::trace
