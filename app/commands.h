@@ -1,6 +1,7 @@
 #pragma once
-// The subcommands of the `radiant` program. Each registers its options on the CLI and runs
-// when chosen; errors are thrown as exceptions and printed by main() as one line.
+// The subcommands of the `radiant` program, one a file. Each registers its options on the CLI
+// and runs when chosen (returning -1 when it was not); errors are thrown as exceptions and
+// printed by main() as one line.
 
 #include <CLI/CLI.hpp>
 
@@ -12,6 +13,7 @@ using Command = std::function<int()>;
 
 Command add_render_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
-Command add_scene_commands(CLI::App& app);  // `scenes` and `show-scene`
+Command add_scenes_command(CLI::App& app);
+Command add_show_scene_command(CLI::App& app);
 
 }  // namespace radiant::app

@@ -1,9 +1,10 @@
-#include "radiosity_render.h"
+// `radiant render --renderer radiosity`: its options and its run (mesh, solve, display).
 
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 
+#include "renderers.h"
 #include "radiant/render/radiosity/adaptive.h"
 #include "radiant/render/radiosity/display.h"
 #include "radiant/render/radiosity/elements.h"
@@ -49,7 +50,9 @@ void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
       ->check(CLI::ExistingFile)->group(group);
 }
 
-Film render_radiosity(const Scene& scene, const RadiosityArgs& args, const RadiosityRun& run, std::string& what) {
+Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, const RenderArgs& all_args,
+                          const RenderOptions& common) {
+  const RadiosityArgs& args = all_args.radiosity;
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   radiosity::Elements elements =
@@ -70,9 +73,9 @@ Film render_radiosity(const Scene& scene, const RadiosityArgs& args, const Radio
   options.hemicube_resolution = args.hemicube_resolution;
   options.visibility_rays = args.visibility_rays;
   options.convergence = args.convergence;
-  options.seed = run.seed;
-  options.threads = run.threads;
-  options.progress = !run.quiet;
+  options.seed = common.seed;
+  options.threads = common.threads;
+  options.progress = common.progress;
   radiosity::Solution solution;
   if (!args.load_solution.empty()) {
     solution = radiosity::load_solution(args.load_solution, elements);
@@ -88,14 +91,11 @@ Film render_radiosity(const Scene& scene, const RadiosityArgs& args, const Radio
   const auto t1 = Clock::now();
 
   radiosity::DisplayOptions display;
-  display.width = run.width;
-  display.height = run.height;
-  display.supersample = run.supersample;
-  display.spp = run.spp;
+  static_cast<RenderOptions&>(display) = common;
+  display.supersample = all_args.raster.supersample;
+  display.spp = settings.spp;
   display.gather_rays = args.gather_rays;
-  display.max_depth = run.max_depth;
-  display.seed = run.seed;
-  display.threads = run.threads;
+  display.max_depth = settings.max_depth;
   const radiosity::DisplayMode mode = args.display == "gather" ? radiosity::DisplayMode::kGather
                                       : args.display == "flat" ? radiosity::DisplayMode::kFlat
                                                                : radiosity::DisplayMode::kGouraud;
@@ -110,13 +110,13 @@ Film render_radiosity(const Scene& scene, const RadiosityArgs& args, const Radio
                 solution.steps, options.solver == radiosity::SolverKind::kProgressive ? "shots" : "sweeps",
                 solution.unshot_fraction, solution.interrupted ? ", interrupted" : "",
                 std::chrono::duration<double>(t1 - t0).count(), args.display.c_str(),
-                mode == radiosity::DisplayMode::kGather ? (", " + std::to_string(run.spp) + " spp x " +
+                mode == radiosity::DisplayMode::kGather ? (", " + std::to_string(settings.spp) + " spp x " +
                                                            std::to_string(args.gather_rays) + " gather rays").c_str()
                                                         : "",
                 std::chrono::duration<double>(t2 - t1).count());
-  what = buf;
+  std::string what = buf;
   if (!args.load_solution.empty()) what = "solution from " + args.load_solution + ", " + what;
-  return film;
+  return {std::move(film), what};
 }
 
 }  // namespace radiant::app

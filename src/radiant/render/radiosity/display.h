@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "radiant/image/film.h"
+#include "radiant/render/render_options.h"
 #include "radiant/render/radiosity/elements.h"
 #include "radiant/render/radiosity/solver.h"
 
@@ -23,15 +24,11 @@ namespace radiant::radiosity {
 
 enum class DisplayMode { kGouraud, kFlat, kGather };
 
-struct DisplayOptions {
-  int width = 512;
-  int height = 512;
+struct DisplayOptions : RenderOptions {
   int supersample = 2;   // gouraud/flat: N x N samples per pixel
   int spp = 4;           // gather: camera samples per pixel
   int gather_rays = 16;  // gather: final-gather rays per camera sample
   int max_depth = 16;    // gather: specular bounces
-  std::uint64_t seed = 0;
-  int threads = 0;       // 0: all cores
 };
 
 // `radiosity` has one value per element (usually Solution::displayed()).

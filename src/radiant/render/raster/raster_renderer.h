@@ -4,16 +4,14 @@
 // or Phong (interpolate normals, renormalise, shade per pixel).
 
 #include "radiant/image/film.h"
+#include "radiant/render/render_options.h"
 #include "radiant/scene/scene.h"
 
 namespace radiant::raster {
 
-struct RasterOptions {
-  int width = 512;
-  int height = 512;
+struct RasterOptions : RenderOptions {
   ShadingMode shading = ShadingMode::kPhong;
   Rgb ambient{0};
-  int threads = 0;  // 0: all cores
   // Anti-aliasing: render supersample^2 samples per pixel on a regular grid and average them
   // (a box filter). 1 shades each pixel centre once.
   int supersample = 1;

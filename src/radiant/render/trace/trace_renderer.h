@@ -6,6 +6,7 @@
 #include <string>
 
 #include "radiant/image/film.h"
+#include "radiant/render/render_options.h"
 #include "radiant/scene/scene.h"
 #include "radiant/render/trace/filter.h"
 #include "radiant/render/trace/integrator.h"
@@ -13,20 +14,15 @@
 
 namespace radiant::trace {
 
-struct TraceOptions {
-  int width = 512;
-  int height = 512;
+struct TraceOptions : RenderOptions {
   int spp = 16;              // samples per pixel to reach; 0 with a time limit: no limit
   double time_limit = 0;     // seconds of rendering; 0: none
-  std::uint64_t seed = 0;
   FilterKind filter = FilterKind::kTent;
   SamplerKind sampler = SamplerKind::kSobol;
   IntegratorSettings integrator;
-  int threads = 0;           // 0: all cores
   std::string checkpoint;    // file for periodic checkpoints; empty: none
   double checkpoint_interval = 30;  // seconds
   bool resume = false;       // continue from `checkpoint`
-  bool progress = true;      // progress bar on stderr when it is a terminal
 };
 
 struct TraceReport {

@@ -1,0 +1,39 @@
+// `radiant render --renderer raster`: its options and its run.
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "renderers.h"
+#include "radiant/render/raster/raster_renderer.h"
+
+namespace radiant::app {
+
+void add_raster_options(CLI::App* r, RasterArgs& a) {
+  auto* group = "Rasterizer";
+  r->add_option("--supersample", a.supersample, "Anti-aliasing: N x N samples per pixel (1 to 8)")
+      ->check(CLI::Range(1, 8))->capture_default_str()->group(group);
+  r->add_option("--shadows", a.shadows, "Rasterizer shadows from depth maps drawn from every light: on or off")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str()->group(group);
+  r->add_option("--shadow-map-res", a.shadow_map_resolution, "Texels along each side of a shadow map (16 to 8192)")
+      ->check(CLI::Range(16, 8192))->capture_default_str()->group(group);
+  r->add_option("--light-samples", a.light_samples,
+                "Point sources standing in for each area, line or sky light (rasterizer and whitted)")
+      ->check(CLI::Range(1, 4096))->capture_default_str()->group(group);
+}
+
+Rendered render_raster(const Scene& scene, const RenderSettings& settings, const RenderArgs& args,
+                       const RenderOptions& common) {
+  if (std::int64_t(std::max(settings.width, settings.height)) * args.raster.supersample > 4 * kMaxImageSide)
+    throw std::invalid_argument("--supersample: the image times the supersampling factor is too large");
+  raster::RasterOptions options = raster::options_from(settings);
+  static_cast<RenderOptions&>(options) = common;
+  options.supersample = args.raster.supersample;
+  options.light_samples = args.raster.light_samples;
+  options.shadows = args.raster.shadows == "on";
+  options.shadow_map_resolution = args.raster.shadow_map_resolution;
+  return {raster::render(scene, options), std::string("raster, ") + shading_mode_name(settings.shading) + " shading" +
+                                              (options.shadows ? ", shadow maps" : "")};
+}
+
+}  // namespace radiant::app

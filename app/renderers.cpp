@@ -1,0 +1,25 @@
+#include "renderers.h"
+
+#include <stdexcept>
+
+namespace radiant::app {
+
+namespace {
+constexpr RendererEntry kRenderers[] = {
+    {"raster", render_raster},   {"whitted", render_trace},        {"direct", render_trace},
+    {"path", render_trace},      {"radiosity", render_radiosity},
+};
+}  // namespace
+
+std::span<const RendererEntry> renderers() { return kRenderers; }
+
+const RendererEntry& find_renderer(const std::string& name) {
+  std::string names;
+  for (const RendererEntry& r : kRenderers) {
+    if (name == r.name) return r;
+    names += std::string(names.empty() ? "" : ", ") + r.name;
+  }
+  throw std::invalid_argument("--renderer: '" + name + "' is not one of " + names);
+}
+
+}  // namespace radiant::app

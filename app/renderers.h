@@ -1,0 +1,51 @@
+#pragma once
+// The renderers `radiant render --renderer NAME` can run, found by name in one table
+// (renderers.cpp): adding a renderer is a function and a row, not another branch.
+
+#include <CLI/CLI.hpp>
+
+#include <span>
+#include <string>
+
+#include "render_args.h"
+#include "radiant/image/film.h"
+#include "radiant/render/render_options.h"
+#include "radiant/scene/render_settings.h"
+#include "radiant/scene/scene.h"
+
+namespace radiant::app {
+
+struct Rendered {
+  Film film;
+  std::string summary;  // one line for the closing message: "path, 16 spp, 3.1 Msamples/s"
+};
+
+// `settings` are the scene's render settings with the command line's overrides applied;
+// `common` holds what every renderer shares (size, threads, seed, progress).
+using RenderFunction = Rendered (*)(const Scene& scene, const RenderSettings& settings, const RenderArgs& args,
+                                    const RenderOptions& common);
+
+struct RendererEntry {
+  const char* name;
+  RenderFunction render;
+};
+
+// Every renderer, in the order the help text lists them.
+std::span<const RendererEntry> renderers();
+// The entry of that name; throws std::invalid_argument naming the choices if there is none.
+const RendererEntry& find_renderer(const std::string& name);
+
+Rendered render_raster(const Scene& scene, const RenderSettings& settings, const RenderArgs& args,
+                       const RenderOptions& common);
+// Whitted, direct lighting or path tracing, as args.renderer says.
+Rendered render_trace(const Scene& scene, const RenderSettings& settings, const RenderArgs& args,
+                      const RenderOptions& common);
+Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, const RenderArgs& args,
+                          const RenderOptions& common);
+
+// The options of the renderers, registered on the `render` subcommand in their groups.
+void add_raster_options(CLI::App* render, RasterArgs& args);
+void add_trace_options(CLI::App* render, TraceArgs& args);
+void add_radiosity_options(CLI::App* render, RadiosityArgs& args);
+
+}  // namespace radiant::app
