@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <map>
 #include <string_view>
 
 #include "radiant/material/conductor_ior.h"
@@ -161,37 +162,67 @@ Material twosided(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
   return m;
 }
 
+Material diffuse(const MitsubaElement& e, MitsubaContext& ctx, int) {
+  Material m;
+  m.bsdf = Lambert{color_parameter(e, "reflectance", Rgb(0.5f), ColorKind::kReflectance, ctx.warnings)};
+  m.two_sided = false;
+  return m;
+}
+
+Material unknown(const MitsubaElement& e, MitsubaContext& ctx, int) {
+  ctx.warnings.count(plugin_name(e) + " (a grey diffuse stands in)");
+  for (const MitsubaElement& c : e.children) c.used = true;
+  Material m;
+  m.bsdf = Lambert{Rgb(0.5f)};
+  m.two_sided = true;
+  return m;
+}
+
+// mask, bumpmap, normalmap: wrappers whose effect Radiant cannot show.
+Material wrapper(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
+  const auto inner = nested_bsdfs(e, ctx);
+  if (inner.empty()) return unknown(e, ctx, depth);
+  ctx.warnings.count(plugin_name(e) + " (its nested bsdf is used alone)");
+  for (const MitsubaElement& c : e.children) c.used = true;
+  return convert(*inner.front(), ctx, depth + 1);
+}
+
+Material principled(const MitsubaElement& e, MitsubaContext& ctx, int) {
+  // Its base colour is the best one-lobe summary; sheen, clearcoat, metal and glass are lost.
+  ctx.warnings.count(plugin_name(e) + " (a diffuse of its base_color stands in)");
+  Material m;
+  m.bsdf = Lambert{color_parameter(e, "base_color", Rgb(0.5f), ColorKind::kReflectance, ctx.warnings)};
+  m.two_sided = true;
+  for (const MitsubaElement& c : e.children) c.used = true;
+  return m;
+}
+
+// Every bsdf plugin Radiant reads, by type; others become a grey diffuse, noted.
+using BsdfPlugin = Material (*)(const MitsubaElement& e, MitsubaContext& ctx, int depth);
+const std::map<std::string, BsdfPlugin, std::less<>>& bsdf_plugins() {
+  static const std::map<std::string, BsdfPlugin, std::less<>> table = {
+      {"diffuse", diffuse},
+      {"twosided", twosided},
+      {"conductor", [](const MitsubaElement& e, MitsubaContext& ctx, int) { return conductor(e, false, ctx); }},
+      {"roughconductor", [](const MitsubaElement& e, MitsubaContext& ctx, int) { return conductor(e, true, ctx); }},
+      {"dielectric", [](const MitsubaElement& e, MitsubaContext& ctx, int) { return dielectric(e, ctx); }},
+      {"roughdielectric", [](const MitsubaElement& e, MitsubaContext& ctx, int) { return dielectric(e, ctx); }},
+      {"thindielectric", [](const MitsubaElement& e, MitsubaContext& ctx, int) { return dielectric(e, ctx); }},
+      {"plastic", [](const MitsubaElement& e, MitsubaContext& ctx, int) { return plastic(e, false, ctx); }},
+      {"roughplastic", [](const MitsubaElement& e, MitsubaContext& ctx, int) { return plastic(e, true, ctx); }},
+      {"mask", wrapper},
+      {"bumpmap", wrapper},
+      {"normalmap", wrapper},
+      {"principled", principled},
+      {"principledthin", principled},
+  };
+  return table;
+}
+
 Material convert(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
   if (depth > 8) e.fail("bsdfs nested more than 8 deep");
-  const std::string type = e.type();
-  Material m;
-  if (type == "diffuse") {
-    m.bsdf = Lambert{color_parameter(e, "reflectance", Rgb(0.5f), ColorKind::kReflectance, ctx.warnings)};
-    m.two_sided = false;
-  } else if (type == "twosided") {
-    m = twosided(e, ctx, depth);
-  } else if (type == "conductor" || type == "roughconductor") {
-    m = conductor(e, type == "roughconductor", ctx);
-  } else if (type == "dielectric" || type == "roughdielectric" || type == "thindielectric") {
-    m = dielectric(e, ctx);
-  } else if (type == "plastic" || type == "roughplastic") {
-    m = plastic(e, type == "roughplastic", ctx);
-  } else if ((type == "mask" || type == "bumpmap" || type == "normalmap") && !nested_bsdfs(e, ctx).empty()) {
-    ctx.warnings.count(plugin_name(e) + " (its nested bsdf is used alone)");
-    for (const MitsubaElement& c : e.children) c.used = true;
-    m = convert(*nested_bsdfs(e, ctx).front(), ctx, depth + 1);
-  } else if (type == "principled" || type == "principledthin") {
-    // Its base colour is the best one-lobe summary; sheen, clearcoat, metal and glass are lost.
-    ctx.warnings.count(plugin_name(e) + " (a diffuse of its base_color stands in)");
-    m.bsdf = Lambert{color_parameter(e, "base_color", Rgb(0.5f), ColorKind::kReflectance, ctx.warnings)};
-    m.two_sided = true;
-    for (const MitsubaElement& c : e.children) c.used = true;
-  } else {
-    ctx.warnings.count(plugin_name(e) + " (a grey diffuse stands in)");
-    for (const MitsubaElement& c : e.children) c.used = true;
-    m.bsdf = Lambert{Rgb(0.5f)};
-    m.two_sided = true;
-  }
+  const auto it = bsdf_plugins().find(e.type());
+  Material m = (it == bsdf_plugins().end() ? unknown : it->second)(e, ctx, depth);
   note_unused(e, ctx.warnings);
   return m;
 }

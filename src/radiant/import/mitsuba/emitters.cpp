@@ -3,6 +3,7 @@
 // (shapes.cpp).
 
 #include <cmath>
+#include <map>
 
 #include "radiant/image/image_io.h"
 #include "radiant/import/mitsuba/context.h"
@@ -101,25 +102,34 @@ std::optional<EnvironmentLight> envmap(const MitsubaElement& e, MitsubaContext& 
   return EnvironmentLight::from_image(std::move(image), rotation);
 }
 
+// Every emitter plugin Radiant reads, by type, each adding its light.
+using EmitterPlugin = void (*)(const MitsubaElement& e, MitsubaContext& ctx);
+const std::map<std::string, EmitterPlugin, std::less<>>& emitter_plugins() {
+  static const std::map<std::string, EmitterPlugin, std::less<>> table = {
+      {"point", [](const MitsubaElement& e, MitsubaContext& ctx) { ctx.scene.lights.emplace_back(point(e, ctx)); }},
+      {"spot", [](const MitsubaElement& e, MitsubaContext& ctx) { ctx.scene.lights.emplace_back(spot(e, ctx)); }},
+      {"directional",
+       [](const MitsubaElement& e, MitsubaContext& ctx) { ctx.scene.lights.emplace_back(directional(e, ctx)); }},
+      {"constant", [](const MitsubaElement& e, MitsubaContext& ctx) { ctx.scene.lights.emplace_back(constant(e, ctx)); }},
+      {"envmap",
+       [](const MitsubaElement& e, MitsubaContext& ctx) {
+         if (auto env = envmap(e, ctx)) ctx.scene.lights.emplace_back(std::move(*env));
+       }},
+      {"area",
+       [](const MitsubaElement& e, MitsubaContext& ctx) {
+         ctx.warnings.count("emitter 'area' not attached to a shape (ignored)");
+         for (const MitsubaElement& c : e.children) c.used = true;
+       }},
+  };
+  return table;
+}
+
 }  // namespace
 
 void add_mitsuba_emitter(const MitsubaElement& e, MitsubaContext& ctx) {
   e.used = true;
-  const std::string type = e.type();
-  auto& lights = ctx.scene.lights;
-  if (type == "point") {
-    lights.emplace_back(point(e, ctx));
-  } else if (type == "spot") {
-    lights.emplace_back(spot(e, ctx));
-  } else if (type == "directional") {
-    lights.emplace_back(directional(e, ctx));
-  } else if (type == "constant") {
-    lights.emplace_back(constant(e, ctx));
-  } else if (type == "envmap") {
-    if (auto env = envmap(e, ctx)) lights.emplace_back(std::move(*env));
-  } else if (type == "area") {
-    ctx.warnings.count("emitter 'area' not attached to a shape (ignored)");
-    for (const MitsubaElement& c : e.children) c.used = true;
+  if (const auto it = emitter_plugins().find(e.type()); it != emitter_plugins().end()) {
+    it->second(e, ctx);
   } else {
     ctx.warnings.count(plugin_name(e) + " (ignored)");
     for (const MitsubaElement& c : e.children) c.used = true;

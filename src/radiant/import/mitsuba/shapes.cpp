@@ -3,6 +3,7 @@
 // open cylinder). A shape's nested or referenced area emitter makes it an area light.
 
 #include <filesystem>
+#include <map>
 
 #include "radiant/geometry/shapes.h"
 #include "radiant/import/common/bake.h"
@@ -62,22 +63,35 @@ TriangleMesh cylinder(const MitsubaElement& shape, Transform& local) {
   return make_cylinder({0, 0, 0}, 1, 1, kSphereSegments, false);
 }
 
-// The geometry in the shape's own space; `local` gets any placement the parameters imply
-// (before to_world). Unsupported shapes return an empty mesh.
+TriangleMesh sphere(const MitsubaElement& shape, MitsubaContext&, Transform&, bool& is_sphere) {
+  const Vec3 center = vector_parameter(shape, "center").value_or(Vec3{0, 0, 0});
+  const float radius = float_parameter(shape, "radius", 1);
+  if (!(radius > 0)) shape.fail("radius must be > 0");
+  is_sphere = true;
+  return make_uv_sphere(center, radius, kSphereSegments, kSphereRings);
+}
+
+// Every shape plugin Radiant reads, by type: the geometry in the shape's own space; `local`
+// gets any placement the parameters imply (before to_world).
+using ShapePlugin = TriangleMesh (*)(const MitsubaElement& shape, MitsubaContext& ctx, Transform& local, bool& is_sphere);
+const std::map<std::string, ShapePlugin, std::less<>>& shape_plugins() {
+  static const std::map<std::string, ShapePlugin, std::less<>> table = {
+      {"obj", [](const MitsubaElement& s, MitsubaContext& ctx, Transform&, bool&) { return mesh_file(s, ctx); }},
+      {"ply", [](const MitsubaElement& s, MitsubaContext& ctx, Transform&, bool&) { return mesh_file(s, ctx); }},
+      {"rectangle",
+       [](const MitsubaElement&, MitsubaContext&, Transform&, bool&) { return make_quad({0, 0, 0}, {2, 2}, {0, 0, 1}); }},
+      {"cube", [](const MitsubaElement&, MitsubaContext&, Transform&, bool&) { return make_box({-1, -1, -1}, {1, 1, 1}); }},
+      {"disk", [](const MitsubaElement&, MitsubaContext&, Transform&, bool&) { return make_disk(1, 0, kDiskSegments); }},
+      {"cylinder", [](const MitsubaElement& s, MitsubaContext&, Transform& local, bool&) { return cylinder(s, local); }},
+      {"sphere", sphere},
+  };
+  return table;
+}
+
+// The shape's geometry; unsupported shapes are noted and give an empty mesh.
 TriangleMesh geometry(const MitsubaElement& shape, MitsubaContext& ctx, Transform& local, bool& is_sphere) {
-  const std::string type = shape.type();
-  if (type == "obj" || type == "ply") return mesh_file(shape, ctx);
-  if (type == "rectangle") return make_quad({0, 0, 0}, {2, 2}, {0, 0, 1});
-  if (type == "cube") return make_box({-1, -1, -1}, {1, 1, 1});
-  if (type == "disk") return make_disk(1, 0, kDiskSegments);
-  if (type == "cylinder") return cylinder(shape, local);
-  if (type == "sphere") {
-    const Vec3 center = vector_parameter(shape, "center").value_or(Vec3{0, 0, 0});
-    const float radius = float_parameter(shape, "radius", 1);
-    if (!(radius > 0)) shape.fail("radius must be > 0");
-    is_sphere = true;
-    return make_uv_sphere(center, radius, kSphereSegments, kSphereRings);
-  }
+  if (const auto it = shape_plugins().find(shape.type()); it != shape_plugins().end())
+    return it->second(shape, ctx, local, is_sphere);
   ctx.warnings.count(plugin_name(shape) + " (skipped)");
   for (const MitsubaElement& c : shape.children) c.used = true;
   return {};
