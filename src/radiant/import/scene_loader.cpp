@@ -4,14 +4,14 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
+#include "radiant/import/common/scene_text.h"
+#include "radiant/import/json/scene_parsers.h"
 #include "radiant/import/mesh/mesh_file.h"
 #include "radiant/import/mesh/mesh_scene.h"
 #include "radiant/import/mitsuba/loader.h"
 #include "radiant/import/pbrt/loader.h"
 #include "radiant/scene/scene_error.h"
-#include "radiant/import/json/scene_parsers.h"
 
 namespace radiant {
 
@@ -118,12 +118,7 @@ Scene load_scene_file(const std::string& path, ImportReport* report) {
       for (const std::string& w : warnings) report->warn(path, w);
     return scene;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path, "", "cannot open scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(path, "", "cannot read scene file");
-  return load_scene_json(text.str(), path, std::filesystem::path(path).parent_path().string(), report);
+  return load_scene_json(read_scene_text(path), path, std::filesystem::path(path).parent_path().string(), report);
 }
 
 }  // namespace radiant

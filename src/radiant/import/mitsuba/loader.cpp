@@ -6,10 +6,9 @@
 #include "radiant/import/mitsuba/loader.h"
 
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "radiant/import/common/scene_text.h"
 #include "radiant/import/mitsuba/context.h"
 #include "radiant/scene/scene_error.h"
 
@@ -119,13 +118,7 @@ Scene load_mitsuba_text(const std::string& text, const std::string& source_name,
 }
 
 Scene load_mitsuba_file(const std::string& path, ImportReport* report) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) throw SceneError(path, "", "cannot open scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(path, "", "cannot read scene file");
-  return load_mitsuba_text(text.str(), path, std::filesystem::path(path).parent_path().string(), report);
+  return load_mitsuba_text(read_scene_text(path), path, std::filesystem::path(path).parent_path().string(), report);
 }
 
 }  // namespace radiant
