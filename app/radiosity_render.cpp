@@ -73,9 +73,7 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
   options.hemicube_resolution = args.hemicube_resolution;
   options.visibility_rays = args.visibility_rays;
   options.convergence = args.convergence;
-  options.seed = common.seed;
-  options.threads = common.threads;
-  options.progress = common.progress;
+  static_cast<WorkOptions&>(options) = common;
   radiosity::Solution solution;
   if (!args.load_solution.empty()) {
     solution = radiosity::load_solution(args.load_solution, elements);

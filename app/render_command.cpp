@@ -54,11 +54,20 @@ Scene load(const std::string& name) {
     for (const auto& n : builtin_scene_names()) names += (names.empty() ? "" : ", ") + n;
     throw std::invalid_argument(name + ": no such file, and not a built-in scene (" + names + ")");
   }
+  // The library reports; the command line says it, one line per warning, also when the
+  // load then fails (a warning may explain the error).
   ImportReport report;
-  Scene scene = load_scene_file(name, &report);
-  // The library reports; the command line says it, one line per warning.
-  for (const std::string& w : report.warnings()) std::cerr << "radiant: warning: " << w << "\n";
-  return scene;
+  auto say = [&report] {
+    for (const std::string& w : report.warnings()) std::cerr << "radiant: warning: " << w << "\n";
+  };
+  try {
+    Scene scene = load_scene_file(name, &report);
+    say();
+    return scene;
+  } catch (...) {
+    say();
+    throw;
+  }
 }
 
 std::string default_output(const std::string& scene) {
@@ -89,11 +98,12 @@ int run(const RenderArgs& args) {
   if (args.flat_normals)
     for (TriangleMesh& mesh : scene.meshes) apply_flat_normals(mesh);
   const RenderSettings settings = settings_for(scene, args);
-  const RenderOptions common{.width = settings.width,
-                             .height = settings.height,
-                             .threads = args.threads,
-                             .seed = args.seed,
-                             .progress = !args.quiet};
+  RenderOptions common;
+  common.width = settings.width;
+  common.height = settings.height;
+  common.threads = args.threads;
+  common.seed = args.seed;
+  common.progress = !args.quiet;
   const auto loaded = std::chrono::steady_clock::now();
 
   const Rendered rendered = renderer.render(scene, settings, args, common);
@@ -125,7 +135,6 @@ Command add_render_command(CLI::App& app) {
   r->add_option("--exposure", a.exposure, "Exposure in stops: the image is scaled by 2^EV (default: the scene's)")
       ->check(CLI::Range(-64.0f, 64.0f));
   r->add_option("--threads", a.threads, "Worker threads; 0 uses every core")->check(CLI::NonNegativeNumber)->capture_default_str();
-  r->add_option("--seed", a.seed, "Random seed; the same seed gives the same image")->capture_default_str();
   r->add_flag("-q,--quiet", a.quiet, "Print nothing but errors");
   r->add_flag("--flat-normals", a.flat_normals, "Faceted normals on every mesh (each triangle its own normal)");
   r->add_option("--shading", a.shading, "flat, gouraud or phong (default: the scene's)")
@@ -134,6 +143,8 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)->group("Rasterizer");
   r->add_option("--spp", a.spp, "Samples per pixel (with --time: the most to take; 0: no limit; default: the scene's, 16)")
       ->check(CLI::Range(0, 1 << 24))->group("Ray tracer");
+  r->add_option("--seed", a.seed, "Random seed; the same seed gives the same image")
+      ->capture_default_str()->group("Ray tracer");
   r->add_option("--max-depth", a.max_depth,
                 "Most bounces of a path (path; 1 = direct light), or specular recursion depth (default: the scene's, 64)")
       ->check(CLI::Range(1, 1024))->group("Ray tracer");

@@ -61,8 +61,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       } catch (const std::invalid_argument&) {
       }
     }
-    std::vector<std::string> warnings{radiant::removal_summary(loaded)};
-    const radiant::Scene scene = radiant::scene_around_mesh(std::move(loaded), "fuzz", warnings);
+    radiant::ImportReport report;
+    const radiant::Scene scene = radiant::scene_around_mesh(std::move(loaded), "fuzz", report);
     radiant::fuzz::check_scene(scene);
   } catch (const radiant::SceneError& e) {
     radiant::fuzz::refused(e);

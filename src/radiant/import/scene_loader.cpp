@@ -105,18 +105,19 @@ Scene load_scene_file(const std::string& path, ImportReport* report) {
   const std::string ext = lowercase_extension(path);
   if (ext == ".pbrt") return load_pbrt_file(path, report);
   if (ext == ".xml") return load_mitsuba_file(path, report);
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw SceneError(path, "", "cannot open scene file: no such file");
-  // A device or a pipe (/dev/zero, a FIFO) could be read for ever: only files are scenes.
-  if (!std::filesystem::is_regular_file(path, ec)) throw SceneError(path, "", "not a regular file");
+  // Only regular files are scenes (a FIFO or /dev/zero could be read for ever); checked before
+  // the first bytes are read to tell a mesh file from JSON.
+  try {
+    require_regular_file(path);
+  } catch (const std::runtime_error& e) {
+    throw SceneError(path, "", std::string("cannot open scene file: ") + e.what());
+  }
   if (!is_json_file(path)) {
     LoadedMesh loaded = load_mesh_file(path);
-    std::vector<std::string> warnings;
-    if (std::string removed = removal_summary(loaded); !removed.empty()) warnings.push_back(removed);
-    Scene scene = scene_around_mesh(std::move(loaded), path, warnings);
-    if (report)
-      for (const std::string& w : warnings) report->warn(path, w);
-    return scene;
+    ImportReport discarded;
+    ImportReport& to = report ? *report : discarded;
+    if (std::string removed = removal_summary(loaded); !removed.empty()) to.warn(path, removed);
+    return scene_around_mesh(std::move(loaded), path, to);
   }
   return load_scene_json(read_scene_text(path), path, std::filesystem::path(path).parent_path().string(), report);
 }

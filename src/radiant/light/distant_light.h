@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "radiant/light/light_sample.h"
-#include "radiant/light/scene_bounds.h"
+#include "radiant/geometry/scene_bounds.h"
 
 namespace radiant {
 

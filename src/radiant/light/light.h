@@ -33,8 +33,6 @@ inline bool light_is_delta(const Light& light) {
   return switch_visit([](const auto& l) { return l.is_delta(); }, light);
 }
 
-// The bounding sphere of the meshes (a unit sphere at the origin if there are none).
-SceneBounds bounds_of(const std::vector<TriangleMesh>& meshes);
 // Gives the lights at infinity the scene's bounds, on which their power() depends.
 void fit_lights_to_scene(std::vector<Light>& lights, const SceneBounds& bounds);
 

@@ -1,6 +1,9 @@
 #pragma once
-// The queries every renderer makes of the lights, one visitor each over the Light variant:
-// a light type missing a query fails to compile here rather than being skipped by a renderer.
+// The queries every renderer makes of the lights, one visitor each over the Light variant, so
+// that no renderer tests light types itself. A type is an infinite light by its interface
+// (the InfiniteLight concept: le() and pdf_li(receiver, normal, wi)), not by a list of names,
+// so a new sky-like light reaches every renderer; delta_lights.cpp, which must give every type
+// a point-like form, fails to compile for a type it does not know.
 
 #include <variant>
 

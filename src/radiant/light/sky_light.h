@@ -13,7 +13,7 @@
 
 #include "radiant/light/distant_light.h"
 #include "radiant/light/light_sample.h"
-#include "radiant/light/scene_bounds.h"
+#include "radiant/geometry/scene_bounds.h"
 
 namespace radiant {
 

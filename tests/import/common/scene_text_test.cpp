@@ -48,8 +48,8 @@ TEST_F(SceneText, ReadsTheWholeFileByteForByte) {
 TEST_F(SceneText, MissingFoldersAndFifosAreErrorsNamingThePath) {
   const std::string missing = (dir_ / "none.json").string();
   EXPECT_EQ(error_of(missing), missing + ": cannot open scene file: no such file");
-  EXPECT_EQ(error_of(dir_.string()), dir_.string() + ": not a regular file");
+  EXPECT_EQ(error_of(dir_.string()), dir_.string() + ": cannot open scene file: not a regular file");
   const std::string fifo = (dir_ / "pipe.pbrt").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_EQ(error_of(fifo), fifo + ": not a regular file");
+  EXPECT_EQ(error_of(fifo), fifo + ": cannot open scene file: not a regular file");
 }

@@ -1,23 +1,40 @@
 #include "radiant/import/common/scene_text.h"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "radiant/scene/scene_error.h"
 
 namespace radiant {
 
-std::string read_scene_text(const std::string& path) {
+void require_regular_file(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw SceneError(path, "", "cannot open scene file: no such file");
-  if (!std::filesystem::is_regular_file(path, ec)) throw SceneError(path, "", "not a regular file");
+  const auto status = std::filesystem::status(path, ec);
+  if (status.type() == std::filesystem::file_type::not_found) throw std::runtime_error("no such file");
+  if (ec) throw std::runtime_error(ec.message());  // e.g. a folder on the way we may not enter
+  if (status.type() != std::filesystem::file_type::regular) throw std::runtime_error("not a regular file");
+}
+
+std::string read_text_file(const std::string& path) {
+  require_regular_file(path);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path, "", "cannot open scene file");
+  if (!in) throw std::runtime_error(std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw SceneError(path, "", "cannot read scene file");
+  if (in.bad()) throw std::runtime_error("read error");
   return text.str();
+}
+
+std::string read_scene_text(const std::string& path) {
+  try {
+    return read_text_file(path);
+  } catch (const std::runtime_error& e) {
+    throw SceneError(path, "", std::string("cannot open scene file: ") + e.what());
+  }
 }
 
 }  // namespace radiant

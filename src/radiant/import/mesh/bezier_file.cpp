@@ -1,10 +1,10 @@
 #include "radiant/import/mesh/bezier_file.h"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
+#include <stdexcept>
 
+#include "radiant/import/common/scene_text.h"
 #include "radiant/scene/scene_error.h"
 
 namespace radiant {
@@ -102,14 +102,13 @@ BezierPatches parse_bezier_patches(const std::string& text, const std::string& s
 }
 
 BezierPatches load_bezier_file(const std::string& path) {
-  std::error_code ec;
-  // A device or a pipe (/dev/zero) could be read for ever.
-  if (!std::filesystem::is_regular_file(path, ec)) throw SceneError(path, "", "patch file not found or not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path, "", "patch file not found or unreadable");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_bezier_patches(text.str(), path);
+  std::string text;
+  try {
+    text = read_text_file(path);
+  } catch (const std::runtime_error& e) {
+    throw SceneError(path, "", std::string("cannot open patch file: ") + e.what());
+  }
+  return parse_bezier_patches(text, path);
 }
 
 }  // namespace radiant

@@ -106,7 +106,7 @@ std::optional<Vec3> open_side(const std::vector<TriangleMesh>& meshes) {
   return best;
 }
 
-Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, std::vector<std::string>& warnings) {
+Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportReport& report) {
   Scene scene;
   scene.source = source;
   const TriangleMesh& whole = loaded.mesh;
@@ -122,7 +122,7 @@ Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, std::vecto
     std::uint32_t material = 0;
     if (fm.from_file) {
       material = static_cast<std::uint32_t>(scene.materials.size());
-      scene.materials.push_back(material_from_file(fm, warnings));
+      scene.materials.push_back(material_from_file(fm, source, report));
     } else {
       if (!grey_added) {
         grey = static_cast<std::uint32_t>(scene.materials.size());

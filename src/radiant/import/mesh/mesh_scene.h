@@ -15,15 +15,14 @@ namespace radiant {
 // The mesh is split into one TriangleMesh per material the faces use (named
 // "<stem>/<material>"), so that an emitting material (Ke) becomes an area light of its own
 // faces, one-sided as its triangles wind. Materials are mapped by material_from_file(); its
-// warnings are appended to `warnings`.
+// warnings go to `report`.
 //
 // Camera: with no emitter, a three-quarter view from the front (+z), a little above, and a
 // point light up and to the left of it. With emitters (a closed room lit from inside, such as
 // a Cornell box), the camera looks in horizontally through the open side of the bounding box,
 // found by casting rays out from its centre; if no side is open, the three-quarter view is used.
 // Throws SceneError naming `source` for a mesh too large to frame in single precision.
-Scene scene_around_mesh(LoadedMesh loaded, const std::string& source,
-                        std::vector<std::string>& warnings);
+Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportReport& report);
 
 // The horizontal direction (+-x or +-z) through which most rays from the centre of the
 // meshes' bounding box escape, or nullopt if fewer than half escape on every side.

@@ -19,14 +19,14 @@ Rgb clamp_unit(Rgb c, bool& changed) {
 
 }  // namespace
 
-Material material_from_file(const FileMaterial& m, std::vector<std::string>& warnings) {
+Material material_from_file(const FileMaterial& m, const std::string& source, ImportReport& report) {
   Material out;
   out.name = m.name;
   bool clamped = false;
   Rgb kd = clamp_unit(m.diffuse, clamped);
   Rgb ks = clamp_unit(m.specular, clamped);
   if (clamped)
-    warnings.push_back("material '" + m.name + "': Kd/Ks outside [0, 1] clamped");
+    report.warn(source, "material '" + m.name + "': Kd/Ks outside [0, 1] clamped");
   if (ks.is_black()) {
     out.bsdf = Lambert{kd};
     return out;
@@ -44,11 +44,11 @@ Material material_from_file(const FileMaterial& m, std::vector<std::string>& war
   if (rescaled) {
     kd = {channel[0][0], channel[0][1], channel[0][2]};
     ks = {channel[1][0], channel[1][1], channel[1][2]};
-    warnings.push_back("material '" + m.name + "': Kd + Ks > 1 rescaled to sum to 1 per channel");
+    report.warn(source, "material '" + m.name + "': Kd + Ks > 1 rescaled to sum to 1 per channel");
   }
   float exponent = m.shininess;
   if (!(exponent >= 0) || !std::isfinite(exponent)) {
-    warnings.push_back("material '" + m.name + "': Ns is not a finite number >= 0, using 0");
+    report.warn(source, "material '" + m.name + "': Ns is not a finite number >= 0, using 0");
     exponent = 0;
   }
   out.bsdf = Phong{kd, ks, exponent};

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "radiant/color/rgb.h"
+#include "radiant/import/common/import_report.h"
 #include "radiant/material/material.h"
 
 namespace radiant {
@@ -26,8 +27,8 @@ struct FileMaterial {
   bool from_file = false;
 };
 
-// The Radiant material for a file's material; problems fixed on the way are appended to
-// `warnings` as whole sentences naming the material.
-Material material_from_file(const FileMaterial& m, std::vector<std::string>& warnings);
+// The Radiant material for a file's material; problems fixed on the way are warnings in
+// `report`, naming `source` (the mesh file) and the material.
+Material material_from_file(const FileMaterial& m, const std::string& source, ImportReport& report);
 
 }  // namespace radiant

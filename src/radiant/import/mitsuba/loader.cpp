@@ -1,4 +1,4 @@
-// Mitsuba 3 XML import: reads the document (mitsuba_xml), then turns its top-level objects into
+// Mitsuba 3 XML import: reads the document (xml.h), then turns its top-level objects into
 // a Scene: the sensor first (its handedness decides whether the world is mirrored), then the
 // integrator, shapes and emitters. Objects with an id may be referenced from anywhere, before
 // or after their definition. Everything the importer cannot express is listed in one warning.

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <tuple>
 
+#include "radiant/import/common/scene_text.h"
 #include "radiant/scene/scene_error.h"
 
 namespace radiant {
@@ -213,16 +213,15 @@ class DocumentReader {
     std::error_code ec;
     const std::string key = canonical_key(path);
     if (std::find(stack_.begin(), stack_.end(), key) != stack_.end()) e.fail("include cycle: " + path.string() + " includes itself");
-    // Only regular files: a device such as /dev/zero would never end.
-    if (!std::filesystem::is_regular_file(path, ec)) e.fail("cannot open included file " + path.string());
-    if (std::filesystem::file_size(path, ec) > kMaxIncludedFileBytes)
+    if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) > kMaxIncludedFileBytes)
       e.fail("included file " + path.string() + " is larger than 64 MiB");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) e.fail("cannot open included file " + path.string());
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) e.fail("cannot read included file " + path.string());
-    const std::string included_text = text.str(), included_name = path.string();
+    std::string included_text;
+    try {
+      included_text = read_text_file(path.string());
+    } catch (const std::runtime_error& why) {
+      e.fail("cannot open included file " + path.string() + ": " + why.what());
+    }
+    const std::string included_name = path.string();
     stack_.push_back(key);
     int version = 3;
     MitsubaElement scene = read(included_text, included_name, path.parent_path().string(), depth + 1, version);

@@ -134,7 +134,7 @@ void Builder::finish(PbrtImport& out) {
     try {
       attach_area_light(s.meshes[i], static_cast<int>(i), emitters_[i]->emission, s.lights);
     } catch (const std::invalid_argument& e) {
-      fail(emitters_[i]->place, std::string("AreaLightSource: ") + e.what());
+      fail(emitters_[i]->place, std::string("Shape: ") + e.what());
     }
   }
   fit_lights_to_scene(s.lights, bounds_of(s.meshes));

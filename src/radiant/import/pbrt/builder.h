@@ -35,7 +35,6 @@ struct GraphicsState {
   Transform ctm;
   bool reverse_orientation = false;
   int material = -1;  // index into Scene::materials; -1: pbrt's default, made on first use
-  std::string material_name;
   std::optional<PbrtEmission> emission;
 };
 

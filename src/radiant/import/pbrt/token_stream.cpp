@@ -1,9 +1,8 @@
 #include "radiant/import/pbrt/token_stream.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "radiant/import/common/scene_text.h"
 #include "radiant/scene/scene_error.h"
 
 namespace radiant {
@@ -19,19 +18,16 @@ void PbrtTokenStream::include(const std::string& file, const std::string& base_d
                                          " files (an include cycle?)");
   std::filesystem::path path(file);
   if (path.is_relative() && !base_dir.empty()) path = std::filesystem::path(base_dir) / path;
-  std::error_code ec;
-  // Only regular files: a folder cannot be read and a device (/dev/zero) would never end.
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-    throw SceneError(from.str(), "", "cannot include " + path.string() + ": not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(from.str(), "", "cannot open included file " + path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(from.str(), "", "cannot read included file " + path.string());
+  std::string text;
+  try {
+    text = read_text_file(path.string());
+  } catch (const std::runtime_error& e) {
+    throw SceneError(from.str(), "", "cannot open included file " + path.string() + ": " + e.what());
+  }
   // The lookahead (if any) belongs to the includer: it must come after the included tokens.
   if (lookahead_) throw SceneError(from.str(), "", "internal error: include with a pending token");
   names_.push_back(path.string());
-  files_.push_back(std::make_unique<PbrtTokenizer>(text.str(), &names_.back()));
+  files_.push_back(std::make_unique<PbrtTokenizer>(text, &names_.back()));
 }
 
 void PbrtTokenStream::fill() {

@@ -20,13 +20,14 @@
 #include <vector>
 
 #include "radiant/render/radiosity/elements.h"
+#include "radiant/render/render_options.h"
 
 namespace radiant::radiosity {
 
 enum class FormFactorMethod { kHemicube, kRayCast };
 enum class SolverKind { kProgressive, kGaussSeidel };
 
-struct SolveOptions {
+struct SolveOptions : WorkOptions {
   FormFactorMethod form_factors = FormFactorMethod::kHemicube;
   SolverKind solver = SolverKind::kProgressive;
   int hemicube_resolution = 128;
@@ -35,9 +36,6 @@ struct SolveOptions {
   std::size_t max_shots = 0;      // progressive; 0: 50 x patches
   int max_sweeps = 200;           // Gauss-Seidel
   std::size_t max_matrix_elements = 8192;  // Gauss-Seidel stores n^2 floats
-  std::uint64_t seed = 0;
-  int threads = 0;                // 0: all cores
-  bool progress = false;          // a progress bar on stderr (when it is a terminal)
 };
 
 struct Solution {
