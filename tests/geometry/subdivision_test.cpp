@@ -1,29 +1,22 @@
 // Subdivision surfaces (subdivision.h): Catmull-Clark and Loop converge to smooth closed
 // surfaces with the vertex counts the refinement rules predict, planes stay planes, boundaries
-// and creases behave as the rules say, and the "subdivide" JSON key is checked.
+// and creases behave as the rules say (the "subdivide" JSON key: tests/import/json/).
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
-#include <unistd.h>
 
-#include "radiant/scene/scene_error.h"
-#include "radiant/import/scene_loader.h"
-#include "radiant/geometry/shapes.h"
 #include "radiant/geometry/polygon_mesh.h"
+#include "radiant/geometry/shapes.h"
 #include "radiant/geometry/subdivision.h"
 #include "support/mesh_checks.h"
 #include "support/scene_test_helpers.h"
-
-using namespace radiant;
 
 using namespace radiant;
 using namespace radiant::test;

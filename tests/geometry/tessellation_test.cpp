@@ -11,20 +11,13 @@
 #include "radiant/scene/scene_error.h"
 #include "radiant/import/scene_loader.h"
 #include "radiant/geometry/shapes.h"
+#include "support/mesh_checks.h"
 #include "support/scene_test_helpers.h"
 
 using namespace radiant;
+using radiant::test::volume;
 
 namespace {
-
-// Volume enclosed by a closed, outward-wound mesh: the divergence theorem over its triangles,
-// V = sum (1/6) p0 . (p1 x p2).
-double volume(const TriangleMesh& m) {
-  double v = 0;
-  for (std::size_t f = 0; f < m.triangle_count(); ++f)
-    v += double(dot(m.vertex(f, 0), cross(m.vertex(f, 1), m.vertex(f, 2)))) / 6;
-  return v;
-}
 
 double rel_error(double got, double want) { return std::abs(got - want) / want; }
 

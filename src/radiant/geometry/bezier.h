@@ -3,7 +3,6 @@
 // (import/mesh/bezier_file.h reads them from files).
 
 #include <array>
-#include <string>
 #include <vector>
 
 #include "radiant/geometry/mesh.h"

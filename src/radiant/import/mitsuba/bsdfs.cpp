@@ -53,20 +53,20 @@ float alpha_parameter(const MitsubaElement& bsdf, MitsubaContext& ctx) {
   float alpha = float_parameter(bsdf, "alpha", 0.1f);
   if (find_parameter(bsdf, "alpha_u") || find_parameter(bsdf, "alpha_v")) {
     const float u = float_parameter(bsdf, "alpha_u", alpha), v = float_parameter(bsdf, "alpha_v", alpha);
-    if (u != v) ctx.warnings.count(plugin_name(bsdf) + ": anisotropic alpha_u/alpha_v (their mean is used)");
+    if (u != v) ctx.report.count(plugin_name(bsdf) + ": anisotropic alpha_u/alpha_v (their mean is used)");
     alpha = 0.5f * (u + v);
   }
   const std::string distribution = string_parameter(bsdf, "distribution", "ggx");
-  if (distribution != "ggx") ctx.warnings.count(plugin_name(bsdf) + ": distribution '" + distribution + "' (GGX is used)");
+  if (distribution != "ggx") ctx.report.count(plugin_name(bsdf) + ": distribution '" + distribution + "' (GGX is used)");
   if (!(alpha >= 0)) bsdf.fail("alpha must be >= 0");
-  if (alpha > 1) ctx.warnings.count(plugin_name(bsdf) + ": alpha above 1 clamped");
+  if (alpha > 1) ctx.report.count(plugin_name(bsdf) + ": alpha above 1 clamped");
   return std::min(alpha, 1.0f);
 }
 
 void note_if_not_white(const MitsubaElement& bsdf, std::string_view name, MitsubaContext& ctx) {
   if (!find_parameter(bsdf, name)) return;
-  if (color_parameter(bsdf, name, Rgb(1), ColorKind::kUnbounded, ctx.warnings) != Rgb(1))
-    ctx.warnings.count(plugin_name(bsdf) + ": parameter '" + std::string(name) + "' other than 1");
+  if (color_parameter(bsdf, name, Rgb(1), ColorKind::kUnbounded, ctx.report) != Rgb(1))
+    ctx.report.count(plugin_name(bsdf) + ": parameter '" + std::string(name) + "' other than 1");
 }
 
 // The nested bsdf of a wrapper (twosided, mask, bumpmap, normalmap), resolved through refs.
@@ -91,7 +91,7 @@ Material conductor(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
   const bool explicit_ior = find_parameter(e, "eta") || find_parameter(e, "k");
   const std::string material = string_parameter(e, "material", "none");
   if (!explicit_ior && material == "none") {  // Mitsuba's ideal mirror (eta 0, k 1: R = 1)
-    const Rgb r = color_parameter(e, "specular_reflectance", Rgb(1), ColorKind::kReflectance, ctx.warnings);
+    const Rgb r = color_parameter(e, "specular_reflectance", Rgb(1), ColorKind::kReflectance, ctx.report);
     if (rough) {
       m.bsdf = Glossy{r, std::max(alpha, kMinAlpha)};
     } else {
@@ -103,8 +103,8 @@ Material conductor(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
   Conductor c;
   c.roughness = alpha;
   if (explicit_ior) {
-    c.eta = color_parameter(e, "eta", Rgb(0), ColorKind::kUnbounded, ctx.warnings);
-    c.k = color_parameter(e, "k", Rgb(0), ColorKind::kUnbounded, ctx.warnings);
+    c.eta = color_parameter(e, "eta", Rgb(0), ColorKind::kUnbounded, ctx.report);
+    c.k = color_parameter(e, "k", Rgb(0), ColorKind::kUnbounded, ctx.report);
     // Radiant's conductor Fresnel needs eta > 0; an eta of 0 is the limit of a tiny one.
     c.eta = {std::max(c.eta.r, 1e-4f), std::max(c.eta.g, 1e-4f), std::max(c.eta.b, 1e-4f)};
   } else {
@@ -114,7 +114,7 @@ Material conductor(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
     for (const auto& [symbol, name] : kMetals)
       if (symbol == material) preset = name;
     if (preset.empty()) {
-      ctx.warnings.count(plugin_name(e) + ": material '" + material + "' (aluminium stands in)");
+      ctx.report.count(plugin_name(e) + ": material '" + material + "' (aluminium stands in)");
       preset = "aluminium";
     }
     const ConductorIor ior = *find_conductor_ior(preset);
@@ -129,9 +129,9 @@ Material dielectric(const MitsubaElement& e, MitsubaContext& ctx) {
   const std::string type = e.type();
   if (type == "roughdielectric") {
     for (const char* key : {"alpha", "alpha_u", "alpha_v", "distribution", "sample_visible"}) find_parameter(e, key);
-    ctx.warnings.count("bsdf 'roughdielectric' (rendered as a smooth dielectric)");
+    ctx.report.count("bsdf 'roughdielectric' (rendered as a smooth dielectric)");
   }
-  if (type == "thindielectric") ctx.warnings.count("bsdf 'thindielectric' (rendered as a solid dielectric)");
+  if (type == "thindielectric") ctx.report.count("bsdf 'thindielectric' (rendered as a solid dielectric)");
   const float int_ior = ior_parameter(e, "int_ior", 1.5046f), ext_ior = ior_parameter(e, "ext_ior", 1.000277f);
   note_if_not_white(e, "specular_reflectance", ctx);
   note_if_not_white(e, "specular_transmittance", ctx);
@@ -142,10 +142,10 @@ Material dielectric(const MitsubaElement& e, MitsubaContext& ctx) {
 
 Material plastic(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
   Plastic p;
-  p.diffuse = color_parameter(e, "diffuse_reflectance", Rgb(0.5f), ColorKind::kReflectance, ctx.warnings);
+  p.diffuse = color_parameter(e, "diffuse_reflectance", Rgb(0.5f), ColorKind::kReflectance, ctx.report);
   p.eta = ior_parameter(e, "int_ior", 1.49f) / ior_parameter(e, "ext_ior", 1.000277f);
   p.roughness = rough ? std::max(alpha_parameter(e, ctx), kMinAlpha) : 0;
-  if (boolean_parameter(e, "nonlinear", false)) ctx.warnings.count(plugin_name(e) + ": nonlinear");
+  if (boolean_parameter(e, "nonlinear", false)) ctx.report.count(plugin_name(e) + ": nonlinear");
   note_if_not_white(e, "specular_reflectance", ctx);
   Material m;
   m.bsdf = p;
@@ -156,7 +156,7 @@ Material plastic(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
 Material twosided(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
   const auto inner = nested_bsdfs(e, ctx);
   if (inner.empty()) e.fail("twosided needs a nested <bsdf>");
-  if (inner.size() > 1) ctx.warnings.count("bsdf 'twosided' with a separate back bsdf (the front one is used on both sides)");
+  if (inner.size() > 1) ctx.report.count("bsdf 'twosided' with a separate back bsdf (the front one is used on both sides)");
   Material m = convert(*inner.front(), ctx, depth + 1);
   m.two_sided = true;
   return m;
@@ -164,13 +164,13 @@ Material twosided(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
 
 Material diffuse(const MitsubaElement& e, MitsubaContext& ctx, int) {
   Material m;
-  m.bsdf = Lambert{color_parameter(e, "reflectance", Rgb(0.5f), ColorKind::kReflectance, ctx.warnings)};
+  m.bsdf = Lambert{color_parameter(e, "reflectance", Rgb(0.5f), ColorKind::kReflectance, ctx.report)};
   m.two_sided = false;
   return m;
 }
 
 Material unknown(const MitsubaElement& e, MitsubaContext& ctx, int) {
-  ctx.warnings.count(plugin_name(e) + " (a grey diffuse stands in)");
+  ctx.report.count(plugin_name(e) + " (a grey diffuse stands in)");
   for (const MitsubaElement& c : e.children) c.used = true;
   Material m;
   m.bsdf = Lambert{Rgb(0.5f)};
@@ -182,16 +182,16 @@ Material unknown(const MitsubaElement& e, MitsubaContext& ctx, int) {
 Material wrapper(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
   const auto inner = nested_bsdfs(e, ctx);
   if (inner.empty()) return unknown(e, ctx, depth);
-  ctx.warnings.count(plugin_name(e) + " (its nested bsdf is used alone)");
+  ctx.report.count(plugin_name(e) + " (its nested bsdf is used alone)");
   for (const MitsubaElement& c : e.children) c.used = true;
   return convert(*inner.front(), ctx, depth + 1);
 }
 
 Material principled(const MitsubaElement& e, MitsubaContext& ctx, int) {
   // Its base colour is the best one-lobe summary; sheen, clearcoat, metal and glass are lost.
-  ctx.warnings.count(plugin_name(e) + " (a diffuse of its base_color stands in)");
+  ctx.report.count(plugin_name(e) + " (a diffuse of its base_color stands in)");
   Material m;
-  m.bsdf = Lambert{color_parameter(e, "base_color", Rgb(0.5f), ColorKind::kReflectance, ctx.warnings)};
+  m.bsdf = Lambert{color_parameter(e, "base_color", Rgb(0.5f), ColorKind::kReflectance, ctx.report)};
   m.two_sided = true;
   for (const MitsubaElement& c : e.children) c.used = true;
   return m;
@@ -223,7 +223,7 @@ Material convert(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
   if (depth > 8) e.fail("bsdfs nested more than 8 deep");
   const auto it = bsdf_plugins().find(e.type());
   Material m = (it == bsdf_plugins().end() ? unknown : it->second)(e, ctx, depth);
-  note_unused(e, ctx.warnings);
+  note_unused(e, ctx.report);
   return m;
 }
 

@@ -23,7 +23,7 @@ struct MitsubaContext {
   Scene scene;
   std::map<const MitsubaElement*, std::uint32_t> materials;  // bsdf element -> Scene::materials index
   std::optional<std::uint32_t> default_material;           // for shapes without a bsdf
-  ImportReport warnings;
+  ImportReport report;
   // Set when the sensor's to_world mirrors (negative determinant): applied to everything in
   // the world so that the camera becomes an ordinary one and the image is not mirrored.
   std::optional<Transform> world;

@@ -28,7 +28,7 @@ Vec3 shine_direction(const MitsubaElement& e, const MitsubaContext& ctx, const c
 
 PointLight point(const MitsubaElement& e, MitsubaContext& ctx) {
   PointLight light;
-  light.intensity = color_parameter(e, "intensity", Rgb(1), ColorKind::kUnbounded, ctx.warnings);
+  light.intensity = color_parameter(e, "intensity", Rgb(1), ColorKind::kUnbounded, ctx.report);
   const auto position = vector_parameter(e, "position");
   const Transform place = ctx.placement(e);
   light.position = position ? (ctx.world ? ctx.world->point(*position) : *position) : place.point({0, 0, 0});
@@ -41,7 +41,7 @@ PointLight point(const MitsubaElement& e, MitsubaContext& ctx) {
 // smoothstep in cos, which is close, not equal.
 SpotLight spot(const MitsubaElement& e, MitsubaContext& ctx) {
   SpotLight light;
-  light.intensity = color_parameter(e, "intensity", Rgb(1), ColorKind::kUnbounded, ctx.warnings);
+  light.intensity = color_parameter(e, "intensity", Rgb(1), ColorKind::kUnbounded, ctx.report);
   const Transform place = ctx.placement(e);
   light.position = place.point({0, 0, 0});
   light.direction = shine_direction(e, ctx, nullptr);
@@ -52,13 +52,13 @@ SpotLight spot(const MitsubaElement& e, MitsubaContext& ctx) {
   light.cos_outer = std::cos(radians(cutoff));
   light.cos_inner = std::cos(radians(beam));
   if (light.cos_inner <= light.cos_outer) light.cos_inner = std::nextafter(light.cos_outer, 2.0f);
-  if (find_parameter(e, "texture")) ctx.warnings.count("emitter 'spot': texture");
+  if (find_parameter(e, "texture")) ctx.report.count("emitter 'spot': texture");
   return light;
 }
 
 DistantLight directional(const MitsubaElement& e, MitsubaContext& ctx) {
   DistantLight light;
-  light.irradiance = color_parameter(e, "irradiance", Rgb(1), ColorKind::kUnbounded, ctx.warnings);
+  light.irradiance = color_parameter(e, "irradiance", Rgb(1), ColorKind::kUnbounded, ctx.report);
   light.direction = shine_direction(e, ctx, "direction");
   return light;
 }
@@ -66,7 +66,7 @@ DistantLight directional(const MitsubaElement& e, MitsubaContext& ctx) {
 // A uniform environment: a one-pixel map, which covers the whole sphere of directions.
 EnvironmentLight constant(const MitsubaElement& e, MitsubaContext& ctx) {
   Film image(1, 1);
-  image.at(0, 0) = color_parameter(e, "radiance", Rgb(1), ColorKind::kUnbounded, ctx.warnings);
+  image.at(0, 0) = color_parameter(e, "radiance", Rgb(1), ColorKind::kUnbounded, ctx.report);
   return EnvironmentLight::from_image(std::move(image));
 }
 
@@ -84,7 +84,7 @@ std::optional<EnvironmentLight> envmap(const MitsubaElement& e, MitsubaContext& 
   const Vec3 x = place.vector({1, 0, 0}), y = place.vector({0, 1, 0});
   if (place.swaps_handedness() || std::abs(y.x) > 1e-4f || std::abs(y.z) > 1e-4f || std::abs(y.y - 1) > 1e-4f ||
       std::abs(length(x) - 1) > 1e-4f || std::abs(x.y) > 1e-4f)
-    ctx.warnings.count("emitter 'envmap': to_world other than a turn about +y, or a mirrored sensor (ignored)");
+    ctx.report.count("emitter 'envmap': to_world other than a turn about +y, or a mirrored sensor (ignored)");
   else
     rotation -= std::atan2(-x.z, x.x);
   for (const char* key : {"filter_type", "wrap_mode"}) find_parameter(e, key);
@@ -117,7 +117,7 @@ const std::map<std::string, EmitterPlugin, std::less<>>& emitter_plugins() {
        }},
       {"area",
        [](const MitsubaElement& e, MitsubaContext& ctx) {
-         ctx.warnings.count("emitter 'area' not attached to a shape (ignored)");
+         ctx.report.count("emitter 'area' not attached to a shape (ignored)");
          for (const MitsubaElement& c : e.children) c.used = true;
        }},
   };
@@ -131,10 +131,10 @@ void add_mitsuba_emitter(const MitsubaElement& e, MitsubaContext& ctx) {
   if (const auto it = emitter_plugins().find(e.type()); it != emitter_plugins().end()) {
     it->second(e, ctx);
   } else {
-    ctx.warnings.count(plugin_name(e) + " (ignored)");
+    ctx.report.count(plugin_name(e) + " (ignored)");
     for (const MitsubaElement& c : e.children) c.used = true;
   }
-  note_unused(e, ctx.warnings);
+  note_unused(e, ctx.report);
 }
 
 }  // namespace radiant

@@ -56,7 +56,7 @@ void default_sensor(MitsubaContext& ctx) {
   ctx.scene.camera = Camera{};
   ctx.scene.camera.position = {0, 0, 0};
   ctx.scene.camera.look_at = {0, 0, 1};
-  ctx.warnings.count("no sensor (a camera at the origin looking along +z stands in)");
+  ctx.report.count("no sensor (a camera at the origin looking along +z stands in)");
 }
 
 Scene build(const MitsubaDocument& doc, const std::string& source_name, const std::string& base_dir,
@@ -75,7 +75,7 @@ Scene build(const MitsubaDocument& doc, const std::string& source_name, const st
   for (const MitsubaElement& c : root.children) {
     if (c.tag != "sensor") continue;
     if (have_sensor) {
-      ctx.warnings.count("a second sensor (the first is used)");
+      ctx.report.count("a second sensor (the first is used)");
       c.used = true;
       continue;
     }
@@ -99,13 +99,13 @@ Scene build(const MitsubaDocument& doc, const std::string& source_name, const st
     } else if (c.find_attribute("id") && (c.tag == "bsdf" || c.tag == "texture" || c.tag == "spectrum")) {
       c.used = true;  // used where it is referenced
     } else {
-      ctx.warnings.count("top-level <" + c.tag + (c.type().empty() ? "" : " type='" + c.type() + "'") + "> (ignored)");
+      ctx.report.count("top-level <" + c.tag + (c.type().empty() ? "" : " type='" + c.type() + "'") + "> (ignored)");
     }
   }
-  if (ctx.scene.meshes.empty()) ctx.warnings.count("no shapes Radiant can draw");
+  if (ctx.scene.meshes.empty()) ctx.report.count("no shapes Radiant can draw");
   fit_lights_to_scene(ctx.scene.lights, bounds_of(ctx.scene.meshes));
-  ctx.warnings.summarize(source_name, "Mitsuba features not supported (ignored or approximated)");
-  if (report) report->append(ctx.warnings);
+  ctx.report.summarize(source_name, "Mitsuba features not supported (ignored or approximated)");
+  if (report) report->append(ctx.report);
   return std::move(ctx.scene);
 }
 

@@ -72,10 +72,10 @@ std::vector<SpectrumSample> parse_spectrum_samples(const MitsubaElement& e, cons
   return samples;
 }
 
-Rgb spectrum_color(const MitsubaElement& e, ColorKind kind, const std::string& plugin, ImportReport& warnings,
+Rgb spectrum_color(const MitsubaElement& e, ColorKind kind, const std::string& plugin, ImportReport& report,
                    Rgb fallback) {
   if (e.find_attribute("type") || e.find_attribute("filename") || !e.children.empty()) {
-    warnings.count(plugin + ": spectrum '" + e.name() + "' given by " +
+    report.count(plugin + ": spectrum '" + e.name() + "' given by " +
                   (e.find_attribute("filename") ? "a file" : "a plugin"));
     for (const MitsubaElement& c : e.children) c.used = true;
     return fallback;
@@ -168,7 +168,7 @@ std::optional<Vec3> vector_parameter(const MitsubaElement& object, std::string_v
 std::string plugin_name(const MitsubaElement& object) { return object.tag + " '" + object.type() + "'"; }
 
 Rgb color_parameter(const MitsubaElement& object, std::string_view name, Rgb fallback, ColorKind kind,
-                    ImportReport& warnings) {
+                    ImportReport& report) {
   const MitsubaElement* p = find_parameter(object, name);
   if (!p) return fallback;
   const std::string plugin = plugin_name(object);
@@ -185,9 +185,9 @@ Rgb color_parameter(const MitsubaElement& object, std::string_view name, Rgb fal
   } else if (p->tag == "float" || p->tag == "integer") {
     c = Rgb(to_float(p->attribute("value"), *p));
   } else if (p->tag == "spectrum") {
-    c = spectrum_color(*p, kind, plugin, warnings, fallback);
+    c = spectrum_color(*p, kind, plugin, report, fallback);
   } else if (p->tag == "texture" || p->tag == "ref") {
-    warnings.count(plugin + ": textured '" + std::string(name) + "'");
+    report.count(plugin + ": textured '" + std::string(name) + "'");
     for (const MitsubaElement& child : p->children) child.used = true;
     return fallback;
   } else {
@@ -196,25 +196,25 @@ Rgb color_parameter(const MitsubaElement& object, std::string_view name, Rgb fal
   if (!c.is_finite()) p->fail("the colour is not finite");
   if (kind == ColorKind::kReflectance) {
     const Rgb clamped{std::clamp(c.r, 0.0f, 1.0f), std::clamp(c.g, 0.0f, 1.0f), std::clamp(c.b, 0.0f, 1.0f)};
-    if (!(clamped == c)) warnings.count(plugin + ": '" + std::string(name) + "' outside [0, 1] clamped");
+    if (!(clamped == c)) report.count(plugin + ": '" + std::string(name) + "' outside [0, 1] clamped");
     return clamped;
   }
   if (p->tag == "spectrum" && c.min_component() < 0) {  // a saturated spectrum lies outside the RGB gamut
-    warnings.count(plugin + ": spectrum '" + std::string(name) + "' outside the RGB gamut clamped");
+    report.count(plugin + ": spectrum '" + std::string(name) + "' outside the RGB gamut clamped");
     return {std::max(c.r, 0.0f), std::max(c.g, 0.0f), std::max(c.b, 0.0f)};
   }
   if (c.min_component() < 0) p->fail("'" + std::string(name) + "' must not be negative");
   return c;
 }
 
-void note_unused(const MitsubaElement& object, ImportReport& warnings) {
+void note_unused(const MitsubaElement& object, ImportReport& report) {
   for (const MitsubaElement& c : object.children) {
     if (c.used) continue;
     const std::string n = c.name();
     if (c.tag == "ref" || n.empty()) {
-      warnings.count(plugin_name(object) + ": nested " + (c.tag == "ref" ? "reference" : plugin_name(c)));
+      report.count(plugin_name(object) + ": nested " + (c.tag == "ref" ? "reference" : plugin_name(c)));
     } else {
-      warnings.count(plugin_name(object) + ": parameter '" + n + "'");
+      report.count(plugin_name(object) + ": parameter '" + n + "'");
     }
   }
 }

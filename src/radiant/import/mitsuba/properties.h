@@ -42,11 +42,11 @@ enum class ColorKind {
 // <rgb>, <float> (grey) or <spectrum> (converted, see mitsuba/spectrum.h); a texture or
 // anything else is noted as unsupported and gives `fallback`.
 Rgb color_parameter(const MitsubaElement& object, std::string_view name, Rgb fallback, ColorKind kind,
-                    ImportReport& warnings);
+                    ImportReport& report);
 
 // The plugin as it reads in warnings: "bsdf 'roughplastic'".
 std::string plugin_name(const MitsubaElement& object);
 // Notes every child of `object` that nobody read as unsupported ("bsdf 'diffuse': parameter 'foo'").
-void note_unused(const MitsubaElement& object, ImportReport& warnings);
+void note_unused(const MitsubaElement& object, ImportReport& report);
 
 }  // namespace radiant

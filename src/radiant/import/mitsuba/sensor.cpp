@@ -76,15 +76,15 @@ void read_film(const MitsubaElement& film, MitsubaContext& ctx) {
   for (const char* key : {"file_format", "pixel_format", "component_format", "banner"}) find_parameter(film, key);
   if (const MitsubaElement* filter = child_object(film, "rfilter"))
     for (const MitsubaElement& c : filter->children) c.used = true;
-  if (film.type() != "hdrfilm") ctx.warnings.count(plugin_name(film) + " (read as hdrfilm)");
-  note_unused(film, ctx.warnings);
+  if (film.type() != "hdrfilm") ctx.report.count(plugin_name(film) + " (read as hdrfilm)");
+  note_unused(film, ctx.report);
 }
 
 void read_sampler(const MitsubaElement& sampler, MitsubaContext& ctx) {
   // Mitsuba's samplers default to 4 samples per pixel; the kind of sampler is Radiant's --sampler.
   ctx.scene.settings.spp = integer_parameter(sampler, "sample_count", 4, 0, 1 << 24);
   for (const char* key : {"seed", "jitter", "scramble_seed"}) find_parameter(sampler, key);
-  note_unused(sampler, ctx.warnings);
+  note_unused(sampler, ctx.report);
 }
 
 Transform mirror_x() { return Transform::scale({-1, 1, 1}); }
@@ -95,10 +95,10 @@ void apply_mitsuba_sensor(const MitsubaElement& sensor, MitsubaContext& ctx) {
   sensor.used = true;
   const std::string type = sensor.type();
   if (type != "perspective" && type != "thinlens")
-    ctx.warnings.count(plugin_name(sensor) + " (a perspective camera stands in)");
+    ctx.report.count(plugin_name(sensor) + " (a perspective camera stands in)");
   if (type == "thinlens") {
     find_parameter(sensor, "aperture_radius");
-    ctx.warnings.count("sensor 'thinlens': depth of field (a pinhole is used)");
+    ctx.report.count("sensor 'thinlens': depth of field (a pinhole is used)");
   }
   ctx.scene.settings.width = 768;  // Mitsuba's film size when the sensor names none
   ctx.scene.settings.height = 576;
@@ -127,7 +127,7 @@ void apply_mitsuba_sensor(const MitsubaElement& sensor, MitsubaContext& ctx) {
   camera.look_at = camera.position + normalize(forward);
   camera.up = up;
   ctx.scene.camera = camera;
-  note_unused(sensor, ctx.warnings);
+  note_unused(sensor, ctx.report);
 }
 
 int radiant_max_depth(int mitsuba_max_depth) {
@@ -141,16 +141,16 @@ void apply_mitsuba_integrator(const MitsubaElement& integrator, MitsubaContext& 
   if (type == "path" || type == "volpath" || type == "volpathmis") {
     const int depth = integer_parameter(integrator, "max_depth", -1, -1, 1 << 30);
     if (depth == 0 || depth == 1)
-      ctx.warnings.count("integrator '" + type + "': max_depth " + std::to_string(depth) + " (Radiant's least, direct light, is used)");
+      ctx.report.count("integrator '" + type + "': max_depth " + std::to_string(depth) + " (Radiant's least, direct light, is used)");
     ctx.scene.settings.max_depth = radiant_max_depth(depth);
   } else if (type == "direct") {
-    ctx.warnings.count("integrator 'direct' (choose it with --renderer direct)");
+    ctx.report.count("integrator 'direct' (choose it with --renderer direct)");
     for (const char* key : {"emitter_samples", "bsdf_samples"}) find_parameter(integrator, key);
   } else {
-    ctx.warnings.count(plugin_name(integrator) + " (ignored)");
+    ctx.report.count(plugin_name(integrator) + " (ignored)");
     for (const MitsubaElement& c : integrator.children) c.used = true;
   }
-  note_unused(integrator, ctx.warnings);
+  note_unused(integrator, ctx.report);
 }
 
 }  // namespace radiant

@@ -31,7 +31,7 @@ TriangleMesh mesh_file(const MitsubaElement& shape, MitsubaContext& ctx) {
   find_parameter(shape, "flip_tex_coords");  // Radiant does not texture, so uv orientation does not matter
   const std::string path = ctx.resolve_path(name, *file);
   try {
-    return load_mesh_reporting_removals(path, ctx.warnings, options);
+    return load_mesh_reporting_removals(path, ctx.report, options);
   } catch (const SceneError& e) {
     file->fail(e.what());
   }
@@ -92,7 +92,7 @@ const std::map<std::string, ShapePlugin, std::less<>>& shape_plugins() {
 TriangleMesh geometry(const MitsubaElement& shape, MitsubaContext& ctx, Transform& local, bool& is_sphere) {
   if (const auto it = shape_plugins().find(shape.type()); it != shape_plugins().end())
     return it->second(shape, ctx, local, is_sphere);
-  ctx.warnings.count(plugin_name(shape) + " (skipped)");
+  ctx.report.count(plugin_name(shape) + " (skipped)");
   for (const MitsubaElement& c : shape.children) c.used = true;
   return {};
 }
@@ -117,7 +117,7 @@ Attachments attachments(const MitsubaElement& shape, MitsubaContext& ctx) {
     if (target.tag != "bsdf" && target.tag != "emitter") continue;  // left unused: noted
     c.used = true;
     if (slot) {
-      ctx.warnings.count(plugin_name(shape) + ": a second " + target.tag + " (the first is used)");
+      ctx.report.count(plugin_name(shape) + ": a second " + target.tag + " (the first is used)");
       continue;
     }
     slot = &target;
@@ -129,12 +129,12 @@ void attach_emitter(const MitsubaElement& emitter, const MitsubaElement& shape, 
                     const std::optional<EmitterSphere>& sphere, MitsubaContext& ctx) {
   emitter.used = true;
   if (emitter.type() != "area") {
-    ctx.warnings.count("emitter '" + emitter.type() + "' inside a shape (ignored)");
+    ctx.report.count("emitter '" + emitter.type() + "' inside a shape (ignored)");
     for (const MitsubaElement& c : emitter.children) c.used = true;
     return;
   }
-  const Rgb radiance = color_parameter(emitter, "radiance", Rgb(1), ColorKind::kUnbounded, ctx.warnings);
-  note_unused(emitter, ctx.warnings);
+  const Rgb radiance = color_parameter(emitter, "radiance", Rgb(1), ColorKind::kUnbounded, ctx.report);
+  note_unused(emitter, ctx.report);
   try {
     attach_area_light(mesh, static_cast<int>(ctx.scene.meshes.size()), {radiance, false, sphere}, ctx.scene.lights);
   } catch (const std::invalid_argument& e) {
@@ -171,7 +171,7 @@ void add_instance(const MitsubaElement& instance, MitsubaContext& ctx) {
     add_mitsuba_shape(member, ctx);
   }
   ctx.instance.reset();
-  note_unused(instance, ctx.warnings);
+  note_unused(instance, ctx.report);
 }
 
 }  // namespace
@@ -183,7 +183,7 @@ void add_mitsuba_shape(const MitsubaElement& shape, MitsubaContext& ctx) {
     if (ctx.instance) shape.fail("a shapegroup inside a shapegroup");
     // Drawn only through instances; its shapes are checked there.
     for (const MitsubaElement& c : shape.children) c.used = c.used || c.tag == "shape";
-    note_unused(shape, ctx.warnings);
+    note_unused(shape, ctx.report);
     return;
   }
   Transform local;
@@ -203,7 +203,7 @@ void add_mitsuba_shape(const MitsubaElement& shape, MitsubaContext& ctx) {
     const auto sphere = is_sphere ? exact_sphere(mesh, sphere_center(shape, ctx.placement(shape))) : std::nullopt;
     attach_emitter(*a.emitter, shape, mesh, sphere, ctx);
   }
-  note_unused(shape, ctx.warnings);
+  note_unused(shape, ctx.report);
   ctx.scene.meshes.push_back(std::move(mesh));
 }
 

@@ -82,7 +82,6 @@ std::string describe(const PbrtToken& t) {
   return "?";
 }
 
-
 void Builder::dispatch(const PbrtToken& d) {
   const auto it = directives().find(d.text);
   if (it == directives().end()) fail(d.place, "unknown directive '" + d.text + "'");
@@ -103,7 +102,6 @@ PbrtImport Builder::run() {
   out.scene = std::move(scene_);
   return out;
 }
-
 
 void Builder::finish(PbrtImport& out) {
   Scene& s = scene_;

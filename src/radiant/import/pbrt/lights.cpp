@@ -20,7 +20,7 @@ namespace {
 // reason; a "blackbody" is its colour at luminance 1 (blackbody.h); other spectra are
 // counted and white stands in.
 Rgb emitted(const PbrtParams& params, const std::string& name, const std::string& context,
-            ImportReport& unsupported) {
+            ImportReport& report) {
   Rgb c(1);
   if (params.has(name)) {
     const PbrtParam& p = *params.find(name);
@@ -32,7 +32,7 @@ Rgb emitted(const PbrtParams& params, const std::string& name, const std::string
       if (p.numbers.size() != 1 || !(p.numbers[0] > 0)) fail(p, "expected one temperature > 0 (kelvin)");
       c = pbrt_blackbody_rgb(p.numbers[0]);
     } else {
-      unsupported.count(context + " \"" + p.declaration() + "\" (white used)");
+      report.count(context + " \"" + p.declaration() + "\" (white used)");
     }
     if (c.min_component() < 0) fail(p, "emission must be >= 0");
   }
@@ -41,7 +41,7 @@ Rgb emitted(const PbrtParams& params, const std::string& name, const std::string
   if (s && scale < 0) fail(*s, "scale must be >= 0");
   if (params.has("power")) {
     params.find("power");
-    unsupported.count(context + " \"power\" (scale and spectrum used as given)");
+    report.count(context + " \"power\" (scale and spectrum used as given)");
   }
   const Rgb value = c * scale;
   if (!value.is_finite()) {
@@ -80,14 +80,14 @@ Vec3 direction(const PbrtParam* at, const Transform& to_world, Vec3 from, Vec3 t
 }  // namespace
 
 std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& params, const Transform& to_world,
-                                ImportReport& unsupported) {
+                                ImportReport& report) {
   const std::string context = "LightSource \"" + type + "\"";
   std::optional<Light> light;
   if (type == "point") {
-    const Rgb intensity = emitted(params, "I", context, unsupported);
+    const Rgb intensity = emitted(params, "I", context, report);
     light = PointLight{position(params, to_world, point_param(params, "from", {0, 0, 0})), intensity, std::nullopt, false};
   } else if (type == "spot") {
-    const Rgb intensity = emitted(params, "I", context, unsupported);
+    const Rgb intensity = emitted(params, "I", context, report);
     const Vec3 from = point_param(params, "from", {0, 0, 0}), to = point_param(params, "to", {0, 0, 1});
     const double cone = params.number("coneangle", 30), delta = params.number("conedelta", 5);
     if (!(cone > 0 && cone <= 180)) fail(*params.find("coneangle"), "coneangle must be in (0, 180]");
@@ -103,7 +103,7 @@ std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& param
     if (s.cos_inner <= s.cos_outer) s.cos_inner = std::nextafter(s.cos_outer, 2.0f);
     light = s;
   } else if (type == "distant") {
-    const Rgb irradiance = emitted(params, "L", context, unsupported);
+    const Rgb irradiance = emitted(params, "L", context, report);
     const Vec3 from = point_param(params, "from", {0, 0, 0}), to = point_param(params, "to", {0, 0, 1});
     // pbrt's light travels from "from" towards "to"; its L is the irradiance it delivers
     // to a surface facing it.
@@ -116,35 +116,35 @@ std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& param
       params.find("mapname");
       params.find("L");
       params.find("scale");
-      unsupported.count(context + " image map (light dropped)");
+      report.count(context + " image map (light dropped)");
     } else {
       // A constant environment: one lat-long pixel of radiance L over the whole sphere.
       Film map(1, 1);
-      map.at(0, 0) = emitted(params, "L", context, unsupported);
+      map.at(0, 0) = emitted(params, "L", context, report);
       if (!map.at(0, 0).is_black()) light = EnvironmentLight::from_image(std::move(map));
     }
   } else {
-    unsupported.count(context);
+    report.count(context);
     for (const PbrtParam* p : params.unused()) p->used = true;
   }
-  count_unused(unsupported, context, params);
+  count_unused(report, context, params);
   return light;
 }
 
 std::optional<PbrtEmission> pbrt_area_emission(const std::string& type, const PbrtParams& params,
-                                               ImportReport& unsupported) {
+                                               ImportReport& report) {
   const std::string context = "AreaLightSource \"" + type + "\"";
   if (type != "diffuse") {
-    unsupported.count(context);
+    report.count(context);
     for (const PbrtParam* p : params.unused()) p->used = true;
     return std::nullopt;
   }
-  PbrtEmission e{emitted(params, "L", context, unsupported), params.boolean("twosided", false)};
+  PbrtEmission e{emitted(params, "L", context, report), params.boolean("twosided", false)};
   if (params.has("filename")) {
     params.find("filename");
-    unsupported.count(context + " \"filename\" (image emission; L used)");
+    report.count(context + " \"filename\" (image emission; L used)");
   }
-  count_unused(unsupported, context, params);
+  count_unused(report, context, params);
   if (e.radiance.is_black()) return std::nullopt;
   return e;
 }

@@ -15,7 +15,7 @@ namespace radiant {
 // A `LightSource` of the given type under the current transform, or nullopt for a type
 // Radiant lacks (counted in `unsupported`).
 std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& params, const Transform& to_world,
-                                ImportReport& unsupported);
+                                ImportReport& report);
 
 // What an `AreaLightSource "diffuse"` makes the following shapes emit.
 struct PbrtEmission {
@@ -25,6 +25,6 @@ struct PbrtEmission {
 
 // nullopt for another type than "diffuse" (counted) or a black emitter.
 std::optional<PbrtEmission> pbrt_area_emission(const std::string& type, const PbrtParams& params,
-                                               ImportReport& unsupported);
+                                               ImportReport& report);
 
 }  // namespace radiant

@@ -51,19 +51,19 @@ double v3_alpha(double roughness) {
 }  // namespace
 
 bool pbrt_is_texture(const PbrtParams& params, const std::string& name, const std::string& material_type,
-                     ImportReport& unsupported) {
+                     ImportReport& report) {
   if (!params.has(name)) return false;
   const PbrtParam* p = params.find(name);
   if (p->type != "texture") return false;
-  unsupported.count("Material \"" + material_type + "\" texture-valued \"" + name + "\"");
+  report.count("Material \"" + material_type + "\" texture-valued \"" + name + "\"");
   return true;
 }
 
 Rgb pbrt_reflectance(const PbrtParams& params, const std::string& name, Rgb fallback, const std::string& material_type,
-                     ImportReport& unsupported) {
-  if (pbrt_is_texture(params, name, material_type, unsupported)) return fallback;
+                     ImportReport& report) {
+  if (pbrt_is_texture(params, name, material_type, report)) return fallback;
   if (params.has(name) && params.find(name)->type == "spectrum") {
-    unsupported.count("Material \"" + material_type + "\" spectrum \"" + name + "\"");
+    report.count("Material \"" + material_type + "\" spectrum \"" + name + "\"");
     return fallback;
   }
   const auto c = params.rgb(name);
@@ -73,8 +73,8 @@ Rgb pbrt_reflectance(const PbrtParams& params, const std::string& name, Rgb fall
 }
 
 float pbrt_alpha(const PbrtParams& params, const std::string& material_type, double default_roughness,
-                 PbrtRoughnessRemap remap, ImportReport& unsupported) {
-  for (const char* n : {"roughness", "uroughness", "vroughness"}) pbrt_is_texture(params, n, material_type, unsupported);
+                 PbrtRoughnessRemap remap, ImportReport& report) {
+  for (const char* n : {"roughness", "uroughness", "vroughness"}) pbrt_is_texture(params, n, material_type, report);
   auto value = [&](const std::string& n, double fallback) {
     const PbrtParam* p = params.find(n);
     if (!p || p->type == "texture") return fallback;
@@ -84,7 +84,7 @@ float pbrt_alpha(const PbrtParams& params, const std::string& material_type, dou
   };
   const double r = value("roughness", default_roughness);
   const double u = value("uroughness", r), v = value("vroughness", r);
-  if (u != v) unsupported.count("Material \"" + material_type + "\" anisotropic roughness (geometric mean used)");
+  if (u != v) report.count("Material \"" + material_type + "\" anisotropic roughness (geometric mean used)");
   const double rough = std::sqrt(u * v);
   double a = rough;
   // Zero stays zero (a smooth surface) under either remapping, as in pbrt.
@@ -93,18 +93,18 @@ float pbrt_alpha(const PbrtParams& params, const std::string& material_type, dou
 }
 
 Rgb pbrt_conductor_term(const PbrtParams& params, const std::string& name, Rgb fallback, bool is_eta,
-                        const std::string& material_type, ImportReport& unsupported) {
-  if (!params.has(name) || pbrt_is_texture(params, name, material_type, unsupported)) return fallback;
+                        const std::string& material_type, ImportReport& report) {
+  if (!params.has(name) || pbrt_is_texture(params, name, material_type, report)) return fallback;
   const PbrtParam& p = *params.find(name);
   Rgb v = fallback;
   if (p.type == "spectrum") {
     if (p.strings.size() != 1) {
-      unsupported.count("Material \"" + material_type + "\" tabulated spectrum \"" + name + "\"");
+      report.count("Material \"" + material_type + "\" tabulated spectrum \"" + name + "\"");
       return fallback;
     }
     const auto metal = named_metal(p.strings[0]);
     if (!metal) {
-      unsupported.count("Material \"" + material_type + "\" spectrum \"" + p.strings[0] + "\" (copper used)");
+      report.count("Material \"" + material_type + "\" spectrum \"" + p.strings[0] + "\" (copper used)");
       return fallback;
     }
     v = is_eta ? metal->eta : metal->k;
@@ -116,14 +116,14 @@ Rgb pbrt_conductor_term(const PbrtParams& params, const std::string& name, Rgb f
 }
 
 float pbrt_ior(const PbrtParams& params, const std::string& name, const std::string& material_type,
-               ImportReport& unsupported) {
-  if (!params.has(name) || pbrt_is_texture(params, name, material_type, unsupported)) return 1.5f;
+               ImportReport& report) {
+  if (!params.has(name) || pbrt_is_texture(params, name, material_type, report)) return 1.5f;
   const PbrtParam& p = *params.find(name);
   float eta = 1.5f;
   if (p.type == "spectrum") {
     const auto glass = p.strings.size() == 1 ? named_glass(p.strings[0]) : std::nullopt;
     if (!glass) {
-      unsupported.count("Material \"" + material_type + "\" spectrum \"" + name + "\" (1.5 used)");
+      report.count("Material \"" + material_type + "\" spectrum \"" + name + "\" (1.5 used)");
       return 1.5f;
     }
     eta = *glass;

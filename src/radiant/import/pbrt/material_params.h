@@ -13,12 +13,12 @@ namespace radiant {
 
 // True (and counted) when the parameter is given as a texture reference.
 bool pbrt_is_texture(const PbrtParams& params, const std::string& name, const std::string& material_type,
-                     ImportReport& unsupported);
+                     ImportReport& report);
 
 // An RGB reflectance in [0, 1] (an error otherwise); textures and spectra are counted and
 // `fallback` stands in.
 Rgb pbrt_reflectance(const PbrtParams& params, const std::string& name, Rgb fallback, const std::string& material_type,
-                     ImportReport& unsupported);
+                     ImportReport& report);
 
 // How "remaproughness" turns pbrt's roughness into the GGX alpha Radiant takes.
 enum class PbrtRoughnessRemap {
@@ -29,16 +29,16 @@ enum class PbrtRoughnessRemap {
 // "roughness", or "uroughness"/"vroughness" (isotropic here: their geometric mean, counted when
 // they differ), remapped when "remaproughness" is true (the default); at most 1.
 float pbrt_alpha(const PbrtParams& params, const std::string& material_type, double default_roughness,
-                 PbrtRoughnessRemap remap, ImportReport& unsupported);
+                 PbrtRoughnessRemap remap, ImportReport& report);
 
 // A conductor's eta or k: a float, an rgb, or a named spectrum ("metal-Au-eta", or a pbrt-v3
 // file name such as "spds/metals/Au.eta.spd") mapped to Radiant's measured presets.
 Rgb pbrt_conductor_term(const PbrtParams& params, const std::string& name, Rgb fallback, bool is_eta,
-                        const std::string& material_type, ImportReport& unsupported);
+                        const std::string& material_type, ImportReport& report);
 
 // A dielectric's index of refraction (parameter `name`, 1.5 by default): a float or a named
 // glass spectrum ("glass-BK7") at its d-line index.
 float pbrt_ior(const PbrtParams& params, const std::string& name, const std::string& material_type,
-               ImportReport& unsupported);
+               ImportReport& report);
 
 }  // namespace radiant

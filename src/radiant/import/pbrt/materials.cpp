@@ -11,20 +11,20 @@ namespace radiant {
 
 namespace {
 
-Conductor conductor(const PbrtParams& params, ImportReport& unsupported) {
+Conductor conductor(const PbrtParams& params, ImportReport& report) {
   const ConductorIor copper = *find_conductor_ior("copper");  // pbrt's default metal
-  Conductor c{copper.eta, copper.k, pbrt_alpha(params, "conductor", 0, PbrtRoughnessRemap::kV4, unsupported)};
-  if (params.has("reflectance") && !pbrt_is_texture(params, "reflectance", "conductor", unsupported)) {
+  Conductor c{copper.eta, copper.k, pbrt_alpha(params, "conductor", 0, PbrtRoughnessRemap::kV4, report)};
+  if (params.has("reflectance") && !pbrt_is_texture(params, "reflectance", "conductor", report)) {
     // pbrt-v4's artist-friendly form: eta = 1 and the k that gives normal-incidence
     // reflectance r, k = 2 sqrt(r) / sqrt(1 - r).
-    const Rgb r = pbrt_reflectance(params, "reflectance", Rgb(0), "conductor", unsupported);
+    const Rgb r = pbrt_reflectance(params, "reflectance", Rgb(0), "conductor", report);
     auto k = [](float x) { return 2 * std::sqrt(x) / std::sqrt(std::max(1 - x, 1e-6f)); };
     c.eta = Rgb(1);
     c.k = Rgb(k(r.r), k(r.g), k(r.b));
     return c;
   }
-  c.eta = pbrt_conductor_term(params, "eta", copper.eta, true, "conductor", unsupported);
-  c.k = pbrt_conductor_term(params, "k", copper.k, false, "conductor", unsupported);
+  c.eta = pbrt_conductor_term(params, "eta", copper.eta, true, "conductor", report);
+  c.k = pbrt_conductor_term(params, "k", copper.k, false, "conductor", report);
   return c;
 }
 
@@ -33,34 +33,34 @@ Conductor conductor(const PbrtParams& params, ImportReport& unsupported) {
 Material pbrt_default_material() { return {"pbrt-default", Lambert{Rgb(0.5f)}, true}; }
 
 Material pbrt_material(const std::string& name, const std::string& type, const PbrtParams& params,
-                       ImportReport& unsupported) {
+                       ImportReport& report) {
   // pbrt-v4's BSDFs reflect from both sides of a surface, so every opaque material is two-sided.
   Material m{name, Lambert{Rgb(0.5f)}, true};
   constexpr auto kV4 = PbrtRoughnessRemap::kV4;
   if (type == "diffuse") {
-    m.bsdf = Lambert{pbrt_reflectance(params, "reflectance", Rgb(0.5f), type, unsupported)};
+    m.bsdf = Lambert{pbrt_reflectance(params, "reflectance", Rgb(0.5f), type, report)};
   } else if (type == "coateddiffuse") {
-    const Rgb body = pbrt_reflectance(params, "reflectance", Rgb(0.5f), type, unsupported);
-    m.bsdf = Plastic{body, pbrt_alpha(params, type, 0, kV4, unsupported), pbrt_ior(params, "eta", type, unsupported)};
+    const Rgb body = pbrt_reflectance(params, "reflectance", Rgb(0.5f), type, report);
+    m.bsdf = Plastic{body, pbrt_alpha(params, type, 0, kV4, report), pbrt_ior(params, "eta", type, report)};
     // The stochastic layer evaluation's controls: Radiant's plastic is evaluated in closed form.
     params.find("maxdepth");
     params.find("nsamples");
   } else if (type == "conductor") {
-    m.bsdf = conductor(params, unsupported);
+    m.bsdf = conductor(params, report);
   } else if (type == "dielectric") {
-    m.bsdf = Dielectric{pbrt_ior(params, "eta", type, unsupported)};
-    if (pbrt_alpha(params, type, 0, kV4, unsupported) > 0)
-      unsupported.count("Material \"dielectric\" roughness (rendered smooth)");
+    m.bsdf = Dielectric{pbrt_ior(params, "eta", type, report)};
+    if (pbrt_alpha(params, type, 0, kV4, report) > 0)
+      report.count("Material \"dielectric\" roughness (rendered smooth)");
   } else if (type == "interface") {
     // Shapes wearing it are left out by the importer; the material itself is never drawn.
     for (const PbrtParam* p : params.unused()) p->used = true;
-  } else if (auto v3 = pbrt_v3_material(name, type, params, unsupported)) {
+  } else if (auto v3 = pbrt_v3_material(name, type, params, report)) {
     m = std::move(*v3);
   } else {
-    unsupported.count("Material \"" + type + "\" (grey diffuse used)");
+    report.count("Material \"" + type + "\" (grey diffuse used)");
     for (const PbrtParam* p : params.unused()) p->used = true;  // the type itself is what is missing
   }
-  count_unused(unsupported, "Material \"" + type + "\"", params);
+  count_unused(report, "Material \"" + type + "\"", params);
   return m;
 }
 

@@ -14,7 +14,7 @@ namespace radiant {
 // anisotropy) are counted in `unsupported`; a grey diffuse stands in for an unknown type.
 // Values out of range (a reflectance above 1, an IOR <= 0) throw SceneError at the parameter.
 Material pbrt_material(const std::string& name, const std::string& type, const PbrtParams& params,
-                       ImportReport& unsupported);
+                       ImportReport& report);
 
 // pbrt's default material: "diffuse" with reflectance 0.5.
 Material pbrt_default_material();

@@ -13,6 +13,6 @@ namespace radiant {
 
 // The Radiant material for a pbrt-v3 type, or nullopt if `type` is none of them.
 std::optional<Material> pbrt_v3_material(const std::string& name, const std::string& type, const PbrtParams& params,
-                                         ImportReport& unsupported);
+                                         ImportReport& report);
 
 }  // namespace radiant

@@ -53,7 +53,7 @@ std::vector<std::uint32_t> checked_indices(const PbrtParams& params, std::size_t
 
 // N and uv must have one entry per vertex; uvs that do not are dropped, as pbrt does.
 void attach_normals_and_uvs(TriangleMesh& mesh, const PbrtParams& params, const std::string& shape,
-                            ImportReport& unsupported) {
+                            ImportReport& report) {
   if (params.has("N")) {
     const PbrtParam& p = *params.find("N");
     auto n = params.vec3s("N");
@@ -67,7 +67,7 @@ void attach_normals_and_uvs(TriangleMesh& mesh, const PbrtParams& params, const 
     if (uv.size() == mesh.positions.size()) {
       mesh.uvs = std::move(uv);
     } else {
-      unsupported.count("Shape \"" + shape + "\" uv count differs from P (uvs dropped)");
+      report.count("Shape \"" + shape + "\" uv count differs from P (uvs dropped)");
     }
   }
 }
@@ -80,18 +80,18 @@ std::vector<Vec3> positions(const PbrtParams& params, const std::string& shape, 
   return v;
 }
 
-TriangleMesh triangle_mesh(const PbrtParams& params, const PbrtPlace& place, ImportReport& unsupported) {
+TriangleMesh triangle_mesh(const PbrtParams& params, const PbrtPlace& place, ImportReport& report) {
   TriangleMesh m;
   m.positions = positions(params, "trianglemesh", place);
   const auto idx = checked_indices(params, m.positions.size(), 3, "trianglemesh", place);
   for (std::size_t i = 0; i < idx.size(); i += 3) m.triangles.push_back({idx[i], idx[i + 1], idx[i + 2]});
-  attach_normals_and_uvs(m, params, "trianglemesh", unsupported);
+  attach_normals_and_uvs(m, params, "trianglemesh", report);
   return m;
 }
 
 // Each bilinear patch (p00, p10, p01, p11) as two triangles, exact where the patch is flat. Its
 // front is dP/du x dP/dv, u from p00 to p10 and v from p00 to p01, as in pbrt.
-TriangleMesh bilinear_mesh(const PbrtParams& params, const PbrtPlace& place, ImportReport& unsupported) {
+TriangleMesh bilinear_mesh(const PbrtParams& params, const PbrtPlace& place, ImportReport& report) {
   TriangleMesh m;
   m.positions = positions(params, "bilinearmesh", place);
   const auto idx = checked_indices(params, m.positions.size(), 4, "bilinearmesh", place);
@@ -100,12 +100,12 @@ TriangleMesh bilinear_mesh(const PbrtParams& params, const PbrtPlace& place, Imp
     m.triangles.push_back({p00, p10, p11});
     m.triangles.push_back({p00, p11, p01});
   }
-  attach_normals_and_uvs(m, params, "bilinearmesh", unsupported);
+  attach_normals_and_uvs(m, params, "bilinearmesh", report);
   return m;
 }
 
 TriangleMesh ply_mesh(const PbrtParams& params, const std::string& base_dir, const PbrtPlace& place,
-                      ImportReport& unsupported) {
+                      ImportReport& report) {
   const PbrtParam& p = required(params, "filename", "plymesh", place);
   const std::string name = params.string("filename", "");
   std::filesystem::path path(name);
@@ -121,11 +121,11 @@ TriangleMesh ply_mesh(const PbrtParams& params, const std::string& base_dir, con
   } catch (const SceneError& e) {
     fail(p, e.what());
   }
-  if (loaded.duplicate_triangles_removed > 0) unsupported.count("plymesh duplicate triangles (dropped)");
+  if (loaded.duplicate_triangles_removed > 0) report.count("plymesh duplicate triangles (dropped)");
   for (const char* n : {"displacement", "edgelength"})
     if (params.has(n)) {
       params.find(n);
-      unsupported.count("Shape \"plymesh\" \"" + std::string(n) + "\"");
+      report.count("Shape \"plymesh\" \"" + std::string(n) + "\"");
     }
   TriangleMesh m = std::move(loaded.mesh);
   m.face_material.clear();
@@ -133,9 +133,9 @@ TriangleMesh ply_mesh(const PbrtParams& params, const std::string& base_dir, con
 }
 
 void warn_partial(const PbrtParams& params, const std::string& shape, const char* name, double full,
-                  ImportReport& unsupported) {
+                  ImportReport& report) {
   if (params.has(name) && params.number(name, full) != full)
-    unsupported.count("Shape \"" + shape + "\" \"" + name + "\" (full shape used)");
+    report.count("Shape \"" + shape + "\" \"" + name + "\" (full shape used)");
 }
 
 double positive(const PbrtParams& params, const std::string& name, double fallback) {
@@ -144,34 +144,34 @@ double positive(const PbrtParams& params, const std::string& name, double fallba
   return v;
 }
 
-TriangleMesh sphere(const PbrtParams& params, ImportReport& unsupported) {
+TriangleMesh sphere(const PbrtParams& params, ImportReport& report) {
   const double r = positive(params, "radius", 1);
-  warn_partial(params, "sphere", "zmin", -r, unsupported);
-  warn_partial(params, "sphere", "zmax", r, unsupported);
-  warn_partial(params, "sphere", "phimax", 360, unsupported);
+  warn_partial(params, "sphere", "zmin", -r, report);
+  warn_partial(params, "sphere", "zmax", r, report);
+  warn_partial(params, "sphere", "phimax", 360, report);
   return make_uv_sphere({0, 0, 0}, static_cast<float>(r), kSegments, kSegments / 2);
 }
 
 // pbrt's disk lies in the plane z = height facing +z.
-TriangleMesh disk(const PbrtParams& params, ImportReport& unsupported) {
+TriangleMesh disk(const PbrtParams& params, ImportReport& report) {
   // Compared as the floats the disk is made of: radii that differ only in double precision
   // would pass a double check and then meet (found by the pbrt fuzzer).
   const float r = static_cast<float>(positive(params, "radius", 1));
   if (!(r > 0 && std::isfinite(r))) fail(*params.find("radius"), "must be > 0 and within float range");
   const float inner = static_cast<float>(params.number("innerradius", 0));
   if (!(inner >= 0 && inner < r)) fail(*params.find("innerradius"), "must be in [0, radius)");
-  warn_partial(params, "disk", "phimax", 360, unsupported);
+  warn_partial(params, "disk", "phimax", 360, report);
   const float h = static_cast<float>(params.number("height", 0));
   return make_disk({0, 0, h}, {0, 0, 1}, r, inner, kSegments);
 }
 
 // pbrt's cylinder runs along z from zmin to zmax, open at both ends.
-TriangleMesh cylinder(const PbrtParams& params, ImportReport& unsupported) {
+TriangleMesh cylinder(const PbrtParams& params, ImportReport& report) {
   const double r = positive(params, "radius", 1);
   const double zmin = params.number("zmin", -1), zmax = params.number("zmax", 1);
   if (!(zmax > zmin)) throw SceneError(params.find("zmax") ? params.find("zmax")->place.str() : "<pbrt>", "",
                                        "Shape \"cylinder\": zmax must be greater than zmin");
-  warn_partial(params, "cylinder", "phimax", 360, unsupported);
+  warn_partial(params, "cylinder", "phimax", 360, report);
   TriangleMesh m = make_cylinder({0, static_cast<float>((zmin + zmax) / 2), 0}, static_cast<float>(r),
                                  static_cast<float>(zmax - zmin), kSegments, false);
   // Radiant's cylinder stands on y; a quarter turn about x takes y to z.
@@ -184,26 +184,26 @@ TriangleMesh cylinder(const PbrtParams& params, ImportReport& unsupported) {
 }  // namespace
 
 std::optional<PbrtShape> pbrt_shape(const std::string& type, const PbrtParams& params, const std::string& base_dir,
-                                    const PbrtPlace& place, ImportReport& unsupported) {
+                                    const PbrtPlace& place, ImportReport& report) {
   const std::string context = "Shape \"" + type + "\"";
   PbrtShape shape;
   if (type == "trianglemesh") {
-    shape.mesh = triangle_mesh(params, place, unsupported);
+    shape.mesh = triangle_mesh(params, place, report);
   } else if (type == "bilinearmesh") {
-    shape.mesh = bilinear_mesh(params, place, unsupported);
+    shape.mesh = bilinear_mesh(params, place, report);
   } else if (type == "plymesh") {
-    shape.mesh = ply_mesh(params, base_dir, place, unsupported);
+    shape.mesh = ply_mesh(params, base_dir, place, report);
   } else if (type == "sphere" || type == "disk" || type == "cylinder") {
-    shape.mesh = type == "sphere" ? sphere(params, unsupported)
-                 : type == "disk" ? disk(params, unsupported)
-                                  : cylinder(params, unsupported);
+    shape.mesh = type == "sphere" ? sphere(params, report)
+                 : type == "disk" ? disk(params, report)
+                                  : cylinder(params, report);
     shape.quadric = true;
   } else {
-    unsupported.count(context);
+    report.count(context);
     for (const PbrtParam* p : params.unused()) p->used = true;
     return std::nullopt;
   }
-  count_unused(unsupported, context, params);
+  count_unused(report, context, params);
   return shape;
 }
 

@@ -23,6 +23,6 @@ struct PbrtShape {
 // ("plymesh") are found relative to base_dir. Malformed data (indices out of range, counts
 // that do not match) throws SceneError naming `place` or the parameter.
 std::optional<PbrtShape> pbrt_shape(const std::string& type, const PbrtParams& params, const std::string& base_dir,
-                                    const PbrtPlace& place, ImportReport& unsupported);
+                                    const PbrtPlace& place, ImportReport& report);
 
 }  // namespace radiant

@@ -12,7 +12,6 @@
 //    Emission is counted only by the direct term, reflection only by the gather, so nothing is
 //    counted twice. Mirrors and glass are followed by tracing.
 
-#include <cstdint>
 #include <vector>
 
 #include "radiant/image/film.h"
