@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "output_paths.h"
 #include "radiant/image/image_format.h"
 #include "radiant/image/image_io.h"
 #include "radiant/image/metrics.h"
@@ -44,7 +45,11 @@ Command add_compare_command(CLI::App& app) {
   cmd->add_option("-d,--difference", args->difference, "Write a false-colour difference image here");
   return [cmd, args]() -> int {
     if (!*cmd) return -1;
-    if (!args->difference.empty()) image_format_from_path(args->difference);
+    if (!args->difference.empty()) {
+      image_format_from_path(args->difference);
+      check_output_paths({{args->difference, "--difference"}},
+                         {{args->test, "the test image"}, {args->reference, "the reference image"}});
+    }
     const Film a = read_image(args->test), b = read_image(args->reference);
     if (a.width() != b.width() || a.height() != b.height())
       throw std::invalid_argument(args->test + " is " + std::to_string(a.width()) + "x" + std::to_string(a.height()) +

@@ -85,7 +85,15 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
          .max_elements = args.max_elements});
     clear_interrupt();
   }
-  if (!args.save_solution.empty()) radiosity::save_solution(args.save_solution, elements, solution);
+  std::vector<std::string> failed;
+  if (!args.save_solution.empty()) {
+    // A solution that cannot be saved must not cost the image: it is reported at the end.
+    try {
+      radiosity::save_solution(args.save_solution, elements, solution);
+    } catch (const std::exception& e) {
+      failed.push_back(std::string("--save-solution: ") + e.what());
+    }
+  }
   const auto t1 = Clock::now();
 
   radiosity::DisplayOptions display;
@@ -114,7 +122,7 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
                 std::chrono::duration<double>(t2 - t1).count());
   std::string what = buf;
   if (!args.load_solution.empty()) what = "solution from " + args.load_solution + ", " + what;
-  return {std::move(film), what};
+  return {std::move(film), what, solution.interrupted, failed};
 }
 
 }  // namespace radiant::app

@@ -43,7 +43,7 @@ struct RadiosityArgs {
 
 struct RenderArgs {
   std::string scene = "cornell";
-  std::string output;
+  std::optional<std::string> output;  // default: SCENE.png
   std::string renderer = "raster";
   std::optional<std::string> shading;
   std::optional<std::string> size;

@@ -10,12 +10,14 @@
 #include <vector>
 
 #include "commands.h"
+#include "output_paths.h"
 #include "renderers.h"
 #include "radiant/geometry/crease_normals.h"
 #include "radiant/image/image_format.h"
 #include "radiant/image/image_io.h"
 #include "radiant/import/builtin_scenes.h"
 #include "radiant/import/scene_loader.h"
+#include "radiant/util/interrupt.h"
 
 namespace radiant::app {
 namespace {
@@ -88,12 +90,27 @@ RenderSettings settings_for(const Scene& scene, const RenderArgs& args) {
 
 using Ms = std::chrono::duration<double, std::milli>;
 
+// Every file the render will write can be written, and none is an input or another output:
+// checked before the scene loads, so no work is lost to a bad path.
+void check_outputs(const RenderArgs& args, const std::string& output) {
+  std::vector<NamedPath> outputs{{output, "-o"}}, inputs;
+  if (!builtin_scene(args.scene)) inputs.push_back({args.scene, "the scene"});
+  if (!args.radiosity.load_solution.empty()) inputs.push_back({args.radiosity.load_solution, "--load-solution"});
+  // With --resume the checkpoint is also read, and rewritten: that is its purpose, so it is
+  // an output only.
+  if (!args.trace.checkpoint.empty()) outputs.push_back({args.trace.checkpoint, "--checkpoint"});
+  if (!args.radiosity.save_solution.empty()) outputs.push_back({args.radiosity.save_solution, "--save-solution"});
+  check_output_paths(outputs, inputs);
+}
+
 int run(const RenderArgs& args) {
   const auto start = std::chrono::steady_clock::now();
-  const std::string output = args.output.empty() ? default_output(args.scene) : args.output;
+  if (args.output && args.output->empty()) throw std::invalid_argument("-o: an empty file name");
+  const std::string output = args.output ? *args.output : default_output(args.scene);
   image_format_from_path(output);  // refuse an unknown format before any work
   if (args.trace.resume && args.trace.checkpoint.empty()) throw std::invalid_argument("--resume needs --checkpoint FILE");
   const RendererEntry& renderer = find_renderer(args.renderer);
+  check_outputs(args, output);
   Scene scene = load(args.scene);
   if (args.flat_normals)
     for (TriangleMesh& mesh : scene.meshes) apply_flat_normals(mesh);
@@ -116,6 +133,13 @@ int run(const RenderArgs& args) {
     std::fprintf(stderr, "radiant: %s, %s, %dx%d, %zu triangles: load %.1f ms, render %.1f ms -> %s\n",
                  scene.source.c_str(), rendered.summary.c_str(), settings.width, settings.height,
                  scene.triangle_count(), Ms(loaded - start).count(), Ms(done - loaded).count(), output.c_str());
+  for (const std::string& failure : rendered.failed_side_files)
+    std::cerr << "radiant: error: " << failure << " (the image was written to " << output << ")\n";
+  if (!rendered.failed_side_files.empty()) return 1;
+  if (rendered.interrupted) {
+    std::cerr << "radiant: interrupted: " << output << " holds what was rendered before the signal\n";
+    return kInterruptedExitCode;
+  }
   return 0;
 }
 

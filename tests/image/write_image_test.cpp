@@ -11,6 +11,7 @@
 
 #include "radiant/color/srgb.h"
 #include "scratch_dir.h"
+#include "support/faulty_file_ops.h"
 #include "test_films.h"
 
 using namespace radiant;
@@ -148,4 +149,30 @@ TEST(WriteImage, SuccessfulWriteReplacesAnExistingFileAndLeavesNoTemporary) {
   write_image(test::asymmetric_film(), target);
   EXPECT_EQ(read_image(target).pixels(), test::asymmetric_film().pixels());
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"r.pfm"});
+}
+
+// Every format goes through the checked writer: a disk that fills up part-way through the file
+// is an error naming it, and the previous image is still there, whole (it used to be cut short
+// or emptied, with success reported).
+TEST(WriteImage, AFullDiskIsAnErrorAndKeepsThePreviousImageInEveryFormat) {
+  const Film film = test::constant_film(64, 48, Rgb(0.25f, 0.5f, 0.75f));
+  for (const char* name : {"a.png", "a.exr", "a.pfm"}) {
+    test::ScratchDir dir;
+    const std::string path = dir.file(name);
+    write_image(film, path);
+    const auto before = std::filesystem::file_size(path);
+    ASSERT_GT(before, 100u) << name;
+    test::FaultyFileOps full;
+    full.capacity = 50;  // the device fills 50 bytes into the new file
+    try {
+      write_image(Film(64, 48), path, {.file_ops = &full});
+      ADD_FAILURE() << name << ": a full disk was reported as success";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("No space left on device"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(std::filesystem::file_size(path), before) << name;
+    EXPECT_EQ(read_image(path).width(), 64) << name;  // still a complete, readable image
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{name}) << name;
+  }
 }

@@ -1,14 +1,33 @@
 #include "radiant/image/atomic_write.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
-#include <exception>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
-#include <system_error>
+
+#include "radiant/util/interrupt.h"
 
 namespace radiant {
+
+int FileOps::open_new(const std::string& path) const {
+  return ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+}
+ssize_t FileOps::write(int fd, const void* data, std::size_t size) const { return ::write(fd, data, size); }
+int FileOps::fsync(int fd) const { return ::fsync(fd); }
+int FileOps::close(int fd) const { return ::close(fd); }
+int FileOps::rename(const std::string& from, const std::string& to) const {
+  return std::rename(from.c_str(), to.c_str());
+}
+
+const FileOps& system_file_ops() {
+  static const FileOps ops;
+  return ops;
+}
 
 namespace {
 
@@ -18,27 +37,50 @@ std::string temporary_path_for(const std::string& path) {
   return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
 }
 
-[[noreturn]] void fail(const std::string& path, const std::string& temporary, const std::string& why) {
-  std::error_code ignored;  // the temporary may never have been created
-  std::filesystem::remove(temporary, ignored);
+[[noreturn]] void fail(const std::string& path, const std::string& why) {
   throw std::runtime_error("cannot write '" + path + "': " + why);
 }
 
+// Removes the temporary (if it was made) when the write does not complete.
+struct Temporary {
+  const std::string& path;
+  bool keep = false;
+  ~Temporary() {
+    if (keep) return;
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+  }
+};
+
 }  // namespace
 
-void write_atomically(const std::string& path,
-                      const std::function<void(const std::string& temporary_path)>& write_to) {
+void write_file_atomically(const std::string& path, std::span<const std::byte> bytes, const FileOps& ops) {
+  const CriticalWrite guard;  // a second signal waits for the rename instead of leaving a temporary
   const std::string temporary = temporary_path_for(path);
-  try {
-    write_to(temporary);
-  } catch (const std::exception& e) {
-    fail(path, temporary, e.what());
-  } catch (...) {
-    fail(path, temporary, "unknown error");
+  const int fd = ops.open_new(temporary);
+  if (fd < 0) fail(path, std::strerror(errno));
+  Temporary cleanup{temporary};
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ops.write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      // A write that makes no progress without an error is a full device, as POSIX allows.
+      const int error = n < 0 ? errno : ENOSPC;
+      ops.close(fd);
+      fail(path, std::strerror(error));
+    }
+    done += std::size_t(n);
   }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) fail(path, temporary, error.message());
+  // Data still in the page cache can fail to reach the disk at fsync or close (NFS, quotas).
+  if (ops.fsync(fd) != 0) {
+    const int error = errno;
+    ops.close(fd);
+    fail(path, std::strerror(error));
+  }
+  if (ops.close(fd) != 0) fail(path, std::strerror(errno));
+  if (ops.rename(temporary, path) != 0) fail(path, std::strerror(errno));
+  cleanup.keep = true;
 }
 
 }  // namespace radiant

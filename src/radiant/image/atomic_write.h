@@ -1,17 +1,38 @@
 #pragma once
-// All-or-nothing file replacement: readers of `path` see either the old file or the complete new
-// one, never a half-written image (a crashed or interrupted render must not destroy the last good one).
+// All-or-nothing file replacement: readers of `path` see either the old file or the complete
+// new one, never a half-written one. A full disk, a crash or an interrupted render must not
+// destroy the last good image, checkpoint or solution (docs/reliability.md).
 
-#include <functional>
+#include <cstddef>
+#include <span>
 #include <string>
+#include <sys/types.h>
 
 namespace radiant {
 
-// Calls `write_to(temporary_path)`, where the temporary lies in the same directory as `path` (so the
-// final rename stays on one filesystem and is atomic), then renames it onto `path`.
-// If `write_to` throws or the rename fails, the temporary is removed, whatever was at `path` is left
-// as it was, and std::runtime_error naming `path` is thrown.
-void write_atomically(const std::string& path,
-                      const std::function<void(const std::string& temporary_path)>& write_to);
+// The system calls the writer makes, as an interface so that tests can make a disk fill up or
+// a close fail where they cannot mount a small filesystem. Each returns what the POSIX call
+// returns and sets errno the same way.
+class FileOps {
+ public:
+  virtual ~FileOps() = default;
+  // open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666): a new file, the umask applied.
+  virtual int open_new(const std::string& path) const;
+  virtual ssize_t write(int fd, const void* data, std::size_t size) const;
+  virtual int fsync(int fd) const;
+  virtual int close(int fd) const;
+  virtual int rename(const std::string& from, const std::string& to) const;
+};
+
+// The real system calls.
+const FileOps& system_file_ops();
+
+// Writes `bytes` to a temporary file beside `path` (so the rename stays on one filesystem and
+// is atomic), checking every write, the fsync and the close, then renames it onto `path`. On
+// any failure the temporary is removed, whatever was at `path` is left as it was, and
+// std::runtime_error names `path` and the reason ("cannot write 'a.png': No space left on
+// device"). While it runs, a second Ctrl-C does not end the program (util/interrupt.h).
+void write_file_atomically(const std::string& path, std::span<const std::byte> bytes,
+                           const FileOps& ops = system_file_ops());
 
 }  // namespace radiant

@@ -1,6 +1,8 @@
 #include "radiant/image/exr_io.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <exception>
 #include <stdexcept>
 #include <vector>
@@ -13,6 +15,7 @@
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
+#include <ImfIO.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 #include <half.h>
@@ -33,9 +36,28 @@ Imf::Slice float_channel_slice(const Film& film, int channel, const Imath::Box2i
   return Imf::Slice::Make(Imf::FLOAT, first, window, sizeof(Rgb), sizeof(Rgb) * std::size_t(film.width()));
 }
 
+// An EXR file built in memory: OpenEXR writes through this stream, and the bytes are written
+// to disk by the caller, whose writes are all checked.
+class MemoryStream : public Imf::OStream {
+ public:
+  MemoryStream() : Imf::OStream("memory") {}
+  void write(const char c[], int n) override {
+    if (position_ + std::size_t(n) > bytes.size()) bytes.resize(position_ + std::size_t(n));
+    std::memcpy(bytes.data() + position_, c, std::size_t(n));
+    position_ += std::size_t(n);
+  }
+  std::uint64_t tellp() override { return position_; }
+  void seekp(std::uint64_t position) override { position_ = std::size_t(position); }
+
+  std::vector<std::byte> bytes;
+
+ private:
+  std::size_t position_ = 0;
+};
+
 }  // namespace
 
-void write_exr(const Film& linear, const std::string& path, ExrPixelType type) {
+std::vector<std::byte> encode_exr(const Film& linear, ExrPixelType type) {
   try {
     Imf::Header header(linear.width(), linear.height());
     header.compression() = Imf::ZIP_COMPRESSION;
@@ -59,11 +81,15 @@ void write_exr(const Film& linear, const std::string& path, ExrPixelType type) {
         frame.insert(names[c], float_channel_slice(linear, c, window));
       }
     }
-    Imf::OutputFile file(path.c_str(), header);
-    file.setFrameBuffer(frame);
-    file.writePixels(linear.height());
+    MemoryStream stream;
+    {
+      Imf::OutputFile file(stream, header);  // completes the file (offset table) when it closes
+      file.setFrameBuffer(frame);
+      file.writePixels(linear.height());
+    }
+    return std::move(stream.bytes);
   } catch (const std::exception& e) {
-    throw std::runtime_error("cannot write EXR '" + path + "': " + e.what());
+    throw std::runtime_error(std::string("EXR encoding failed: ") + e.what());
   }
 }
 

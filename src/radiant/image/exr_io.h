@@ -2,7 +2,9 @@
 // OpenEXR: linear RGB, the archival format for renders and references.
 // This is the format layer under write_image/read_image: it neither sanitizes nor writes atomically.
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "radiant/image/film.h"
 
@@ -12,8 +14,8 @@ enum class ExrPixelType { Half, Float };
 
 // Half stores 11 significant bits in half the space; values beyond the half range (|v| > 65504) are
 // clamped to it rather than becoming infinity. Float stores the film exactly. ZIP compression.
-// Throws std::runtime_error naming `path` on failure.
-void write_exr(const Film& linear, const std::string& path, ExrPixelType type);
+// The EXR file's bytes (the caller writes them, atomically and checked: write_image).
+std::vector<std::byte> encode_exr(const Film& linear, ExrPixelType type);
 
 // Reads R, G, B (half, float or uint) from a scanline or tiled file's data window; a luminance-only
 // file (Y) is read as grey; missing channels read as 0. Throws std::runtime_error naming `path`.

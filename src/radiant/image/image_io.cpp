@@ -22,15 +22,15 @@ WriteReport write_image(const Film& film, const std::string& path, const WriteOp
   // Sanitized after exposure, because a large exposure can overflow finite values to infinity.
   const WriteReport report{zero_nonfinite(exposed.pixels())};
 
-  write_atomically(path, [&](const std::string& temporary) {
-    switch (format) {
-      case ImageFormat::Png: write_png(exposed, temporary); break;
-      case ImageFormat::Exr:
-        write_exr(exposed, temporary, options.exr_half ? ExrPixelType::Half : ExrPixelType::Float);
-        break;
-      case ImageFormat::Pfm: write_pfm(exposed, temporary); break;
-    }
-  });
+  // Encoded in memory, then written with every write, the fsync and the close checked: a full
+  // disk is an error and the previous file stays (atomic_write.h).
+  std::vector<std::byte> bytes;
+  switch (format) {
+    case ImageFormat::Png: bytes = encode_png(exposed); break;
+    case ImageFormat::Exr: bytes = encode_exr(exposed, options.exr_half ? ExrPixelType::Half : ExrPixelType::Float); break;
+    case ImageFormat::Pfm: bytes = encode_pfm(exposed); break;
+  }
+  write_file_atomically(path, bytes, options.file_ops ? *options.file_ops : system_file_ops());
   return report;
 }
 

@@ -9,12 +9,16 @@
 
 namespace radiant {
 
+class FileOps;  // atomic_write.h
+
 struct WriteOptions {
   // Scales linear values by 2^exposure_stops before encoding, in every format, so an EXR and a PNG
   // written with the same options agree. PNG then clamps to [0,1] and sRGB-encodes.
   float exposure_stops = 0;
   // EXR only: half floats (11 significant bits, |v| clamped to 65504) or exact 32-bit floats.
   bool exr_half = true;
+  // The system calls that write the file; null: the real ones. Tests pass ones that fail.
+  const FileOps* file_ops = nullptr;
 };
 
 struct WriteReport {

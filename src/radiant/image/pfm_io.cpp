@@ -2,7 +2,9 @@
 
 #include <bit>
 #include <cctype>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <vector>
@@ -48,21 +50,20 @@ PfmHeader parse_header(std::istream& in, const std::string& path) {
 
 }  // namespace
 
-void write_pfm(const Film& linear, const std::string& path) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write PFM '" + path + "': cannot create file");
-  out << "PF\n" << linear.width() << ' ' << linear.height() << "\n-1\n";
-  std::vector<float> row(std::size_t(linear.width()) * 3);
-  for (int y = linear.height() - 1; y >= 0; --y) {
+std::vector<std::byte> encode_pfm(const Film& linear) {
+  const std::string header = "PF\n" + std::to_string(linear.width()) + ' ' + std::to_string(linear.height()) + "\n-1\n";
+  std::vector<std::byte> file(header.size() + linear.pixels().size() * 3 * sizeof(float));
+  std::memcpy(file.data(), header.data(), header.size());
+  std::byte* out = file.data() + header.size();
+  for (int y = linear.height() - 1; y >= 0; --y)
     for (int x = 0; x < linear.width(); ++x)
       for (int c = 0; c < 3; ++c) {
         const float v = linear.at(x, y)[c];
-        row[std::size_t(x) * 3 + std::size_t(c)] = kHostIsLittleEndian ? v : byte_swapped(v);
+        const float stored = kHostIsLittleEndian ? v : byte_swapped(v);
+        std::memcpy(out, &stored, sizeof stored);
+        out += sizeof stored;
       }
-    out.write(reinterpret_cast<const char*>(row.data()), std::streamsize(row.size() * sizeof(float)));
-  }
-  out.close();
-  if (!out) throw std::runtime_error("cannot write PFM '" + path + "': write failed");
+  return file;
 }
 
 Film read_pfm(const std::string& path) {

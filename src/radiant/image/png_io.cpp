@@ -33,12 +33,20 @@ std::vector<std::uint8_t> encode_srgb8(const Film& linear) {
   return bytes;
 }
 
-void write_png(const Film& linear, const std::string& path) {
-  const std::vector<std::uint8_t> bytes = encode_srgb8(linear);
+std::vector<std::byte> encode_png(const Film& linear) {
+  const std::vector<std::uint8_t> pixels = encode_srgb8(linear);
   const int row_bytes = linear.width() * kChannels;
-  if (!stbi_write_png(path.c_str(), linear.width(), linear.height(), kChannels, bytes.data(),
-                      row_bytes))
-    throw std::runtime_error("cannot write PNG '" + path + "'");
+  std::vector<std::byte> file;
+  // stb hands the encoded file over in pieces; it is kept in memory and written by the caller,
+  // whose writes are checked (stb's own file writer does not report a full disk).
+  auto append = [](void* context, void* data, int size) {
+    auto& out = *static_cast<std::vector<std::byte>*>(context);
+    const auto* bytes = static_cast<const std::byte*>(data);
+    out.insert(out.end(), bytes, bytes + size);
+  };
+  if (!stbi_write_png_to_func(append, &file, linear.width(), linear.height(), kChannels, pixels.data(), row_bytes))
+    throw std::runtime_error("PNG encoding failed");
+  return file;
 }
 
 Film read_png(const std::string& path) {

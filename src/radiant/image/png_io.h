@@ -2,6 +2,7 @@
 // PNG: 8-bit sRGB-encoded RGB, the display format. Writing loses everything outside [0,1].
 // This is the format layer under write_image/read_image: it neither sanitizes nor writes atomically.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,8 +15,8 @@ namespace radiant {
 // interleaved. NaN becomes 0.
 std::vector<std::uint8_t> encode_srgb8(const Film& linear);
 
-// Throws std::runtime_error naming `path` on failure.
-void write_png(const Film& linear, const std::string& path);
+// The PNG file's bytes (the caller writes them, atomically and checked: write_image).
+std::vector<std::byte> encode_png(const Film& linear);
 
 // Decodes sRGB back to linear. 8- and 16-bit, grey, RGB and RGBA files are accepted (alpha is
 // dropped). Throws std::runtime_error naming `path` on failure.

@@ -51,3 +51,32 @@ TEST(SolutionFile, ASolutionForOtherElementsOrATruncatedFileIsRefused) {
   EXPECT_THROW(load_solution(path, coarse), std::runtime_error);
   std::filesystem::remove(path);
 }
+
+// One flipped bit anywhere in a saved solution is caught by its checksum, with a message
+// that says so, instead of showing garbage radiosities.
+TEST(SolutionFile, AFlippedBitIsRefusedAsDamaged) {
+  Elements el = make_elements(test::closed_cube(1, Rgb(0.5f)), {.element_size = 0.5f});
+  Solution s;
+  s.radiosity.assign(el.size(), Rgb(1));
+  s.irradiance.assign(el.size(), Rgb(2));
+  const std::string path = temp_path("radiant-solution-damaged");
+  save_solution(path, el, s);
+  const auto size = std::filesystem::file_size(path);
+  for (const auto offset : {std::uintmax_t(20), size / 2, size - 10}) {
+    save_solution(path, el, s);
+    {
+      std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+      f.seekg(std::streamoff(offset));
+      const char c = char(f.get());
+      f.seekp(std::streamoff(offset));
+      f.put(char(c ^ 0x10));
+    }
+    try {
+      load_solution(path, el);
+      ADD_FAILURE() << "a solution damaged at byte " << offset << " was loaded";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("damaged"), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove(path);
+}

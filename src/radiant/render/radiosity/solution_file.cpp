@@ -2,16 +2,17 @@
 
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
 #include <vector>
 
 #include "radiant/image/atomic_write.h"
+#include "radiant/util/binary_file.h"
 
 namespace radiant::radiosity {
 namespace {
 
-constexpr char kMagic[8] = {'R', 'A', 'D', 'S', 'O', 'L', 'N', '2'};
+// Version 3 ends with a CRC-32 of everything before it (util/binary_file.h).
+constexpr char kMagic[8] = {'R', 'A', 'D', 'S', 'O', 'L', 'N', '3'};
 constexpr std::uint32_t kMaxPasses = 64;
 
 struct Header {
@@ -29,46 +30,49 @@ Header header_of(const Elements& elements, const Solution& solution) {
 
 void save_solution(const std::string& path, const Elements& elements, const Solution& solution) {
   const Header header = header_of(elements, solution);
-  write_atomically(path, [&](const std::string& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    out.write(kMagic, sizeof kMagic);
-    out.write(reinterpret_cast<const char*>(&header), sizeof header);
-    const auto& log = elements.refinement_log;
-    const std::uint32_t passes = std::uint32_t(log.size());
-    const std::int32_t level = elements.refinement_max_level;
-    out.write(reinterpret_cast<const char*>(&passes), sizeof passes);
-    out.write(reinterpret_cast<const char*>(&level), sizeof level);
-    for (const auto& ids : log) {
-      const std::uint64_t count = ids.size();
-      out.write(reinterpret_cast<const char*>(&count), sizeof count);
-      out.write(reinterpret_cast<const char*>(ids.data()), std::streamsize(ids.size() * sizeof(std::uint32_t)));
-    }
-    for (const auto* values : {&solution.radiosity, &solution.irradiance})
-      out.write(reinterpret_cast<const char*>(values->data()), std::streamsize(values->size() * sizeof(Rgb)));
-    if (!out.flush()) throw std::runtime_error("cannot write the radiosity solution");
-  });
+  BinaryWriter out;
+  out.bytes(kMagic, sizeof kMagic);
+  out.value(header);
+  const auto& log = elements.refinement_log;
+  out.value(std::uint32_t(log.size()));
+  out.value(std::int32_t(elements.refinement_max_level));
+  for (const auto& ids : log) {
+    out.value(std::uint64_t(ids.size()));
+    out.values(ids);
+  }
+  out.values(solution.radiosity);
+  out.values(solution.irradiance);
+  write_file_atomically(path, out.finish());
 }
 
 Solution load_solution(const std::string& path, Elements& elements) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the radiosity solution");
-  char magic[8];
+  std::vector<std::byte> file;
+  try {
+    file = read_binary_file(path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": cannot read the radiosity solution: " + e.what());
+  }
+  char magic[8] = {};
+  if (file.size() >= sizeof magic) std::memcpy(magic, file.data(), sizeof magic);
+  if (std::memcmp(magic, kMagic, sizeof kMagic) != 0) throw std::runtime_error(path + ": not a Radiant radiosity solution");
+  if (!checksum_holds(file))
+    throw std::runtime_error(path + ": damaged radiosity solution (its checksum does not match its contents)");
+  BinaryReader in(file);
+  in.bytes(magic, sizeof magic);
   Header header;
-  if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
-    throw std::runtime_error(path + ": not a Radiant radiosity solution");
-  if (!in.read(reinterpret_cast<char*>(&header), sizeof header))
+  if (!in.value(header))
     throw std::runtime_error(path + ": truncated radiosity solution");
   std::uint32_t passes = 0;
   std::int32_t level = 0;
-  if (!in.read(reinterpret_cast<char*>(&passes), sizeof passes) || !in.read(reinterpret_cast<char*>(&level), sizeof level))
+  if (!in.value(passes) || !in.value(level))
     throw std::runtime_error(path + ": truncated radiosity solution");
   if (passes > kMaxPasses || level < 0 || level > 16) throw std::runtime_error(path + ": corrupt radiosity solution");
   for (std::uint32_t pass = 0; pass < passes; ++pass) {
     std::uint64_t count = 0;
-    if (!in.read(reinterpret_cast<char*>(&count), sizeof count)) throw std::runtime_error(path + ": truncated radiosity solution");
+    if (!in.value(count)) throw std::runtime_error(path + ": truncated radiosity solution");
     if (count > elements.size()) throw std::runtime_error(path + ": the solution was made for other elements");
     std::vector<std::uint32_t> ids(count);
-    if (!in.read(reinterpret_cast<char*>(ids.data()), std::streamsize(count * sizeof(std::uint32_t))))
+    if (!in.values(ids))
       throw std::runtime_error(path + ": truncated radiosity solution");
     std::vector<bool> split(elements.size(), false);
     for (const std::uint32_t id : ids) {
@@ -87,9 +91,8 @@ Solution load_solution(const std::string& path, Elements& elements) {
   s.radiosity.resize(elements.size());
   s.irradiance.resize(elements.size());
   s.unshot.assign(elements.size(), Rgb(0));
-  for (auto* values : {&s.radiosity, &s.irradiance})
-    if (!in.read(reinterpret_cast<char*>(values->data()), std::streamsize(values->size() * sizeof(Rgb))))
-      throw std::runtime_error(path + ": truncated radiosity solution");
+  if (!in.values(s.radiosity) || !in.values(s.irradiance) || in.remaining() != 0)
+    throw std::runtime_error(path + ": the radiosity solution has the wrong length for its elements");
   return s;
 }
 

@@ -1,20 +1,17 @@
 #include "radiant/render/trace/accumulator.h"
 
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
 
 #include "radiant/image/atomic_write.h"
+#include "radiant/util/binary_file.h"
 
 namespace radiant::trace {
 namespace {
 
-constexpr char kMagic[8] = {'R', 'A', 'D', 'C', 'K', 'P', 'T', '1'};
-
-template <class T>
-void put(std::ofstream& out, const T& v) { out.write(reinterpret_cast<const char*>(&v), sizeof v); }
-template <class T>
-bool get(std::ifstream& in, T& v) { return bool(in.read(reinterpret_cast<char*>(&v), sizeof v)); }
+// Version 2 ends with a CRC-32 of everything before it; version 1 had none.
+constexpr char kMagic[8] = {'R', 'A', 'D', 'C', 'K', 'P', 'T', '2'};
+constexpr char kMagicVersion1[8] = {'R', 'A', 'D', 'C', 'K', 'P', 'T', '1'};
 
 }  // namespace
 
@@ -32,33 +29,40 @@ Film Accumulator::film() const {
 }
 
 void Accumulator::save(const std::string& path, std::uint64_t fingerprint) const {
-  write_atomically(path, [&](const std::string& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    out.write(kMagic, sizeof kMagic);
-    put(out, fingerprint);
-    put(out, std::int32_t(width_));
-    put(out, std::int32_t(height_));
-    out.write(reinterpret_cast<const char*>(counts_.data()), std::streamsize(counts_.size() * sizeof(std::uint32_t)));
-    out.write(reinterpret_cast<const char*>(sums_.data()), std::streamsize(sums_.size() * sizeof(Rgb)));
-    if (!out.flush()) throw std::runtime_error("cannot write checkpoint");
-  });
+  BinaryWriter out;
+  out.bytes(kMagic, sizeof kMagic);
+  out.value(fingerprint);
+  out.value(std::int32_t(width_));
+  out.value(std::int32_t(height_));
+  out.values(counts_);
+  out.values(sums_);
+  write_file_atomically(path, out.finish());
 }
 
 Accumulator Accumulator::load(const std::string& path, std::uint64_t fingerprint, int width, int height) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open checkpoint");
-  char magic[8];
+  std::vector<std::byte> file;
+  try {
+    file = read_binary_file(path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": cannot read checkpoint: " + e.what());
+  }
+  char magic[8] = {};
+  if (file.size() >= sizeof magic) std::memcpy(magic, file.data(), sizeof magic);
+  if (std::memcmp(magic, kMagicVersion1, sizeof magic) == 0)
+    throw std::runtime_error(path + ": checkpoint of an older Radiant (no checksum): render again without --resume");
+  if (std::memcmp(magic, kMagic, sizeof magic) != 0) throw std::runtime_error(path + ": not a Radiant checkpoint");
+  if (!checksum_holds(file))
+    throw std::runtime_error(path + ": damaged checkpoint (its checksum does not match its contents)");
+  BinaryReader in(file);
   std::uint64_t fp = 0;
   std::int32_t w = 0, h = 0;
-  if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
-    throw std::runtime_error(path + ": not a Radiant checkpoint");
-  if (!get(in, fp) || !get(in, w) || !get(in, h)) throw std::runtime_error(path + ": truncated checkpoint");
+  in.bytes(magic, sizeof magic);
+  if (!in.value(fp) || !in.value(w) || !in.value(h)) throw std::runtime_error(path + ": truncated checkpoint");
   if (fp != fingerprint || w != width || h != height)
     throw std::runtime_error(path + ": checkpoint was made for another scene, size or settings");
   Accumulator a(width, height);
-  in.read(reinterpret_cast<char*>(a.counts_.data()), std::streamsize(a.counts_.size() * sizeof(std::uint32_t)));
-  in.read(reinterpret_cast<char*>(a.sums_.data()), std::streamsize(a.sums_.size() * sizeof(Rgb)));
-  if (!in) throw std::runtime_error(path + ": truncated checkpoint");
+  if (!in.values(a.counts_) || !in.values(a.sums_) || in.remaining() != 0)
+    throw std::runtime_error(path + ": checkpoint has the wrong length for its image size");
   return a;
 }
 

@@ -60,6 +60,7 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
     std::atomic<std::uint64_t> done{acc.total_samples()}, discarded{0};
     std::atomic<bool> out_of_time{false};
     auto last_checkpoint = Clock::now();
+    std::string checkpoint_error;  // the first failed checkpoint; later ones are not tried
 
     auto stop_requested = [&] {
       if (interrupt_requested()) return true;
@@ -92,8 +93,15 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
           });
       const bool finished = pass_spp >= target_spp;
       const bool stopping = interrupt_requested() || out_of_time || finished;
-      if (!o.checkpoint.empty() && (stopping || seconds_since(last_checkpoint) >= o.checkpoint_interval)) {
-        acc.save(o.checkpoint, fp);
+      if (!o.checkpoint.empty() && checkpoint_error.empty() &&
+          (stopping || seconds_since(last_checkpoint) >= o.checkpoint_interval)) {
+        // A checkpoint that cannot be written (a full disk) must not cost the render: it is
+        // reported, and the image is still returned.
+        try {
+          acc.save(o.checkpoint, fp);
+        } catch (const std::exception& e) {
+          checkpoint_error = e.what();
+        }
         last_checkpoint = Clock::now();
       }
       if (stopping) break;
@@ -104,6 +112,7 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
       report->discarded = discarded;
       report->interrupted = interrupt_requested();
       report->seconds = seconds_since(start);
+      report->checkpoint_error = checkpoint_error;
     }
     return acc.film();
   });

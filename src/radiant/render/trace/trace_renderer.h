@@ -30,6 +30,7 @@ struct TraceReport {
   std::uint64_t discarded = 0;  // samples that were NaN, infinite or negative (written as 0)
   bool interrupted = false;     // stopped by a signal before reaching spp
   double seconds = 0;
+  std::string checkpoint_error;  // why a checkpoint could not be written; empty: none failed
 };
 
 Film render(const Scene& scene, const TraceOptions& options, TraceReport* report = nullptr);

@@ -1,0 +1,127 @@
+// The command line never loses a file (docs/reliability.md): outputs are checked before any
+// work, may not be inputs or each other, a full disk fails loudly and keeps the old image, and
+// a side file that fails at the end does not cost the image.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "support/small_disk.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int exit_code;
+  std::string output;  // stdout and stderr together
+};
+
+Result run(const std::string& args) {
+  const std::string command = std::string(RADIANT_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return {-1, ""};
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string file_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class OutputSafety : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("radiant-out-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(OutputSafety, ACheckpointOrImageOverTheSceneIsRefusedAndTheSceneKept) {
+  const std::string scene = path("s.json");
+  ASSERT_EQ(run("show-scene cornell > " + scene).exit_code, 0);
+  const std::string before = file_text(scene);
+  // By another spelling of the same file, too: compared as files, not as strings.
+  const std::string other_spelling = (dir_ / "." / "s.json").string();
+  for (const std::string& args : {"--renderer path --spp 1 --checkpoint " + other_spelling + " -o " + path("a.png"),
+                                  "-o " + other_spelling + ".png --checkpoint " + scene}) {
+    const Result r = run("render " + scene + " --size 8x8 " + args);
+    EXPECT_NE(r.exit_code, 0) << args;
+    EXPECT_NE(r.output.find("is the scene"), std::string::npos) << args << ": " << r.output;
+    EXPECT_EQ(file_text(scene), before) << args;
+  }
+  EXPECT_NE(run("render " + scene + " --size 8x8 -o " + scene).exit_code, 0);  // not an image format either
+  EXPECT_EQ(file_text(scene), before);
+}
+
+TEST_F(OutputSafety, TwoOutputsInOneFileAreRefusedBeforeWork) {
+  const Result r = run("render cornell --renderer path --size 8x8 --checkpoint " + path("x.exr") + " -o " + path("x.exr"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("each output needs its own file"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(path("x.exr")));
+}
+
+TEST_F(OutputSafety, SideFilesInMissingFoldersAreRefusedBeforeWork) {
+  for (const std::string& args : {"--renderer path --checkpoint " + path("nodir/c.ckpt"),
+                                  "--renderer radiosity --save-solution " + path("nodir/s.sol"),
+                                  std::string("-o ") + path("nodir/a.png")}) {
+    const Result r = run("render cornell --size 8x8 " + args);
+    EXPECT_NE(r.exit_code, 0) << args;
+    EXPECT_NE(r.output.find("no such folder"), std::string::npos) << args << ": " << r.output;
+    EXPECT_EQ(r.output.find("radiant: builtin:cornell"), std::string::npos) << "rendered anyway: " << r.output;
+  }
+  const Result empty = run("render cornell --size 8x8 -o ''");
+  EXPECT_NE(empty.exit_code, 0);
+  EXPECT_NE(empty.output.find("empty file name"), std::string::npos) << empty.output;
+  EXPECT_FALSE(fs::exists("cornell.png.tmp"));
+}
+
+TEST_F(OutputSafety, ACompareDifferenceOverAnInputIsRefused) {
+  const std::string a = path("a.pfm");
+  ASSERT_EQ(run("render cornell --size 8x8 -q -o " + a).exit_code, 0);
+  const std::string before = file_text(a);
+  const Result r = run("compare " + a + " " + a + " -d " + a);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("refusing to write over an input"), std::string::npos) << r.output;
+  EXPECT_EQ(file_text(a), before);
+}
+
+// On an 8 KiB disk holding a good image, a 64x64 render cannot fit: the command fails, names
+// the reason, and the old image is untouched (it used to exit 0 with a.png emptied). Where the
+// test may not mount a tmpfs, the writer's own tests (tests/image) cover the case through
+// FaultyFileOps; here the same command runs on an ordinary folder and must succeed.
+TEST_F(OutputSafety, AFullDiskFailsTheRenderAndKeepsTheOldImage) {
+  radiant::test::SmallDisk disk(8192);
+  const std::string target = disk.mounted() ? disk.file("a.png") : path("a.png");
+  ASSERT_EQ(run("render cornell --size 8x8 -q -o " + target).exit_code, 0);
+  const std::string before = file_text(target);
+  const Result r = run("render cornell --size 64x64 -q -o " + target);
+  if (disk.mounted()) {
+    EXPECT_NE(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
+    EXPECT_EQ(file_text(target), before);
+    std::size_t entries = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(disk.path())) ++entries;
+    EXPECT_EQ(entries, 1u);  // no temporary left
+  } else {
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(file_text(target), before);
+  }
+}
