@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <utility>
 
 #include "commands.h"
 #include "output_paths.h"
@@ -51,6 +52,14 @@ Command add_compare_command(CLI::App& app) {
                          {{args->test, "the test image"}, {args->reference, "the reference image"}});
     }
     const Film a = read_image(args->test), b = read_image(args->reference);
+    // One NaN makes every metric NaN: say which image holds them instead of printing "rmse nan".
+    for (const auto& [film, name] : {std::pair{&a, &args->test}, std::pair{&b, &args->reference}}) {
+      std::size_t bad = 0;
+      for (const Rgb& p : film->pixels()) bad += !p.is_finite();
+      if (bad > 0)
+        throw std::invalid_argument(*name + ": " + std::to_string(bad) +
+                                    " pixels are not finite (NaN or infinity); no error metric can be computed");
+    }
     if (a.width() != b.width() || a.height() != b.height())
       throw std::invalid_argument(args->test + " is " + std::to_string(a.width()) + "x" + std::to_string(a.height()) +
                                   " but " + args->reference + " is " + std::to_string(b.width()) + "x" +

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "option_checks.h"
 #include "renderers.h"
 #include "radiant/render/radiosity/adaptive.h"
 #include "radiant/render/radiosity/display.h"
@@ -21,7 +22,7 @@ void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
                 "constant: the mesh), gather (ray traced: exact direct light + one-bounce final gather)")
       ->check(CLI::IsMember({"gouraud", "flat", "gather"}))->capture_default_str()->group(group);
   r->add_option("--element-size", a.element_size, "Longest element edge in scene units (0: the bounding sphere's diameter / 15)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str()->group(group);
+      ->check(finite_number())->check(CLI::NonNegativeNumber)->capture_default_str()->group(group);
   r->add_option("--max-elements", a.max_elements, "Element budget; the element size grows to keep it")
       ->check(CLI::Range(std::size_t(1), std::size_t(1) << 26))->capture_default_str()->group(group);
   r->add_option("--form-factors", a.form_factors, "hemicube (rasterized) or ray (contour formula, Embree visibility)")
@@ -29,7 +30,7 @@ void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
   r->add_option("--solver", a.solver, "progressive (shooting) or gauss-seidel (gathering, stores n^2 form factors)")
       ->check(CLI::IsMember({"progressive", "gauss-seidel"}))->capture_default_str()->group(group);
   r->add_option("--converge", a.convergence, "Stop when the unshot power is below this fraction of the emitted")
-      ->check(CLI::Range(1e-9, 1.0))->capture_default_str()->group(group);
+      ->check(finite_number())->check(CLI::Range(1e-9, 1.0))->capture_default_str()->group(group);
   r->add_option("--hemicube-res", a.hemicube_resolution, "Hemicube top face resolution (even)")
       ->check(CLI::Range(2, 4096))->capture_default_str()->group(group);
   r->add_option("--visibility-rays", a.visibility_rays, "Ray-cast form factors: shadow rays per element pair (0: no occlusion)")
@@ -41,7 +42,7 @@ void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
       ->check(CLI::Range(0, 16))->capture_default_str()->group(group);
   r->add_option("--refine-threshold", a.refine_threshold,
                 "Split across an edge whose luminance jump exceeds this fraction of the mean reflected luminance")
-      ->check(CLI::Range(1e-6, 1e6))->capture_default_str()->group(group);
+      ->check(finite_number())->check(CLI::Range(1e-6, 1e6))->capture_default_str()->group(group);
   r->add_option("--refine-levels", a.refine_levels, "Most splits of a patch (each halves the element's edges)")
       ->check(CLI::Range(1, 12))->capture_default_str()->group(group);
   r->add_option("--save-solution", a.save_solution, "Save the solution to FILE, to show other views without solving")

@@ -5,11 +5,13 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <vector>
 
 #include "commands.h"
+#include "option_checks.h"
 #include "output_paths.h"
 #include "renderers.h"
 #include "radiant/geometry/crease_normals.h"
@@ -103,8 +105,11 @@ void check_outputs(const RenderArgs& args, const std::string& output) {
   check_output_paths(outputs, inputs);
 }
 
-int run(const RenderArgs& args) {
+int run(const RenderArgs& args, const std::function<bool(const std::string&)>& given) {
   const auto start = std::chrono::steady_clock::now();
+  check_renderer_options(args.renderer, given);
+  if (args.spp && *args.spp == 0 && !(args.trace.time_limit > 0))
+    throw std::invalid_argument("--spp 0 means no limit on samples, and needs --time SECONDS to end");
   if (args.output && args.output->empty()) throw std::invalid_argument("-o: an empty file name");
   const std::string output = args.output ? *args.output : default_output(args.scene);
   image_format_from_path(output);  // refuse an unknown format before any work
@@ -157,25 +162,28 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::IsMember(renderer_names))->capture_default_str();
   r->add_option("--size", a.size, "Image size WIDTHxHEIGHT (default: the scene's)");
   r->add_option("--exposure", a.exposure, "Exposure in stops: the image is scaled by 2^EV (default: the scene's)")
-      ->check(CLI::Range(-64.0f, 64.0f));
-  r->add_option("--threads", a.threads, "Worker threads; 0 uses every core")->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(finite_number())->check(CLI::Range(-64.0f, 64.0f));
+  r->add_option("--threads", a.threads, "Worker threads; 0 uses every core")->check(CLI::Range(0, 4096))->capture_default_str();
   r->add_flag("-q,--quiet", a.quiet, "Print nothing but errors");
   r->add_flag("--flat-normals", a.flat_normals, "Faceted normals on every mesh (each triangle its own normal)");
   r->add_option("--shading", a.shading, "flat, gouraud or phong (default: the scene's)")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}))->group("Rasterizer");
   r->add_option("--ambient", a.ambient, "Uniform ambient radiance (rasterizer and whitted; default: the scene's)")
-      ->check(CLI::NonNegativeNumber)->group("Rasterizer");
+      ->check(finite_number())->check(CLI::NonNegativeNumber)->group("Rasterizer");
   r->add_option("--spp", a.spp, "Samples per pixel (with --time: the most to take; 0: no limit; default: the scene's, 16)")
       ->check(CLI::Range(0, 1 << 24))->group("Ray tracer");
   r->add_option("--seed", a.seed, "Random seed; the same seed gives the same image")
-      ->capture_default_str()->group("Ray tracer");
+      ->check(uint64_number())->capture_default_str()->group("Ray tracer");
   r->add_option("--max-depth", a.max_depth,
                 "Most bounces of a path (path; 1 = direct light), or specular recursion depth (default: the scene's, 64)")
       ->check(CLI::Range(1, 1024))->group("Ray tracer");
   add_raster_options(r, a.raster);
   add_trace_options(r, a.trace);
   add_radiosity_options(r, a.radiosity);
-  return [r, args]() -> int { return *r ? run(*args) : -1; };
+  return [r, args]() -> int {
+    if (!*r) return -1;
+    return run(*args, [r](const std::string& option) { return r->count(option) > 0; });
+  };
 }
 
 }  // namespace radiant::app

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <string>
 
+#include "option_checks.h"
 #include "renderers.h"
 #include "radiant/render/trace/trace_renderer.h"
 #include "radiant/util/interrupt.h"
@@ -30,14 +31,14 @@ trace::FilterKind filter_kind(const std::string& name) {
 void add_trace_options(CLI::App* r, TraceArgs& a) {
   auto* group = "Ray tracer";
   r->add_option("--time", a.time_limit, "Render for at most this many seconds, progressively")
-      ->check(CLI::Range(0.0, 1e7))->group(group);
+      ->check(finite_number())->check(CLI::Range(0.0, 1e7))->group(group);
   r->add_option("--filter", a.filter, "Pixel filter: box, tent, gaussian, or point (pixel centres only)")
       ->check(CLI::IsMember({"box", "tent", "gaussian", "point"}))->capture_default_str()->group(group);
   r->add_option("--sampler", a.sampler, "Sample generator: sobol (Owen-scrambled, stratified) or independent")
       ->check(CLI::IsMember({"sobol", "independent"}))->capture_default_str()->group(group);
   r->add_option("--checkpoint", a.checkpoint, "Write the accumulated samples to FILE periodically")->group(group);
   r->add_option("--checkpoint-interval", a.checkpoint_interval, "Seconds between checkpoints")
-      ->check(CLI::Range(0.0, 1e7))->capture_default_str()->group(group);
+      ->check(finite_number())->check(CLI::Range(0.0, 1e7))->capture_default_str()->group(group);
   r->add_flag("--resume", a.resume, "Continue from the --checkpoint file")->group(group);
 }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <sys/wait.h>
 
@@ -125,4 +126,67 @@ TEST_F(Cli, ImportWarningsArePrintedOnceNamingTheFile) {
   EXPECT_EQ(line_count(r.output), 1) << r.output;
   EXPECT_EQ(r.output.rfind("radiant: warning: " + mesh + ": removed ", 0), 0u) << r.output;
   EXPECT_NE(r.output.find("degenerate"), std::string::npos) << r.output;
+}
+
+// Nonsense values are refused with one line naming the option, before any work.
+TEST_F(Cli, NonsenseOptionValuesAreRefusedInOneLine) {
+  const struct {
+    const char* args;
+    const char* says;
+  } cases[] = {
+      {"--exposure nan", "--exposure: must be a finite number"},
+      {"--ambient nan", "--ambient: must be a finite number"},
+      {"--renderer path --time nan", "--time: must be a finite number"},
+      {"--renderer path --time inf", "--time: must be a finite number"},
+      {"--seed 99999999999999999999999", "--seed: must be at most 18446744073709551615"},
+      {"--threads -1", "--threads: Value -1 not in range 0 to 4096"},
+      {"--renderer path --spp 0", "--spp 0 means no limit on samples, and needs --time"},
+      {"--checkpoint c.ckpt", "--checkpoint does nothing with --renderer raster"},
+      {"--renderer path --load-solution " RADIANT_TEST_DATA "/scene/tetra.ply", "--load-solution does nothing"},
+  };
+  for (const auto& c : cases) {
+    const Result r = run(std::string("render cornell --size 8x8 -o ") + path("n.png") + " " + c.args);
+    EXPECT_NE(r.exit_code, 0) << c.args;
+    EXPECT_NE(r.output.find(c.says), std::string::npos) << c.args << ": " << r.output;
+    EXPECT_LE(line_count(r.output), 2) << c.args << ": " << r.output;  // CLI11 adds "Run with --help"
+    EXPECT_FALSE(fs::exists(path("n.png"))) << c.args;
+  }
+}
+
+// An option the renderer does not use is said, not silently dropped.
+TEST_F(Cli, AnOptionTheRendererDoesNotUseIsAWarning) {
+  const Result r = run("render cornell --renderer path --spp 1 --size 8x8 -q --shadows off -o " + path("w.png"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output, "radiant: warning: --shadows does nothing with --renderer path (ignored)\n");
+}
+
+// A mesh path that is a folder or a device says so (it used to say "not found", or read for ever).
+TEST_F(Cli, AMeshThatIsNotARegularFileSaysSo) {
+  for (const std::string& mesh : {dir_.string(), std::string("/dev/zero")}) {
+    const std::string scene = write("m.json", R"({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]},
+        "materials": {"m": {"type": "lambert"}}, "objects": [{"shape": "mesh", "file": ")" + mesh +
+                                                  R"(", "material": "m"}]})");
+    const Result r = run("render " + scene + " --size 8x8 -o " + path("m.png"));
+    EXPECT_NE(r.exit_code, 0) << mesh;
+    EXPECT_NE(r.output.find("not a regular file"), std::string::npos) << mesh << ": " << r.output;
+    EXPECT_EQ(line_count(r.output), 1) << r.output;
+  }
+}
+
+// `compare` on an image holding NaN names it and fails, instead of printing "rmse nan".
+TEST_F(Cli, CompareRefusesImagesHoldingNaN) {
+  const std::string good = path("good.pfm"), bad = path("bad.pfm");
+  ASSERT_EQ(run("render cornell --size 4x4 -q -o " + good).exit_code, 0);
+  {
+    std::ofstream out(bad, std::ios::binary);
+    out << "PF\n4 4\n-1\n";
+    for (int i = 0; i < 48; ++i) {
+      const float v = i == 17 ? std::numeric_limits<float>::quiet_NaN() : 0.5f;
+      out.write(reinterpret_cast<const char*>(&v), sizeof v);
+    }
+  }
+  const Result r = run("compare " + bad + " " + good);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("bad.pfm: 1 pixels are not finite"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("rmse"), std::string::npos) << r.output;
 }

@@ -61,7 +61,7 @@ TEST_F(OutputSafety, ACheckpointOrImageOverTheSceneIsRefusedAndTheSceneKept) {
   // By another spelling of the same file, too: compared as files, not as strings.
   const std::string other_spelling = (dir_ / "." / "s.json").string();
   for (const std::string& args : {"--renderer path --spp 1 --checkpoint " + other_spelling + " -o " + path("a.png"),
-                                  "-o " + other_spelling + ".png --checkpoint " + scene}) {
+                                  "--renderer path -o " + other_spelling + ".png --checkpoint " + scene}) {
     const Result r = run("render " + scene + " --size 8x8 " + args);
     EXPECT_NE(r.exit_code, 0) << args;
     EXPECT_NE(r.output.find("is the scene"), std::string::npos) << args << ": " << r.output;

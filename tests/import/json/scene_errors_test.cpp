@@ -158,7 +158,7 @@ const ErrorCase kBadValues[] = {
     {"/camera/near", "0", "/camera/near", "must be > 0"},
     {"/camera/far", "0.001", "/camera/far", "greater than near"},
     {"/render/ambient", "-0.5", "/render/ambient", "must be >= 0"},
-    {"/objects/2/file", R"("missing.obj")", "/objects/2/file", "missing.obj: mesh file not found"},
+    {"/objects/2/file", R"("missing.obj")", "/objects/2/file", "missing.obj: cannot open mesh file: no such file"},
     {"/objects/0/indices/0/2", "3", "/objects/0/indices/0/2", "must be in [0, 2]"},
     {"/objects/0/indices", "[]", "/objects/0/indices", "at least one triangle"},
     {"/objects/0/indices/0", "[0, 1, 1]", "/objects/0/indices", "every triangle is degenerate"},

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "radiant/math/transform.h"
+#include "radiant/import/common/scene_text.h"
 #include "radiant/import/mesh/memory_files_io.h"
 #include "radiant/import/mesh/ply_header.h"
 #include "radiant/scene/scene_error.h"
@@ -308,7 +309,11 @@ LoadedMesh read_and_assemble(Assimp::Importer& importer, const std::string& path
 
 LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& options) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw SceneError(path, "", "mesh file not found");
+  try {
+    require_regular_file(path);  // a folder, a FIFO or /dev/zero is refused, not read for ever
+  } catch (const std::runtime_error& e) {
+    throw SceneError(path, "", std::string("cannot open mesh file: ") + e.what());
+  }
   check_options(path, options);
   {
     std::ifstream in(path, std::ios::binary);

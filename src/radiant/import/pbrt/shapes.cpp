@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "radiant/math/transform.h"
+#include "radiant/import/common/scene_text.h"
 #include "radiant/import/mesh/mesh_file.h"
 #include "radiant/scene/scene_error.h"
 #include "radiant/geometry/shapes.h"
@@ -114,7 +115,11 @@ TriangleMesh ply_mesh(const PbrtParams& params, const std::string& base_dir, con
   MeshFileOptions options;
   options.crease_angle_degrees = 0;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) fail(p, "no such file: " + path.string());
+  try {
+    require_regular_file(path.string());
+  } catch (const std::runtime_error& e) {
+    fail(p, "cannot open " + path.string() + ": " + e.what());
+  }
   LoadedMesh loaded;
   try {
     loaded = load_mesh_file(path.string(), options);

@@ -1,0 +1,93 @@
+#include "option_checks.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <iostream>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
+
+namespace radiant::app {
+
+const CLI::Validator& finite_number() {
+  static const CLI::Validator v(
+      [](std::string& text) -> std::string {
+        std::size_t end = 0;
+        double value = 0;
+        try {
+          value = std::stod(text, &end);
+        } catch (const std::exception&) {
+          return "not a number: '" + text + "'";
+        }
+        if (end != text.size()) return "not a number: '" + text + "'";
+        return std::isfinite(value) ? "" : "must be a finite number, got '" + text + "'";
+      },
+      "FINITE");
+  return v;
+}
+
+const CLI::Validator& uint64_number() {
+  static const CLI::Validator v(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (error == std::errc::result_out_of_range) return "must be at most 18446744073709551615, got '" + text + "'";
+        if (error != std::errc() || end != text.data() + text.size()) return "not a whole number >= 0: '" + text + "'";
+        return "";
+      },
+      "UINT64");
+  return v;
+}
+
+namespace {
+
+using Names = std::vector<std::string_view>;
+
+struct OptionUse {
+  const char* option;
+  Names renderers;
+  bool names_a_file;  // asking for a file and getting none is an error, not a warning
+};
+
+bool among(const std::string& renderer, const Names& names) {
+  for (std::string_view n : names)
+    if (renderer == n) return true;
+  return false;
+}
+
+}  // namespace
+
+void check_renderer_options(const std::string& renderer, const std::function<bool(const std::string&)>& given) {
+  const Names kTrace = {"whitted", "direct", "path"};
+  const Names trace_and_radiosity = {"whitted", "direct", "path", "radiosity"};
+  const Names raster_and_radiosity = {"raster", "radiosity"};
+  const Names raster_and_whitted = {"raster", "whitted"};
+  const Names raster = {"raster"};
+  const Names radiosity = {"radiosity"};
+  const OptionUse uses[] = {
+      {"--checkpoint", kTrace, true},        {"--resume", kTrace, true},
+      {"--checkpoint-interval", kTrace, false}, {"--time", kTrace, false},
+      {"--filter", kTrace, false},           {"--sampler", kTrace, false},
+      {"--spp", trace_and_radiosity, false}, {"--max-depth", trace_and_radiosity, false},
+      {"--seed", trace_and_radiosity, false}, {"--shading", raster, false},
+      {"--shadows", raster, false},          {"--shadow-map-res", raster, false},
+      {"--supersample", raster_and_radiosity, false}, {"--light-samples", raster_and_whitted, false},
+      {"--ambient", raster_and_whitted, false}, {"--save-solution", radiosity, true},
+      {"--load-solution", radiosity, true},  {"--display", radiosity, false},
+      {"--element-size", radiosity, false},  {"--max-elements", radiosity, false},
+      {"--form-factors", radiosity, false},  {"--solver", radiosity, false},
+      {"--converge", radiosity, false},      {"--hemicube-res", radiosity, false},
+      {"--visibility-rays", radiosity, false}, {"--gather-rays", radiosity, false},
+      {"--refine", radiosity, false},        {"--refine-threshold", radiosity, false},
+      {"--refine-levels", radiosity, false},
+  };
+  for (const OptionUse& use : uses) {
+    if (!given(use.option) || among(renderer, use.renderers)) continue;
+    const std::string what = std::string(use.option) + " does nothing with --renderer " + renderer;
+    if (use.names_a_file) throw std::invalid_argument(what);
+    std::cerr << "radiant: warning: " << what << " (ignored)\n";
+  }
+}
+
+}  // namespace radiant::app
