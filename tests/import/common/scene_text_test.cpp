@@ -53,3 +53,15 @@ TEST_F(SceneText, MissingFoldersAndFifosAreErrorsNamingThePath) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_EQ(error_of(fifo), fifo + ": cannot open scene file: not a regular file");
 }
+
+// A 2 GB sparse file used to be read whole (4-6 GB of memory) and then fail to parse; now its
+// size is the error, at once. The file takes no disk space: it is a hole.
+TEST_F(SceneText, AFileBeyondTheLimitIsRefusedBySizeWithoutReadingIt) {
+  const std::string huge = (dir_ / "huge.json").string();
+  { std::ofstream(huge) << "{"; }
+  std::filesystem::resize_file(huge, kMaxSceneTextBytes + 1);
+  const std::string e = error_of(huge);
+  EXPECT_NE(e.find(huge), std::string::npos) << e;
+  EXPECT_NE(e.find(std::to_string(kMaxSceneTextBytes + 1) + " bytes"), std::string::npos) << e;
+  EXPECT_NE(e.find("512 MiB"), std::string::npos) << e;
+}

@@ -168,5 +168,16 @@ TEST(MitsubaDocument, HostileInputFailsCleanly) {
       <integer name="width" value="99999999999"/></film></sensor></scene>)").find("outside"), std::string::npos);
 }
 
+// A 400 KB <default> used 20000 times would expand to 8 GB: substitution stops at 64 MiB in
+// all, with an error naming the parameter (the process stays small).
+TEST(MitsubaDocument, SubstitutionCannotAmplifyASmallFile) {
+  std::string doc = "<scene version=\"3.0.0\"><default name=\"big\" value=\"" + std::string(400000, 'x') + "\"/>";
+  for (int i = 0; i < 20000; ++i) doc += "<float name=\"f\" value=\"$big\"/>";
+  doc += "</scene>";
+  const std::string e = load_error(doc);
+  EXPECT_NE(e.find("$big"), std::string::npos) << e.substr(0, 200);
+  EXPECT_NE(e.find("more than 64 MiB"), std::string::npos) << e.substr(0, 200);
+}
+
 }  // namespace
 }  // namespace radiant

@@ -21,6 +21,11 @@ void require_regular_file(const std::string& path) {
 
 std::string read_text_file(const std::string& path) {
   require_regular_file(path);
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxSceneTextBytes)
+    throw std::runtime_error("the file is " + std::to_string(size) + " bytes; scene text is read up to " +
+                             std::to_string(kMaxSceneTextBytes >> 20) + " MiB (keep large meshes in PLY or OBJ files)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(std::strerror(errno));
   std::ostringstream text;

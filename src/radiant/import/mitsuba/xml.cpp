@@ -63,6 +63,9 @@ std::string mitsuba_text_position(const std::string& file, const std::string& te
 namespace {
 
 constexpr std::uintmax_t kMaxIncludedFileBytes = 64u << 20;
+// What $name substitution may add to a document in all: a 400 KB <default> used 20000 times
+// would otherwise grow past 6 GB from a 480 KB file.
+constexpr std::size_t kMaxSubstitutedBytes = std::size_t(64) << 20;
 
 // One XML file being converted: its name for messages, its text for line numbers, its folder
 // for the files it includes.
@@ -162,7 +165,7 @@ class DocumentReader {
 
   // Replaces $name (the longest run of letters, digits and '_') by the value of <default name>;
   // substituted text is not scanned again, so substitution cannot recurse.
-  std::string substitute(const std::string& value, const MitsubaElement& e) const {
+  std::string substitute(const std::string& value, const MitsubaElement& e) {
     if (value.find('$') == std::string::npos) return value;
     std::string out;
     for (std::size_t i = 0; i < value.size();) {
@@ -177,6 +180,9 @@ class DocumentReader {
       const std::string key = value.substr(i + 1, j - i - 1);
       const auto it = parameters_.find(key);
       if (it == parameters_.end()) e.fail("undefined parameter $" + key + " (no <default name=\"" + key + "\"> before it)");
+      substituted_ += it->second.size();
+      if (substituted_ > kMaxSubstitutedBytes)
+        e.fail("$" + key + ": parameter substitution adds more than 64 MiB to the document in all");
       out += it->second;
       i = j;
     }
@@ -240,6 +246,7 @@ class DocumentReader {
   std::vector<std::string> stack_;
   int includes_ = 0;
   std::size_t elements_ = 0;
+  std::size_t substituted_ = 0;  // bytes $name substitution has added, in every file
 };
 
 }  // namespace
