@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <tuple>
 
@@ -108,6 +110,24 @@ TEST(Meshing, TheElementBudgetIsKept) {
   EXPECT_LE(el.size(), 5000u);
   EXPECT_GT(el.size(), 1000u);
   EXPECT_GT(el.element_size, 1);
+}
+
+// A tiny element size asks for ~10^23 elements: the budget still holds, the size reported is
+// the one used, and a budget below the triangle count is an error (it used to grow past 4.6 GB,
+// or on the Cornell box not subdivide at all while reporting size 1e-9).
+TEST(Meshing, TheBudgetHoldsForAbsurdlySmallElementsAndTheSizeIsTheOneUsed) {
+  const Scene s = *builtin_scene("cornell");
+  const Elements el = make_elements(s, {.element_size = 1e-9f, .max_elements = 20000});
+  EXPECT_LE(el.size(), 20000u);
+  EXPECT_GT(el.size(), 5000u);  // still subdivided as finely as the budget allows
+  EXPECT_GT(el.element_size, 1);
+  // The reported size is consistent with the elements made: no edge much longer than it.
+  for (const auto& p : el.patches) {
+    const float longest = std::max({length(p.corners[1] - p.corners[0]), length(p.corners[2] - p.corners[1]),
+                                    length(p.corners[0] - p.corners[2])});
+    EXPECT_LE(longest, el.element_size * 1.0001f);
+  }
+  EXPECT_THROW(make_elements(s, {.element_size = 1e-9f, .max_elements = 10}), std::invalid_argument);
 }
 
 TEST(Meshing, VertexAverageIsAreaWeighted) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "radiant/light/light.h"
@@ -16,9 +17,14 @@ float longest_edge(const TriangleMesh& m) {
   return longest;
 }
 
+constexpr int kMaxSplits = 4096;
+
 int splits_for(const TriangleMesh& m, float size) {
   const float n = std::ceil(longest_edge(m) / size);
-  return std::clamp(int(std::isfinite(n) ? n : 1.0f), 1, 4096);
+  // Clamped as a float: 556 / 1e-9 does not fit an int (converting it was undefined, and made
+  // a tiny element size mean no subdivision at all).
+  if (!(n >= 1)) return 1;
+  return n >= float(kMaxSplits) ? kMaxSplits : int(n);
 }
 
 // Builds the n x n subdivision of every triangle of `src`, sharing the vertices of shared edges.
@@ -189,13 +195,20 @@ Elements make_elements(const Scene& scene, const MeshingOptions& options) {
   if (!(size > 0)) size = 2 * bounds_of(scene.meshes).radius / 15;
   if (!(size > 0)) size = 1;
   std::vector<int> splits(scene.meshes.size());
-  for (int attempt = 0; attempt < 64; ++attempt) {
+  // The size grows until the elements fit the budget; it always can once every triangle is one
+  // element, so a scene with more triangles than the budget is refused.
+  for (;;) {
     std::size_t total = 0;
+    bool all_whole = true;
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
       splits[m] = splits_for(scene.meshes[m], size);
       total += scene.meshes[m].triangle_count() * std::size_t(splits[m]) * std::size_t(splits[m]);
+      all_whole = all_whole && splits[m] == 1;
     }
     if (options.max_elements == 0 || total <= options.max_elements) break;
+    if (all_whole)
+      throw std::invalid_argument("the scene has " + std::to_string(total) + " triangles, more than the element budget (" +
+                                  std::to_string(options.max_elements) + ", --max-elements)");
     size *= 1.25f;
   }
   out.element_size = size;
