@@ -51,6 +51,14 @@ void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
       ->check(CLI::ExistingFile)->group(group);
 }
 
+std::uint64_t radiosity_memory(const Scene&, const RenderSettings& settings, const RenderArgs& args) {
+  const std::uint64_t pixels = std::uint64_t(settings.width) * std::uint64_t(settings.height);
+  const std::uint64_t ss = std::uint64_t(args.raster.supersample);
+  // Elements (geometry, radiosities, links into the adaptive mesh: a few hundred bytes each),
+  // at most the budget; the display like the rasterizer's.
+  return std::uint64_t(args.radiosity.max_elements) * 512 + pixels * ss * ss * (16 + sizeof(Rgb)) + 3 * pixels * sizeof(Rgb);
+}
+
 Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, const RenderArgs& all_args,
                           const RenderOptions& common) {
   const RadiosityArgs& args = all_args.radiosity;

@@ -6,6 +6,7 @@
 
 #include "renderers.h"
 #include "radiant/render/raster/raster_renderer.h"
+#include "radiant/render/raster/shadow_maps.h"
 
 namespace radiant::app {
 
@@ -20,6 +21,19 @@ void add_raster_options(CLI::App* r, RasterArgs& a) {
   r->add_option("--light-samples", a.light_samples,
                 "Point sources standing in for each area, line or sky light (rasterizer and whitted)")
       ->check(CLI::Range(1, 4096))->capture_default_str()->group(group);
+}
+
+std::uint64_t raster_memory(const Scene& scene, const RenderSettings& settings, const RenderArgs& args) {
+  const std::uint64_t pixels = std::uint64_t(settings.width) * std::uint64_t(settings.height);
+  const std::uint64_t ss = std::uint64_t(args.raster.supersample);
+  // Per supersample: the visibility buffer (1/w, triangle id, two weights) and the fine film.
+  const std::uint64_t samples = pixels * ss * ss * (4 + 4 + 8 + sizeof(Rgb));
+  const std::uint64_t shadows =
+      args.raster.shadows == "on"
+          ? raster::ShadowMaps::bytes_needed(delta_lights_of(scene.lights, args.raster.light_samples),
+                                             args.raster.shadow_map_resolution)
+          : 0;
+  return samples + shadows + 3 * pixels * sizeof(Rgb);  // the film, its exposed copy, the encoding
 }
 
 Rendered render_raster(const Scene& scene, const RenderSettings& settings, const RenderArgs& args,

@@ -53,6 +53,7 @@ struct RenderArgs {
   std::optional<int> max_depth;  // default: the scene's
   int threads = 0;
   std::uint64_t seed = 0;
+  double max_memory_gib = 0;  // 0: three quarters of the machine's memory
   bool quiet = false;
   bool flat_normals = false;
   RasterArgs raster;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "memory_budget.h"
 #include "option_checks.h"
 #include "output_paths.h"
 #include "renderers.h"
@@ -120,6 +121,9 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
   if (args.flat_normals)
     for (TriangleMesh& mesh : scene.meshes) apply_flat_normals(mesh);
   const RenderSettings settings = settings_for(scene, args);
+  check_memory(renderer.memory(scene, settings, args), memory_limit_bytes(args.max_memory_gib), args.max_memory_gib <= 0,
+               "--renderer " + args.renderer + " at " + std::to_string(settings.width) + "x" +
+                   std::to_string(settings.height));
   RenderOptions common;
   common.width = settings.width;
   common.height = settings.height;
@@ -164,6 +168,9 @@ Command add_render_command(CLI::App& app) {
   r->add_option("--exposure", a.exposure, "Exposure in stops: the image is scaled by 2^EV (default: the scene's)")
       ->check(finite_number())->check(CLI::Range(-64.0f, 64.0f));
   r->add_option("--threads", a.threads, "Worker threads; 0 uses every core")->check(CLI::Range(0, 4096))->capture_default_str();
+  r->add_option("--max-memory", a.max_memory_gib,
+                "Refuse a render whose buffers would need more than this many GiB (default: 3/4 of the memory)")
+      ->check(finite_number())->check(CLI::Range(0.0, 1e6));
   r->add_flag("-q,--quiet", a.quiet, "Print nothing but errors");
   r->add_flag("--flat-normals", a.flat_normals, "Faceted normals on every mesh (each triangle its own normal)");
   r->add_option("--shading", a.shading, "flat, gouraud or phong (default: the scene's)")

@@ -6,8 +6,9 @@ namespace radiant::app {
 
 namespace {
 constexpr RendererEntry kRenderers[] = {
-    {"raster", render_raster},   {"whitted", render_trace},        {"direct", render_trace},
-    {"path", render_trace},      {"radiosity", render_radiosity},
+    {"raster", render_raster, raster_memory},          {"whitted", render_trace, trace_memory},
+    {"direct", render_trace, trace_memory},            {"path", render_trace, trace_memory},
+    {"radiosity", render_radiosity, radiosity_memory},
 };
 }  // namespace
 

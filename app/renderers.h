@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -29,10 +30,13 @@ struct Rendered {
 // `common` holds what every renderer shares (size, threads, seed, progress).
 using RenderFunction = Rendered (*)(const Scene& scene, const RenderSettings& settings, const RenderArgs& args,
                                     const RenderOptions& common);
+// The bytes the render will allocate at its peak (the large buffers), for a refusal before it starts.
+using MemoryEstimate = std::uint64_t (*)(const Scene& scene, const RenderSettings& settings, const RenderArgs& args);
 
 struct RendererEntry {
   const char* name;
   RenderFunction render;
+  MemoryEstimate memory;
 };
 
 // Every renderer, in the order the help text lists them.
@@ -42,6 +46,9 @@ const RendererEntry& find_renderer(const std::string& name);
 
 Rendered render_raster(const Scene& scene, const RenderSettings& settings, const RenderArgs& args,
                        const RenderOptions& common);
+std::uint64_t raster_memory(const Scene& scene, const RenderSettings& settings, const RenderArgs& args);
+std::uint64_t trace_memory(const Scene& scene, const RenderSettings& settings, const RenderArgs& args);
+std::uint64_t radiosity_memory(const Scene& scene, const RenderSettings& settings, const RenderArgs& args);
 // Whitted, direct lighting or path tracing, as args.renderer says.
 Rendered render_trace(const Scene& scene, const RenderSettings& settings, const RenderArgs& args,
                       const RenderOptions& common);

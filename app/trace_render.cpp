@@ -42,6 +42,14 @@ void add_trace_options(CLI::App* r, TraceArgs& a) {
   r->add_flag("--resume", a.resume, "Continue from the --checkpoint file")->group(group);
 }
 
+std::uint64_t trace_memory(const Scene&, const RenderSettings& settings, const RenderArgs& args) {
+  const std::uint64_t pixels = std::uint64_t(settings.width) * std::uint64_t(settings.height);
+  // The sums and counts, the film made from them, its exposed copy and its encoding, and a
+  // checkpoint's bytes.
+  const std::uint64_t per_pixel = (sizeof(Rgb) + 4) + 3 * sizeof(Rgb) + (args.trace.checkpoint.empty() ? 0 : sizeof(Rgb) + 4);
+  return pixels * per_pixel;
+}
+
 Rendered render_trace(const Scene& scene, const RenderSettings& settings, const RenderArgs& args,
                       const RenderOptions& common) {
   trace::TraceOptions options;

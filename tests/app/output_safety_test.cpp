@@ -10,6 +10,8 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -123,5 +125,67 @@ TEST_F(OutputSafety, AFullDiskFailsTheRenderAndKeepsTheOldImage) {
   } else {
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(file_text(target), before);
+  }
+}
+
+namespace {
+
+// The estimate a refused render names, in GiB ("needs about 1.6 GiB"), or -1.
+double estimated_gib(const std::string& output) {
+  const auto at = output.find("needs about ");
+  return at == std::string::npos ? -1 : std::stod(output.substr(at + 12));
+}
+
+// Peak resident memory, in GiB, of `radiant ARGS` run to the end (exit status in *code).
+double peak_gib(const std::vector<std::string>& args, int* code) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    std::vector<char*> argv{const_cast<char*>(RADIANT_BINARY)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(RADIANT_BINARY, argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  ::wait4(child, &status, 0, &usage);
+  *code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return double(usage.ru_maxrss) / (1 << 20);  // ru_maxrss is in KiB
+}
+
+}  // namespace
+
+// A render too large for the memory it may use is refused before it allocates, naming what it
+// needs and --max-memory (a 16384^2 raster used to pass 8 GB within 14 s, and shadow maps of
+// 8192 texels took gigabytes even for a 16x16 image).
+TEST_F(OutputSafety, ARenderThatWouldNotFitIsRefusedBeforeItAllocates) {
+  for (const std::string& args : {std::string("--size 4096x4096 --renderer path --max-memory 0.5"),
+                                  std::string("--size 16x16 --shadow-map-res 8192 --max-memory 1"),
+                                  std::string("--size 8192x8192 --supersample 8 --max-memory 4")}) {
+    const Result r = run("render cornell -q -o " + path("m.png") + " " + args);
+    EXPECT_NE(r.exit_code, 0) << args;
+    EXPECT_NE(r.output.find("more than --max-memory"), std::string::npos) << args << ": " << r.output;
+    EXPECT_GT(estimated_gib(r.output), 0.5) << args << ": " << r.output;
+    EXPECT_FALSE(fs::exists(path("m.png"))) << args;
+  }
+}
+
+// The estimate is an upper bound of what the render really takes (less the program itself):
+// measured peaks of a shadow-mapped raster render and a path-traced one stay under it.
+TEST_F(OutputSafety, TheMemoryEstimateBoundsTheRealPeak) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--size", "16x16", "--shadow-map-res", "2048"},
+        std::vector<std::string>{"--size", "2048x2048", "--renderer", "path", "--spp", "1"}}) {
+    std::string joined;
+    for (const std::string& a : args) joined += a + " ";
+    const double estimate = estimated_gib(run("render cornell -q --max-memory 0.01 -o " + path("e.png") + " " + joined).output);
+    ASSERT_GT(estimate, 0.1) << joined;
+    std::vector<std::string> full{"render", "cornell", "-q", "-o", path("e.png")};
+    full.insert(full.end(), args.begin(), args.end());
+    int code = -1;
+    const double peak = peak_gib(full, &code);
+    EXPECT_EQ(code, 0) << joined;
+    EXPECT_LT(peak, estimate + 0.15) << joined << ": estimate " << estimate << " GiB, peak " << peak << " GiB";
+    EXPECT_GT(peak, 0.5 * estimate) << joined << ": the estimate is far too pessimistic";
   }
 }

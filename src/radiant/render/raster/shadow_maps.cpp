@@ -23,6 +23,20 @@ int cube_face(Vec3 d) {
 
 }  // namespace
 
+// The same sizes as the constructor below chooses.
+std::uint64_t ShadowMaps::bytes_needed(const DeltaLights& lights, int resolution) {
+  const std::uint64_t base = std::uint64_t(std::clamp(resolution, 16, 8192));
+  const std::uint64_t twice = std::min<std::uint64_t>(2 * base, 8192);
+  std::uint64_t texels = 0;
+  for (const PointLight& l : lights.points) {
+    // A one-sided cosine source gets maps of the base size (one face may be skipped: not counted).
+    const bool cosine = l.cosine_axis && !l.two_sided;
+    texels += 6 * (cosine ? base * base : twice * twice);
+  }
+  texels += lights.distants.size() * twice * twice + lights.spots.size() * 6 * twice * twice;
+  return texels * sizeof(float);
+}
+
 ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolution)
     : resolution_(std::clamp(resolution, 16, 8192)) {
   const SceneBounds bounds = bounds_of(scene.meshes);

@@ -10,6 +10,7 @@
 // the four nearest depth tests) softens the texel steps of the shadow's edge.
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "radiant/light/delta_lights.h"
@@ -24,6 +25,9 @@ class ShadowMaps {
   // light; a lone point or spot light's cube faces and a distant light's single map (which spans
   // the whole scene) get twice as many.
   ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolution);
+
+  // The bytes the maps of these lights will hold, without drawing them (for a memory estimate).
+  static std::uint64_t bytes_needed(const DeltaLights& lights, int resolution);
 
   // The fraction of source `index` (counted as DeltaLights::for_each_sample counts: points,
   // then distants, then spots) that reaches p, whose geometric normal is ng.
