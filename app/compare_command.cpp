@@ -46,6 +46,8 @@ Command add_compare_command(CLI::App& app) {
   cmd->add_option("-d,--difference", args->difference, "Write a false-colour difference image here");
   return [cmd, args]() -> int {
     if (!*cmd) return -1;
+    if (cmd->count("--difference") > 0 && args->difference.empty())
+      throw std::invalid_argument("--difference: an empty file name");
     if (!args->difference.empty()) {
       image_format_from_path(args->difference);
       check_output_paths({{args->difference, "--difference"}},
@@ -57,8 +59,8 @@ Command add_compare_command(CLI::App& app) {
       std::size_t bad = 0;
       for (const Rgb& p : film->pixels()) bad += !p.is_finite();
       if (bad > 0)
-        throw std::invalid_argument(*name + ": " + std::to_string(bad) +
-                                    " pixels are not finite (NaN or infinity); no error metric can be computed");
+        throw std::invalid_argument(*name + ": " + std::to_string(bad) + (bad == 1 ? " pixel is" : " pixels are") +
+                                    " not finite (NaN or infinity); no error metric can be computed");
     }
     if (a.width() != b.width() || a.height() != b.height())
       throw std::invalid_argument(args->test + " is " + std::to_string(a.width()) + "x" + std::to_string(a.height()) +

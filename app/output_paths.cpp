@@ -25,7 +25,10 @@ void check_writable(const NamedPath& out) {
   };
   if (out.path.empty()) fail("an empty file name");
   std::error_code ec;
-  if (fs::is_directory(out.path, ec)) fail("is a folder");
+  const fs::file_status status = fs::status(out.path, ec);
+  if (fs::is_directory(status)) fail("is a folder");
+  // The finished file is renamed over the name: a device or a FIFO there would be replaced.
+  if (fs::exists(status) && !fs::is_regular_file(status)) fail("is not a regular file (a device or a FIFO?)");
   fs::path folder = fs::path(out.path).parent_path();
   if (folder.empty()) folder = ".";
   if (!fs::exists(folder, ec)) fail("no such folder '" + folder.string() + "'");

@@ -11,7 +11,6 @@
 #include "radiant/render/radiosity/elements.h"
 #include "radiant/render/radiosity/solution_file.h"
 #include "radiant/render/radiosity/solver.h"
-#include "radiant/util/interrupt.h"
 
 namespace radiant::app {
 
@@ -87,12 +86,10 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
   if (!args.load_solution.empty()) {
     solution = radiosity::load_solution(args.load_solution, elements);
   } else {
-    install_interrupt_handlers();
     solution = radiosity::solve_adaptive(
         elements, options,
         {.passes = args.refine_passes, .threshold = args.refine_threshold, .max_level = args.refine_levels,
          .max_elements = args.max_elements});
-    clear_interrupt();
   }
   std::vector<std::string> failed;
   if (!args.save_solution.empty()) {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "commands.h"
@@ -107,7 +108,16 @@ void check_outputs(const RenderArgs& args, const std::string& output) {
 }
 
 int run(const RenderArgs& args, const std::function<bool(const std::string&)>& given) {
+  // An empty name would read as "none given": the file asked for would silently not be made.
+  const std::pair<const char*, const std::string*> files[] = {{"--checkpoint", &args.trace.checkpoint},
+                                                              {"--save-solution", &args.radiosity.save_solution},
+                                                              {"--load-solution", &args.radiosity.load_solution}};
+  for (const auto& [option, value] : files)
+    if (given(option) && value->empty()) throw std::invalid_argument(std::string(option) + ": an empty file name");
   const auto start = std::chrono::steady_clock::now();
+  // From here on a signal asks the work to stop and the image of what was done is written,
+  // whichever renderer runs (the rasterizer finishes first; it is quick).
+  install_interrupt_handlers();
   check_renderer_options(args.renderer, given);
   if (args.spp && *args.spp == 0 && !(args.trace.time_limit > 0))
     throw std::invalid_argument("--spp 0 means no limit on samples, and needs --time SECONDS to end");
@@ -145,7 +155,7 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
   for (const std::string& failure : rendered.failed_side_files)
     std::cerr << "radiant: error: " << failure << " (the image was written to " << output << ")\n";
   if (!rendered.failed_side_files.empty()) return 1;
-  if (rendered.interrupted) {
+  if (rendered.interrupted || interrupt_requested()) {
     std::cerr << "radiant: interrupted: " << output << " holds what was rendered before the signal\n";
     return kInterruptedExitCode;
   }

@@ -7,7 +7,6 @@
 #include "option_checks.h"
 #include "renderers.h"
 #include "radiant/render/trace/trace_renderer.h"
-#include "radiant/util/interrupt.h"
 
 namespace radiant::app {
 
@@ -65,7 +64,6 @@ Rendered render_trace(const Scene& scene, const RenderSettings& settings, const 
   options.checkpoint = args.trace.checkpoint;
   options.checkpoint_interval = args.trace.checkpoint_interval;
   options.resume = args.trace.resume;
-  install_interrupt_handlers();
   trace::TraceReport report;
   Film film = trace::render(scene, options, &report);
   const double spp = double(report.samples) / (double(settings.width) * settings.height);

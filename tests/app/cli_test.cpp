@@ -152,6 +152,6 @@ TEST_F(Cli, CompareRefusesImagesHoldingNaN) {
   }
   const Result r = run("compare " + bad + " " + good);
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.output.find("bad.pfm: 1 pixels are not finite"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bad.pfm: 1 pixel is not finite"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("rmse"), std::string::npos) << r.output;
 }

@@ -89,6 +89,33 @@ TEST(CliInterrupt, ASecondCtrlCEndsAtOnceWithoutLeavingATemporary) {
   ASSERT_TRUE(o.exited);
   EXPECT_EQ(o.code, radiant::kInterruptedExitCode);
   for (const auto& entry : fs::directory_iterator(o.dir))
-    EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos) << entry.path();
+    EXPECT_EQ(entry.path().string().find(".radiant-"), std::string::npos) << entry.path();
   fs::remove_all(o.dir);
+}
+
+// The rasterizer does not stop early, but a signal no longer kills it: it finishes, writes the
+// image whole, leaves no temporary, and says it was interrupted.
+TEST(CliInterrupt, ASignalDuringARasterRenderStillWritesTheWholeImage) {
+  const fs::path dir = fs::temp_directory_path() / ("radiant-raster-signal-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string out = (dir / "r.pfm").string();
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::execl(RADIANT_BINARY, RADIANT_BINARY, "render", "cornell", "--size", "1536x1536", "-q", "-o", out.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ::kill(child, SIGTERM);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal";
+  EXPECT_EQ(WEXITSTATUS(status), radiant::kInterruptedExitCode);
+  ASSERT_TRUE(fs::exists(out));
+  EXPECT_EQ(radiant::read_image(out).width(), 1536);
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1u);
+  fs::remove_all(dir);
 }

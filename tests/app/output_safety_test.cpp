@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -157,4 +158,28 @@ TEST_F(OutputSafety, TheMemoryEstimateBoundsTheRealPeak) {
     EXPECT_LT(peak, estimate + 0.15) << joined << ": estimate " << estimate << " GiB, peak " << peak << " GiB";
     EXPECT_GT(peak, 0.5 * estimate) << joined << ": the estimate is far too pessimistic";
   }
+}
+
+// An existing output that is a FIFO or a device would be replaced by the finished file's
+// rename: refused before work (`--checkpoint /dev/null` as root would have replaced /dev/null).
+TEST_F(OutputSafety, AnOutputThatIsAFifoIsRefused) {
+  const std::string fifo = path("out.png");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const Result r = run("render cornell --size 8x8 -o " + fifo);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("not a regular file"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  // Reading one is refused too, instead of waiting for ever.
+  const Result c = run("compare " + fifo + " " + fifo);
+  EXPECT_NE(c.exit_code, 0);
+  EXPECT_NE(c.output.find("not a regular file"), std::string::npos) << c.output;
+}
+
+// The temporary's name is short and its own: an output name near the 255-byte limit still
+// works (".tmp-PID-N" appended to it used to overflow the limit, after the render).
+TEST_F(OutputSafety, AnOutputNameNearTheLengthLimitIsWritten) {
+  const std::string name = std::string(250, 'a') + ".png";
+  const Result r = run("render cornell --size 8x8 -q -o " + path(name));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(path(name)));
 }

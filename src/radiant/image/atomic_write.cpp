@@ -6,8 +6,10 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <random>
 #include <stdexcept>
 
 #include "radiant/util/interrupt.h"
@@ -31,10 +33,19 @@ const FileOps& system_file_ops() {
 
 namespace {
 
-// The pid separates processes; the counter separates threads of one process writing the same path.
-std::string temporary_path_for(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  return path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+// A short random name in the target's folder: short, so that a target name near the 255-byte
+// limit still has room; random, so that a temporary left by a killed run (whose pid a later
+// run, say PID 1 in a container, may have again) never blocks the next one.
+std::string temporary_path_for(const std::string& path, unsigned attempt) {
+  static std::atomic<std::uint64_t> counter{0};
+  static const std::uint64_t salt = std::random_device{}() ^ (std::uint64_t(::getpid()) << 32);
+  std::uint64_t x = salt + 0x9e3779b97f4a7c15ull * (counter++ + attempt + 1);
+  x = (x ^ (x >> 31)) * 0xbf58476d1ce4e5b9ull;
+  x ^= x >> 29;
+  char name[32];
+  std::snprintf(name, sizeof name, ".radiant-%012llx.tmp", static_cast<unsigned long long>(x & 0xffffffffffffull));
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  return (folder / name).string();
 }
 
 [[noreturn]] void fail(const std::string& path, const std::string& why) {
@@ -56,8 +67,13 @@ struct Temporary {
 
 void write_file_atomically(const std::string& path, std::span<const std::byte> bytes, const FileOps& ops) {
   const CriticalWrite guard;  // a second signal waits for the rename instead of leaving a temporary
-  const std::string temporary = temporary_path_for(path);
-  const int fd = ops.open_new(temporary);
+  std::string temporary;
+  int fd = -1;
+  for (unsigned attempt = 0; fd < 0 && attempt < 16; ++attempt) {
+    temporary = temporary_path_for(path, attempt);
+    fd = ops.open_new(temporary);
+    if (fd < 0 && errno != EEXIST) break;
+  }
   if (fd < 0) fail(path, std::strerror(errno));
   Temporary cleanup{temporary};
   std::size_t done = 0;

@@ -1,5 +1,6 @@
 #include "radiant/image/image_io.h"
 
+#include <filesystem>
 #include <stdexcept>
 
 #include "radiant/image/atomic_write.h"
@@ -35,7 +36,15 @@ WriteReport write_image(const Film& film, const std::string& path, const WriteOp
 }
 
 Film read_image(const std::string& path) {
-  switch (image_format_from_path(path)) {
+  const ImageFormat format = image_format_from_path(path);
+  // Only regular files: a FIFO would be waited on for ever and /dev/zero read without end.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (status.type() == std::filesystem::file_type::not_found)
+    throw std::runtime_error("cannot read '" + path + "': no such file");
+  if (status.type() != std::filesystem::file_type::regular)
+    throw std::runtime_error("cannot read '" + path + "': not a regular file");
+  switch (format) {
     case ImageFormat::Png: return read_png(path);
     case ImageFormat::Exr: return read_exr(path);
     case ImageFormat::Pfm: return read_pfm(path);

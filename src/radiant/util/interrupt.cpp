@@ -1,11 +1,13 @@
 #include "radiant/util/interrupt.h"
 
 #include <time.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <csignal>
 #include <cstdint>
 #include <cstdlib>
+#include <exception>
 
 namespace radiant {
 namespace {
@@ -26,18 +28,27 @@ std::int64_t now_ns() {
   return std::int64_t(t.tv_sec) * 1000000000 + t.tv_nsec;
 }
 
+// One line on stderr by write(2), the only way a handler may print.
+void say(const char* line) {
+  std::size_t n = 0;
+  while (line[n]) ++n;
+  [[maybe_unused]] const auto written = ::write(2, line, n);
+}
+
+constexpr const char* kForcedEnd = "radiant: stopped at once by a second Ctrl-C: the image was not written\n";
+
 void on_signal(int signal) {
   const std::int64_t now = now_ns();
-  if (g_requests.fetch_add(1) == 0) {
-    g_first_ns.store(now);
-    return;
-  }
+  std::int64_t unset = 0;
+  g_first_ns.compare_exchange_strong(unset, now);  // before the count, so a second handler sees it
+  if (g_requests.fetch_add(1) == 0) return;
   if (signal != SIGINT) return;
   if (double(now - g_first_ns.load()) < kRepeatSeconds * 1e9) return;  // the same request
-  if (g_critical.load() > 0) {
-    g_exit_pending.store(true);
-    return;
-  }
+  // The pending flag goes up before the guard count is read, so a guard that ends meanwhile
+  // sees it (its destructor lowers the count, then reads the flag).
+  g_exit_pending.store(true);
+  if (g_critical.load() > 0) return;
+  say(kForcedEnd);
   std::_Exit(kInterruptedExitCode);
 }
 
@@ -55,13 +66,19 @@ void request_interrupt() {
 }
 void clear_interrupt() {
   g_requests.store(0);
+  g_first_ns.store(0);
   g_exit_pending.store(false);
 }
 
 CriticalWrite::CriticalWrite() { g_critical.fetch_add(1); }
 
 CriticalWrite::~CriticalWrite() {
-  if (g_critical.fetch_sub(1) == 1 && g_exit_pending.load()) std::_Exit(kInterruptedExitCode);
+  // A write that failed is leaving by an exception: its error must still be said, so the
+  // forced end waits for the command to report it (it then exits 1).
+  if (g_critical.fetch_sub(1) == 1 && g_exit_pending.load() && std::uncaught_exceptions() == 0) {
+    say("radiant: stopped by a second Ctrl-C after finishing the file being written\n");
+    std::_Exit(kInterruptedExitCode);
+  }
 }
 
 }  // namespace radiant

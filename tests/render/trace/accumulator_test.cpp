@@ -77,11 +77,21 @@ TEST(Checkpoint, AnyFlippedByteOrACutIsRefusedAsDamaged) {
   }
   a.save(path, 42);
   std::filesystem::resize_file(path, size - 7);
-  EXPECT_NE(load_error(path).find("damaged checkpoint"), std::string::npos) << load_error(path);
+  EXPECT_NE(load_error(path).find("cut short"), std::string::npos) << load_error(path);
   std::ofstream(path, std::ios::binary) << "RADCKPT1 an old checkpoint";
   EXPECT_NE(load_error(path).find("older Radiant"), std::string::npos) << load_error(path);
   std::ofstream(path, std::ios::binary) << "a text file";
   EXPECT_NE(load_error(path).find("not a Radiant checkpoint"), std::string::npos) << load_error(path);
+  std::filesystem::remove(path);
+}
+
+// A file of the right format but made by hand, with a correct checksum over absurd sums.
+TEST(Checkpoint, NegativeOrNonFiniteSumsAreRefused) {
+  Accumulator a(5, 3);
+  a.add(4, Rgb(-1e38f, 0, 0));
+  const std::string path = temp_path("radiant-ckpt-absurd");
+  a.save(path, 42);
+  EXPECT_NE(load_error(path).find("not a finite, non-negative number"), std::string::npos) << load_error(path);
   std::filesystem::remove(path);
 }
 

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 #include <vector>
 
@@ -46,6 +47,15 @@ void save_solution(const std::string& path, const Elements& elements, const Solu
 }
 
 Solution load_solution(const std::string& path, Elements& elements) {
+  // At most 64 refinement passes each naming at most every element, then two values per
+  // element: a larger file is not a solution for these elements (checked before reading it).
+  const std::uint64_t n = elements.size();
+  const std::uint64_t largest = 1024 + kMaxPasses * (8 + 4 * 4 * n) + 2 * n * sizeof(Rgb) * 4;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > largest)
+    throw std::runtime_error(path + ": " + std::to_string(size) + " bytes is far more than a radiosity solution of " +
+                             std::to_string(n) + " elements");
   std::vector<std::byte> file;
   try {
     file = read_binary_file(path);

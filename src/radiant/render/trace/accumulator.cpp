@@ -1,6 +1,8 @@
 #include "radiant/render/trace/accumulator.h"
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "radiant/image/atomic_write.h"
@@ -40,17 +42,34 @@ void Accumulator::save(const std::string& path, std::uint64_t fingerprint) const
 }
 
 Accumulator Accumulator::load(const std::string& path, std::uint64_t fingerprint, int width, int height) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))  // a FIFO would be waited on for ever
+    throw std::runtime_error(path + ": cannot read checkpoint: " +
+                             (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
+  char magic[8] = {};
+  {
+    std::ifstream head(path, std::ios::binary);
+    if (!head) throw std::runtime_error(path + ": cannot open checkpoint");
+    head.read(magic, sizeof magic);
+  }
+  if (std::memcmp(magic, kMagicVersion1, sizeof magic) == 0)
+    throw std::runtime_error(path + ": checkpoint of an older Radiant (no checksum): render again without --resume");
+  if (std::memcmp(magic, kMagic, sizeof magic) != 0) throw std::runtime_error(path + ": not a Radiant checkpoint");
+  // The exact length a checkpoint of this size has, checked before the rest is read (a huge
+  // sparse file named by mistake would otherwise be read whole).
+  const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
+  const std::uint64_t expected = sizeof kMagic + 8 + 4 + 4 + pixels * (sizeof(std::uint32_t) + sizeof(Rgb)) + 4;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || size != expected)
+    throw std::runtime_error(path + ": checkpoint is " + std::to_string(size) + " bytes, not the " +
+                             std::to_string(expected) + " of a " + std::to_string(width) + "x" + std::to_string(height) +
+                             " render (cut short, or made for another size)");
   std::vector<std::byte> file;
   try {
     file = read_binary_file(path);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(path + ": cannot read checkpoint: " + e.what());
   }
-  char magic[8] = {};
-  if (file.size() >= sizeof magic) std::memcpy(magic, file.data(), sizeof magic);
-  if (std::memcmp(magic, kMagicVersion1, sizeof magic) == 0)
-    throw std::runtime_error(path + ": checkpoint of an older Radiant (no checksum): render again without --resume");
-  if (std::memcmp(magic, kMagic, sizeof magic) != 0) throw std::runtime_error(path + ": not a Radiant checkpoint");
   if (!checksum_holds(file))
     throw std::runtime_error(path + ": damaged checkpoint (its checksum does not match its contents)");
   BinaryReader in(file);
@@ -63,6 +82,11 @@ Accumulator Accumulator::load(const std::string& path, std::uint64_t fingerprint
   Accumulator a(width, height);
   if (!in.values(a.counts_) || !in.values(a.sums_) || in.remaining() != 0)
     throw std::runtime_error(path + ": checkpoint has the wrong length for its image size");
+  // Sums of radiance samples are finite and non-negative (record_sample makes them so): a
+  // file that says otherwise was made by hand, and would resume into absurd pixels.
+  for (const Rgb& s : a.sums_)
+    if (!s.is_finite() || s.min_component() < 0)
+      throw std::runtime_error(path + ": damaged checkpoint (a pixel sum is not a finite, non-negative number)");
   return a;
 }
 
