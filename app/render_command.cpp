@@ -53,7 +53,8 @@ void parse_size(const std::string& text, int& width, int& height) {
   height = int(h);
 }
 
-Scene load(const std::string& name) {
+// `read` gets every file the import read (the scene, its includes, meshes and maps).
+Scene load(const std::string& name, std::vector<std::string>& read) {
   if (auto builtin = builtin_scene(name)) return std::move(*builtin);
   if (!std::filesystem::exists(name)) {
     std::string names;
@@ -69,6 +70,7 @@ Scene load(const std::string& name) {
   try {
     Scene scene = load_scene_file(name, &report);
     say();
+    read = report.files_read();
     return scene;
   } catch (...) {
     say();
@@ -96,14 +98,21 @@ using Ms = std::chrono::duration<double, std::milli>;
 
 // Every file the render will write can be written, and none is an input or another output:
 // checked before the scene loads, so no work is lost to a bad path.
-void check_outputs(const RenderArgs& args, const std::string& output) {
-  std::vector<NamedPath> outputs{{output, "-o"}}, inputs;
-  if (!builtin_scene(args.scene)) inputs.push_back({args.scene, "the scene"});
-  if (!args.radiosity.load_solution.empty()) inputs.push_back({args.radiosity.load_solution, "--load-solution"});
+// The files the render will write.
+std::vector<NamedPath> outputs_of(const RenderArgs& args, const std::string& output) {
+  std::vector<NamedPath> outputs{{output, "-o"}};
   // With --resume the checkpoint is also read, and rewritten: that is its purpose, so it is
   // an output only.
   if (!args.trace.checkpoint.empty()) outputs.push_back({args.trace.checkpoint, "--checkpoint"});
   if (!args.radiosity.save_solution.empty()) outputs.push_back({args.radiosity.save_solution, "--save-solution"});
+  return outputs;
+}
+
+void check_outputs(const RenderArgs& args, const std::string& output) {
+  const std::vector<NamedPath> outputs = outputs_of(args, output);
+  std::vector<NamedPath> inputs;
+  if (!builtin_scene(args.scene)) inputs.push_back({args.scene, "the scene"});
+  if (!args.radiosity.load_solution.empty()) inputs.push_back({args.radiosity.load_solution, "--load-solution"});
   check_output_paths(outputs, inputs);
 }
 
@@ -127,7 +136,12 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
   if (args.trace.resume && args.trace.checkpoint.empty()) throw std::invalid_argument("--resume needs --checkpoint FILE");
   const RendererEntry& renderer = find_renderer(args.renderer);
   check_outputs(args, output);
-  Scene scene = load(args.scene);
+  std::vector<std::string> read;
+  Scene scene = load(args.scene, read);
+  // Now that the scene's own files are known (meshes, maps, includes), none may be an output.
+  std::vector<NamedPath> scene_files;
+  for (const std::string& f : read) scene_files.push_back({f, "a file the scene reads"});
+  check_output_paths(outputs_of(args, output), scene_files);
   if (args.flat_normals)
     for (TriangleMesh& mesh : scene.meshes) apply_flat_normals(mesh);
   const RenderSettings settings = settings_for(scene, args);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -182,4 +183,23 @@ TEST_F(OutputSafety, AnOutputNameNearTheLengthLimitIsWritten) {
   const Result r = run("render cornell --size 8x8 -q -o " + path(name));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(path(name)));
+}
+
+// The files a scene reads are inputs too: its meshes and the files it includes may not be
+// written over (a --checkpoint on a scene's mesh used to replace the mesh, exit 0).
+TEST_F(OutputSafety, TheScenesOwnFilesAreNotWrittenOver) {
+  const std::string mesh = write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string json = write("s.json", R"({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]},
+      "materials": {"m": {"type": "lambert"}}, "objects": [{"shape": "mesh", "file": "tri.obj", "material": "m"}],
+      "lights": [{"type": "point", "position": [0, 0, 3], "intensity": 1}]})");
+  write("part.pbrt", "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] \"integer indices\" [0 1 2]\n");
+  const std::string pbrt = write("s.pbrt", "LookAt 0 0 5  0 0 0  0 1 0\nCamera \"perspective\"\nWorldBegin\n"
+                                           "LightSource \"point\" \"point3 from\" [0 0 3]\nInclude \"part.pbrt\"\n");
+  for (const auto& [scene, victim] : {std::pair{json, mesh}, std::pair{pbrt, path("part.pbrt")}}) {
+    const std::string before = file_text(victim);
+    const Result r = run("render " + scene + " --renderer path --spp 1 --size 8x8 -o " + path("o.png") + " --checkpoint " + victim);
+    EXPECT_NE(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("a file the scene reads"), std::string::npos) << r.output;
+    EXPECT_EQ(file_text(victim), before) << victim;
+  }
 }

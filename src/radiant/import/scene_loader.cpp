@@ -101,6 +101,7 @@ bool is_json_file(const std::string& path) {
 }  // namespace
 
 Scene load_scene_file(const std::string& path, ImportReport* report) {
+  if (report) report->read_file(path);
   // Third-party scene formats, told apart by extension (Mitsuba 3 scenes are .xml files).
   const std::string ext = lowercase_extension(path);
   if (ext == ".pbrt") return load_pbrt_file(path, report);

@@ -16,6 +16,7 @@ void ImportReport::summarize(const std::string& file, const std::string& heading
 void ImportReport::append(const ImportReport& other) {
   warnings_.insert(warnings_.end(), other.warnings_.begin(), other.warnings_.end());
   for (const auto& [what, n] : other.counts_) counts_[what] += n;
+  files_read_.insert(files_read_.end(), other.files_read_.begin(), other.files_read_.end());
 }
 
 }  // namespace radiant

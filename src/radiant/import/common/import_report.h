@@ -20,7 +20,12 @@ class ImportReport {
   // nothing if nothing was counted. Called once, when an import ends.
   void summarize(const std::string& file, const std::string& heading);
 
-  // Adds another report's warnings after these, and its counts to these.
+  // A file the import read (the scene, what it includes, its meshes and maps), so that the
+  // caller can tell its inputs: a command must not write its outputs over them.
+  void read_file(const std::string& path) { files_read_.push_back(path); }
+  const std::vector<std::string>& files_read() const { return files_read_; }
+
+  // Adds another report's warnings and files after these, and its counts to these.
   void append(const ImportReport& other);
 
   bool empty() const { return warnings_.empty() && counts_.empty(); }
@@ -31,6 +36,7 @@ class ImportReport {
  private:
   std::vector<std::string> warnings_;
   std::map<std::string, int> counts_;
+  std::vector<std::string> files_read_;
 };
 
 }  // namespace radiant

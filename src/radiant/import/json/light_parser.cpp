@@ -80,6 +80,7 @@ EnvironmentLight parse_environment_light(const JsonNode& node, const std::string
   const float rotate = node.number_or("rotate", 0);
   Film image;
   try {
+    node.report().read_file(path.string());
     image = read_image(path.string());
   } catch (const std::exception& e) {
     file.fail(std::string("cannot read the environment map: ") + e.what());

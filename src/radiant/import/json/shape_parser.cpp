@@ -190,6 +190,7 @@ TriangleMesh parse_bezier(const JsonNode& object, const std::string& base_dir) {
   const int n = resolution ? resolution->integer(1, 256) : 8;
   const bool flip = object.boolean_or("flip", false);
   try {
+    object.report().read_file(path);
     const BezierPatches patches = load_bezier_file(path);
     TriangleMesh m = tessellate_bezier(patches, n, flip);
     m.name = name.stem().string();

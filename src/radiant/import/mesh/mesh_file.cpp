@@ -184,6 +184,7 @@ std::size_t remove_duplicate_triangles(TriangleMesh& mesh) {
 
 TriangleMesh load_mesh_reporting_removals(const std::string& path, ImportReport& report, const MeshFileOptions& options,
                                           PolygonMesh* cage) {
+  report.read_file(path);
   LoadedMesh loaded = load_mesh_file(path, options);
   if (const std::string removed = removal_summary(loaded); !removed.empty()) report.warn(path, removed);
   if (cage) *cage = std::move(loaded.cage);

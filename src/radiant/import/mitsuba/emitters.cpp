@@ -90,6 +90,7 @@ std::optional<EnvironmentLight> envmap(const MitsubaElement& e, MitsubaContext& 
   for (const char* key : {"filter_type", "wrap_mode"}) find_parameter(e, key);
   Film image;
   try {
+    ctx.report.read_file(path);
     image = read_image(path);
   } catch (const std::exception& error) {
     file->fail(std::string("cannot read the environment map: ") + error.what());

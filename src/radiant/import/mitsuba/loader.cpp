@@ -114,6 +114,8 @@ Scene build(const MitsubaDocument& doc, const std::string& source_name, const st
 Scene load_mitsuba_text(const std::string& text, const std::string& source_name, const std::string& base_dir,
                         ImportReport* report) {
   const MitsubaDocument doc = read_mitsuba_document(text, source_name, base_dir);
+  if (report)
+    for (const std::string& included : doc.included_files) report->read_file(included);
   return build(doc, source_name, base_dir, report);
 }
 

@@ -123,6 +123,9 @@ class DocumentReader {
  public:
   explicit DocumentReader(const std::string& source_name) : source_name_(source_name) {}
 
+  // Every file <include> has read, in order (handed over once, after read()).
+  std::vector<std::string> take_included() { return std::move(included_); }
+
   // Marks a file as being read, so that including it again is a cycle.
   void enter(const std::filesystem::path& path) { stack_.push_back(canonical_key(path)); }
 
@@ -228,6 +231,7 @@ class DocumentReader {
       e.fail("cannot open included file " + path.string() + ": " + why.what());
     }
     const std::string included_name = path.string();
+    included_.push_back(included_name);
     stack_.push_back(key);
     int version = 3;
     MitsubaElement scene = read(included_text, included_name, path.parent_path().string(), depth + 1, version);
@@ -247,6 +251,7 @@ class DocumentReader {
   int includes_ = 0;
   std::size_t elements_ = 0;
   std::size_t substituted_ = 0;  // bytes $name substitution has added, in every file
+  std::vector<std::string> included_;  // every file <include> read, in order
 };
 
 }  // namespace
@@ -258,6 +263,7 @@ MitsubaDocument read_mitsuba_document(const std::string& text, const std::string
   if (std::filesystem::is_regular_file(source_name, ec)) reader.enter(source_name);
   MitsubaDocument doc;
   doc.root = reader.read(text, source_name, base_dir, 0, doc.major_version);
+  doc.included_files = reader.take_included();
   return doc;
 }
 

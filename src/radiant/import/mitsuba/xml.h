@@ -37,6 +37,7 @@ struct MitsubaElement {
 struct MitsubaDocument {
   MitsubaElement root;  // the <scene> element
   int major_version = 3;
+  std::vector<std::string> included_files;  // every <include> read, in order
 };
 
 // Limits that keep hostile input from exhausting the machine.

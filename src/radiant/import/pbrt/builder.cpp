@@ -137,6 +137,7 @@ void Builder::finish(PbrtImport& out) {
   }
   fit_lights_to_scene(s.lights, bounds_of(s.meshes));
   if (!stack_.empty()) report_.count("AttributeBegin/TransformBegin/ObjectBegin left open at the end");
+  for (const std::string& included : tokens_.included_files()) report_.read_file(included);
   report_.summarize(source_, kPbrtUnsupportedHeading);
   if (degenerate_ > 0) report_.warn(source_, "dropped " + std::to_string(degenerate_) + " degenerate triangle(s)");
   out.report = std::move(report_);

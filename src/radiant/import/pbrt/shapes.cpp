@@ -122,6 +122,7 @@ TriangleMesh ply_mesh(const PbrtParams& params, const std::string& base_dir, con
   }
   LoadedMesh loaded;
   try {
+    report.read_file(path.string());
     loaded = load_mesh_file(path.string(), options);
   } catch (const SceneError& e) {
     fail(p, e.what());

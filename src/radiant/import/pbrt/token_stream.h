@@ -26,9 +26,14 @@ class PbrtTokenStream {
   const PbrtToken* peek();
   std::optional<PbrtToken> next();
 
+  // Every file Include has read, in order.
+  std::vector<std::string> included_files() const {
+    return names_.size() > 1 ? std::vector<std::string>(names_.begin() + 1, names_.end()) : std::vector<std::string>{};
+  }
+
  private:
   void fill();
-  std::deque<std::string> names_;  // stable addresses for PbrtPlace::file
+  std::deque<std::string> names_;  // stable addresses for PbrtPlace::file; [1...]: included files
   std::vector<std::unique_ptr<PbrtTokenizer>> files_;
   std::optional<PbrtToken> lookahead_;
 };
