@@ -1,6 +1,5 @@
 #include "radiant/image/image_io.h"
 
-#include <filesystem>
 #include <stdexcept>
 
 #include "radiant/image/atomic_write.h"
@@ -10,6 +9,7 @@
 #include "radiant/image/png_io.h"
 #include "radiant/image/sanitize.h"
 #include "radiant/image/tonemap.h"
+#include "radiant/util/regular_file.h"
 
 namespace radiant {
 
@@ -37,13 +37,11 @@ WriteReport write_image(const Film& film, const std::string& path, const WriteOp
 
 Film read_image(const std::string& path) {
   const ImageFormat format = image_format_from_path(path);
-  // Only regular files: a FIFO would be waited on for ever and /dev/zero read without end.
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (status.type() == std::filesystem::file_type::not_found)
-    throw std::runtime_error("cannot read '" + path + "': no such file");
-  if (status.type() != std::filesystem::file_type::regular)
-    throw std::runtime_error("cannot read '" + path + "': not a regular file");
+  try {
+    require_regular_file(path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("cannot read '" + path + "': " + e.what());
+  }
   switch (format) {
     case ImageFormat::Png: return read_png(path);
     case ImageFormat::Exr: return read_exr(path);

@@ -1,10 +1,11 @@
 #include "radiant/util/binary_file.h"
 
+#include "radiant/util/regular_file.h"
+
 #include <zlib.h>
 
 #include <algorithm>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -48,10 +49,7 @@ bool checksum_holds(std::span<const std::byte> file) {
 }
 
 std::vector<std::byte> read_binary_file(const std::string& path) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (status.type() == std::filesystem::file_type::not_found) throw std::runtime_error("no such file");
-  if (status.type() != std::filesystem::file_type::regular) throw std::runtime_error("not a regular file");
+  require_regular_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open");
   std::vector<std::byte> out;

@@ -7,6 +7,7 @@
 
 #include "radiant/image/atomic_write.h"
 #include "radiant/util/binary_file.h"
+#include "radiant/util/regular_file.h"
 
 namespace radiant::trace {
 namespace {
@@ -42,10 +43,11 @@ void Accumulator::save(const std::string& path, std::uint64_t fingerprint) const
 }
 
 Accumulator Accumulator::load(const std::string& path, std::uint64_t fingerprint, int width, int height) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))  // a FIFO would be waited on for ever
-    throw std::runtime_error(path + ": cannot read checkpoint: " +
-                             (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
+  try {
+    require_regular_file(path);  // before the magic is read: a FIFO would be waited on for ever
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": cannot read checkpoint: " + e.what());
+  }
   char magic[8] = {};
   {
     std::ifstream head(path, std::ios::binary);
@@ -59,6 +61,7 @@ Accumulator Accumulator::load(const std::string& path, std::uint64_t fingerprint
   // sparse file named by mistake would otherwise be read whole).
   const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
   const std::uint64_t expected = sizeof kMagic + 8 + 4 + 4 + pixels * (sizeof(std::uint32_t) + sizeof(Rgb)) + 4;
+  std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec || size != expected)
     throw std::runtime_error(path + ": checkpoint is " + std::to_string(size) + " bytes, not the " +
