@@ -128,7 +128,7 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
                 std::chrono::duration<double>(t2 - t1).count());
   std::string what = buf;
   if (!args.load_solution.empty()) what = "solution from " + args.load_solution + ", " + what;
-  return {std::move(film), what, solution.interrupted, failed};
+  return {std::move(film), what, failed};
 }
 
 }  // namespace radiant::app

@@ -169,7 +169,8 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
   for (const std::string& failure : rendered.failed_side_files)
     std::cerr << "radiant: error: " << failure << " (the image was written to " << output << ")\n";
   if (!rendered.failed_side_files.empty()) return 1;
-  if (rendered.interrupted || interrupt_requested()) {
+  // The flag stays set once a signal came (nothing clears it), whichever renderer ran.
+  if (interrupt_requested()) {
     std::cerr << "radiant: interrupted: " << output << " holds what was rendered before the signal\n";
     return kInterruptedExitCode;
   }

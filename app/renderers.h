@@ -20,7 +20,6 @@ namespace radiant::app {
 struct Rendered {
   Film film;
   std::string summary;  // one line for the closing message: "path, 16 spp, 3.1 Msamples/s"
-  bool interrupted = false;  // a signal stopped the work early: the film holds what was done
   // Side files (checkpoint, saved solution) that could not be written: each "OPTION 'PATH': why".
   // The image is still written; the command then fails.
   std::vector<std::string> failed_side_files = {};

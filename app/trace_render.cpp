@@ -72,7 +72,7 @@ Rendered render_trace(const Scene& scene, const RenderSettings& settings, const 
                 double(report.samples) / report.seconds * 1e-6, report.interrupted ? ", interrupted" : "");
   if (report.discarded > 0)
     std::cerr << "radiant: warning: " << report.discarded << " samples were NaN, infinite or negative and counted as 0\n";
-  Rendered out{std::move(film), buf, report.interrupted, {}};
+  Rendered out{std::move(film), buf};
   if (!report.checkpoint_error.empty()) out.failed_side_files.push_back("--checkpoint: " + report.checkpoint_error);
   return out;
 }
