@@ -56,6 +56,7 @@ struct RenderArgs {
   double max_memory_gib = 0;  // 0: three quarters of the machine's memory
   bool quiet = false;
   bool flat_normals = false;
+  bool confine_to_scene_dir = false;  // refuse files outside the scene's folder
   RasterArgs raster;
   TraceArgs trace;
   RadiosityArgs radiosity;

@@ -53,8 +53,9 @@ void parse_size(const std::string& text, int& width, int& height) {
   height = int(h);
 }
 
-// `read` gets every file the import read (the scene, its includes, meshes and maps).
-Scene load(const std::string& name, std::vector<std::string>& read) {
+// `read` gets every file the import read (the scene, its includes, meshes and maps). Confined,
+// the import refuses every file outside the scene's folder.
+Scene load(const std::string& name, bool confined, std::vector<std::string>& read) {
   if (auto builtin = builtin_scene(name)) return std::move(*builtin);
   if (!std::filesystem::exists(name)) {
     std::string names;
@@ -64,6 +65,7 @@ Scene load(const std::string& name, std::vector<std::string>& read) {
   // The library reports; the command line says it, one line per warning, also when the
   // load then fails (a warning may explain the error).
   ImportReport report;
+  if (confined) report.set_access(FileAccess::confined_to(folder_of_scene(name).string()));
   auto say = [&report] {
     for (const std::string& w : report.warnings()) std::cerr << "radiant: warning: " << w << "\n";
   };
@@ -137,7 +139,7 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
   const RendererEntry& renderer = find_renderer(args.renderer);
   check_outputs(args, output);
   std::vector<std::string> read;
-  Scene scene = load(args.scene, read);
+  Scene scene = load(args.scene, args.confine_to_scene_dir, read);
   // Now that the scene's own files are known (meshes, maps, includes), none may be an output.
   std::vector<NamedPath> scene_files;
   for (const std::string& f : read) scene_files.push_back({f, "a file the scene reads"});
@@ -197,6 +199,8 @@ Command add_render_command(CLI::App& app) {
                 "Refuse a render whose buffers would need more than this many GiB (default: 3/4 of the memory)")
       ->check(finite_number())->check(CLI::Range(0.0, 1e6));
   r->add_flag("-q,--quiet", a.quiet, "Print nothing but errors");
+  r->add_flag("--confine-to-scene-dir", a.confine_to_scene_dir,
+              "Refuse to read any file outside the scene file's folder (includes, meshes, maps, MTL, buffers)");
   r->add_flag("--flat-normals", a.flat_normals, "Faceted normals on every mesh (each triangle its own normal)");
   r->add_option("--shading", a.shading, "flat, gouraud or phong (default: the scene's)")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}))->group("Rasterizer");

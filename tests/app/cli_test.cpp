@@ -138,6 +138,26 @@ TEST_F(Cli, AMeshThatIsNotARegularFileSaysSo) {
   }
 }
 
+// A scene reaching out of its folder says so in one warning; --confine-to-scene-dir refuses it,
+// naming the reference, before the mesh is opened.
+TEST_F(Cli, FilesOutsideTheSceneFolderAreListedOrRefused) {
+  fs::create_directories(dir_ / "scene");
+  write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string scene = write("scene/s.json", R"({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]},
+      "materials": {"m": {"type": "lambert"}}, "objects": [{"shape": "mesh", "file": "../tri.obj", "material": "m"}]})");
+  const Result open = run("render " + scene + " --size 8x8 -q -o " + path("o.png"));
+  EXPECT_EQ(open.exit_code, 0) << open.output;
+  EXPECT_NE(open.output.find("radiant: warning: " + scene + ": read 1 file(s) from outside its folder: "), std::string::npos)
+      << open.output;
+  EXPECT_EQ(line_count(open.output), 1) << open.output;
+  const Result confined = run("render " + scene + " --confine-to-scene-dir --size 8x8 -q -o " + path("c.png"));
+  EXPECT_EQ(confined.exit_code, 1) << confined.output;
+  EXPECT_NE(confined.output.find(scene + ": /objects/0/file: "), std::string::npos) << confined.output;
+  EXPECT_NE(confined.output.find("refused: outside"), std::string::npos) << confined.output;
+  EXPECT_EQ(line_count(confined.output), 1) << confined.output;
+  EXPECT_FALSE(fs::exists(path("c.png")));
+}
+
 // `compare` on an image holding NaN names it and fails, instead of printing "rmse nan".
 TEST_F(Cli, CompareRefusesImagesHoldingNaN) {
   const std::string good = path("good.pfm"), bad = path("bad.pfm");

@@ -71,7 +71,8 @@ TEST(FuzzRegressions, StlWithMismatchedNormalsIsRefused) {
 // The fuzzer's input (whose third face names vertices up to 2^26 of 5) is now refused at its
 // first face, which has no vertices; the hand-made file isolates the index check.
 TEST(FuzzRegressions, PlyFaceIndexBeyondTheVerticesIsRefused) {
-  expect_refused("ply-face-index-out-of-range.ply", "face 0 of mesh '' has no vertices");
+  // Its last face claims 128 corners; the body check finds that before assimp reads it.
+  expect_refused("ply-face-index-out-of-range.ply", "element 'face' 2: a list of 128 entries needs more data than the file holds");
   expect_refused("ply-face-index-beyond-vertices.ply", "face 0 of mesh '' names vertex 63 of 3");
 }
 

@@ -100,8 +100,9 @@ bool is_json_file(const std::string& path) {
 }
 }  // namespace
 
-Scene load_scene_file(const std::string& path, ImportReport* report) {
-  if (report) report->read_file(path);
+namespace {
+Scene load_any_scene_file(const std::string& path, ImportReport* report) {
+  report->read_file(path);
   // Third-party scene formats, told apart by extension (Mitsuba 3 scenes are .xml files).
   const std::string ext = lowercase_extension(path);
   if (ext == ".pbrt") return load_pbrt_file(path, report);
@@ -114,13 +115,32 @@ Scene load_scene_file(const std::string& path, ImportReport* report) {
     throw SceneError(path, "", std::string("cannot open scene file: ") + e.what());
   }
   if (!is_json_file(path)) {
-    LoadedMesh loaded = load_mesh_file(path);
-    ImportReport discarded;
-    ImportReport& to = report ? *report : discarded;
-    if (std::string removed = removal_summary(loaded); !removed.empty()) to.warn(path, removed);
-    return scene_around_mesh(std::move(loaded), path, to);
+    LoadedMesh loaded = load_mesh_file(path, {}, report);
+    if (std::string removed = removal_summary(loaded); !removed.empty()) report->warn(path, removed);
+    return scene_around_mesh(std::move(loaded), path, *report);
   }
   return load_scene_json(read_scene_text(path), path, std::filesystem::path(path).parent_path().string(), report);
+}
+
+// One warning listing the files read from outside the scene's folder (issue 14): normal for a
+// scene that shares textures or meshes, but worth seeing in one from elsewhere.
+void warn_about_files_outside(const std::string& path, ImportReport& report) {
+  const std::vector<std::string> outside = report.files_read_outside(folder_of_scene(path));
+  if (outside.empty()) return;
+  constexpr std::size_t kListed = 8;
+  std::string names;
+  for (std::size_t i = 0; i < outside.size() && i < kListed; ++i) names += (i ? ", " : "") + outside[i];
+  if (outside.size() > kListed) names += ", and " + std::to_string(outside.size() - kListed) + " more";
+  report.warn(path, "read " + std::to_string(outside.size()) + " file(s) from outside its folder: " + names);
+}
+}  // namespace
+
+Scene load_scene_file(const std::string& path, ImportReport* report) {
+  ImportReport discarded;
+  ImportReport& to = report ? *report : discarded;
+  Scene scene = load_any_scene_file(path, &to);
+  warn_about_files_outside(path, to);
+  return scene;
 }
 
 }  // namespace radiant

@@ -15,6 +15,9 @@ namespace radiant {
 // A file that is not JSON (by extension .json or a leading '{') is read as a mesh file and
 // given a default material, camera and light (see mesh_scene.h). Warnings (features ignored,
 // triangles removed, ...) go to `report` when one is given; the library prints nothing.
+// Files read from outside the scene's folder are listed in one warning; where the report's
+// access is confined (ImportReport::set_access), a file it forbids is refused before it is
+// opened, with a SceneError naming the reference.
 Scene load_scene_file(const std::string& path, ImportReport* report = nullptr);
 
 // Loads a scene from JSON text. source_name names it in messages and becomes Scene::source;

@@ -1,5 +1,10 @@
 #include "radiant/import/common/import_report.h"
 
+#include <algorithm>
+#include <stdexcept>
+
+#include "radiant/scene/scene_error.h"
+
 namespace radiant {
 
 void ImportReport::summarize(const std::string& file, const std::string& heading) {
@@ -11,6 +16,22 @@ void ImportReport::summarize(const std::string& file, const std::string& heading
     if (n > 1) list += " (x" + std::to_string(n) + ")";
   }
   warn(file, heading + ": " + list);
+}
+
+void ImportReport::read_file(const std::string& path) {
+  try {
+    access_.check(path);
+  } catch (const std::runtime_error& e) {
+    throw SceneError(path, "", e.what());
+  }
+  files_read_.push_back(path);
+}
+
+std::vector<std::string> ImportReport::files_read_outside(const std::filesystem::path& folder) const {
+  std::vector<std::string> outside;
+  for (const std::string& f : files_read_)
+    if (!lies_inside(f, folder) && std::find(outside.begin(), outside.end(), f) == outside.end()) outside.push_back(f);
+  return outside;
 }
 
 void ImportReport::append(const ImportReport& other) {

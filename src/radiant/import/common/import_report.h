@@ -5,7 +5,10 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "radiant/import/common/file_access.h"
 
 namespace radiant {
 
@@ -20,10 +23,17 @@ class ImportReport {
   // nothing if nothing was counted. Called once, when an import ends.
   void summarize(const std::string& file, const std::string& heading);
 
-  // A file the import read (the scene, what it includes, its meshes and maps), so that the
-  // caller can tell its inputs: a command must not write its outputs over them.
-  void read_file(const std::string& path) { files_read_.push_back(path); }
+  // Called before the import reads a file (the scene, what it includes, its meshes and maps):
+  // refuses one the access forbids (SceneError naming the path), and records the rest, so that
+  // the caller can tell its inputs: a command must not write its outputs over them.
+  void read_file(const std::string& path);
   const std::vector<std::string>& files_read() const { return files_read_; }
+  // The files read that lie outside `folder` (canonical), each once, in the order first read.
+  std::vector<std::string> files_read_outside(const std::filesystem::path& folder) const;
+
+  // The files this import may read; an importer that makes a report of its own passes it on.
+  void set_access(FileAccess access) { access_ = std::move(access); }
+  const FileAccess& access() const { return access_; }
 
   // Adds another report's warnings and files after these, and its counts to these.
   void append(const ImportReport& other);
@@ -37,6 +47,7 @@ class ImportReport {
   std::vector<std::string> warnings_;
   std::map<std::string, int> counts_;
   std::vector<std::string> files_read_;
+  FileAccess access_;
 };
 
 }  // namespace radiant

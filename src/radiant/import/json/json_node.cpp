@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "radiant/import/common/excerpt.h"
 #include "radiant/scene/scene_error.h"
 
 namespace radiant {
@@ -64,7 +65,7 @@ bool JsonNode::has(const std::string& key) const {
 JsonNode JsonNode::child(const std::string& key) const {
   static const nlohmann::json missing;
   const auto it = value_->is_object() ? value_->find(key) : value_->end();
-  return {it != value_->end() ? *it : missing, pointer_ + "/" + json_pointer_token(key), *file_, *report_};
+  return {it != value_->end() ? *it : missing, pointer_ + "/" + json_pointer_token(excerpt(key)), *file_, *report_};
 }
 
 JsonNode JsonNode::at(const std::string& key) const {

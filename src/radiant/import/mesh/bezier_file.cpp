@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "radiant/import/common/excerpt.h"
 #include "radiant/import/common/scene_text.h"
 #include "radiant/scene/scene_error.h"
 
@@ -42,9 +43,9 @@ struct LineReader {
     try {
       v = std::stol(field, &end);
     } catch (const std::exception&) {
-      fail("'" + field + "' is not an integer");
+      fail("'" + excerpt(field) + "' is not an integer");
     }
-    if (field.find_first_not_of(" \t\r", end) != std::string::npos) fail("'" + field + "' is not an integer");
+    if (field.find_first_not_of(" \t\r", end) != std::string::npos) fail("'" + excerpt(field) + "' is not an integer");
     if (v < lo || v > hi) fail(std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
   }
@@ -55,10 +56,10 @@ struct LineReader {
     try {
       v = std::stof(field, &end);
     } catch (const std::exception&) {
-      fail("'" + field + "' is not a finite number");
+      fail("'" + excerpt(field) + "' is not a finite number");
     }
     if (field.find_first_not_of(" \t\r", end) != std::string::npos || !std::isfinite(v))
-      fail("'" + field + "' is not a finite number");
+      fail("'" + excerpt(field) + "' is not a finite number");
     return v;
   }
 };

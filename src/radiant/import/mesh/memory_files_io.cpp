@@ -5,7 +5,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cstring>
+#include <filesystem>
 #include <memory>
+#include <stdexcept>
+
+#include "radiant/util/regular_file.h"
 
 namespace radiant {
 
@@ -35,6 +39,11 @@ Assimp::IOStream* owned_stream(const std::string& text) {
 }
 
 }  // namespace
+
+std::string too_large_for_mesh(std::uintmax_t size) {
+  return "the file is " + std::to_string(size >> 20) + " MiB; meshes are read from files of at most " +
+         std::to_string(kMaxMeshFileBytes >> 20) + " MiB";
+}
 
 std::string without_statements_before_newmtl(std::string_view mtl) {
   std::size_t at = 0;
@@ -73,7 +82,26 @@ Assimp::IOStream* MemoryFilesIO::Open(const char* name, const char* mode) {
 void MemoryFilesIO::Close(Assimp::IOStream* stream) { delete stream; }
 
 Assimp::IOStream* CheckedDiskIO::Open(const char* name, const char* mode) {
-  if (name == nullptr || !is_mtl(name) || !read_only(mode)) return DefaultIOSystem::Open(name, mode);
+  if (name == nullptr || !read_only(mode) || !refusal_.empty()) return nullptr;
+  try {
+    access_.check(name);
+    require_regular_file(name);
+  } catch (const std::runtime_error& e) {
+    std::error_code ec;
+    if (!std::filesystem::exists(std::filesystem::symlink_status(name, ec))) {
+      missing_.emplace_back(name);
+      return nullptr;
+    }
+    refusal_ = std::string(name) + ": " + e.what();
+    return nullptr;
+  }
+  std::error_code ec;
+  if (const auto size = std::filesystem::file_size(name, ec); !ec && size > kMaxMeshFileBytes) {
+    refusal_ = std::string(name) + ": " + too_large_for_mesh(size);
+    return nullptr;
+  }
+  if (std::find(opened_.begin(), opened_.end(), name) == opened_.end()) opened_.emplace_back(name);
+  if (!is_mtl(name)) return DefaultIOSystem::Open(name, mode);
   std::unique_ptr<Assimp::IOStream> file(DefaultIOSystem::Open(name, mode));
   if (!file) return nullptr;
   std::string text(file->FileSize(), '\0');

@@ -184,8 +184,7 @@ std::size_t remove_duplicate_triangles(TriangleMesh& mesh) {
 
 TriangleMesh load_mesh_reporting_removals(const std::string& path, ImportReport& report, const MeshFileOptions& options,
                                           PolygonMesh* cage) {
-  report.read_file(path);
-  LoadedMesh loaded = load_mesh_file(path, options);
+  LoadedMesh loaded = load_mesh_file(path, options, &report);
   if (const std::string removed = removal_summary(loaded); !removed.empty()) report.warn(path, removed);
   if (cage) *cage = std::move(loaded.cage);
   return std::move(loaded.mesh);
@@ -256,13 +255,42 @@ void check_options(const std::string& path, const MeshFileOptions& options) {
     throw SceneError(path, "", "crease angle must be in [0, 180] degrees");
 }
 
-// PLY files by name or by content (assimp recognises them by either) have their header
-// checked first (see ply_header.h). `head` holds the file's first bytes.
-void check_if_ply(const std::string& path, std::string_view head, std::uintmax_t file_size) {
+// PLY files by name or by content (assimp recognises them by either) are checked first (see
+// ply_header.h). `head` holds the file's first bytes.
+bool is_ply(const std::string& path, std::string_view head) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   const bool ply_content = head.size() > 3 && head.substr(0, 3) == "ply" && std::isspace(static_cast<unsigned char>(head[3]));
-  if (ext == ".ply" || ply_content) check_ply_header(head, file_size, path);
+  return ext == ".ply" || ply_content;
+}
+
+void check_if_ply_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(kPlyHeaderLimit, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (!is_ply(path, head)) return;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  const PlyLayout layout = check_ply_header(head, size, path);
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(layout.header_bytes));
+  check_ply_body(layout, size - layout.header_bytes, [&in](char* buffer, std::size_t capacity) {
+    in.read(buffer, static_cast<std::streamsize>(capacity));
+    return static_cast<std::size_t>(in.gcount());
+  }, path);
+}
+
+void check_if_ply_bytes(const std::string& path, std::string_view bytes) {
+  if (!is_ply(path, bytes.substr(0, kPlyHeaderLimit))) return;
+  const PlyLayout layout = check_ply_header(bytes.substr(0, kPlyHeaderLimit), bytes.size(), path);
+  std::string_view body = bytes.substr(layout.header_bytes);
+  check_ply_body(layout, body.size(), [&body](char* buffer, std::size_t capacity) {
+    const std::size_t n = std::min(capacity, body.size());
+    std::memcpy(buffer, body.data(), n);
+    body.remove_prefix(n);
+    return n;
+  }, path);
 }
 
 // What load_mesh_file and load_mesh_memory share once assimp has read the file at `path`.
@@ -291,10 +319,10 @@ LoadedMesh assemble(Assimp::Importer& importer, const aiScene* scene, const std:
   return result;
 }
 
-// Reads the file at `path` with no post-processing, checks the faces, keeps the polygons as
-// they are if asked (the cage), then triangulates and assembles.
-LoadedMesh read_and_assemble(Assimp::Importer& importer, const std::string& path, const MeshFileOptions& options) {
-  const aiScene* scene = importer.ReadFile(path, 0);
+// Takes the file at `path` as assimp read it (no post-processing), checks the faces, keeps the
+// polygons as they are if asked (the cage), then triangulates and assembles.
+LoadedMesh process_and_assemble(Assimp::Importer& importer, const aiScene* scene, const std::string& path,
+                                const MeshFileOptions& options) {
   PolygonMesh cage;
   if (scene != nullptr) {
     check_faces(*scene, path);
@@ -308,35 +336,42 @@ LoadedMesh read_and_assemble(Assimp::Importer& importer, const std::string& path
 
 }  // namespace
 
-LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& options) {
+LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& options, ImportReport* report) {
+  if (report) report->read_file(path);  // refuses a path the access forbids, before opening it
   std::error_code ec;
   try {
     require_regular_file(path);  // a folder, a FIFO or /dev/zero is refused, not read for ever
   } catch (const std::runtime_error& e) {
     throw SceneError(path, "", std::string("cannot open mesh file: ") + e.what());
   }
+  if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxMeshFileBytes)
+    throw SceneError(path, "", "cannot open mesh file: " + too_large_for_mesh(size));
   check_options(path, options);
-  {
-    std::ifstream in(path, std::ios::binary);
-    std::string head(kPlyHeaderLimit, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<std::size_t>(in.gcount()));
-    check_if_ply(path, head, std::filesystem::file_size(path, ec));
-  }
+  check_if_ply_file(path);
   Assimp::Importer importer;
-  importer.SetIOHandler(new CheckedDiskIO);  // the importer owns and deletes it
-  return read_and_assemble(importer, path, options);
+  auto* io = new CheckedDiskIO(report ? report->access() : FileAccess{});
+  importer.SetIOHandler(io);  // the importer owns and deletes it
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (!io->refusal().empty()) throw SceneError(path, "", "cannot open " + io->refusal());
+  if (report) {
+    for (const std::string& f : io->opened()) report->read_file(f);
+    if (!io->missing().empty()) {
+      std::string names;
+      for (const std::string& f : io->missing()) names += (names.empty() ? "" : ", ") + f;
+      report->warn(path, "names file(s) that do not exist, read without them: " + names);
+    }
+  }
+  return process_and_assemble(importer, scene, path, options);
 }
 
 LoadedMesh load_mesh_memory(std::span<const MemoryFile> files, const MeshFileOptions& options) {
   if (files.empty()) throw SceneError("(memory)", "", "no mesh file given");
   const std::string& path = files.front().name;
   check_options(path, options);
-  const std::string_view bytes = files.front().bytes;
-  check_if_ply(path, bytes.substr(0, kPlyHeaderLimit), bytes.size());
+  check_if_ply_bytes(path, files.front().bytes);
   Assimp::Importer importer;
   importer.SetIOHandler(new MemoryFilesIO(files));  // the importer owns and deletes it
-  return read_and_assemble(importer, path, options);
+  return process_and_assemble(importer, importer.ReadFile(path, 0), path, options);
 }
 
 }  // namespace radiant

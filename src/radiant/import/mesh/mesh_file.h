@@ -2,6 +2,7 @@
 // Reading triangle meshes from files (OBJ, PLY, glTF, ... whatever assimp reads).
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
@@ -39,12 +40,20 @@ struct LoadedMesh {
   PolygonMesh cage;
 };
 
+// The largest file the mesh reader opens (the mesh, its MTL library, a glTF buffer): assimp
+// reads a file whole before parsing it, and holds its parse beside it.
+inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t(1) << 30;
+
 // Loads every mesh of the file into one TriangleMesh, node transforms applied. Vertex normals
 // come from the file where it has them, else from apply_crease_normals(). Triangles that
 // repeat another's three corners (in any order and winding) are dropped. The mesh is named
 // after the file's stem. Throws SceneError naming the file if it is missing, unreadable,
-// holds no triangles, or has a non-finite coordinate or emission.
-LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& options = {});
+// holds no triangles, or has a non-finite coordinate or emission, and naming the file it names
+// (an MTL library, a glTF buffer) if that one is no regular file, is larger than
+// kMaxMeshFileBytes or lies where `report`'s access forbids. With a report, every file read is
+// recorded in it (ImportReport::read_file), and those named but missing make one warning.
+LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& options = {},
+                          ImportReport* report = nullptr);
 
 // A file held in memory: its name (whose extension gives the format) and its bytes.
 struct MemoryFile {

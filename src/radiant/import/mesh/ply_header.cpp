@@ -3,6 +3,7 @@
 #include <charconv>
 #include <vector>
 
+#include "radiant/import/common/excerpt.h"
 #include "radiant/scene/scene_error.h"
 
 namespace radiant {
@@ -32,21 +33,32 @@ std::vector<std::string_view> words_of(std::string_view line) {
   return words;
 }
 
+bool is_integer_type(std::string_view type) {
+  return type != "float" && type != "float32" && type != "double" && type != "float64";
+}
+
+bool is_signed_type(std::string_view type) {
+  return type == "char" || type == "int8" || type == "short" || type == "int16" || type == "int" || type == "int32";
+}
+
 // The fewest bytes one instance of an element can take in the file's body.
-struct ElementSize {
-  std::uint64_t count = 0;
-  std::uint64_t min_bytes = 0;
-};
+std::uint64_t min_bytes(const PlyLayout::Element& e, bool ascii) {
+  std::uint64_t bytes = 0;
+  // An ASCII value takes a digit and a separator; a list at least its (zero) length.
+  for (const PlyLayout::Property& p : e.properties) bytes += ascii ? 2 : static_cast<std::uint64_t>(p.count_bytes ? p.count_bytes : p.value_bytes);
+  return bytes;
+}
 
 }  // namespace
 
-void check_ply_header(std::string_view head, std::uintmax_t file_size, const std::string& path) {
+PlyLayout check_ply_header(std::string_view head, std::uintmax_t file_size, const std::string& path) {
   int line_number = 0;
   auto fail = [&](const std::string& what) {
     throw SceneError(path + ":" + std::to_string(line_number), "", "PLY header: " + what);
   };
-  bool ascii = false, have_format = false;
-  std::vector<ElementSize> elements;
+  bool have_format = false;
+  PlyLayout layout;
+  std::vector<PlyLayout::Element>& elements = layout.elements;
   std::size_t at = 0;
   while (true) {
     const std::size_t end = head.find('\n', at);
@@ -66,41 +78,51 @@ void check_ply_header(std::string_view head, std::uintmax_t file_size, const std
     if (w[0] == "comment" || w[0] == "obj_info") continue;
     if (w[0] == "format") {
       if (have_format || w.size() != 3 || w[2] != "1.0") fail("expected 'format <encoding> 1.0' once");
-      if (w[1] == "ascii") ascii = true;
-      else if (w[1] != "binary_little_endian" && w[1] != "binary_big_endian") fail("unknown format '" + std::string(w[1]) + "'");
+      if (w[1] == "ascii") layout.encoding = PlyLayout::Encoding::kAscii;
+      else if (w[1] == "binary_little_endian") layout.encoding = PlyLayout::Encoding::kBinaryLittleEndian;
+      else if (w[1] == "binary_big_endian") layout.encoding = PlyLayout::Encoding::kBinaryBigEndian;
+      else fail("unknown format '" + excerpt(w[1]) + "'");
       have_format = true;
     } else if (w[0] == "element") {
       std::uint64_t count = 0;
       if (w.size() != 3) fail("expected 'element <name> <count>'");
       const auto [ptr, ec] = std::from_chars(w[2].data(), w[2].data() + w[2].size(), count);
       if (ec != std::errc() || ptr != w[2].data() + w[2].size()) fail("expected 'element <name> <count>'");
-      elements.push_back({count, 0});
+      elements.push_back({std::string(w[1]), count, {}});
     } else if (w[0] == "property") {
       if (elements.empty()) fail("property before any element");
       const bool list = w.size() == 5 && w[1] == "list";
       if (list ? type_size(w[2]) == 0 || type_size(w[3]) == 0 : w.size() != 3 || type_size(w[1]) == 0)
         fail("expected 'property <type> <name>' or 'property list <type> <type> <name>' with PLY types");
-      // An ASCII value takes a digit and a separator; a list at least its (zero) length.
-      elements.back().min_bytes += ascii ? 2 : static_cast<std::uint64_t>(type_size(list ? w[2] : w[1]));
+      if (list && !is_integer_type(w[2])) fail("a list's length must have an integer type, not " + std::string(w[2]));
+      PlyLayout::Property property;
+      property.value_bytes = type_size(list ? w[3] : w[1]);
+      property.count_bytes = list ? type_size(w[2]) : 0;
+      property.count_signed = list && is_signed_type(w[2]);
+      elements.back().properties.push_back(property);
     } else if (w[0] == "end_header") {
       if (w.size() != 1) fail("unexpected words after end_header");
       break;
     } else {
-      fail("unknown keyword '" + std::string(w[0]) + "'");
+      fail("unknown keyword '" + excerpt(w[0]) + "'");
     }
   }
   if (!have_format) fail("no format line");
+  layout.header_bytes = at;
+  const bool ascii = layout.encoding == PlyLayout::Encoding::kAscii;
   // Counts beyond what the body could hold would only make the reader allocate for them. The
   // last ASCII value may end the file without a separator, hence one byte of slack.
   const std::uint64_t body = file_size > at ? file_size - at : 0;
   const std::uint64_t available = body + (ascii ? 1 : 0);
   std::uint64_t needed = 0;
-  for (const ElementSize& e : elements) {
-    if (e.min_bytes == 0) continue;
+  for (const PlyLayout::Element& e : elements) {
+    const std::uint64_t least = min_bytes(e, ascii);
+    if (least == 0) continue;
     // Compared by division first, so that no product of a huge count can wrap around.
-    if (e.count > available / e.min_bytes || (needed += e.count * e.min_bytes) > available)
+    if (e.count > available / least || (needed += e.count * least) > available)
       fail("the element counts need more data than the file holds");
   }
+  return layout;
 }
 
 }  // namespace radiant

@@ -4,6 +4,7 @@
 // or after their definition. Everything the importer cannot express is listed in one warning.
 
 #include "radiant/import/mitsuba/loader.h"
+#include "radiant/import/common/excerpt.h"
 
 #include <filesystem>
 #include <set>
@@ -62,6 +63,7 @@ void default_sensor(MitsubaContext& ctx) {
 Scene build(const MitsubaDocument& doc, const std::string& source_name, const std::string& base_dir,
             ImportReport* report) {
   MitsubaContext ctx;
+  if (report) ctx.report.set_access(report->access());
   ctx.source = source_name;
   ctx.base_dir = base_dir;
   ctx.scene.source = source_name;
@@ -99,7 +101,7 @@ Scene build(const MitsubaDocument& doc, const std::string& source_name, const st
     } else if (c.find_attribute("id") && (c.tag == "bsdf" || c.tag == "texture" || c.tag == "spectrum")) {
       c.used = true;  // used where it is referenced
     } else {
-      ctx.report.count("top-level <" + c.tag + (c.type().empty() ? "" : " type='" + c.type() + "'") + "> (ignored)");
+      ctx.report.count("top-level <" + excerpt(c.tag) + (c.type().empty() ? "" : " type='" + excerpt(c.type()) + "'") + "> (ignored)");
     }
   }
   if (ctx.scene.meshes.empty()) ctx.report.count("no shapes Radiant can draw");
@@ -113,7 +115,7 @@ Scene build(const MitsubaDocument& doc, const std::string& source_name, const st
 
 Scene load_mitsuba_text(const std::string& text, const std::string& source_name, const std::string& base_dir,
                         ImportReport* report) {
-  const MitsubaDocument doc = read_mitsuba_document(text, source_name, base_dir);
+  const MitsubaDocument doc = read_mitsuba_document(text, source_name, base_dir, report ? report->access() : FileAccess{});
   if (report)
     for (const std::string& included : doc.included_files) report->read_file(included);
   return build(doc, source_name, base_dir, report);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "radiant/import/common/excerpt.h"
 #include "radiant/import/mitsuba/spectrum.h"
 
 namespace radiant {
@@ -165,7 +166,7 @@ std::optional<Vec3> vector_parameter(const MitsubaElement& object, std::string_v
   return xyz_attributes(*p, 0);
 }
 
-std::string plugin_name(const MitsubaElement& object) { return object.tag + " '" + object.type() + "'"; }
+std::string plugin_name(const MitsubaElement& object) { return excerpt(object.tag) + " '" + excerpt(object.type()) + "'"; }
 
 Rgb color_parameter(const MitsubaElement& object, std::string_view name, Rgb fallback, ColorKind kind,
                     ImportReport& report) {
@@ -214,7 +215,7 @@ void note_unused(const MitsubaElement& object, ImportReport& report) {
     if (c.tag == "ref" || n.empty()) {
       report.count(plugin_name(object) + ": nested " + (c.tag == "ref" ? "reference" : plugin_name(c)));
     } else {
-      report.count(plugin_name(object) + ": parameter '" + n + "'");
+      report.count(plugin_name(object) + ": parameter '" + excerpt(n) + "'");
     }
   }
 }

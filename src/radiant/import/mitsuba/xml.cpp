@@ -9,6 +9,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "radiant/import/common/excerpt.h"
 #include "radiant/import/common/scene_text.h"
 #include "radiant/scene/scene_error.h"
 
@@ -35,9 +36,9 @@ std::string MitsubaElement::where() const {
 }
 
 std::string MitsubaElement::describe() const {
-  std::string s = "<" + tag;
+  std::string s = "<" + excerpt(tag);
   for (const char* key : {"type", "name", "id"})
-    if (const std::string* v = find_attribute(key)) s += std::string(" ") + key + "=\"" + *v + "\"";
+    if (const std::string* v = find_attribute(key)) s += std::string(" ") + key + "=\"" + excerpt(*v) + "\"";
   return s + ">";
 }
 
@@ -121,7 +122,7 @@ void upgrade_from_version_0(MitsubaElement& e) {
 
 class DocumentReader {
  public:
-  explicit DocumentReader(const std::string& source_name) : source_name_(source_name) {}
+  DocumentReader(const std::string& source_name, FileAccess access) : source_name_(source_name), access_(std::move(access)) {}
 
   // Every file <include> has read, in order (handed over once, after read()).
   std::vector<std::string> take_included() { return std::move(included_); }
@@ -222,6 +223,11 @@ class DocumentReader {
     std::error_code ec;
     const std::string key = canonical_key(path);
     if (std::find(stack_.begin(), stack_.end(), key) != stack_.end()) e.fail("include cycle: " + path.string() + " includes itself");
+    try {
+      access_.check(path.string());  // before anything is learnt of the file
+    } catch (const std::runtime_error& why) {
+      e.fail("cannot open included file " + path.string() + ": " + why.what());
+    }
     if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) > kMaxIncludedFileBytes)
       e.fail("included file " + path.string() + " is larger than 64 MiB");
     std::string included_text;
@@ -246,6 +252,7 @@ class DocumentReader {
   }
 
   const std::string& source_name_;
+  FileAccess access_;
   std::map<std::string, std::string> parameters_;
   std::vector<std::string> stack_;
   int includes_ = 0;
@@ -257,8 +264,8 @@ class DocumentReader {
 }  // namespace
 
 MitsubaDocument read_mitsuba_document(const std::string& text, const std::string& source_name,
-                                      const std::string& base_dir) {
-  DocumentReader reader(source_name);
+                                      const std::string& base_dir, const FileAccess& access) {
+  DocumentReader reader(source_name, access);
   std::error_code ec;
   if (std::filesystem::is_regular_file(source_name, ec)) reader.enter(source_name);
   MitsubaDocument doc;

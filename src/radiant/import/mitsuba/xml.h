@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "radiant/import/common/file_access.h"
+
 namespace radiant {
 
 struct MitsubaElement {
@@ -50,8 +52,9 @@ inline constexpr std::size_t kMaxMitsubaElements = 1'000'000;
 // including file (base_dir for `text` itself; empty: the working directory). Files written for
 // Mitsuba 0.x / 2.x (version < 3) get their camelCase parameter names converted as Mitsuba
 // does ("toWorld" -> "to_world", "lookAt" -> "lookat").
+// <include> reads only the files `access` allows.
 MitsubaDocument read_mitsuba_document(const std::string& text, const std::string& source_name,
-                                      const std::string& base_dir);
+                                      const std::string& base_dir, const FileAccess& access = {});
 
 // "file:line:column" for a 0-based byte offset into text (column counted in bytes, from 1).
 std::string mitsuba_text_position(const std::string& file, const std::string& text, std::size_t offset);

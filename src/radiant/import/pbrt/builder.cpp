@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "radiant/import/common/bake.h"
+#include "radiant/import/common/excerpt.h"
 #include "radiant/import/pbrt/camera.h"
 #include "radiant/import/pbrt/materials.h"
 #include "radiant/import/pbrt/unsupported.h"
@@ -73,9 +74,9 @@ const std::unordered_map<std::string_view, Builder::Directive>& directives() {
 
 std::string describe(const PbrtToken& t) {
   switch (t.kind) {
-    case PbrtTokenKind::kIdentifier: return "'" + t.text + "'";
-    case PbrtTokenKind::kString: return "string \"" + t.text + "\"";
-    case PbrtTokenKind::kNumber: return "number " + t.text;
+    case PbrtTokenKind::kIdentifier: return "'" + excerpt(t.text) + "'";
+    case PbrtTokenKind::kString: return "string \"" + excerpt(t.text) + "\"";
+    case PbrtTokenKind::kNumber: return "number " + excerpt(t.text);
     case PbrtTokenKind::kOpenBracket: return "'['";
     case PbrtTokenKind::kCloseBracket: return "']'";
   }
@@ -84,7 +85,7 @@ std::string describe(const PbrtToken& t) {
 
 void Builder::dispatch(const PbrtToken& d) {
   const auto it = directives().find(d.text);
-  if (it == directives().end()) fail(d.place, "unknown directive '" + d.text + "'");
+  if (it == directives().end()) fail(d.place, "unknown directive '" + excerpt(d.text) + "'");
   (this->*(it->second))(d);
 }
 
@@ -194,8 +195,9 @@ void Builder::add_mesh(TriangleMesh mesh, std::optional<PbrtEmission> emission, 
 }
 }  // namespace pbrt
 
-PbrtImport import_pbrt(const std::string& text, const std::string& source_name, const std::string& base_dir) {
-  return pbrt::Builder(text, source_name, base_dir).run();
+PbrtImport import_pbrt(const std::string& text, const std::string& source_name, const std::string& base_dir,
+                       const FileAccess& access) {
+  return pbrt::Builder(text, source_name, base_dir, access).run();
 }
 
 }  // namespace radiant

@@ -45,8 +45,11 @@ struct ObjectDefinition {
 
 class Builder {
  public:
-  Builder(const std::string& text, const std::string& source_name, const std::string& base_dir)
-      : tokens_(text, source_name), source_(source_name), base_dir_(base_dir) {}
+  Builder(const std::string& text, const std::string& source_name, const std::string& base_dir,
+          const FileAccess& access)
+      : tokens_(text, source_name, access), source_(source_name), base_dir_(base_dir) {
+    report_.set_access(access);
+  }
 
   PbrtImport run();
 

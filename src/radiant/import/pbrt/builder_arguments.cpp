@@ -1,3 +1,4 @@
+#include "radiant/import/common/excerpt.h"
 #include "radiant/import/pbrt/builder.h"
 
 
@@ -48,7 +49,7 @@ PbrtParam Builder::read_param(const PbrtToken& declaration) {
   p.type = s.substr(type_begin, type_end - type_begin);
   p.name = s.substr(name_begin, name_end == std::string::npos ? std::string::npos : name_end - name_begin);
   if (p.type == "normal3") p.type = "normal";
-  if (pbrt_type_arity(p.type) == 0) fail(p.place, "unknown parameter type \"" + p.type + "\"");
+  if (pbrt_type_arity(p.type) == 0) fail(p.place, "unknown parameter type \"" + excerpt(p.type) + "\"");
 
   auto take = [&](const PbrtToken& v) {
     if (v.kind == PbrtTokenKind::kNumber) {

@@ -16,7 +16,9 @@ struct PbrtImport {
 };
 
 // Imports pbrt-v4 text. source_name names it in messages; Include files and meshes are found
-// relative to base_dir (empty: the working directory). Throws SceneError on malformed input.
-PbrtImport import_pbrt(const std::string& text, const std::string& source_name, const std::string& base_dir);
+// relative to base_dir (empty: the working directory); `access` says which files may be read.
+// Throws SceneError on malformed input.
+PbrtImport import_pbrt(const std::string& text, const std::string& source_name, const std::string& base_dir,
+                       const FileAccess& access = {});
 
 }  // namespace radiant

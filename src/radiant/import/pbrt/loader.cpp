@@ -13,7 +13,7 @@ Scene load_pbrt_file(const std::string& path, ImportReport* report) {
 
 Scene load_pbrt_text(const std::string& text, const std::string& source_name, const std::string& base_dir,
                      ImportReport* report) {
-  PbrtImport imported = import_pbrt(text, source_name, base_dir);
+  PbrtImport imported = import_pbrt(text, source_name, base_dir, report ? report->access() : FileAccess{});
   if (report) report->append(imported.report);
   return std::move(imported.scene);
 }

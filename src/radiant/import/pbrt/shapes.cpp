@@ -114,16 +114,9 @@ TriangleMesh ply_mesh(const PbrtParams& params, const std::string& base_dir, con
   // pbrt shades a PLY without normals flat; crease angle 0 keeps only coplanar faces together.
   MeshFileOptions options;
   options.crease_angle_degrees = 0;
-  std::error_code ec;
-  try {
-    require_regular_file(path.string());
-  } catch (const std::runtime_error& e) {
-    fail(p, "cannot open " + path.string() + ": " + e.what());
-  }
   LoadedMesh loaded;
   try {
-    report.read_file(path.string());
-    loaded = load_mesh_file(path.string(), options);
+    loaded = load_mesh_file(path.string(), options, &report);
   } catch (const SceneError& e) {
     fail(p, e.what());
   }

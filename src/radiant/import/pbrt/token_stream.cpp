@@ -7,7 +7,8 @@
 
 namespace radiant {
 
-PbrtTokenStream::PbrtTokenStream(std::string text, std::string source_name) {
+PbrtTokenStream::PbrtTokenStream(std::string text, std::string source_name, FileAccess access)
+    : access_(std::move(access)) {
   names_.push_back(std::move(source_name));
   files_.push_back(std::make_unique<PbrtTokenizer>(std::move(text), &names_.back()));
 }
@@ -20,6 +21,7 @@ void PbrtTokenStream::include(const std::string& file, const std::string& base_d
   if (path.is_relative() && !base_dir.empty()) path = std::filesystem::path(base_dir) / path;
   std::string text;
   try {
+    access_.check(path.string());
     text = read_text_file(path.string());
   } catch (const std::runtime_error& e) {
     throw SceneError(from.str(), "", "cannot open included file " + path.string() + ": " + e.what());

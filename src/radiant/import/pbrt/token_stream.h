@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "radiant/import/common/file_access.h"
 #include "radiant/import/pbrt/tokenizer.h"
 
 namespace radiant {
@@ -17,10 +18,11 @@ class PbrtTokenStream {
   // Nesting deeper than this is taken for an include cycle.
   static constexpr int kMaxIncludeDepth = 32;
 
-  PbrtTokenStream(std::string text, std::string source_name);
+  // Include reads only the files `access` allows.
+  PbrtTokenStream(std::string text, std::string source_name, FileAccess access = {});
 
   // Reads the file (relative to base_dir unless absolute) and continues with its tokens.
-  // Throws SceneError at `from` if it cannot be read or nests too deep.
+  // Throws SceneError at `from` if it cannot be read, is refused, or nests too deep.
   void include(const std::string& file, const std::string& base_dir, const PbrtPlace& from);
 
   const PbrtToken* peek();
@@ -36,6 +38,7 @@ class PbrtTokenStream {
   std::deque<std::string> names_;  // stable addresses for PbrtPlace::file; [1...]: included files
   std::vector<std::unique_ptr<PbrtTokenizer>> files_;
   std::optional<PbrtToken> lookahead_;
+  FileAccess access_;
 };
 
 }  // namespace radiant

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "radiant/import/common/excerpt.h"
 #include "radiant/scene/scene_error.h"
 
 namespace radiant {
@@ -116,7 +117,7 @@ PbrtToken PbrtTokenizer::read_number() {
   double value = 0;
   const auto [end, ec] = std::from_chars(first, last, value);
   if (ec == std::errc::result_out_of_range) fail(t.place, "number " + t.text + " is out of range");
-  if (ec != std::errc() || end != last) fail(t.place, "invalid number '" + t.text + "'");
+  if (ec != std::errc() || end != last) fail(t.place, "invalid number '" + excerpt(t.text) + "'");
   // The renderer works in single precision: a value that would become infinite is an error.
   if (!std::isfinite(value) || std::abs(value) > std::numeric_limits<float>::max())
     fail(t.place, "number " + t.text + " is not finite in single precision");

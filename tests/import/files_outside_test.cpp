@@ -1,0 +1,156 @@
+// Files read from outside the scene's folder (issue 14): every format's way of naming another
+// file is listed in one warning, and refused before it is opened when the import is confined.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "radiant/import/scene_loader.h"
+#include "radiant/scene/scene_error.h"
+#include "support/scene_test_helpers.h"
+
+namespace radiant {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kTriangleObj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+
+std::string json_scene_with_mesh(const std::string& file) {
+  return R"({"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},
+             "materials": {"m": {"type": "lambert"}},
+             "lights": [{"type": "point", "position": [0, 0, 3], "intensity": [1, 1, 1]}],
+             "objects": [{"shape": "mesh", "file": ")" + file + R"(", "material": "m"}]})";
+}
+
+// A scene folder `scene/` with a sibling `shared/` it reaches into.
+class FilesOutside : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fs::create_directories(fs::path(dir_.path()) / "scene");
+    fs::create_directories(fs::path(dir_.path()) / "shared");
+  }
+  std::string write(const std::string& name, const std::string& text) const { return dir_.write(name, text); }
+
+  // Loads `scene`, returning the warnings joined by newlines; confined: refuses what lies outside.
+  std::string warnings_loading(const std::string& scene, bool confined) {
+    ImportReport report;
+    if (confined) report.set_access(FileAccess::confined_to(folder_of_scene(scene).string()));
+    load_scene_file(scene, &report);
+    std::string all;
+    for (const std::string& w : report.warnings()) all += w + "\n";
+    return all;
+  }
+  // The message of the SceneError loading `scene` confined throws, or "" if none.
+  std::string refusal_loading(const std::string& scene) {
+    try {
+      warnings_loading(scene, true);
+    } catch (const SceneError& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  test::TempDir dir_;
+};
+
+TEST_F(FilesOutside, AJsonMeshOutsideIsListedOnceAndRefusedWhenConfined) {
+  const std::string mesh = write("shared/tri.obj", kTriangleObj);
+  const std::string scene = write("scene/s.json", json_scene_with_mesh("../shared/tri.obj"));
+  const std::string warnings = warnings_loading(scene, false);
+  EXPECT_NE(warnings.find("s.json: read 1 file(s) from outside its folder: "), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("shared/tri.obj"), std::string::npos) << warnings;
+  const std::string refused = refusal_loading(scene);
+  EXPECT_NE(refused.find("s.json: /objects/0/file:"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("outside"), std::string::npos) << refused;
+}
+
+TEST_F(FilesOutside, FilesInsideTheFolderNeedNoWarning) {
+  write("scene/tri.obj", kTriangleObj);
+  const std::string scene = write("scene/s.json", json_scene_with_mesh("tri.obj"));
+  EXPECT_EQ(warnings_loading(scene, false), "");
+  EXPECT_EQ(warnings_loading(scene, true), "");
+}
+
+TEST_F(FilesOutside, AnMtlLibraryOutsideIsRefusedWhenConfinedNamingTheLibrary) {
+  write("shared/m.mtl", "newmtl red\nKd 0.8 0.1 0.1\n");
+  const std::string obj = write("scene/m.obj", "mtllib ../shared/m.mtl\nusemtl red\n" + kTriangleObj);
+  EXPECT_NE(warnings_loading(obj, false).find("shared/m.mtl"), std::string::npos);
+  const std::string refused = refusal_loading(obj);
+  EXPECT_NE(refused.find("m.obj: cannot open "), std::string::npos) << refused;
+  EXPECT_NE(refused.find("shared/m.mtl: refused: outside"), std::string::npos) << refused;
+}
+
+TEST_F(FilesOutside, AnMtlLibraryThatIsAFolderIsNamed) {
+  const std::string obj = write("scene/m.obj", "mtllib ../\nusemtl red\n" + kTriangleObj);
+  try {
+    warnings_loading(obj, false);
+    FAIL() << "a folder as MTL library was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("m.obj: cannot open "), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(FilesOutside, AMissingMtlLibraryIsAWarningNamingIt) {
+  const std::string obj = write("scene/m.obj", "mtllib nowhere.mtl\nusemtl red\n" + kTriangleObj);
+  const std::string warnings = warnings_loading(obj, false);
+  EXPECT_NE(warnings.find("names file(s) that do not exist"), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("nowhere.mtl"), std::string::npos) << warnings;
+}
+
+TEST_F(FilesOutside, AGltfBufferOutsideIsRefusedWhenConfined) {
+  // One triangle whose positions live in a buffer file beside the scene folder.
+  const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const std::string bin = (fs::path(dir_.path()) / "shared" / "tri.bin").string();
+  std::ofstream(bin, std::ios::binary).write(reinterpret_cast<const char*>(positions), sizeof positions);
+  const std::string gltf = write("scene/tri.gltf", R"({"asset": {"version": "2.0"}, "scene": 0,
+    "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+    "buffers": [{"uri": "../shared/tri.bin", "byteLength": 36}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                   "min": [0, 0, 0], "max": [1, 1, 0]}]})");
+  EXPECT_NE(warnings_loading(gltf, false).find("tri.bin"), std::string::npos);
+  const std::string refused = refusal_loading(gltf);
+  EXPECT_NE(refused.find("tri.bin: refused: outside"), std::string::npos) << refused;
+}
+
+TEST_F(FilesOutside, APbrtIncludeOutsideIsRefusedAtItsLine) {
+  write("shared/camera.pbrt", "LookAt 0 0 3  0 0 0  0 1 0\n");
+  const std::string scene = write("scene/s.pbrt", "\nInclude \"../shared/camera.pbrt\"\nCamera \"perspective\"\nWorldBegin\n"
+                                                  "Shape \"sphere\"\n");
+  EXPECT_NE(warnings_loading(scene, false).find("shared/camera.pbrt"), std::string::npos);
+  const std::string refused = refusal_loading(scene);
+  EXPECT_NE(refused.find("s.pbrt:2:"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("refused: outside"), std::string::npos) << refused;
+}
+
+TEST_F(FilesOutside, AMitsubaIncludeOutsideIsRefusedAtItsElement) {
+  write("shared/part.xml", R"(<scene version="3.0.0"><shape type="sphere"/></scene>)");
+  const std::string scene = write("scene/s.xml", R"(<scene version="3.0.0">
+  <include filename="../shared/part.xml"/>
+</scene>)");
+  EXPECT_NE(warnings_loading(scene, false).find("shared/part.xml"), std::string::npos);
+  const std::string refused = refusal_loading(scene);
+  EXPECT_NE(refused.find("s.xml:2:"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("refused: outside"), std::string::npos) << refused;
+}
+
+TEST_F(FilesOutside, AMeshFileLargerThanTheLimitIsRefusedBeforeItIsRead) {
+  // Sparse: 2 GiB of holes, which assimp's STL reader would hold whole.
+  const std::string stl = write("scene/huge.stl", "");
+  fs::resize_file(stl, std::uintmax_t(2) << 30);
+  try {
+    warnings_loading(stl, false);
+    FAIL() << "a 2 GiB mesh file was read";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("2048 MiB; meshes are read from files of at most 1024 MiB"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace radiant
