@@ -13,3 +13,8 @@ if(TARGET trace_bench)
   target_link_libraries(trace_bench PRIVATE embree)
   target_compile_definitions(trace_bench PRIVATE RADIANT_THIRD_PARTY_DATA="${PROJECT_SOURCE_DIR}/tests/data/third_party")
 endif()
+
+# mesh_bench sets assimp's smooth normals beside Radiant's crease normals.
+if(TARGET mesh_bench)
+  target_link_libraries(mesh_bench PRIVATE assimp::assimp)
+endif()

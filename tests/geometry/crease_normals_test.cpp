@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "radiant/geometry/shapes.h"
@@ -37,6 +38,19 @@ TriangleMesh hinge(float angle) {
 }
 
 float angle_between(Vec3 a, Vec3 b) { return std::atan2(length(cross(a, b)), dot(a, b)); }
+
+// n triangles around a centre vertex (index 0) at height `apex` above a unit rim: a flat disk
+// for apex 0, a cone otherwise.
+TriangleMesh fan(std::uint32_t n, float apex) {
+  TriangleMesh m;
+  m.positions.push_back({0, 0, apex});
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const double phi = 2 * 3.14159265358979323846 * i / n;
+    m.positions.push_back({static_cast<float>(std::cos(phi)), static_cast<float>(std::sin(phi)), 0});
+  }
+  for (std::uint32_t i = 0; i < n; ++i) m.triangles.push_back({0, 1 + i, 1 + (i + 1) % n});
+  return m;
+}
 
 }  // namespace
 
@@ -97,6 +111,46 @@ TEST(CreaseNormals, FacesMeetingAtExactlyTheCreaseAngleAreSmoothedBeyondItSplit)
   EXPECT_EQ(below.positions.size(), 6u);  // both shared corners split
   for (std::size_t f = 0; f < 2; ++f)
     for (int c = 0; c < 3; ++c) expect_near(below.normals[below.triangles[f][c]], normalize(below.face_normal(f)));
+}
+
+// Faces are joined through the edges they share, not by comparing every pair: a million faces
+// around one vertex (issue 14: 30000 took 15.5 s) are a few hundred milliseconds' work. The
+// bound is twenty times that, so that only the quadratic algorithm (hours) can fail it.
+TEST(CreaseNormals, AMillionFacesAroundOneVertexTakeUnderTenSeconds) {
+  TriangleMesh disk = fan(1'000'000, 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  apply_crease_normals(disk, radians(60));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(seconds, 10.0);
+  EXPECT_EQ(disk.positions.size(), 1'000'001u);  // flat: nothing split
+  expect_near(disk.normals[disk.triangles[0][0]], {0, 0, 1});
+}
+
+TEST(CreaseNormals, AConeApexIsOneFanWithTheAxisAsItsNormal) {
+  // Neighbouring faces meet at ~0.5 degrees, opposite ones at 90: joined through their
+  // edges, the whole ring is one fan at the apex.
+  TriangleMesh cone = fan(720, 1);
+  apply_crease_normals(cone, radians(30));
+  EXPECT_EQ(cone.positions.size(), 721u);
+  expect_near(cone.normals[cone.triangles[0][0]], {0, 0, 1}, 1e-5f);
+  // Cut the ring open with one sharp fold and the apex still is one fan (reached the long way).
+  TriangleMesh open = fan(720, 1);
+  open.triangles.pop_back();
+  apply_crease_normals(open, radians(30));
+  std::uint32_t apex_vertices = 0;
+  for (std::size_t v = 0; v < open.positions.size(); ++v) apex_vertices += open.positions[v].z == 1;
+  EXPECT_EQ(apex_vertices, 1u);
+}
+
+TEST(CreaseNormals, FacesThatOnlyTouchAtAVertexAreSeparateFans) {
+  // A bow tie: two triangles sharing only their tip, turned 90 degrees from each other.
+  TriangleMesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, 0, 1}};
+  m.triangles = {{0, 1, 2}, {0, 3, 4}};
+  apply_crease_normals(m, radians(120));  // wide enough to smooth them, were they neighbours
+  EXPECT_EQ(m.positions.size(), 6u);
+  expect_near(m.normals[m.triangles[0][0]], normalize(cross(m.positions[m.triangles[0][1]] - m.positions[m.triangles[0][0]],
+                                                           m.positions[m.triangles[0][2]] - m.positions[m.triangles[0][0]])));
 }
 
 TEST(CreaseNormals, UvsFollowTheirVertices) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "radiant/scene/scene_error.h"
@@ -141,4 +142,22 @@ TEST(MeshFile, AGltfFileIsRenderedAsAMeshNotReadAsASceneFile) {
   ASSERT_EQ(s.meshes.size(), 1u);
   EXPECT_EQ(s.triangle_count(), 2u);
   EXPECT_FALSE(s.lights.empty());  // the default light of a bare mesh
+}
+
+// A million copies of one triangle (issue 14: effectively a hang, --flat-normals or not) load
+// as the one triangle. The bound is far above the few seconds it takes, far below the hours
+// that comparing every pair of faces around a vertex took.
+TEST(MeshFile, AMillionCopiesOfOneTriangleLoadAsOne) {
+  std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  for (int i = 0; i < 1'000'000; ++i) obj += "f 1 2 3\n";
+  const radiant::MemoryFile file{"copies.obj", obj};
+  for (bool flat : {false, true}) {
+    radiant::MeshFileOptions options;
+    options.flat_normals = flat;
+    const auto t0 = std::chrono::steady_clock::now();
+    const radiant::LoadedMesh loaded = radiant::load_mesh_memory({&file, 1}, options);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 60.0);
+    EXPECT_EQ(loaded.mesh.triangles.size(), 1u);
+    EXPECT_EQ(loaded.duplicate_triangles_removed, 999'999u);
+  }
 }
