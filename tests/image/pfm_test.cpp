@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <bit>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -114,4 +118,38 @@ TEST(Pfm, MalformedHeaderAndMissingFileThrowNamingThem) {
   expect_read_fails_naming(dir.file("magic.pfm"));
   expect_read_fails_naming(dir.file("size.pfm"));
   expect_read_fails_naming(dir.file("missing.pfm"));
+}
+
+// Reads `path` with the address space limited to 1 GiB and exits 0 if the read is refused
+// with a message naming the file (2 if without the name, 3 on any other exception, 4 if read).
+[[noreturn]] void read_pfm_within_1_gib(const std::string& path) {
+  const rlim_t gib = rlim_t(1) << 30;
+  const rlimit limit{gib, gib};
+  setrlimit(RLIMIT_AS, &limit);
+  try {
+    read_pfm(path);
+  } catch (const std::runtime_error& e) {
+    std::_Exit(std::string(e.what()).find(std::filesystem::path(path).filename().string()) != std::string::npos ? 0 : 2);
+  } catch (...) {
+    std::_Exit(3);
+  }
+  std::_Exit(4);
+}
+
+// The header comes from the first 256 bytes only (issue 14): read as stream tokens, a 2 GiB
+// sparse file of zeros after "PF" was held whole as the magic word.
+TEST(Pfm, AHugeFileOfOneWordIsRefusedFromItsFirstBytes) {
+  test::ScratchDir dir;
+  const std::string word = dir.file("word.pfm");
+  { std::ofstream(word, std::ios::binary) << "PF"; }
+  std::filesystem::resize_file(word, std::uintmax_t(2) << 30);
+  // In a child limited to 1 GiB of address space: holding the word would fail with bad_alloc.
+  EXPECT_EXIT(read_pfm_within_1_gib(word), ::testing::ExitedWithCode(0), "");
+  const std::string spaces = dir.file("spaces.pfm");
+  { std::ofstream(spaces, std::ios::binary) << "PF" << std::string(300, ' ') << "2 2\n-1\n" << std::string(48, '\0'); }
+  EXPECT_THROW(read_pfm(spaces), std::runtime_error);  // the size lies beyond the header's bytes
+  // A header with ordinary spacing still reads.
+  const std::string good = dir.file("good.pfm");
+  { std::ofstream(good, std::ios::binary) << "PF\n2  1\n-1.0\n" << std::string(24, '\0'); }
+  EXPECT_EQ(read_pfm(good).width(), 2);
 }

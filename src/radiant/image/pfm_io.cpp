@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -31,11 +33,20 @@ struct PfmHeader {
   bool little_endian = true;
 };
 
-PfmHeader parse_header(std::istream& in, const std::string& path) {
+// The header is read from the file's first kHeaderLimit bytes only: read as tokens from the
+// stream, a file of one long "word" (a 2 GB sparse file) would be held whole as the magic.
+constexpr std::size_t kHeaderLimit = 256;
+
+PfmHeader parse_header(std::istream& file, const std::string& path) {
+  std::string head(kHeaderLimit, '\0');
+  file.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(file.gcount()));
+  file.clear();
+  std::istringstream in(head);
   std::string magic;
   double scale = 0;
   PfmHeader h;
-  in >> magic >> h.width >> h.height >> scale;
+  in >> std::setw(3) >> magic >> h.width >> h.height >> scale;
   if (!in) fail(path, "malformed header");
   if (magic == "PF") h.channels = 3;
   else if (magic == "Pf") h.channels = 1;
@@ -45,6 +56,7 @@ PfmHeader parse_header(std::istream& in, const std::string& path) {
   h.little_endian = scale < 0;
   // Exactly one whitespace character separates the header from the binary data.
   if (!std::isspace(in.get())) fail(path, "malformed header");
+  file.seekg(in.tellg());
   return h;
 }
 
