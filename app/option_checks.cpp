@@ -90,4 +90,19 @@ void check_renderer_options(const std::string& renderer, const std::function<boo
   }
 }
 
+void check_radiosity_options(const std::string& display, bool loading, const std::function<bool(const std::string&)>& given) {
+  auto warn_if_given = [&](std::initializer_list<const char*> options, const std::string& because) {
+    for (const char* option : options)
+      if (given(option)) std::cerr << "radiant: warning: " << option << " does nothing " << because << " (ignored)\n";
+  };
+  if (display == "gather")
+    warn_if_given({"--supersample"}, "with --display gather (it takes --spp samples per pixel)");
+  else
+    warn_if_given({"--spp", "--seed", "--max-depth", "--gather-rays"}, "with --display " + display + " (only gather traces rays)");
+  if (loading)
+    warn_if_given({"--form-factors", "--solver", "--converge", "--hemicube-res", "--visibility-rays", "--refine",
+                   "--refine-threshold", "--refine-levels"},
+                  "with --load-solution (the solution is not solved again)");
+}
+
 }  // namespace radiant::app

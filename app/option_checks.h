@@ -19,4 +19,8 @@ const CLI::Validator& uint64_number();
 // says whether the command line named the option.
 void check_renderer_options(const std::string& renderer, const std::function<bool(const std::string&)>& given);
 
+// For `radiant render --renderer radiosity`: a warning for each option that does nothing with
+// this display mode, or (`loading`) with a solution loaded rather than solved.
+void check_radiosity_options(const std::string& display, bool loading, const std::function<bool(const std::string&)>& given);
+
 }  // namespace radiant::app

@@ -85,6 +85,9 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
   radiosity::Solution solution;
   if (!args.load_solution.empty()) {
     solution = radiosity::load_solution(args.load_solution, elements);
+    if (solution.interrupted)
+      std::cerr << "radiant: warning: " << args.load_solution << ": the solve that made this solution was interrupted after "
+                << solution.steps << " steps (unshot " << solution.unshot_fraction << "): the light is not yet all distributed\n";
   } else {
     solution = radiosity::solve_adaptive(
         elements, options,
@@ -96,6 +99,8 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
     // A solution that cannot be saved must not cost the image: it is reported at the end.
     try {
       radiosity::save_solution(args.save_solution, elements, solution);
+      if (solution.interrupted)
+        std::cerr << "radiant: warning: " << args.save_solution << ": saved the interrupted solve, marked as such\n";
     } catch (const std::exception& e) {
       failed.push_back(std::string("--save-solution: ") + e.what());
     }

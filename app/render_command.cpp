@@ -130,6 +130,7 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
   // whichever renderer runs (the rasterizer finishes first; it is quick).
   install_interrupt_handlers();
   check_renderer_options(args.renderer, given);
+  if (args.renderer == "radiosity") check_radiosity_options(args.radiosity.display, !args.radiosity.load_solution.empty(), given);
   if (args.spp && *args.spp == 0 && !(args.trace.time_limit > 0))
     throw std::invalid_argument("--spp 0 means no limit on samples, and needs --time SECONDS to end");
   if (args.output && args.output->empty()) throw std::invalid_argument("-o: an empty file name");
@@ -161,7 +162,14 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
   const Rendered rendered = renderer.render(scene, settings, args, common);
   const auto done = std::chrono::steady_clock::now();
 
-  const WriteReport written = write_image(rendered.film, output, {.exposure_stops = settings.exposure});
+  WriteReport written;
+  try {
+    written = write_image(rendered.film, output, {.exposure_stops = settings.exposure});
+  } catch (...) {
+    // Every failure is said, the side files' first; the image's is the command's error.
+    for (const std::string& failure : rendered.failed_side_files) std::cerr << "radiant: error: " << failure << "\n";
+    throw;
+  }
   if (written.nonfinite_pixels > 0)
     std::cerr << "radiant: warning: " << written.nonfinite_pixels << " pixels were not finite and were written as 0\n";
   if (!args.quiet)

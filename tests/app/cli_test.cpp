@@ -125,6 +125,21 @@ TEST_F(Cli, AnOptionTheRendererDoesNotUseIsAWarning) {
   EXPECT_EQ(r.output, "radiant: warning: --shadows does nothing with --renderer path (ignored)\n");
 }
 
+// Within radiosity, what the display mode or a loaded solution does not use is said too.
+TEST_F(Cli, ARadiosityOptionTheDisplayDoesNotUseIsAWarning) {
+  const Result gouraud = run("render cornell --renderer radiosity --converge 0.5 --element-size 150 --display gouraud --spp 4 --size 8x8 -q -o " + path("g.png"));
+  EXPECT_EQ(gouraud.exit_code, 0) << gouraud.output;
+  EXPECT_EQ(gouraud.output, "radiant: warning: --spp does nothing with --display gouraud (only gather traces rays) (ignored)\n");
+  const std::string solution = path("s.sol");
+  ASSERT_EQ(run("render cornell --renderer radiosity --converge 0.5 --element-size 150 --size 8x8 -q --save-solution " + solution + " -o " + path("a.png")).exit_code, 0);
+  const Result loaded = run("render cornell --renderer radiosity --display gather --supersample 2 --element-size 150 --solver gauss-seidel --load-solution " +
+                            solution + " --size 8x8 -q -o " + path("b.png"));
+  EXPECT_EQ(loaded.exit_code, 0) << loaded.output;
+  EXPECT_NE(loaded.output.find("--supersample does nothing with --display gather"), std::string::npos) << loaded.output;
+  EXPECT_NE(loaded.output.find("--solver does nothing with --load-solution"), std::string::npos) << loaded.output;
+  EXPECT_EQ(line_count(loaded.output), 2) << loaded.output;
+}
+
 // A mesh path that is a folder or a device says so (it used to say "not found", or read for ever).
 TEST_F(Cli, AMeshThatIsNotARegularFileSaysSo) {
   for (const std::string& mesh : {dir_.string(), std::string("/dev/zero")}) {

@@ -99,6 +99,21 @@ TEST_F(OutputSafety, AFullDiskFailsTheRenderAndKeepsTheOldImage) {
   }
 }
 
+// When the disk fills under both the image and a checkpoint, both failures are said (the
+// checkpoint's used to be lost behind the image's).
+TEST_F(OutputSafety, WhenTheImageAndASideFileBothFailBothAreSaid) {
+  // No file may grow past 8 KiB (any user may set that limit); writes beyond it fail with EFBIG
+  // as on a full disk, once SIGXFSZ (which would end the program) is ignored.
+  const Result r = radiant::test::run_radiant_after(
+      "trap '' XFSZ; ulimit -f 8", "render cornell --renderer path --spp 1 --size 64x64 -q --checkpoint " + path("c.ckpt") +
+                                      " -o " + path("a.pfm"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("c.ckpt"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("a.pfm"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("the image was written"), std::string::npos) << r.output;
+  EXPECT_EQ(radiant::test::line_count(r.output), 2) << r.output;
+}
+
 namespace {
 
 // The estimate a refused render names, in GiB ("needs about 1.6 GiB"), or -1.

@@ -100,6 +100,22 @@ TEST(AtomicWrite, EveryFailureKeepsTheOldFileAndLeavesNoTemporary) {
   }
 }
 
+// The rename is made durable too: the target's folder is synced after it, and an I/O error
+// doing so is said (the new file is then in place, but might not survive a crash).
+TEST(AtomicWrite, TheFolderIsSyncedAfterTheRename) {
+  test::ScratchDir dir;
+  const std::string target = dir.file("out.png");
+  test::FaultyFileOps ops;
+  write_file_atomically(target, bytes_of("new"), ops);
+  EXPECT_EQ(ops.folders_synced, std::vector<std::string>{dir.path()});
+  ops.sync_folder_error = EIO;
+  const std::string message = failure_of(target, "newer", ops);
+  EXPECT_NE(message.find("folder could not be synced"), std::string::npos) << message;
+  EXPECT_EQ(file_text(target), "newer");
+  ops.sync_folder_error = EINVAL;  // a filesystem without folder sync: nothing to say
+  EXPECT_EQ(failure_of(target, "newest", ops), "");
+}
+
 TEST(AtomicWrite, AFolderThatCannotHoldTheTemporaryIsAnError) {
   test::ScratchDir dir;
   const std::string message = failure_of(dir.file("no-such-folder/a.png"), "x", system_file_ops());

@@ -20,9 +20,10 @@ struct CliResult {
   std::string output;  // stdout and stderr together
 };
 
-// `radiant ARGS` through the shell (so ARGS may redirect or quote).
-inline CliResult run_radiant(const std::string& args) {
-  const std::string command = std::string(RADIANT_BINARY) + " " + args + " 2>&1";
+// `radiant ARGS` through the shell (so ARGS may redirect or quote), after the shell commands
+// in `setup` (a `ulimit`, say), which apply to that shell alone.
+inline CliResult run_radiant_after(const std::string& setup, const std::string& args) {
+  const std::string command = "{ " + setup + "\n" + std::string(RADIANT_BINARY) + " " + args + "; } 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return {-1, ""};
   std::string out;
@@ -31,6 +32,8 @@ inline CliResult run_radiant(const std::string& args) {
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
+
+inline CliResult run_radiant(const std::string& args) { return run_radiant_after(":", args); }
 
 inline int line_count(const std::string& s) {
   int n = 0;

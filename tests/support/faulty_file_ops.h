@@ -19,7 +19,8 @@ class FaultyFileOps : public FileOps {
   std::size_t capacity = std::numeric_limits<std::size_t>::max();  // bytes until ENOSPC
   std::size_t most_per_write = std::numeric_limits<std::size_t>::max();
   int interrupt_every = 0;  // every n-th write fails with EINTR (0: none)
-  int fsync_error = 0, close_error = 0, rename_error = 0;  // errno to fail with (0: succeed)
+  int fsync_error = 0, close_error = 0, rename_error = 0, sync_folder_error = 0;  // errno to fail with (0: succeed)
+  mutable std::vector<std::string> folders_synced;
   mutable std::vector<std::string> opened;                 // every temporary made
   mutable std::size_t written = 0;
 
@@ -48,6 +49,10 @@ class FaultyFileOps : public FileOps {
   }
   int rename(const std::string& from, const std::string& to) const override {
     return rename_error ? fail_or(rename_error, -1) : FileOps::rename(from, to);
+  }
+  int sync_folder(const std::string& folder) const override {
+    folders_synced.push_back(folder);
+    return fail_or(sync_folder_error, FileOps::sync_folder(folder));
   }
 
  private:

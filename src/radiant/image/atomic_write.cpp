@@ -26,6 +26,16 @@ int FileOps::rename(const std::string& from, const std::string& to) const {
   return std::rename(from.c_str(), to.c_str());
 }
 
+int FileOps::sync_folder(const std::string& folder) const {
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return -1;
+  const int synced = ::fsync(fd);
+  const int error = errno;
+  ::close(fd);
+  errno = error;
+  return synced;
+}
+
 const FileOps& system_file_ops() {
   static const FileOps ops;
   return ops;
@@ -97,6 +107,11 @@ void write_file_atomically(const std::string& path, std::span<const std::byte> b
   if (ops.close(fd) != 0) fail(path, std::strerror(errno));
   if (ops.rename(temporary, path) != 0) fail(path, std::strerror(errno));
   cleanup.keep = true;
+  // The new file is in place; an I/O error syncing its folder means the rename may not survive
+  // a crash, which is said. A filesystem that cannot sync folders (EINVAL) has nothing to do.
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (ops.sync_folder(folder.empty() ? "." : folder.string()) != 0 && errno != EINVAL && errno != EROFS)
+    fail(path, std::string("written, but its folder could not be synced to disk: ") + std::strerror(errno));
 }
 
 }  // namespace radiant

@@ -22,14 +22,17 @@ class FileOps {
   virtual int fsync(int fd) const;
   virtual int close(int fd) const;
   virtual int rename(const std::string& from, const std::string& to) const;
+  // open(folder, O_RDONLY | O_DIRECTORY), fsync, close: makes a rename in the folder durable.
+  virtual int sync_folder(const std::string& folder) const;
 };
 
 // The real system calls.
 const FileOps& system_file_ops();
 
 // Writes `bytes` to a temporary file beside `path` (so the rename stays on one filesystem and
-// is atomic), checking every write, the fsync and the close, then renames it onto `path`. On
-// any failure the temporary is removed, whatever was at `path` is left as it was, and
+// is atomic), checking every write, the fsync and the close, then renames it onto `path` and
+// syncs the folder, so that the rename too survives a crash. On any failure before the rename
+// the temporary is removed, whatever was at `path` is left as it was, and
 // std::runtime_error names `path` and the reason ("cannot write 'a.png': No space left on
 // device"). While it runs, a second Ctrl-C does not end the program (util/interrupt.h).
 void write_file_atomically(const std::string& path, std::span<const std::byte> bytes,

@@ -32,6 +32,26 @@ TEST(SolutionFile, ALoadedSolutionIsTheSavedOne) {
   EXPECT_EQ(loaded.radiosity, s.radiosity);
   EXPECT_EQ(loaded.irradiance, s.irradiance);
   EXPECT_EQ(loaded.ambient, s.ambient);
+  EXPECT_FALSE(loaded.interrupted);
+  std::filesystem::remove(path);
+}
+
+// A solution saved from an interrupted solve says so when loaded, with how far it got (issue
+// 14: it was saved without a mark and shown later as if converged).
+TEST(SolutionFile, AnInterruptedSolveIsKnownAsOneWhenLoaded) {
+  Elements el = make_elements(test::closed_cube(1, Rgb(0.5f)), {.element_size = 0.5f});
+  Solution s;
+  s.radiosity.assign(el.size(), Rgb(1));
+  s.irradiance.assign(el.size(), Rgb(2));
+  s.steps = 17;
+  s.unshot_fraction = 0.25;
+  s.interrupted = true;
+  const std::string path = temp_path("radiant-interrupted-solution");
+  save_solution(path, el, s);
+  const Solution loaded = load_solution(path, el);
+  EXPECT_TRUE(loaded.interrupted);
+  EXPECT_EQ(loaded.steps, 17u);
+  EXPECT_EQ(loaded.unshot_fraction, 0.25);
   std::filesystem::remove(path);
 }
 

@@ -12,8 +12,10 @@
 namespace radiant::radiosity {
 namespace {
 
-// Version 3 ends with a CRC-32 of everything before it (util/binary_file.h).
-constexpr char kMagic[8] = {'R', 'A', 'D', 'S', 'O', 'L', 'N', '3'};
+// Version 3 ends with a CRC-32 of everything before it (util/binary_file.h); version 4 adds
+// how the solve ended (steps, unshot fraction, interrupted), so that a solution saved from an
+// interrupted solve is known as one when it is loaded.
+constexpr char kMagic[8] = {'R', 'A', 'D', 'S', 'O', 'L', 'N', '4'};
 constexpr std::uint32_t kMaxPasses = 64;
 
 struct Header {
@@ -34,6 +36,9 @@ void save_solution(const std::string& path, const Elements& elements, const Solu
   BinaryWriter out;
   out.bytes(kMagic, sizeof kMagic);
   out.value(header);
+  out.value(std::uint64_t(solution.steps));
+  out.value(solution.unshot_fraction);
+  out.value(std::uint32_t(solution.interrupted ? 1 : 0));
   const auto& log = elements.refinement_log;
   out.value(std::uint32_t(log.size()));
   out.value(std::int32_t(elements.refinement_max_level));
@@ -64,14 +69,21 @@ Solution load_solution(const std::string& path, Elements& elements) {
   }
   char magic[8] = {};
   if (file.size() >= sizeof magic) std::memcpy(magic, file.data(), sizeof magic);
+  if (std::memcmp(magic, kMagic, 7) == 0 && magic[7] != kMagic[7])
+    throw std::runtime_error(path + ": a radiosity solution of an older format (version " + std::string(1, magic[7]) +
+                             "); solve again to save it in this one");
   if (std::memcmp(magic, kMagic, sizeof kMagic) != 0) throw std::runtime_error(path + ": not a Radiant radiosity solution");
   if (!checksum_holds(file))
     throw std::runtime_error(path + ": damaged radiosity solution (its checksum does not match its contents)");
   BinaryReader in(file);
   in.bytes(magic, sizeof magic);
   Header header;
-  if (!in.value(header))
+  std::uint64_t steps = 0;
+  double unshot_fraction = 0;
+  std::uint32_t interrupted = 0;
+  if (!in.value(header) || !in.value(steps) || !in.value(unshot_fraction) || !in.value(interrupted))
     throw std::runtime_error(path + ": truncated radiosity solution");
+  if (interrupted > 1 || !(unshot_fraction >= 0)) throw std::runtime_error(path + ": corrupt radiosity solution");
   std::uint32_t passes = 0;
   std::int32_t level = 0;
   if (!in.value(passes) || !in.value(level))
@@ -98,6 +110,9 @@ Solution load_solution(const std::string& path, Elements& elements) {
                              std::to_string(elements.size()) + ")");
   Solution s;
   s.ambient = header.ambient;
+  s.steps = static_cast<std::size_t>(steps);
+  s.unshot_fraction = unshot_fraction;
+  s.interrupted = interrupted == 1;
   s.radiosity.resize(elements.size());
   s.irradiance.resize(elements.size());
   s.unshot.assign(elements.size(), Rgb(0));

@@ -3,7 +3,8 @@
 // solve (`--save-solution`, `--load-solution`). The solution is view-independent; it is only
 // valid for the same elements, which the file checks by count, element size and total area.
 // An adaptively refined solution also stores which elements each refinement pass split, so
-// that loading replays the refinement on the freshly meshed scene.
+// that loading replays the refinement on the freshly meshed scene. How the solve ended (its
+// steps, unshot fraction, and whether it was interrupted) is kept with it.
 
 #include <string>
 
