@@ -147,6 +147,10 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
   check_output_paths(outputs_of(args, output), scene_files);
   if (args.flat_normals)
     for (TriangleMesh& mesh : scene.meshes) apply_flat_normals(mesh);
+  const bool draws = args.renderer == "raster" || (args.renderer == "radiosity" && args.radiosity.display != "gather");
+  if (draws && scene.camera.has_lens())
+    std::cerr << "radiant: warning: the camera's lens (depth of field) needs a ray tracer or --display gather; "
+              << (args.renderer == "raster" ? "the rasterizer" : "this display") << " draws through its centre\n";
   const RenderSettings settings = settings_for(scene, args);
   check_memory(renderer.memory(scene, settings, args), memory_limit_bytes(args.max_memory_gib), args.max_memory_gib <= 0,
                "--renderer " + args.renderer + " at " + std::to_string(settings.width) + "x" +

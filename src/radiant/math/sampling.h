@@ -9,6 +9,20 @@
 
 namespace radiant {
 
+// Uniform on the unit disk by Shirley and Chiu's concentric map, which keeps strata of the
+// square compact on the disk (a lens sampled by a stratified sequence stays stratified);
+// pdf = 1 / pi per unit area.
+inline Vec2 sample_concentric_disk(Vec2 u) {
+  const float a = 2 * u.x - 1, b = 2 * u.y - 1;
+  if (a == 0 && b == 0) return {0, 0};
+  // Square rings to disk rings: r is the ring, the angle runs along the ring's side.
+  const bool wide = std::abs(a) > std::abs(b);
+  const float r = wide ? a : b;
+  const float turns = wide ? 0.125f * (b / a) : 0.25f - 0.125f * (a / b);
+  const SinCos phi = sincos_turns(turns);
+  return {r * phi.cos, r * phi.sin};
+}
+
 // Cosine-weighted hemisphere around +z (Malley's method); pdf = cos(theta) / pi.
 inline Vec3 sample_cosine_hemisphere(Vec2 u) {
   const float r = std::sqrt(u.x);

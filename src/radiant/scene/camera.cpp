@@ -1,11 +1,32 @@
 #include "radiant/scene/camera.h"
 
+#include <cmath>
+
 #include "radiant/scene/camera_rays.h"
 
 namespace radiant {
 
-Mat4 Camera::view_projection(float aspect) const {
-  return perspective(vfov, aspect, near, far) * world_to_camera().matrix();
+namespace {
+
+// OpenGL-style orthographic projection to clip space (w = 1): view x in [-half_w, half_w] and
+// y in [-half_h, half_h] to [-1, 1], view depth [near, far] linearly to z_ndc [-1, 1].
+Mat4 orthographic_projection(float half_w, float half_h, float near, float far) {
+  Mat4 p;
+  p.m[0][0] = 1 / half_w;
+  p.m[1][1] = 1 / half_h;
+  p.m[2][2] = -2 / (far - near);
+  p.m[2][3] = -(far + near) / (far - near);
+  p.m[3][3] = 1;
+  return p;
+}
+
+}  // namespace
+
+Mat4 Camera::view_projection(float aspect, float far_bound) const {
+  if (!orthographic()) return perspective(vfov, aspect, near, far) * world_to_camera().matrix();
+  const float depth = std::isfinite(far) ? far : far_bound;
+  const float far_plane = std::isfinite(depth) && depth > near ? depth : near + 1;
+  return orthographic_projection(ortho_height / 2 * aspect, ortho_height / 2, near, far_plane) * world_to_camera().matrix();
 }
 
 Vec2 Camera::project_to_raster(Vec3 world, int width, int height) const {

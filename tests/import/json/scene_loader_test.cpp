@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "radiant/scene/scene_error.h"
 #include "support/scene_test_helpers.h"
 
 using namespace radiant;
@@ -69,6 +70,37 @@ TEST(SceneLoader, CameraAndRenderSettings) {
   EXPECT_FLOAT_EQ(s.settings.exposure, -1.5f);
   EXPECT_EQ(s.settings.spp, 100);
   EXPECT_EQ(s.settings.max_depth, 7);
+}
+
+TEST(SceneLoader, OrthographicAndThinLensCameras) {
+  auto camera = [](const std::string& keys) {
+    return load_scene_json(R"({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0], )" + keys + R"(}, "objects": []})",
+                           "cam.json", "")
+        .camera;
+  };
+  const Camera ortho = camera(R"("type": "orthographic", "height": 3)");
+  EXPECT_TRUE(ortho.orthographic());
+  EXPECT_EQ(ortho.ortho_height, 3);
+  const Camera lens = camera(R"("lens_radius": 0.1, "focus_distance": 4)");
+  EXPECT_FALSE(lens.orthographic());
+  EXPECT_EQ(lens.lens_radius, 0.1f);
+  EXPECT_EQ(lens.focal_plane_distance(), 4);
+  EXPECT_EQ(camera(R"("lens_radius": 0.1)").focal_plane_distance(), 5);  // look_at's distance
+  const std::pair<const char*, const char*> refused[] = {
+      {R"("type": "orthographic", "fov": 30)", "/camera/fov: an orthographic camera has no field of view"},
+      {R"("height": 3)", "/camera/height: only an orthographic camera"},
+      {R"("focus_distance": 4)", "/camera/focus_distance: focus_distance needs a lens_radius"},
+      {R"("lens_radius": -1)", "/camera/lens_radius"},
+      {R"("type": "fisheye")", "/camera/type"},
+  };
+  for (const auto& [keys, message] : refused) {
+    try {
+      camera(keys);
+      ADD_FAILURE() << keys << " was accepted";
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(SceneLoader, MaterialsAreParsedAndResolvedByName) {

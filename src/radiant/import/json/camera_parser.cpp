@@ -7,7 +7,7 @@
 namespace radiant {
 
 Camera parse_camera(const JsonNode& node) {
-  node.allow_only({"position", "look_at", "up", "fov", "near", "far"});
+  node.allow_only({"type", "position", "look_at", "up", "fov", "height", "lens_radius", "focus_distance", "near", "far"});
   Camera c;
   c.position = node.at("position").vec3();
   c.look_at = node.at("look_at").vec3();
@@ -24,7 +24,19 @@ Camera parse_camera(const JsonNode& node) {
   if (!(up2 > 0) || !std::isfinite(up2) || !(side2 > 0) || side2 < 1e-12f * up2)
     (node.has("up") ? node.at("up") : node).fail("up vector is zero or parallel to the view direction");
 
-  c.vfov = radians(node.number_or("fov", 40, {0, 180, true, true}));
+  const bool orthographic = node.has("type") && node.at("type").choice({"perspective", "orthographic"}) == 1;
+  if (orthographic) {
+    c.projection = Projection::kOrthographic;
+    if (node.has("fov")) node.at("fov").fail("an orthographic camera has no field of view (its \"height\" sets the view)");
+    c.ortho_height = node.number_or("height", 2, kPositive);
+  } else {
+    if (node.has("height")) node.at("height").fail("only an orthographic camera has a view \"height\" (a perspective one has \"fov\")");
+    c.vfov = radians(node.number_or("fov", 40, {0, 180, true, true}));
+  }
+  c.lens_radius = node.number_or("lens_radius", 0, kNonNegative);
+  c.focus_distance = node.number_or("focus_distance", 0, kNonNegative);
+  if (c.focus_distance > 0 && c.lens_radius == 0)
+    node.at("focus_distance").fail("focus_distance needs a lens_radius > 0 (a pinhole is in focus everywhere)");
   c.near = node.number_or("near", 0.01f, kPositive);
   if (const auto far = node.find("far")) {
     c.far = far->number(kPositive);

@@ -8,7 +8,7 @@
 
 #include "radiant/image/downsample.h"
 #include "radiant/math/rng.h"
-#include "radiant/render/raster/rasterize.h"
+#include "radiant/render/raster/raster_view.h"
 #include "radiant/scene/camera_rays.h"
 #include "radiant/render/trace/embree_scene.h"
 #include "radiant/light/light_queries.h"
@@ -19,7 +19,8 @@ namespace {
 
 Film rasterize_elements(const Elements& el, const std::vector<Rgb>& radiosity, DisplayMode mode, int width, int height) {
   const auto& meshes = el.scene.meshes;
-  const Mat4 vp = el.scene.camera.view_projection(float(width) / float(height));
+  const raster::RasterView view = raster::raster_view(el.scene.camera, meshes, width, height);
+  const Mat4& vp = view.view_projection;
   std::vector<std::vector<Vec4>> clip(meshes.size());
   std::vector<raster::ClipSpaceMesh> clip_meshes(meshes.size());
   for (std::size_t m = 0; m < meshes.size(); ++m) {
@@ -31,7 +32,7 @@ Film rasterize_elements(const Elements& el, const std::vector<Rgb>& radiosity, D
     clip_meshes[m] = {clip[m], meshes[m].triangles, el.first_element[m]};
   }
   const raster::VisibilityBuffer vis =
-      raster::rasterize(clip_meshes, width, height, {.clip_far = std::isfinite(el.scene.camera.far)});
+      raster::rasterize(clip_meshes, width, height, view.options);
   std::vector<std::vector<Rgb>> vertex;
   if (mode == DisplayMode::kGouraud) vertex = vertex_average(el, radiosity);
   Film film(width, height);
@@ -170,7 +171,8 @@ Film render_gather(const Elements& elements, const std::vector<Rgb>& radiosity, 
         Rgb sum(0);
         for (int s = 0; s < spp; ++s) {
           const Vec2 j = rng.next_vec2();
-          const Rgb l = gatherer.radiance(rays.ray(float(x) + j.x, float(y) + j.y), rng);
+          const Ray ray = rays.has_lens() ? rays.ray(float(x) + j.x, float(y) + j.y, rng.next_vec2()) : rays.ray(float(x) + j.x, float(y) + j.y);
+          const Rgb l = gatherer.radiance(ray, rng);
           if (l.is_finite()) sum += l;
         }
         film.at(x, y) = sum / float(spp);

@@ -9,6 +9,7 @@
 
 #include "radiant/image/downsample.h"
 #include "radiant/light/light_queries.h"
+#include "radiant/render/raster/raster_view.h"
 #include "radiant/render/raster/rasterize.h"
 #include "radiant/render/raster/shade.h"
 #include "radiant/render/raster/shadow_maps.h"
@@ -31,7 +32,8 @@ struct PreShaded {
 class Renderer {
  public:
   Renderer(const Scene& scene, const RasterOptions& options)
-      : scene_(scene), options_(options), lights_(delta_lights_of(scene.lights, options.light_samples)), eye_(scene.camera.position) {
+      : scene_(scene), options_(options), lights_(delta_lights_of(scene.lights, options.light_samples)), eye_(scene.camera.position),
+        backward_(normalize(scene.camera.position - scene.camera.look_at)) {
     for (const Light& l : scene.lights)
       if (is_infinite_light(l)) infinite_lights_.push_back(&l);
     if (options.shadows && lights_.size() > 0)
@@ -40,7 +42,8 @@ class Renderer {
 
   Film run() {
     const auto& meshes = scene_.meshes;
-    const Mat4 view_projection = scene_.camera.view_projection(float(options_.width) / float(options_.height));
+    const RasterView view = raster_view(scene_.camera, meshes, options_.width, options_.height);
+    const Mat4& view_projection = view.view_projection;
     clip_vertices_.resize(meshes.size());
     first_ids_.resize(meshes.size());
     std::vector<ClipSpaceMesh> clip_meshes(meshes.size());
@@ -59,8 +62,7 @@ class Renderer {
     }
     if (options_.shading != ShadingMode::kPhong) pre_shade();
 
-    const VisibilityBuffer vis = rasterize(clip_meshes, options_.width, options_.height,
-                                           {.clip_far = std::isfinite(scene_.camera.far)});
+    const VisibilityBuffer vis = rasterize(clip_meshes, options_.width, options_.height, view.options);
     Film film(options_.width, options_.height);
     const CameraRays rays(scene_.camera, options_.width, options_.height);
     tbb::parallel_for(0, options_.height, [&](int y) {
@@ -81,7 +83,7 @@ class Renderer {
   }
 
   Rgb shade_at(const Material& material, Vec3 p, Vec3 ns, Vec3 ng) const {
-    return shade(material, {p, ns, ng}, normalize(eye_ - p), lights_, options_.ambient, shadows_.get());
+    return shade(material, {p, ns, ng}, toward_viewer(p), lights_, options_.ambient, shadows_.get());
   }
 
   void pre_shade() {
@@ -143,7 +145,7 @@ class Renderer {
 
     Rgb radiance(0);
     if (mesh.area_light >= 0)
-      radiance = std::get<AreaLight>(scene_.lights[mesh.area_light]).emitted(ng, normalize(eye_ - p));
+      radiance = std::get<AreaLight>(scene_.lights[mesh.area_light]).emitted(ng, toward_viewer(p));
     switch (options_.shading) {
       case ShadingMode::kFlat:
         return radiance + pre_shaded_[m].colors[face];
@@ -174,6 +176,9 @@ class Renderer {
   std::unique_ptr<ShadowMaps> shadows_;
   std::vector<const Light*> infinite_lights_;
   Vec3 eye_;
+  Vec3 backward_;  // toward the viewer everywhere in an orthographic view
+
+  Vec3 toward_viewer(Vec3 p) const { return scene_.camera.orthographic() ? backward_ : normalize(eye_ - p); }
   std::vector<std::vector<Vec4>> clip_vertices_;
   std::vector<std::uint32_t> first_ids_;
   std::vector<PreShaded> pre_shaded_;

@@ -29,11 +29,16 @@ struct TileGrid {
 };
 
 void add_setup(Chunk& chunk, const std::array<Vec4, 3>& clip, const std::array<Vec3, 3>* weights,
-               std::uint32_t id, int width, int height) {
+               std::uint32_t id, int width, int height, bool linear_depth) {
   SetupTriangle t;
   bool reordered = false;
   if (!setup_triangle(clip, width, height, t, reordered)) return;
   t.id = id;
+  if (linear_depth) {
+    // w = 1 everywhere: inv_w holds the depth key instead, (1 - z_ndc) / 2, larger nearer.
+    for (int v = 0; v < 3; ++v) t.inv_w[v] = (1 - clip[v].z / clip[v].w) / 2;
+    if (reordered) std::swap(t.inv_w[1], t.inv_w[2]);
+  }
   if (weights) {
     std::array<Vec3, 3> w = *weights;
     if (reordered) std::swap(w[1], w[2]);
@@ -48,7 +53,7 @@ void add_setup(Chunk& chunk, const std::array<Vec4, 3>& clip, const std::array<V
   chunk.setups.push_back(t);
 }
 
-void set_up_chunk(Chunk& chunk, const ClipSpaceMesh& mesh, int width, int height, bool clip_far,
+void set_up_chunk(Chunk& chunk, const ClipSpaceMesh& mesh, int width, int height, bool clip_far, bool linear_depth,
                   const TileGrid& grid) {
   // Nearly every source triangle yields at most one setup (only clipped ones can yield more),
   // so reserve that much once: growing by push_back would copy the setups several times and
@@ -63,7 +68,7 @@ void set_up_chunk(Chunk& chunk, const ClipSpaceMesh& mesh, int width, int height
                         c2 = outcode(clip[2], clip_far);
     if (c0 & c1 & c2) continue;  // wholly outside one plane
     if ((c0 | c1 | c2) == 0) {
-      add_setup(chunk, clip, nullptr, id, width, height);
+      add_setup(chunk, clip, nullptr, id, width, height, linear_depth);
       continue;
     }
     const ClipPolygon poly = clip_triangle(clip, clip_far);
@@ -72,7 +77,7 @@ void set_up_chunk(Chunk& chunk, const ClipSpaceMesh& mesh, int width, int height
       const auto& b = poly.vertices[i];
       const auto& c = poly.vertices[i + 1];
       const std::array<Vec3, 3> w = {a.weights, b.weights, c.weights};
-      add_setup(chunk, {a.position, b.position, c.position}, &w, id, width, height);
+      add_setup(chunk, {a.position, b.position, c.position}, &w, id, width, height, linear_depth);
     }
   }
   // Counting sort of (tile, setup) pairs.
@@ -91,6 +96,9 @@ void set_up_chunk(Chunk& chunk, const ClipSpaceMesh& mesh, int width, int height
 
 // Scan-converts one triangle within one tile's pixel rectangle. `weights` are the clipped
 // triangle's source weights, or null when t.weights_index says they are the source's own.
+// kLinearDepth (an orthographic view, w = 1): t.inv_w holds depth keys, interpolated as they
+// are, and the weights are the screen-space barycentrics themselves.
+template <bool kLinearDepth>
 void draw(const SetupTriangle& t, const std::array<Vec3, 3>* weights, int x0, int y0, int x1, int y1,
           VisibilityBuffer& vis) {
   const int min_x = std::max(x0, t.min_x), max_x = std::min(x1, t.max_x);
@@ -109,12 +117,13 @@ void draw(const SetupTriangle& t, const std::array<Vec3, 3>* weights, int x0, in
     for (int x = min_x; x <= max_x; ++x, ++index, v0 += s0, v1 += s1, v2 += s2) {
       if ((v0 | v1 | v2) < 0) continue;
       const float b0 = float(v0) * inv_area, b1 = float(v1) * inv_area, b2 = float(v2) * inv_area;
-      const float p0 = b0 * t.inv_w[0], p1 = b1 * t.inv_w[1], p2 = b2 * t.inv_w[2];
-      const float inv_w = p0 + p1 + p2;
+      const float p0 = kLinearDepth ? b0 : b0 * t.inv_w[0], p1 = kLinearDepth ? b1 : b1 * t.inv_w[1],
+                  p2 = kLinearDepth ? b2 : b2 * t.inv_w[2];
+      const float inv_w = kLinearDepth ? b0 * t.inv_w[0] + b1 * t.inv_w[1] + b2 * t.inv_w[2] : p0 + p1 + p2;
       if (!(inv_w > vis.inv_w[index])) continue;
       vis.inv_w[index] = inv_w;
       vis.primitive[index] = t.id;
-      const float norm = 1.0f / inv_w;
+      const float norm = kLinearDepth ? 1.0f : 1.0f / inv_w;
       if (weights) {
         const Vec3 w = (*weights)[0] * (p0 * norm) + (*weights)[1] * (p1 * norm) + (*weights)[2] * (p2 * norm);
         vis.weights[index] = {w.y, w.z};
@@ -147,7 +156,7 @@ VisibilityBuffer rasterize(std::span<const ClipSpaceMesh> meshes, int width, int
     }
 
   tbb::parallel_for(std::size_t(0), chunks.size(), [&](std::size_t i) {
-    set_up_chunk(chunks[i], meshes[chunks[i].mesh], width, height, options.clip_far, grid);
+    set_up_chunk(chunks[i], meshes[chunks[i].mesh], width, height, options.clip_far, options.linear_depth, grid);
   });
 
   tbb::parallel_for(0, grid.count(), [&](int tile) {
@@ -157,7 +166,11 @@ VisibilityBuffer rasterize(std::span<const ClipSpaceMesh> meshes, int width, int
     for (const Chunk& c : chunks)
       for (std::uint32_t k = c.offsets[tile]; k < c.offsets[tile + 1]; ++k) {
         const SetupTriangle& t = c.setups[c.items[k]];
-        draw(t, t.weights_index >= 0 ? &c.weights[t.weights_index] : nullptr, x0, y0, x1, y1, vis);
+        const std::array<Vec3, 3>* w = t.weights_index >= 0 ? &c.weights[t.weights_index] : nullptr;
+        if (options.linear_depth)
+          draw<true>(t, w, x0, y0, x1, y1, vis);
+        else
+          draw<false>(t, w, x0, y0, x1, y1, vis);
       }
   });
   return vis;

@@ -20,7 +20,8 @@ struct ClipSpaceMesh {
 };
 
 struct RasterizeOptions {
-  bool clip_far = true;  // false for an infinite far plane
+  bool clip_far = true;       // false for an infinite far plane
+  bool linear_depth = false;  // an orthographic projection (w = 1): depth from z_ndc
 };
 
 VisibilityBuffer rasterize(std::span<const ClipSpaceMesh> meshes, int width, int height,

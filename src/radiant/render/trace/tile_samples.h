@@ -43,8 +43,11 @@ class TileSamples {
     }
     PixelSampler sampler(x_, y_, s_++, settings_.seed, settings_.sampler);
     const Vec2 offset = filter_offset(settings_.filter, sampler.get_2d());
-    return CameraSample{acc_.index(x_, y_), sampler,
-                        settings_.camera.ray(float(x_) + 0.5f + offset.x, float(y_) + 0.5f + offset.y)};
+    const float px = float(x_) + 0.5f + offset.x, py = float(y_) + 0.5f + offset.y;
+    // The lens takes the next two dimensions only when there is one, so that pinhole images
+    // stay what they were.
+    const Ray ray = settings_.camera.has_lens() ? settings_.camera.ray(px, py, sampler.get_2d()) : settings_.camera.ray(px, py);
+    return CameraSample{acc_.index(x_, y_), sampler, ray};
   }
 
  private:
