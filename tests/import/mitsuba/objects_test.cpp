@@ -257,6 +257,22 @@ TEST(MitsubaObjects, SensorFovAxesAndIntegrator) {
   EXPECT_EQ(s.settings.width, 768);  // Mitsuba's film default
 }
 
+TEST(MitsubaObjects, OrthographicAndThinLensSensors) {
+  // x in [-1, 1] across the width, scaled by to_world: 6 units wide, 3 high on a 2:1 film.
+  const Scene ortho = load(R"(<sensor type="orthographic"><transform name="to_world"><scale value="3"/>
+      <lookat origin="0,0,5" target="0,0,0" up="0,1,0"/></transform>
+      <film type="hdrfilm"><integer name="width" value="200"/><integer name="height" value="100"/></film></sensor>)");
+  EXPECT_TRUE(ortho.camera.orthographic());
+  EXPECT_NEAR(ortho.camera.ortho_height, 3, 1e-5f);
+  const Scene lens = load(R"(<sensor type="thinlens"><float name="aperture_radius" value="0.2"/>
+      <float name="focus_distance" value="4"/><float name="fov" value="30"/></sensor>)");
+  EXPECT_FLOAT_EQ(lens.camera.lens_radius, 0.2f);
+  EXPECT_FLOAT_EQ(lens.camera.focal_plane_distance(), 4);
+  EXPECT_EQ(warnings_of(R"(<sensor type="thinlens"><float name="aperture_radius" value="0.2"/>
+      <float name="focus_distance" value="4"/></sensor><shape type="sphere"/>)"), "");
+  EXPECT_THROW(load(R"(<sensor type="thinlens"><float name="focus_distance" value="4"/></sensor>)"), SceneError);
+}
+
 // A sensor whose to_world mirrors (scale x by -1 after the look-at) sees world +x on the image's
 // right: Mitsuba's camera +x, image left, is world -x. The importer mirrors the world instead of
 // the camera, keeping faces that looked at the camera looking at it.

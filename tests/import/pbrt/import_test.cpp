@@ -399,7 +399,7 @@ TEST(PbrtImport, DegenerateTrianglesAreDropped) {
 }
 
 TEST(PbrtImport, UnsupportedFeaturesAreListedWithCounts) {
-  const auto r = import("Scale -1 1 1\nCamera \"perspective\" \"float lensradius\" 0.1\nWorldBegin\n"
+  const auto r = import("Scale -1 1 1\nCamera \"realistic\" \"float lensradius\" 0.1\nWorldBegin\n"
                         "Texture \"checks\" \"spectrum\" \"checkerboard\"\n"
                         "Material \"hair\"\n"
                         "Material \"diffuse\" \"texture reflectance\" \"checks\" \"float sigma\" 3\n"
@@ -410,7 +410,7 @@ TEST(PbrtImport, UnsupportedFeaturesAreListedWithCounts) {
   const std::string& w = r.report.warnings()[0];
   EXPECT_EQ(w.rfind("test.pbrt: unsupported pbrt-v4 features", 0), 0u) << w;
   for (const auto& [feature, n] : std::vector<std::pair<std::string, int>>{
-           {"Camera \"lensradius\" (depth of field; a pinhole used)", 1}, {"Texture \"checkerboard\"", 1},
+           {"Camera \"realistic\" (a perspective camera stands in)", 1}, {"Texture \"checkerboard\"", 1},
            {"Material \"hair\" (grey diffuse used)", 1}, {"Material \"diffuse\" texture-valued \"reflectance\"", 1},
            {"Material \"diffuse\" parameter \"float sigma\"", 1}, {"Shape \"curve\"", 2},
            {"LightSource \"goniometric\"", 1}}) {

@@ -94,12 +94,8 @@ Transform mirror_x() { return Transform::scale({-1, 1, 1}); }
 void apply_mitsuba_sensor(const MitsubaElement& sensor, MitsubaContext& ctx) {
   sensor.used = true;
   const std::string type = sensor.type();
-  if (type != "perspective" && type != "thinlens")
+  if (type != "perspective" && type != "thinlens" && type != "orthographic")
     ctx.report.count(plugin_name(sensor) + " (a perspective camera stands in)");
-  if (type == "thinlens") {
-    find_parameter(sensor, "aperture_radius");
-    ctx.report.count("sensor 'thinlens': depth of field (a pinhole is used)");
-  }
   ctx.scene.settings.width = 768;  // Mitsuba's film size when the sensor names none
   ctx.scene.settings.height = 576;
   if (const MitsubaElement* film = child_object(sensor, "film")) read_film(*film, ctx);
@@ -107,14 +103,26 @@ void apply_mitsuba_sensor(const MitsubaElement& sensor, MitsubaContext& ctx) {
   const float aspect = float(ctx.scene.settings.width) / float(ctx.scene.settings.height);
 
   Camera camera;
-  camera.vfov = vertical_fov(sensor, aspect);
+  if (type == "orthographic")
+    camera.projection = Projection::kOrthographic;
+  else
+    camera.vfov = vertical_fov(sensor, aspect);
+  if (type == "thinlens") {
+    // Both are required in Mitsuba 3.
+    if (!find_parameter(sensor, "aperture_radius")) sensor.fail("missing parameter \"aperture_radius\"");
+    if (!find_parameter(sensor, "focus_distance")) sensor.fail("missing parameter \"focus_distance\"");
+    camera.lens_radius = float_parameter(sensor, "aperture_radius", 0);
+    camera.focus_distance = float_parameter(sensor, "focus_distance", 0);
+    if (!(camera.lens_radius >= 0) || !std::isfinite(camera.lens_radius)) sensor.fail("aperture_radius must be >= 0");
+    if (!(camera.focus_distance > 0) || !std::isfinite(camera.focus_distance)) sensor.fail("focus_distance must be > 0");
+  }
   camera.near = float_parameter(sensor, "near_clip", 0.01f);
   if (!(camera.near > 0)) sensor.fail("near_clip must be > 0");
   if (const MitsubaElement* far = find_parameter(sensor, "far_clip")) {
     camera.far = float_parameter(sensor, "far_clip", 0);
     if (!(camera.far > camera.near)) far->fail("far_clip must exceed near_clip");
   }
-  find_parameter(sensor, "focus_distance");  // a pinhole is in focus everywhere
+  if (type != "thinlens") find_parameter(sensor, "focus_distance");  // a pinhole is in focus everywhere
 
   Transform to_world = mitsuba_to_world(sensor).value_or(Transform{});
   if (to_world.swaps_handedness()) {
@@ -123,6 +131,14 @@ void apply_mitsuba_sensor(const MitsubaElement& sensor, MitsubaContext& ctx) {
   }
   const Vec3 forward = to_world.vector({0, 0, 1}), up = to_world.vector({0, 1, 0});
   if (!(length_squared(cross(forward, up)) > 0)) sensor.fail("to_world leaves no view direction or up");
+  if (camera.orthographic()) {
+    // Mitsuba's orthographic view spans x in [-1, 1] across the film's width and
+    // [-1/aspect, 1/aspect] down its height, both scaled by to_world.
+    const float sx = length(to_world.vector({1, 0, 0})), sy = length(up);
+    if (std::abs(sx - sy) > 1e-4f * std::max(sx, sy)) ctx.report.count("sensor 'orthographic': unequal x and y scale (x used)");
+    camera.ortho_height = 2 * sx / aspect;
+    if (!(camera.ortho_height > 0) || !std::isfinite(camera.ortho_height)) sensor.fail("to_world gives the view no size");
+  }
   camera.position = to_world.point({0, 0, 0});
   camera.look_at = camera.position + normalize(forward);
   camera.up = up;

@@ -109,6 +109,11 @@ void Builder::finish(PbrtImport& out) {
   try {
     const PbrtCameraMapping cam = pbrt_camera(camera_from_world_, fov_, width_, height_);
     s.camera = cam.camera;
+    s.camera.projection = projection_;
+    // pbrt's default screen window spans [-1, 1] on the shorter image side.
+    s.camera.ortho_height = float(screen_height_ > 0 ? screen_height_ : width_ >= height_ ? 2.0 : 2.0 * height_ / width_);
+    s.camera.lens_radius = float(lens_radius_);
+    s.camera.focus_distance = float(focal_distance_);
     if (cam.mirror) {
       for (TriangleMesh& m : s.meshes)
         if (!bake(m, *cam.mirror)) throw std::invalid_argument("mirroring the scene takes a vertex beyond the float range");

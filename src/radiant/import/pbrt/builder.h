@@ -137,6 +137,10 @@ class Builder {
   Transform camera_from_world_;
   PbrtPlace camera_place_;
   double fov_ = 90;
+  // The Camera directive's other settings, applied with the camera's frame in finish().
+  Projection projection_ = Projection::kPerspective;
+  double screen_height_ = 0;  // orthographic: the screen window's height; 0: pbrt's default
+  double lens_radius_ = 0, focal_distance_ = 1e6;
   int width_ = 1280, height_ = 720;
   int default_material_ = -1;
   std::set<int> interface_materials_;  // pbrt's "interface": no surface at all

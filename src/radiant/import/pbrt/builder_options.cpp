@@ -4,7 +4,9 @@
 // integrator, pixel filter, and the ones that do not change the image.
 
 #include <algorithm>
+#include <cmath>
 
+#include "radiant/import/common/excerpt.h"
 #include "radiant/import/pbrt/unsupported.h"
 #include "radiant/scene/render_settings.h"
 
@@ -23,16 +25,30 @@ void Builder::camera(const PbrtToken& d) {
   camera_place_ = d.place;
   // pbrt names the camera's frame "camera": CoordSysTransform "camera" puts things at the eye.
   named_coordinates_["camera"] = gs_.ctm.inverse();
-  if (type != "perspective") {
-    report_.count("Camera \"" + type + "\" (a perspective camera stands in)");
+  if (type != "perspective" && type != "orthographic") {
+    report_.count("Camera \"" + excerpt(type) + "\" (a perspective camera stands in)");
     for (const PbrtParam* p : params.unused()) p->used = true;
     return;
   }
-  fov_ = params.number("fov", 90);
-  if (!(fov_ > 0 && fov_ < 180)) fail(params.find("fov")->place, "Camera: fov must be in (0, 180)");
-  if (params.number("lensradius", 0) > 0) report_.count("Camera \"lensradius\" (depth of field; a pinhole used)");
-  params.find("focaldistance");
-  count_unused(report_, "Camera \"perspective\"", params);
+  if (type == "orthographic") {
+    projection_ = Projection::kOrthographic;
+    if (const PbrtParam* w = params.find("screenwindow")) {
+      if (w->numbers.size() != 4 || !(w->numbers[3] > w->numbers[2]) || !(w->numbers[1] > w->numbers[0]))
+        fail(w->place, "Camera: screenwindow must be [xmin xmax ymin ymax] with min < max");
+      if (w->numbers[0] != -w->numbers[1] || w->numbers[2] != -w->numbers[3])
+        report_.count("Camera \"orthographic\" off-centre screenwindow (centred)");
+      screen_height_ = w->numbers[3] - w->numbers[2];
+    }
+  } else {
+    fov_ = params.number("fov", 90);
+    if (!(fov_ > 0 && fov_ < 180)) fail(params.find("fov")->place, "Camera: fov must be in (0, 180)");
+  }
+  lens_radius_ = params.number("lensradius", 0);
+  focal_distance_ = params.number("focaldistance", 1e6);
+  if (!(lens_radius_ >= 0) || !std::isfinite(lens_radius_)) fail(params.find("lensradius")->place, "Camera: lensradius must be >= 0");
+  if (!(focal_distance_ > 0) || !std::isfinite(focal_distance_))
+    fail(params.find("focaldistance")->place, "Camera: focaldistance must be > 0");
+  count_unused(report_, "Camera \"" + type + "\"", params);
 }
 
 void Builder::film(const PbrtToken& d) {
