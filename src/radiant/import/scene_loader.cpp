@@ -65,14 +65,16 @@ Scene load_scene_json(const std::string& text, const std::string& source_name,
   const nlohmann::json document = parse_json(text, source_name);
   ImportReport discarded;
   const JsonNode root(document, "", source_name, report ? *report : discarded);
-  root.allow_only({"description", "camera", "render", "materials", "lights", "objects"});
+  root.allow_only({"description", "camera", "render", "textures", "materials", "lights", "objects"});
 
   Scene scene;
   scene.source = source_name;
   scene.camera = parse_camera(root.at("camera"));
   if (const auto render = root.find("render")) scene.settings = parse_render_settings(*render);
+  TextureIndex textures;
+  if (const auto t = root.find("textures")) textures = parse_textures(*t, base_dir, scene.textures);
   MaterialIndex materials;
-  if (const auto m = root.find("materials")) materials = parse_materials(*m, scene.materials);
+  if (const auto m = root.find("materials")) materials = parse_materials(*m, scene.materials, textures, scene.textures);
   if (const auto lights = root.find("lights")) scene.lights = parse_lights(*lights, base_dir);
   for (const JsonNode& object : root.at("objects").elements())
     parse_object(object, materials, base_dir, scene);

@@ -30,6 +30,9 @@ struct Material {
   // surface reflects as if its normal were flipped. One-sided surfaces are black from behind.
   // Ignored for models that handle both sides themselves (see handles_both_sides).
   bool two_sided = true;
+  // Where the BSDF's main colour (see set_reflectance, textured_bsdf.h) comes from a texture:
+  // its index in Scene::textures; -1 for none.
+  int reflectance_texture = -1;
 };
 
 [[gnu::always_inline]] inline Rgb eval(const Bsdf& bsdf, Vec3 wo, Vec3 wi) {

@@ -6,6 +6,7 @@
 
 #include "radiant/light/light.h"
 #include "radiant/material/material.h"
+#include "radiant/material/texture.h"
 #include "radiant/scene/camera.h"
 #include "radiant/geometry/mesh.h"
 #include "radiant/scene/render_settings.h"
@@ -16,6 +17,7 @@ struct Scene {
   std::string source;  // file path or built-in name, for messages
   std::vector<TriangleMesh> meshes;
   std::vector<Material> materials;
+  std::vector<Texture> textures;  // named by materials (Material::reflectance_texture)
   std::vector<Light> lights;
   Camera camera;
   RenderSettings settings;

@@ -119,7 +119,7 @@ INSTANTIATE_TEST_SUITE_P(MissingKeys, SceneErrors, ::testing::ValuesIn(kMissingK
 const ErrorCase kWrongTypes[] = {
     {"/render/width", R"("64")", "/render/width", "expected an integer, got string"},
     {"/camera/position", "[1, 2]", "/camera/position", "array of 3 elements"},
-    {"/materials/red/albedo", R"("red")", "/materials/red/albedo", "expected [r, g, b] or a number"},
+    {"/materials/red/albedo", R"("red")", "/materials/red/albedo", "no texture named 'red'"},  // a string names a texture
     {"/materials", "[]", "/materials", "expected an object"},
     {"/lights", "{}", "/lights", "expected an array"},
     {"/objects/0/indices/0/1", "1.5", "/objects/0/indices/0/1", "expected an integer"},

@@ -2,6 +2,7 @@
 // "name": PRESET}. Every model's keys and ranges are in docs/scene-format.md and
 // docs/materials.md; an unknown key or an out-of-range value fails naming the material.
 
+#include <algorithm>
 #include <string>
 
 #include "radiant/material/conductor_ior.h"
@@ -134,13 +135,40 @@ Bsdf parse_bsdf(const JsonNode& m) {
 
 }  // namespace
 
-MaterialIndex parse_materials(const JsonNode& node, std::vector<Material>& out) {
+namespace {
+// The key of the model's main colour, the one a texture may give (textured_bsdf.h).
+std::string colour_key(const JsonNode& m) {
+  if (!m.has("type") || !m.at("type").json().is_string()) return "";
+  const std::string type = m.at("type").json().get<std::string>();
+  if (type == "lambert" || type == "plastic" || type == "oren_nayar" || type == "lunar") return "albedo";
+  if (type == "phong" || type == "blinn") return "kd";
+  if (type == "mirror" || type == "glossy") return "reflectance";
+  return "";
+}
+}  // namespace
+
+MaterialIndex parse_materials(const JsonNode& node, std::vector<Material>& out, const TextureIndex& textures,
+                              const std::vector<Texture>& texture_values) {
   MaterialIndex index;
   for (const auto& [name, m] : node.members()) {
     m.expect_object();
     Material material;
     material.name = name;
-    material.bsdf = parse_bsdf(m);
+    // A main colour that names a texture: the BSDF is parsed with the texture's mean (clamped
+    // to [0, 1]) standing in, and the texture gives the colour at each point.
+    const std::string key = colour_key(m);
+    if (!key.empty() && m.has(key) && m.at(key).json().is_string()) {
+      const JsonNode ref = m.at(key);
+      const auto t = textures.find(ref.string());
+      if (t == textures.end()) ref.fail("no texture named '" + ref.string() + "' in \"textures\"");
+      material.reflectance_texture = static_cast<int>(t->second);
+      const Rgb mean = texture_mean(texture_values[t->second]);
+      nlohmann::json with_mean = m.json();
+      with_mean[key] = {std::clamp(mean.r, 0.0f, 1.0f), std::clamp(mean.g, 0.0f, 1.0f), std::clamp(mean.b, 0.0f, 1.0f)};
+      material.bsdf = parse_bsdf(JsonNode(with_mean, m.pointer(), m.file(), m.report()));
+    } else {
+      material.bsdf = parse_bsdf(m);
+    }
     material.two_sided = m.boolean_or("two_sided", true);
     index[name] = static_cast<std::uint32_t>(out.size());
     out.push_back(std::move(material));

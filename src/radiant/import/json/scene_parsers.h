@@ -17,10 +17,18 @@ namespace radiant {
 Camera parse_camera(const JsonNode& node);
 RenderSettings parse_render_settings(const JsonNode& node);
 
+// Texture name -> index into Scene::textures.
+using TextureIndex = std::map<std::string, std::uint32_t>;
+// Appends the textures of the "textures" object to `out` and indexes them by name; relative
+// image files are resolved against base_dir.
+TextureIndex parse_textures(const JsonNode& node, const std::string& base_dir, std::vector<Texture>& out);
+
 // Material name -> index into Scene::materials.
 using MaterialIndex = std::map<std::string, std::uint32_t>;
-// Appends the materials of the "materials" object to `out` and indexes them by name.
-MaterialIndex parse_materials(const JsonNode& node, std::vector<Material>& out);
+// Appends the materials of the "materials" object to `out` and indexes them by name. A
+// material's main colour may name one of `textures` (held in `texture_values`) instead.
+MaterialIndex parse_materials(const JsonNode& node, std::vector<Material>& out, const TextureIndex& textures = {},
+                              const std::vector<Texture>& texture_values = {});
 
 // The lights of the "lights" array; relative environment-map files are resolved against base_dir.
 std::vector<Light> parse_lights(const JsonNode& node, const std::string& base_dir);

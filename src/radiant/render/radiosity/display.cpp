@@ -81,7 +81,7 @@ class Gatherer {
         total += throughput * std::get<AreaLight>(scene_.lights[hit.area_light]).emitted(hit.geometric_normal, wo);
       const trace::ShadingFrame sf = trace::shading_frame(hit, wo);
       if (!sf.reflects) break;
-      const Bsdf& bsdf = hit.material->bsdf;
+      const Bsdf& bsdf = hit.bsdf;
       if (is_delta(bsdf)) {  // follow mirrors and glass
         const BsdfSample bs = sample(bsdf, sf.wo, rng.next_float(), rng.next_vec2());
         if (!bs.valid() || bs.value.is_black()) break;

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "radiant/light/light.h"
+#include "radiant/material/textured_bsdf.h"
 
 namespace radiant::radiosity {
 namespace {
@@ -148,6 +149,25 @@ Rgb exitance_of(const Scene& scene, const TriangleMesh& mesh) {
   return area ? area->radiance * kPi : Rgb(0);
 }
 
+// The reflectance of element f of the element mesh: a textured material's is its texture's
+// mean over the element (a lookup at its centroid filtered over its size in uv; the whole
+// texture's mean where the mesh has no uvs).
+Rgb element_reflectance(const Scene& source, const TriangleMesh& mesh, std::size_t f) {
+  const Material& material = source.materials[mesh.face_material[f]];
+  if (!is_textured(material)) return diffuse_reflectance(material);
+  const Texture& texture = source.textures[std::size_t(material.reflectance_texture)];
+  Rgb texel = texture_mean(texture);
+  if (!mesh.uvs.empty()) {
+    const auto& tri = mesh.triangles[f];
+    const Vec2 a = mesh.uvs[tri[0]], b = mesh.uvs[tri[1]], c = mesh.uvs[tri[2]];
+    const float uv_area = 0.5f * std::abs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+    texel = eval_texture(texture, {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3}, UvFootprint::isotropic(std::sqrt(uv_area)));
+  }
+  Bsdf bsdf = material.bsdf;
+  set_reflectance(bsdf, texel);
+  return albedo(bsdf, {0, 0, 1});
+}
+
 // Centroid, unit normal (from the winding) and area of a triangle.
 void triangle_geometry(Vec3 p0, Vec3 p1, Vec3 p2, Vec3& centroid, Vec3& normal, float& area) {
   centroid = (p0 + p1 + p2) / 3;
@@ -174,7 +194,7 @@ void build_elements(const Scene& source, Elements& out) {
       e.leaf = t.leaf[f];
       e.source_face = out.patch_source_face[e.patch];
       triangle_geometry(t.mesh.vertex(f, 0), t.mesh.vertex(f, 1), t.mesh.vertex(f, 2), e.centroid, e.normal, e.area);
-      e.reflectance = diffuse_reflectance(source.materials[t.mesh.face_material[f]]);
+      e.reflectance = element_reflectance(source, t.mesh, f);
       e.exitance = exitance;
       out.elements.push_back(e);
     }

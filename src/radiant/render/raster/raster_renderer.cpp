@@ -8,7 +8,9 @@
 #include <memory>
 
 #include "radiant/image/downsample.h"
+#include "radiant/geometry/surface_uv.h"
 #include "radiant/light/light_queries.h"
+#include "radiant/material/textured_bsdf.h"
 #include "radiant/render/raster/raster_view.h"
 #include "radiant/render/raster/rasterize.h"
 #include "radiant/render/raster/shade.h"
@@ -82,8 +84,23 @@ class Renderer {
     return scene_.materials[mesh.face_material[face]];
   }
 
+  // Textured materials are pre-shaded (flat and Gouraud) with a white main colour, and the
+  // texture then modulates each pixel, as fixed-function pipelines do (GL_MODULATE): exact for
+  // diffuse models, and a classic approximation for the specular part of the others.
   Rgb shade_at(const Material& material, Vec3 p, Vec3 ns, Vec3 ng) const {
-    return shade(material, {p, ns, ng}, toward_viewer(p), lights_, options_.ambient, shadows_.get());
+    if (is_textured(material)) {
+      Bsdf white = material.bsdf;
+      set_reflectance(white, Rgb(1));
+      return shade(white, material.two_sided, {p, ns, ng}, toward_viewer(p), lights_, options_.ambient, shadows_.get());
+    }
+    return shade(material.bsdf, material.two_sided, {p, ns, ng}, toward_viewer(p), lights_, options_.ambient, shadows_.get());
+  }
+
+  // The footprint of one pixel at p, in world units: the camera's ray cone.
+  float pixel_width_at(Vec3 p) const {
+    const Camera& c = scene_.camera;
+    if (c.orthographic()) return c.ortho_height / float(options_.height);
+    return 2 * std::tan(c.vfov / 2) / float(options_.height) * length(p - eye_);
   }
 
   void pre_shade() {
@@ -146,18 +163,29 @@ class Renderer {
     Rgb radiance(0);
     if (mesh.area_light >= 0)
       radiance = std::get<AreaLight>(scene_.lights[mesh.area_light]).emitted(ng, toward_viewer(p));
+    const Material& material = material_of(mesh, face);
+    Rgb texel(1);
+    if (is_textured(material))
+      texel = eval_texture(scene_.textures[std::size_t(material.reflectance_texture)], uv_at(mesh, std::uint32_t(face), w[1], w[2]),
+                           uv_footprint_at(mesh, std::uint32_t(face), pixel_width_at(p), ray.direction, ng));
     switch (options_.shading) {
       case ShadingMode::kFlat:
-        return radiance + pre_shaded_[m].colors[face];
+        return radiance + pre_shaded_[m].colors[face] * texel;
       case ShadingMode::kGouraud: {
         const PreShaded& ps = pre_shaded_[m];
-        for (int c = 0; c < 3; ++c) radiance += ps.colors[ps.per_corner ? 3 * face + c : tri[c]] * w[c];
-        return radiance;
+        Rgb lit(0);
+        for (int c = 0; c < 3; ++c) lit += ps.colors[ps.per_corner ? 3 * face + c : tri[c]] * w[c];
+        return radiance + lit * texel;
       }
       case ShadingMode::kPhong: {
         const Vec3 n = mesh.normals[tri[0]] * w[0] + mesh.normals[tri[1]] * w[1] + mesh.normals[tri[2]] * w[2];
         const float len = length(n);
-        return radiance + shade_at(material_of(mesh, face), p, len > 0 ? n / len : ng, ng);
+        const Vec3 ns = len > 0 ? n / len : ng;
+        if (!is_textured(material)) return radiance + shade_at(material, p, ns, ng);
+        Bsdf textured = material.bsdf;
+        set_reflectance(textured, texel);
+        return radiance + shade(textured, material.two_sided, {p, ns, ng}, toward_viewer(p), lights_, options_.ambient,
+                                shadows_.get());
       }
     }
     return radiance;

@@ -18,21 +18,21 @@ Rgb reflect_delta(const Bsdf& bsdf, const Frame& frame, Vec3 wo_local, const Lig
 
 }  // namespace
 
-Rgb shade(const Material& material, const SurfacePoint& sp, Vec3 to_eye, const DeltaLights& lights,
+Rgb shade(const Bsdf& bsdf, bool two_sided, const SurfacePoint& sp, Vec3 to_eye, const DeltaLights& lights,
           Rgb ambient, const ShadowMaps* shadows) {
   Vec3 ns = sp.shading_normal;
   // The viewer is behind the face; transmissive models tell the sides apart themselves.
-  if (dot(sp.geometric_normal, to_eye) < 0 && !handles_both_sides(material.bsdf)) {
-    if (!material.two_sided) return Rgb(0);
+  if (dot(sp.geometric_normal, to_eye) < 0 && !handles_both_sides(bsdf)) {
+    if (!two_sided) return Rgb(0);
     ns = -ns;
   }
   const Frame frame = Frame::from_normal(ns);
   const Vec3 wo = frame.to_local(to_eye);
   // Uniform ambient radiance times the albedo at normal incidence (the only light that reaches
   // delta lobes here); skipped when black, as estimating some albedos costs a few hundred samples.
-  Rgb radiance = ambient.is_black() ? Rgb(0) : ambient * albedo(material.bsdf, {0, 0, 1});
+  Rgb radiance = ambient.is_black() ? Rgb(0) : ambient * albedo(bsdf, {0, 0, 1});
   lights.for_each_sample(sp.position, ns, [&](const LightSample& ls, std::size_t source) {
-    const Rgb r = reflect_delta(material.bsdf, frame, wo, ls);
+    const Rgb r = reflect_delta(bsdf, frame, wo, ls);
     if (r.is_black()) return;
     radiance += shadows ? r * shadows->visibility(source, sp.position, sp.geometric_normal) : r;
   });

@@ -16,7 +16,7 @@ struct SurfacePoint {
 class ShadowMaps;
 
 // Radiance leaving the point towards `to_eye` (unit, world); shadowed by `shadows` when given.
-Rgb shade(const Material& material, const SurfacePoint& sp, Vec3 to_eye, const DeltaLights& lights,
+Rgb shade(const Bsdf& bsdf, bool two_sided, const SurfacePoint& sp, Vec3 to_eye, const DeltaLights& lights,
           Rgb ambient, const ShadowMaps* shadows = nullptr);
 
 }  // namespace radiant::raster

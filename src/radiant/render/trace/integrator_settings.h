@@ -13,6 +13,12 @@ struct IntegratorSettings {
   int roulette_depth = 2;       // path: Russian roulette from this bounce on
   Rgb ambient{0};               // whitted only
   int light_samples = 16;       // whitted: point sources per area, line or sky light
+  // The camera's ray cone, whose width at a hit is the footprint textures are filtered over:
+  // width at the camera plus spread (radians) per unit of distance along the path. Zero: point
+  // lookups.
+  struct Cone {
+    float width = 0, spread = 0;
+  } cone;
 };
 
 }  // namespace radiant::trace

@@ -49,7 +49,8 @@ void PathIntegrator::path_step(PathState& s, const Hit* h) const {
     s.alive = false;
     return;
   }
-  const SurfaceHit hit = surface_at(scene_, *h);
+  s.distance += h->t;
+  const SurfaceHit hit = surface_at(scene_, *h, settings_.cone.width + settings_.cone.spread * s.distance, ray.direction);
   const Vec3 wo_world = -ray.direction;
   if (hit.area_light >= 0) {
     const auto& area = std::get<AreaLight>(lights[hit.area_light]);
@@ -71,7 +72,7 @@ void PathIntegrator::path_step(PathState& s, const Hit* h) const {
     s.alive = false;
     return;
   }
-  const Bsdf& bsdf = hit.material->bsdf;
+  const Bsdf& bsdf = hit.bsdf;
   const bool delta = is_delta(bsdf);
   // The vertex's two discrete choices, the light to sample and the BSDF lobe, share one
   // dimension pair (stratified jointly, one sampler call instead of two), drawn only when

@@ -22,6 +22,7 @@ struct PathState {
   Rgb radiance{0}, throughput{1};
   PathVertex prev;
   int depth = 0;
+  float distance = 0;  // along the path so far: the pixel's cone has widened over it
   bool alive = true;
   // Next-event estimation of the last vertex: its contribution counts if nothing blocks
   // shadow_ray.

@@ -19,7 +19,7 @@ inline ShadingFrame shading_frame(const SurfaceHit& hit, Vec3 wo_world) {
   Vec3 ng = hit.geometric_normal, ns = hit.shading_normal;
   ShadingFrame f;
   // Transmissive BSDFs tell inside from outside by the sign of wo.z: never flip them.
-  if (dot(ng, wo_world) < 0 && !handles_both_sides(hit.material->bsdf)) {
+  if (dot(ng, wo_world) < 0 && !handles_both_sides(hit.bsdf)) {
     if (!hit.material->two_sided) f.reflects = false;
     ng = -ng;
     ns = -ns;

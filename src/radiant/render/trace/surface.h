@@ -6,8 +6,10 @@
 #include <cmath>
 #include <limits>
 
-#include "radiant/scene/scene.h"
+#include "radiant/geometry/surface_uv.h"
+#include "radiant/material/textured_bsdf.h"
 #include "radiant/render/trace/ray.h"
+#include "radiant/scene/scene.h"
 
 namespace radiant::trace {
 
@@ -16,10 +18,13 @@ struct SurfaceHit {
   Vec3 geometric_normal;  // unit, from the triangle's winding
   Vec3 shading_normal;    // unit, interpolated from the vertex normals
   const Material* material = nullptr;
+  Bsdf bsdf;            // the material's, with its textures looked up here
   int area_light = -1;  // index into Scene::lights when the surface emits
 };
 
-inline SurfaceHit surface_at(const Scene& scene, const Hit& hit) {
+// `cone_width`: the width of the ray's footprint at the hit (the pixel's cone), for filtering
+// textures; 0 looks them up at the point.
+inline SurfaceHit surface_at(const Scene& scene, const Hit& hit, float cone_width = 0, Vec3 direction = {0, 0, 0}) {
   const TriangleMesh& mesh = scene.meshes[hit.mesh];
   const auto& tri = mesh.triangles[hit.face];
   const float w0 = 1 - hit.u - hit.v;
@@ -31,6 +36,11 @@ inline SurfaceHit surface_at(const Scene& scene, const Hit& hit) {
   const float len = length(n);
   s.shading_normal = len > 0 ? n * (1 / len) : s.geometric_normal;
   s.material = &scene.materials[mesh.face_material[hit.face]];
+  if (is_textured(*s.material))
+    s.bsdf = bsdf_at(*s.material, scene.textures, uv_at(mesh, hit.face, hit.u, hit.v),
+                     uv_footprint_at(mesh, hit.face, cone_width, direction, s.geometric_normal));
+  else
+    s.bsdf = s.material->bsdf;
   s.area_light = mesh.area_light;
   return s;
 }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <functional>
 
 #include "radiant/render/trace/accumulator.h"
@@ -37,6 +38,16 @@ std::uint64_t fingerprint(const Scene& scene, const TraceOptions& o) {
   return h;
 }
 
+// The settings with the camera's ray cone: one pixel's width, which grows with distance in
+// a perspective view (spread) and stays in an orthographic one.
+IntegratorSettings with_pixel_cone(IntegratorSettings s, const Camera& camera, int height) {
+  if (camera.orthographic())
+    s.cone = {camera.ortho_height / float(height), 0};
+  else
+    s.cone = {0, 2 * std::tan(camera.vfov / 2) / float(height)};
+  return s;
+}
+
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 }  // namespace
@@ -46,7 +57,7 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
   return arena.execute([&] {
     const auto start = Clock::now();
     const EmbreeScene accel(scene);
-    const Integrator integrator(scene, accel, o.integrator);
+    const Integrator integrator(scene, accel, o.filter_textures ? with_pixel_cone(o.integrator, scene.camera, o.height) : o.integrator);
     const CameraRays camera(scene.camera, o.width, o.height);
     const SampleSettings samples{camera, o.filter, o.sampler, o.seed};
     const std::uint64_t fp = fingerprint(scene, o);

@@ -23,6 +23,7 @@ struct TraceOptions : RenderOptions {
   std::string checkpoint;    // file for periodic checkpoints; empty: none
   double checkpoint_interval = 30;  // seconds
   bool resume = false;       // continue from `checkpoint`
+  bool filter_textures = true;  // over each pixel's ray cone; false: point lookups (tests)
 };
 
 struct TraceReport {

@@ -18,7 +18,7 @@ void WhittedIntegrator::radiance(CameraSample* samples, int n, Rgb* out) const {
 }
 
 Rgb WhittedIntegrator::direct(const SurfaceHit& hit, const ShadingFrame& sf) const {
-  const Bsdf& bsdf = hit.material->bsdf;
+  const Bsdf& bsdf = hit.bsdf;
   Rgb sum = settings_.ambient * albedo(bsdf, sf.wo);
   auto add = [&](const LightSample& ls) {
     if (!ls.valid() || ls.value.is_black()) return;
@@ -40,14 +40,14 @@ Rgb WhittedIntegrator::trace_ray(const Ray& ray, PixelSampler& sampler, int dept
     for (int i : infinite_lights_) sky += escaped_radiance(scene_.lights[i], ray.direction);
     return sky;
   }
-  const SurfaceHit hit = surface_at(scene_, *h);
+  const SurfaceHit hit = surface_at(scene_, *h, settings_.cone.width + settings_.cone.spread * h->t, ray.direction);
   const Vec3 wo_world = -ray.direction;
   Rgb radiance(0);
   if (hit.area_light >= 0)
     radiance += std::get<AreaLight>(scene_.lights[hit.area_light]).emitted(hit.geometric_normal, wo_world);
   const ShadingFrame sf = shading_frame(hit, wo_world);
   if (!sf.reflects) return radiance;
-  const Bsdf& bsdf = hit.material->bsdf;
+  const Bsdf& bsdf = hit.bsdf;
   if (!is_delta(bsdf)) return radiance + direct(hit, sf);
   if (depth + 1 >= settings_.max_depth) return radiance;
   // A delta BSDF: follow the lobe the sample picks (reflection or refraction for glass), the

@@ -1,0 +1,62 @@
+#pragma once
+// Texture coordinates at a point of a triangle, and the width in uv of a footprint there:
+// what every renderer needs to look textures up.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "radiant/geometry/mesh.h"
+
+namespace radiant {
+
+// The triangle's uv at barycentrics (u, v): the mesh's own, or pbrt's default (0,0), (1,0),
+// (1,1) for a mesh without them.
+inline Vec2 uv_at(const TriangleMesh& mesh, std::uint32_t face, float u, float v) {
+  if (mesh.uvs.empty()) return {u + v, v};
+  const auto& tri = mesh.triangles[face];
+  return mesh.uvs[tri[0]] * (1 - u - v) + mesh.uvs[tri[1]] * u + mesh.uvs[tri[2]] * v;
+}
+
+// The footprint of a lookup in uv: the two axes of the parallelogram it covers (full widths).
+// A point lookup has both zero.
+struct UvFootprint {
+  Vec2 major{0, 0}, minor{0, 0};
+  static UvFootprint isotropic(float width) { return {{width, 0}, {0, width}}; }
+};
+
+// The footprint in uv of a ray cone `world_width` wide meeting the triangle along `direction`:
+// across the view it is the cone's width; along the view's projection on the surface it is
+// stretched by 1 / cos (capped at 1000). Both axes are mapped to uv by the triangle's own
+// uv-to-surface map (pbrt's default uvs where the mesh has none).
+inline UvFootprint uv_footprint_at(const TriangleMesh& mesh, std::uint32_t face, float world_width, Vec3 direction, Vec3 ng) {
+  if (!(world_width > 0)) return {};
+  const auto& tri = mesh.triangles[face];
+  const Vec3 p0 = mesh.positions[tri[0]], e1 = mesh.positions[tri[1]] - p0, e2 = mesh.positions[tri[2]] - p0;
+  Vec2 a{0, 0}, b{1, 0}, c{1, 1};
+  if (!mesh.uvs.empty()) {
+    a = mesh.uvs[tri[0]];
+    b = mesh.uvs[tri[1]];
+    c = mesh.uvs[tri[2]];
+  }
+  const Vec2 d1 = b - a, d2 = c - a;
+  // A surface vector w = alpha e1 + beta e2 (least squares in the plane) moves uv by
+  // alpha d1 + beta d2.
+  const float g11 = dot(e1, e1), g12 = dot(e1, e2), g22 = dot(e2, e2);
+  const float det = g11 * g22 - g12 * g12;
+  if (!(det > 0)) return {};
+  auto to_uv = [&](Vec3 w) {
+    const float r1 = dot(w, e1), r2 = dot(w, e2);
+    const float alpha = (g22 * r1 - g12 * r2) / det, beta = (g11 * r2 - g12 * r1) / det;
+    return d1 * alpha + d2 * beta;
+  };
+  const float cosine = std::abs(dot(direction, ng));
+  Vec3 along = direction - ng * dot(direction, ng);
+  if (length_squared(along) < 1e-12f) along = std::abs(ng.x) < 0.9f ? cross(ng, Vec3(1, 0, 0)) : cross(ng, Vec3(0, 1, 0));
+  along = normalize(along);
+  const Vec3 across = normalize(cross(ng, along));
+  const float stretch = std::min(1000.0f, 1 / std::max(cosine, 1e-3f));
+  return {to_uv(along * (world_width * stretch)), to_uv(across * world_width)};
+}
+
+}  // namespace radiant

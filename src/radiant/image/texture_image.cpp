@@ -1,0 +1,80 @@
+#include "radiant/image/texture_image.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include "radiant/color/srgb.h"
+#include "radiant/image/image_io.h"
+#include "radiant/util/regular_file.h"
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wsign-conversion"
+#pragma GCC diagnostic ignored "-Wshadow"
+#include <stb_image.h>
+#pragma GCC diagnostic pop
+
+namespace radiant {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& why) {
+  throw std::runtime_error("cannot read texture '" + path + "': " + why);
+}
+
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+}  // namespace
+
+Film read_texture_image(const std::string& path, bool raw) {
+  try {
+    require_regular_file(path);
+  } catch (const std::runtime_error& e) {
+    fail(path, e.what());
+  }
+  const std::string ext = lowercase_extension(path);
+  if (ext == ".exr" || ext == ".pfm") return read_image(path);  // linear; their readers check sizes
+  int width = 0, height = 0, channels = 0;
+  if (!stbi_info(path.c_str(), &width, &height, &channels)) {
+    const char* reason = stbi_failure_reason();
+    fail(path, std::string("not an image Radiant reads (PNG, JPEG, BMP, TGA, HDR, EXR, PFM): ") + (reason ? reason : "unknown"));
+  }
+  if (width < 1 || height < 1 || std::uint64_t(width) * std::uint64_t(height) > kMaxTexturePixels)
+    fail(path, std::to_string(width) + " x " + std::to_string(height) + " pixels is more than a texture may have (" +
+                   std::to_string(kMaxTexturePixels) + ")");
+  constexpr int kChannels = 3;
+  Film film(width, height);
+  if (stbi_is_hdr(path.c_str())) {
+    std::unique_ptr<float, void (*)(void*)> data(stbi_loadf(path.c_str(), &width, &height, &channels, kChannels),
+                                                 stbi_image_free);
+    if (!data) fail(path, stbi_failure_reason() ? stbi_failure_reason() : "unknown error");
+    const float* v = data.get();
+    for (Rgb& p : film.pixels()) {
+      p = {v[0], v[1], v[2]};
+      v += kChannels;
+    }
+    return film;
+  }
+  std::unique_ptr<stbi_us, void (*)(void*)> data(stbi_load_16(path.c_str(), &width, &height, &channels, kChannels),
+                                                 stbi_image_free);
+  if (!data) fail(path, stbi_failure_reason() ? stbi_failure_reason() : "unknown error");
+  const stbi_us* v = data.get();
+  auto decode = [raw](stbi_us value) {
+    const float encoded = float(value) / 65535.0f;
+    return raw ? encoded : srgb_decode(encoded);
+  };
+  for (Rgb& p : film.pixels()) {
+    p = {decode(v[0]), decode(v[1]), decode(v[2])};
+    v += kChannels;
+  }
+  return film;
+}
+
+}  // namespace radiant

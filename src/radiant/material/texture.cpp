@@ -1,0 +1,90 @@
+#include "radiant/material/texture.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "radiant/util/visit.h"
+
+namespace radiant {
+
+namespace {
+
+// The integral from 0 to x of the square wave of period 1 that is 0 on [0, 0.5) and 1 on
+// [0.5, 1): floor(2x) mod 2, one axis of the checkerboard.
+double square_wave_integral(double x) {
+  const double whole = std::floor(x);
+  return whole / 2 + std::max(x - whole - 0.5, 0.0);
+}
+
+// The square wave's mean over [x - w/2, x + w/2] (its value at x for w = 0).
+double square_wave_mean(double x, double w) {
+  if (w <= 0) return x - std::floor(x) >= 0.5 ? 1 : 0;
+  return (square_wave_integral(x + w / 2) - square_wave_integral(x - w / 2)) / w;
+}
+
+Rgb eval_checker(const CheckerTexture& t, Vec2 uv, const UvFootprint& f) {
+  const Vec2 p = t.to_uv.apply(uv);
+  const Vec2 major = t.to_uv.apply_linear(f.major), minor = t.to_uv.apply_linear(f.minor);
+  const double wu = std::abs(major.x) + std::abs(minor.x), wv = std::abs(major.y) + std::abs(minor.y);
+  // The squares are the two waves' exclusive or; over a box the waves' means are
+  // independent, so the mean of the xor is a + b - 2ab.
+  const double a = square_wave_mean(p.x, wu), b = square_wave_mean(p.y, wv);
+  const float odd = float(a + b - 2 * a * b);
+  return t.color0 * (1 - odd) + t.color1 * odd;
+}
+
+Rgb eval_image(const ImageTexture& t, Vec2 uv, const UvFootprint& f) {
+  const Vec2 p = t.to_uv.apply(uv);
+  const Vec2 st{p.x, 1 - p.y};  // images are stored top row first
+  switch (t.filter) {
+    case TextureFilter::kNearest: return t.image->nearest(0, st, t.wrap) * t.scale;
+    case TextureFilter::kBilinear: return t.image->bilinear(0, st, t.wrap) * t.scale;
+    case TextureFilter::kTrilinear:
+    default: {
+      // In st, v runs down: the axes' v components change sign.
+      Vec2 major = t.to_uv.apply_linear(f.major), minor = t.to_uv.apply_linear(f.minor);
+      major.y = -major.y;
+      minor.y = -minor.y;
+      float long_side = std::sqrt(major.x * major.x + major.y * major.y);
+      float short_side = std::sqrt(minor.x * minor.x + minor.y * minor.y);
+      if (short_side > long_side) {
+        std::swap(major, minor);
+        std::swap(long_side, short_side);
+      }
+      const int probes = short_side > 0 ? std::clamp(int(std::ceil(long_side / short_side)), 1, 8) : 1;
+      const float width = std::max(short_side, long_side / float(probes));
+      if (probes == 1) return t.image->trilinear(st, width, t.wrap) * t.scale;
+      Rgb sum(0);
+      for (int i = 0; i < probes; ++i)
+        sum += t.image->trilinear(st + major * ((float(i) + 0.5f) / float(probes) - 0.5f), width, t.wrap);
+      return sum * (t.scale / float(probes));
+    }
+  }
+}
+
+}  // namespace
+
+Rgb eval_texture(const Texture& texture, Vec2 uv, const UvFootprint& width) {
+  return switch_visit(
+      [&](const auto& t) -> Rgb {
+        using T = std::decay_t<decltype(t)>;
+        if constexpr (std::is_same_v<T, ConstantTexture>) return t.value;
+        else if constexpr (std::is_same_v<T, CheckerTexture>) return eval_checker(t, uv, width);
+        else return eval_image(t, uv, width);
+      },
+      texture);
+}
+
+Rgb texture_mean(const Texture& texture) {
+  return switch_visit(
+      [&](const auto& t) -> Rgb {
+        using T = std::decay_t<decltype(t)>;
+        if constexpr (std::is_same_v<T, ConstantTexture>) return t.value;
+        else if constexpr (std::is_same_v<T, CheckerTexture>) return (t.color0 + t.color1) * 0.5f;
+        else return t.image->mean() * t.scale;
+      },
+      texture);
+}
+
+}  // namespace radiant
