@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "radiant/util/short_message.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Radiant: a physically based renderer (rasterizer, ray tracer, radiosity)", "radiant"};
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
     for (const auto& command : commands)
       if (int code = command(); code >= 0) return code;
   } catch (const std::exception& e) {
-    std::cerr << "radiant: error: " << e.what() << "\n";
+    std::cerr << "radiant: error: " << radiant::short_message(e.what()) << "\n";
     return 1;
   }
   return 0;

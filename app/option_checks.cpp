@@ -90,10 +90,30 @@ void check_renderer_options(const std::string& renderer, const std::function<boo
   }
 }
 
+namespace {
+// A warning for each of `options` the command line gives: it does nothing `because`.
+void warn_if_given(const std::function<bool(const std::string&)>& given, std::initializer_list<const char*> options,
+                   const std::string& because) {
+  for (const char* option : options)
+    if (given(option)) std::cerr << "radiant: warning: " << option << " does nothing " << because << " (ignored)\n";
+}
+}  // namespace
+
+void check_option_pairs(const RenderArgs& args, const std::function<bool(const std::string&)>& given) {
+  // Only where the renderer takes the option at all (check_renderer_options says the rest).
+  const bool traces = args.renderer == "whitted" || args.renderer == "direct" || args.renderer == "path";
+  if (traces && args.trace.checkpoint.empty()) warn_if_given(given, {"--checkpoint-interval"}, "without --checkpoint");
+  if (args.renderer == "raster" && args.raster.shadows == "off")
+    warn_if_given(given, {"--shadow-map-res"}, "with --shadows off");
+  if (args.renderer != "radiosity") return;
+  if (args.radiosity.form_factors == "hemicube") warn_if_given(given, {"--visibility-rays"}, "with --form-factors hemicube");
+  else warn_if_given(given, {"--hemicube-res"}, "with --form-factors ray");
+  if (args.radiosity.refine_passes == 0) warn_if_given(given, {"--refine-threshold", "--refine-levels"}, "without --refine N");
+}
+
 void check_radiosity_options(const std::string& display, bool loading, const std::function<bool(const std::string&)>& given) {
   auto warn_if_given = [&](std::initializer_list<const char*> options, const std::string& because) {
-    for (const char* option : options)
-      if (given(option)) std::cerr << "radiant: warning: " << option << " does nothing " << because << " (ignored)\n";
+    app::warn_if_given(given, options, because);
   };
   if (display == "gather")
     warn_if_given({"--supersample"}, "with --display gather (it takes --spp samples per pixel)");

@@ -7,6 +7,8 @@
 #include <functional>
 #include <string>
 
+#include "render_args.h"
+
 namespace radiant::app {
 
 // A finite number ("nan" and "inf" pass CLI11's Range checks, whose comparisons they fail).
@@ -18,6 +20,10 @@ const CLI::Validator& uint64_number();
 // the renderer would not use, and prints a warning for any other such option; `given(name)`
 // says whether the command line named the option.
 void check_renderer_options(const std::string& renderer, const std::function<bool(const std::string&)>& given);
+
+// For `radiant render`: a warning for each option that does nothing with the value of another
+// (--checkpoint-interval without --checkpoint, --shadow-map-res with --shadows off, ...).
+void check_option_pairs(const RenderArgs& args, const std::function<bool(const std::string&)>& given);
 
 // For `radiant render --renderer radiosity`: a warning for each option that does nothing with
 // this display mode, or (`loading`) with a solution loaded rather than solved.

@@ -8,6 +8,7 @@
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -57,7 +58,11 @@ void parse_size(const std::string& text, int& width, int& height) {
 // the import refuses every file outside the scene's folder.
 Scene load(const std::string& name, bool confined, std::vector<std::string>& read) {
   if (auto builtin = builtin_scene(name)) return std::move(*builtin);
-  if (!std::filesystem::exists(name)) {
+  std::error_code status_error;
+  const bool exists = std::filesystem::exists(std::filesystem::symlink_status(name, status_error));
+  if (status_error && status_error != std::errc::no_such_file_or_directory)
+    throw std::invalid_argument(name + ": cannot read the scene: " + status_error.message());
+  if (!exists) {
     std::string names;
     for (const auto& n : builtin_scene_names()) names += (names.empty() ? "" : ", ") + n;
     throw std::invalid_argument(name + ": no such file, and not a built-in scene (" + names + ")");
@@ -130,6 +135,7 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
   // whichever renderer runs (the rasterizer finishes first; it is quick).
   install_interrupt_handlers();
   check_renderer_options(args.renderer, given);
+  check_option_pairs(args, given);
   if (args.renderer == "radiosity") check_radiosity_options(args.radiosity.display, !args.radiosity.load_solution.empty(), given);
   if (args.spp && *args.spp == 0 && !(args.trace.time_limit > 0))
     throw std::invalid_argument("--spp 0 means no limit on samples, and needs --time SECONDS to end");
@@ -141,6 +147,11 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
   check_outputs(args, output);
   std::vector<std::string> read;
   Scene scene = load(args.scene, args.confine_to_scene_dir, read);
+  // A signal while the scene loaded (which is not interruptible) means: do not render.
+  if (interrupt_requested()) {
+    std::cerr << "radiant: interrupted while loading " << args.scene << ": nothing rendered, nothing written\n";
+    return kInterruptedExitCode;
+  }
   // Now that the scene's own files are known (meshes, maps, includes), none may be an output.
   std::vector<NamedPath> scene_files;
   for (const std::string& f : read) scene_files.push_back({f, "a file the scene reads"});
@@ -159,6 +170,11 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
   common.width = settings.width;
   common.height = settings.height;
   common.threads = args.threads;
+  // More workers than cores only contend (and oneTBB says so in lines of its own).
+  if (const unsigned cores = std::thread::hardware_concurrency(); cores > 0 && unsigned(args.threads) > cores) {
+    std::cerr << "radiant: warning: --threads " << args.threads << " is more than the " << cores << " cores; using " << cores << "\n";
+    common.threads = int(cores);
+  }
   common.seed = args.seed;
   common.progress = !args.quiet;
   const auto loaded = std::chrono::steady_clock::now();

@@ -125,6 +125,27 @@ TEST_F(Cli, AnOptionTheRendererDoesNotUseIsAWarning) {
   EXPECT_EQ(r.output, "radiant: warning: --shadows does nothing with --renderer path (ignored)\n");
 }
 
+// An option that does nothing with another's value is said too.
+TEST_F(Cli, AnOptionThatAnotherMakesUselessIsAWarning) {
+  const Result r = run("render cornell --size 8x8 -q --shadows off --shadow-map-res 64 -o " + path("s.png"));
+  EXPECT_EQ(r.output, "radiant: warning: --shadow-map-res does nothing with --shadows off (ignored)\n");
+  const Result t = run("render cornell --renderer path --spp 1 --size 8x8 -q --checkpoint-interval 5 -o " + path("t.png"));
+  EXPECT_EQ(t.output, "radiant: warning: --checkpoint-interval does nothing without --checkpoint (ignored)\n");
+  const Result h = run("render cornell --renderer radiosity --converge 0.5 --element-size 150 --size 8x8 -q --visibility-rays 4 "
+                       "--refine-levels 2 -o " + path("h.png"));
+  EXPECT_NE(h.output.find("--visibility-rays does nothing with --form-factors hemicube"), std::string::npos) << h.output;
+  EXPECT_NE(h.output.find("--refine-levels does nothing without --refine N"), std::string::npos) << h.output;
+}
+
+// More threads than cores: one line of Radiant's, not oneTBB's own warnings.
+TEST_F(Cli, MoreThreadsThanCoresIsOneWarning) {
+  const Result r = run("render cornell --renderer path --spp 1 --size 8x8 -q --threads 4096 -o " + path("t.png"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("radiant: warning: --threads 4096 is more than the"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("TBB"), std::string::npos) << r.output;
+  EXPECT_EQ(line_count(r.output), 1) << r.output;
+}
+
 // Within radiosity, what the display mode or a loaded solution does not use is said too.
 TEST_F(Cli, ARadiosityOptionTheDisplayDoesNotUseIsAWarning) {
   const Result gouraud = run("render cornell --renderer radiosity --converge 0.5 --element-size 150 --display gouraud --spp 4 --size 8x8 -q -o " + path("g.png"));
@@ -171,6 +192,22 @@ TEST_F(Cli, FilesOutsideTheSceneFolderAreListedOrRefused) {
   EXPECT_NE(confined.output.find("refused: outside"), std::string::npos) << confined.output;
   EXPECT_EQ(line_count(confined.output), 1) << confined.output;
   EXPECT_FALSE(fs::exists(path("c.png")));
+}
+
+// A scene path that loops or is absurdly long is one line naming the problem, not the
+// library's raw "filesystem error" with the whole path.
+TEST_F(Cli, ASceneThatIsASymlinkLoopOrAHugeNameIsOneShortLine) {
+  fs::create_symlink(path("loop-b"), path("loop-a"));
+  fs::create_symlink(path("loop-a"), path("loop-b"));
+  const Result loop = run("render " + path("loop-a") + " -o " + path("l.png"));
+  EXPECT_EQ(loop.exit_code, 1);
+  EXPECT_NE(loop.output.find("Too many levels of symbolic links"), std::string::npos) << loop.output;
+  EXPECT_EQ(loop.output.find("filesystem error"), std::string::npos) << loop.output;
+  EXPECT_EQ(line_count(loop.output), 1) << loop.output;
+  const Result huge = run("render " + std::string(4000, 'n') + " -o " + path("h.png"));
+  EXPECT_EQ(huge.exit_code, 1);
+  EXPECT_LT(huge.output.size(), 400u) << huge.output.size();
+  EXPECT_EQ(line_count(huge.output), 1);
 }
 
 // `compare` on an image holding NaN names it and fails, instead of printing "rmse nan".

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -117,5 +118,34 @@ TEST(CliInterrupt, ASignalDuringARasterRenderStillWritesTheWholeImage) {
   std::size_t entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
   EXPECT_EQ(entries, 1u);
+  fs::remove_all(dir);
+}
+
+// A signal while the scene loads (3 s of a million copies of one triangle) stops the command
+// once the load is done: nothing is rendered or written, and it exits 130 (it used to render
+// the scene and write the image as if the signal had come during the render).
+TEST(CliInterrupt, ASignalWhileLoadingRendersNothing) {
+  const fs::path dir = fs::temp_directory_path() / ("radiant-load-interrupt-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path mesh = dir / "copies.obj", image = dir / "never.png";
+  {
+    std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    for (int i = 0; i < 1'000'000; ++i) obj += "f 1 2 3\n";
+    std::ofstream(mesh) << obj;
+  }
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::execl(RADIANT_BINARY, RADIANT_BINARY, "render", mesh.c_str(), "--size", "8x8", "-q", "-o", image.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  ::kill(child, SIGINT);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), radiant::kInterruptedExitCode);
+  EXPECT_FALSE(fs::exists(image));
   fs::remove_all(dir);
 }

@@ -2,7 +2,10 @@
 // file is listed in one warning, and refused before it is opened when the import is confined.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -92,6 +95,37 @@ TEST_F(FilesOutside, AnMtlLibraryThatIsAFolderIsNamed) {
     EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("m.obj: cannot open "), std::string::npos) << e.what();
   }
+}
+
+// Loads `scene` (confined or not) in a child that an alarm ends after 20 s, and exits 0 if
+// the load is refused with a message holding `expected` (2: another message, 3: loaded).
+[[noreturn]] void refused_within_20_s(const std::string& scene, bool confined, const std::string& expected) {
+  ::alarm(20);  // opening a FIFO would wait for a writer for ever
+  try {
+    ImportReport report;
+    if (confined) report.set_access(FileAccess::confined_to(folder_of_scene(scene).string()));
+    load_scene_file(scene, &report);
+  } catch (const SceneError& e) {
+    std::_Exit(std::string(e.what()).find(expected) != std::string::npos ? 0 : 2);
+  }
+  std::_Exit(3);
+}
+
+// A FIFO named as an MTL library or a glTF buffer is refused by its status, never opened (it
+// would wait for a writer for ever); confined, a file outside is refused before it is opened.
+TEST_F(FilesOutside, AFifoIsRefusedWithoutBeingOpened) {
+  const std::string fifo = (fs::path(dir_.path()) / "scene" / "f.mtl").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string obj = write("scene/m.obj", "mtllib f.mtl\nusemtl red\n" + kTriangleObj);
+  EXPECT_EXIT(refused_within_20_s(obj, false, "f.mtl: not a regular file"), ::testing::ExitedWithCode(0), "");
+  const std::string outside = (fs::path(dir_.path()) / "shared" / "f.bin").string();
+  ASSERT_EQ(::mkfifo(outside.c_str(), 0600), 0);
+  const std::string gltf = write("scene/t.gltf", R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+    "nodes": [{"mesh": 0}], "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+    "buffers": [{"uri": "../shared/f.bin", "byteLength": 36}], "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}]})");
+  EXPECT_EXIT(refused_within_20_s(gltf, true, "f.bin: refused: outside"), ::testing::ExitedWithCode(0), "");
+  EXPECT_EXIT(refused_within_20_s(gltf, false, "f.bin: not a regular file"), ::testing::ExitedWithCode(0), "");
 }
 
 TEST_F(FilesOutside, AMissingMtlLibraryIsAWarningNamingIt) {

@@ -5,12 +5,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "radiant/util/short_message.h"
+
 namespace radiant {
 
 class SceneError : public std::runtime_error {
  public:
   SceneError(const std::string& file, const std::string& place, const std::string& what)
-      : std::runtime_error(file + (place.empty() ? "" : ": " + place) + ": " + what) {}
+      : std::runtime_error(short_message(file + (place.empty() ? "" : ": " + place) + ": " + what)) {}
 };
 
 }  // namespace radiant

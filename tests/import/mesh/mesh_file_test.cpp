@@ -161,3 +161,22 @@ TEST(MeshFile, AMillionCopiesOfOneTriangleLoadAsOne) {
     EXPECT_EQ(loaded.duplicate_triangles_removed, 999'999u);
   }
 }
+
+// assimp triangulates a polygon in time quadratic in its corners; one of 70000 corners is
+// refused at once, with a message that says so (it took 10 s at 80000 corners).
+TEST(MeshFile, APolygonOfTooManyCornersIsRefused) {
+  std::string obj, face = "f";
+  for (int i = 0; i < 70000; ++i) {
+    const double phi = 2 * 3.14159265358979323846 * i / 70000;
+    obj += "v " + std::to_string(std::cos(phi)) + " " + std::to_string(std::sin(phi)) + " 0\n";
+    face += " " + std::to_string(i + 1);
+  }
+  const std::string text = obj + face + "\n";
+  const radiant::MemoryFile file{"circle.obj", text};
+  try {
+    radiant::load_mesh_memory({&file, 1});
+    FAIL() << "loaded";
+  } catch (const radiant::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("too many corners to triangulate"), std::string::npos) << e.what();
+  }
+}

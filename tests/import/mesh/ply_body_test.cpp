@@ -95,5 +95,15 @@ TEST(PlyBody, NegativeAndNonIntegerLengthsAndTruncatedBodiesAreRefused) {
             std::string::npos);
 }
 
+// An element of no properties takes no bytes, so a count of 10^12 fitted any file, and
+// assimp's ASCII reader counted through them for ever.
+TEST(PlyBody, AnElementWithoutPropertiesButWithInstancesIsRefused) {
+  const std::string empty = "ply\nformat ascii 1.0\nelement empty 1000000000000\nelement vertex 3\nproperty float x\n"
+                            "property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                            "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  EXPECT_NE(load_error(empty).find("element 'empty' has 1000000000000 instances but no properties"), std::string::npos)
+      << load_error(empty);
+}
+
 }  // namespace
 }  // namespace radiant

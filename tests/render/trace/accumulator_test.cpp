@@ -5,6 +5,7 @@
 #include "radiant/render/trace/accumulator.h"
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <filesystem>
 #include <fstream>
@@ -93,6 +94,32 @@ TEST(Checkpoint, NegativeOrNonFiniteSumsAreRefused) {
   a.save(path, 42);
   EXPECT_NE(load_error(path).find("not a finite, non-negative number"), std::string::npos) << load_error(path);
   std::filesystem::remove(path);
+}
+
+// Sample counts made by hand, with a correct checksum: a sum without samples, or counts near
+// the 32-bit end (reported as 4.3e9 spp, and wrapping on the next sample), are refused.
+TEST(Checkpoint, AbsurdSampleCountsAreRefused) {
+  Accumulator a(5, 3);  // the size load_error expects
+  for (std::size_t i = 0; i < 15; ++i) a.add(i, Rgb(1));
+  const std::string path = temp_path("radiant-ckpt-counts");
+  a.save(path, 42);
+  auto with_count = [&](std::uint32_t count) {
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // counts (15 x 4 bytes), then sums (15 x 12 bytes), then the CRC-32 (4 bytes) end the file.
+    const std::size_t counts = bytes.size() - 4 - 15 * 12 - 15 * 4;
+    for (int i = 0; i < 4; ++i) bytes[counts + std::size_t(i)] = char((count >> (8 * i)) & 0xff);
+    const auto crc = crc32(0, reinterpret_cast<const Bytef*>(bytes.data()), uInt(bytes.size() - 4));
+    for (int i = 0; i < 4; ++i) bytes[bytes.size() - 4 + std::size_t(i)] = char((crc >> (8 * i)) & 0xff);
+    const std::string edited = path + ".edited";
+    std::ofstream(edited, std::ios::binary) << bytes;
+    return load_error(edited);
+  };
+  EXPECT_EQ(with_count(1), "(loaded)");  // the edit itself keeps a good file good
+  EXPECT_NE(with_count(0).find("a pixel has a sum but no samples"), std::string::npos) << with_count(0);
+  EXPECT_NE(with_count(0xFFFFFFFFu).find("samples in one pixel"), std::string::npos) << with_count(0xFFFFFFFFu);
+  std::filesystem::remove(path);
+  std::filesystem::remove(path + ".edited");
 }
 
 TEST(Checkpoint, OneThatCannotBeWrittenIsReportedAndTheRenderKept) {

@@ -9,13 +9,14 @@
 #include <vector>
 
 #include "radiant/import/common/file_access.h"
+#include "radiant/util/short_message.h"
 
 namespace radiant {
 
 class ImportReport {
  public:
   // A warning about one file that stands alone: "file: what".
-  void warn(const std::string& file, const std::string& what) { warnings_.push_back(file + ": " + what); }
+  void warn(const std::string& file, const std::string& what) { warnings_.push_back(short_message(file + ": " + what)); }
   // A feature of the file's format that was ignored or approximated. Features are counted, so
   // that a scene using one a thousand times makes one entry, and said together by summarize().
   void count(const std::string& feature) { ++counts_[feature]; }

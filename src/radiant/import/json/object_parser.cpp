@@ -36,6 +36,12 @@ void parse_object(const JsonNode& object, const MaterialIndex& materials,
                   const std::string& base_dir, Scene& scene) {
   object.expect_object();
   TriangleMesh mesh = parse_shape(object, base_dir);
+  // Shapes are tessellated by Radiant itself, at the resolutions the file asks for: a budget
+  // keeps a small file from asking for more than a machine holds (100 spheres of resolution
+  // 4096 are 3.4 billion triangles).
+  if (scene.triangle_count() + mesh.triangle_count() > kMaxSceneFileTriangles)
+    object.fail("the scene's objects come to more than " + std::to_string(kMaxSceneFileTriangles) +
+                " triangles; lower their resolutions");
   if (const auto name = object.find("name")) mesh.name = name->string();
   if (const auto transform = object.find("transform")) {
     if (!bake(mesh, parse_transform(*transform))) transform->fail("the transform takes a vertex beyond the float range");

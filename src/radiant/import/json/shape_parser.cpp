@@ -189,15 +189,23 @@ TriangleMesh parse_bezier(const JsonNode& object, const std::string& base_dir) {
   const auto resolution = object.find("resolution");
   const int n = resolution ? resolution->integer(1, 256) : 8;
   const bool flip = object.boolean_or("flip", false);
+  BezierPatches patches;
   try {
     object.report().read_file(path);
-    const BezierPatches patches = load_bezier_file(path);
-    TriangleMesh m = tessellate_bezier(patches, n, flip);
-    m.name = name.stem().string();
-    return m;
+    patches = load_bezier_file(path);
   } catch (const SceneError& e) {
     file.fail(e.what());
   }
+  // 2 n^2 triangles a patch, counted before any is made.
+  const std::uint64_t triangles = std::uint64_t(patches.patches.size()) * 2 * std::uint64_t(n) * std::uint64_t(n);
+  if (triangles > kMaxSceneFileTriangles)
+    (resolution ? *resolution : object)
+        .fail(std::to_string(patches.patches.size()) + " patches at resolution " + std::to_string(n) + " are " +
+              std::to_string(triangles) + " triangles, more than a scene may have (" +
+              std::to_string(kMaxSceneFileTriangles) + "); lower the resolution");
+  TriangleMesh m = tessellate_bezier(patches, n, flip);
+  m.name = name.stem().string();
+  return m;
 }
 
 // The shape as drawn without "subdivide".

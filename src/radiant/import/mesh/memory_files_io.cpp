@@ -81,25 +81,37 @@ Assimp::IOStream* MemoryFilesIO::Open(const char* name, const char* mode) {
 
 void MemoryFilesIO::Close(Assimp::IOStream* stream) { delete stream; }
 
-Assimp::IOStream* CheckedDiskIO::Open(const char* name, const char* mode) {
-  if (name == nullptr || !read_only(mode) || !refusal_.empty()) return nullptr;
+bool CheckedDiskIO::allowed(const char* name) const {
+  if (name == nullptr || !refusal_.empty()) return false;
   try {
-    access_.check(name);
-    require_regular_file(name);
+    access_.check(name);  // before anything is learnt of the file
+  } catch (const std::runtime_error& e) {
+    refusal_ = std::string(name) + ": " + e.what();
+    return false;
+  }
+  try {
+    require_regular_file(name);  // by status: a FIFO is refused without being opened
   } catch (const std::runtime_error& e) {
     std::error_code ec;
-    if (!std::filesystem::exists(std::filesystem::symlink_status(name, ec))) {
+    if (std::filesystem::exists(std::filesystem::symlink_status(name, ec))) {
+      refusal_ = std::string(name) + ": " + e.what();
+    } else if (std::find(missing_.begin(), missing_.end(), name) == missing_.end()) {
       missing_.emplace_back(name);
-      return nullptr;
     }
-    refusal_ = std::string(name) + ": " + e.what();
-    return nullptr;
+    return false;
   }
   std::error_code ec;
   if (const auto size = std::filesystem::file_size(name, ec); !ec && size > kMaxMeshFileBytes) {
     refusal_ = std::string(name) + ": " + too_large_for_mesh(size);
-    return nullptr;
+    return false;
   }
+  return true;
+}
+
+bool CheckedDiskIO::Exists(const char* name) const { return allowed(name); }
+
+Assimp::IOStream* CheckedDiskIO::Open(const char* name, const char* mode) {
+  if (!read_only(mode) || !allowed(name)) return nullptr;
   if (std::find(opened_.begin(), opened_.end(), name) == opened_.end()) opened_.emplace_back(name);
   if (!is_mtl(name)) return DefaultIOSystem::Open(name, mode);
   std::unique_ptr<Assimp::IOStream> file(DefaultIOSystem::Open(name, mode));

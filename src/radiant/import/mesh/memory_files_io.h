@@ -53,6 +53,10 @@ class CheckedDiskIO : public Assimp::DefaultIOSystem {
  public:
   explicit CheckedDiskIO(FileAccess access) : access_(std::move(access)) {}
 
+  // By the file's status, never by opening it (assimp's default opens it, and opening a FIFO
+  // waits for a writer for ever); a file the access forbids or that is not regular is refused
+  // here already, so that it is never opened.
+  bool Exists(const char* name) const override;
   Assimp::IOStream* Open(const char* name, const char* mode) override;
   void Close(Assimp::IOStream* stream) override;
 
@@ -61,9 +65,13 @@ class CheckedDiskIO : public Assimp::DefaultIOSystem {
   const std::vector<std::string>& missing() const { return missing_; }
 
  private:
+  // Whether `name` may be opened; records why not (a refusal, or a missing file).
+  bool allowed(const char* name) const;
+
   FileAccess access_;
-  std::string refusal_;
-  std::vector<std::string> opened_, missing_;
+  mutable std::string refusal_;
+  std::vector<std::string> opened_;
+  mutable std::vector<std::string> missing_;
 };
 
 }  // namespace radiant

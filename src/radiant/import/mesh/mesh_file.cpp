@@ -13,6 +13,7 @@
 #include <set>
 
 #include "radiant/math/transform.h"
+#include "radiant/import/common/excerpt.h"
 #include "radiant/import/common/scene_text.h"
 #include "radiant/import/mesh/memory_files_io.h"
 #include "radiant/import/mesh/ply_header.h"
@@ -209,7 +210,21 @@ constexpr unsigned kImportSteps = aiProcess_Triangulate | aiProcess_JoinIdentica
 // assimp's readers do not all check faces (its PLY reader takes them as they come) and its
 // post-processing then reads out of bounds on indices beyond the vertices, or aborts on an
 // assertion for faces without any; so faces are checked between the two.
+// assimp's triangulation of a polygon is quadratic in its corners (one face of 40000 corners
+// took 3.8 s, of 20 million for ever): the work, the sum of n^2 over the polygons, is bounded
+// (a face of 60000 corners, or a million faces of 64).
+constexpr double kMaxTriangulationWork = 4e9;
+
 void check_faces(const aiScene& scene, const std::string& path) {
+  double work = 0;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[m];
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f)
+      if (mesh.mFaces[f].mNumIndices > 4) work += double(mesh.mFaces[f].mNumIndices) * mesh.mFaces[f].mNumIndices;
+    if (work > kMaxTriangulationWork)
+      throw SceneError(path, "", "the polygons of mesh '" + excerpt(mesh.mName.C_Str()) +
+                                     "' have too many corners to triangulate (the sum of their squares passes 4e9); split them");
+  }
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh& mesh = *scene.mMeshes[m];
     if (mesh.mNumVertices > 0 && mesh.mVertices == nullptr)

@@ -116,6 +116,10 @@ PlyLayout check_ply_header(std::string_view head, std::uintmax_t file_size, cons
   const std::uint64_t available = body + (ascii ? 1 : 0);
   std::uint64_t needed = 0;
   for (const PlyLayout::Element& e : elements) {
+    // Instances of nothing take no bytes, so no count is too large for the file, and assimp's
+    // ASCII reader counts through every one of them (10^12 of them in a 208-byte file).
+    if (e.properties.empty() && e.count > 0)
+      fail("element '" + excerpt(e.name) + "' has " + std::to_string(e.count) + " instances but no properties");
     const std::uint64_t least = min_bytes(e, ascii);
     if (least == 0) continue;
     // Compared by division first, so that no product of a huge count can wrap around.

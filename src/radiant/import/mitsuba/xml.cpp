@@ -236,6 +236,11 @@ class DocumentReader {
     } catch (const std::runtime_error& why) {
       e.fail("cannot open included file " + path.string() + ": " + why.what());
     }
+    // Each include is bounded, and so are all of them together (100 includes of one 50 MiB file
+    // were 5 GB of parsing).
+    included_bytes_ += included_text.size();
+    if (included_bytes_ > kMaxSceneTextBytes)
+      e.fail("the included files come to more than " + std::to_string(kMaxSceneTextBytes >> 20) + " MiB of text");
     const std::string included_name = path.string();
     included_.push_back(included_name);
     stack_.push_back(key);
@@ -256,6 +261,7 @@ class DocumentReader {
   std::map<std::string, std::string> parameters_;
   std::vector<std::string> stack_;
   int includes_ = 0;
+  std::size_t included_bytes_ = 0;  // of every file <include> read
   std::size_t elements_ = 0;
   std::size_t substituted_ = 0;  // bytes $name substitution has added, in every file
   std::vector<std::string> included_;  // every file <include> read, in order

@@ -1,5 +1,6 @@
 #include "radiant/render/trace/accumulator.h"
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -90,6 +91,18 @@ Accumulator Accumulator::load(const std::string& path, std::uint64_t fingerprint
   for (const Rgb& s : a.sums_)
     if (!s.is_finite() || s.min_component() < 0)
       throw std::runtime_error(path + ": damaged checkpoint (a pixel sum is not a finite, non-negative number)");
+  // No sum without samples, and no more than kMaxCheckpointSpp samples (a 32-bit count near
+  // its end would wrap on the next sample). Pixels may have none: a render stopped in its
+  // first pass checkpoints the tiles it did.
+  std::uint32_t most = 0;
+  for (std::size_t i = 0; i < a.counts_.size(); ++i) {
+    if (a.counts_[i] == 0 && !a.sums_[i].is_black())
+      throw std::runtime_error(path + ": damaged checkpoint (a pixel has a sum but no samples)");
+    most = std::max(most, a.counts_[i]);
+  }
+  if (most > kMaxCheckpointSpp)
+    throw std::runtime_error(path + ": damaged checkpoint (" + std::to_string(most) + " samples in one pixel, more than " +
+                             std::to_string(kMaxCheckpointSpp) + ")");
   return a;
 }
 

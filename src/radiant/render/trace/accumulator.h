@@ -10,6 +10,10 @@
 
 namespace radiant::trace {
 
+// The most samples a pixel of a checkpoint may hold (a thousand times more than any render
+// takes, far from the 32-bit count's end).
+inline constexpr std::uint32_t kMaxCheckpointSpp = 1u << 30;
+
 class Accumulator {
  public:
   Accumulator(int width, int height)
