@@ -158,15 +158,18 @@ TEST_F(OutputSafety, ARenderThatWouldNotFitIsRefusedBeforeItAllocates) {
 
 // The estimate is an upper bound of what the render really takes (less the program itself):
 // measured peaks of a shadow-mapped raster render and a path-traced one stay under it.
+// The sky's 16 distant sources make 16 maps, and the one being drawn has its visibility
+// buffer beside them (the estimate missed it: 1.0 GiB estimated, 1.26 GiB peak).
 TEST_F(OutputSafety, TheMemoryEstimateBoundsTheRealPeak) {
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"--size", "16x16", "--shadow-map-res", "2048"},
-        std::vector<std::string>{"--size", "2048x2048", "--renderer", "path", "--spp", "1"}}) {
+       {std::vector<std::string>{"cornell", "--size", "16x16", "--shadow-map-res", "2048"},
+        std::vector<std::string>{"sky", "--size", "8x8", "--shadow-map-res", "2048", "--light-samples", "16"},
+        std::vector<std::string>{"cornell", "--size", "2048x2048", "--renderer", "path", "--spp", "1"}}) {
     std::string joined;
     for (const std::string& a : args) joined += a + " ";
-    const double estimate = estimated_gib(run("render cornell -q --max-memory 0.01 -o " + path("e.png") + " " + joined).output);
+    const double estimate = estimated_gib(run("render -q --max-memory 0.01 -o " + path("e.png") + " " + joined).output);
     ASSERT_GT(estimate, 0.1) << joined;
-    std::vector<std::string> full{"render", "cornell", "-q", "-o", path("e.png")};
+    std::vector<std::string> full{"render", "-q", "-o", path("e.png")};
     full.insert(full.end(), args.begin(), args.end());
     int code = -1;
     const double peak = peak_gib(full, &code);

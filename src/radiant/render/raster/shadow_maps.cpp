@@ -34,7 +34,11 @@ std::uint64_t ShadowMaps::bytes_needed(const DeltaLights& lights, int resolution
     texels += 6 * (cosine ? base * base : twice * twice);
   }
   texels += lights.distants.size() * twice * twice + lights.spots.size() * 6 * twice * twice;
-  return texels * sizeof(float);
+  // While a map is drawn, its visibility buffer (depth, primitive and two weights a texel)
+  // lives beside the maps already made: the sky's 16 maps of 8192^2 peaked 1 GiB above them.
+  const bool any = !lights.points.empty() || !lights.distants.empty() || !lights.spots.empty();
+  const std::uint64_t drawing = any ? twice * twice * (sizeof(float) + sizeof(std::uint32_t) + sizeof(Vec2)) : 0;
+  return texels * sizeof(float) + drawing;
 }
 
 ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolution)
