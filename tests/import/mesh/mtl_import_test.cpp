@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 
+#include "radiant/image/image_io.h"
 #include "radiant/import/mesh/mesh_file.h"
 #include "radiant/import/mesh/mesh_scene.h"
 #include "radiant/import/mesh/mtl_materials.h"
@@ -164,4 +165,30 @@ TEST(MtlImport, PlyGetsTheDefaultGreyAndAPointLight) {
   expect_rgb(std::get<Lambert>(s.materials[0].bsdf).reflectance, Rgb(0.8f));
   ASSERT_EQ(s.lights.size(), 1u);
   EXPECT_TRUE(std::holds_alternative<PointLight>(s.lights[0]));
+}
+
+// map_Kd gives the diffuse colour as an image texture, looked up by the OBJ's uvs; a missing
+// image is a warning and Kd stands in.
+TEST(MtlImport, MapKdBecomesAnImageTexture) {
+  const radiant::test::TempDir dir;
+  Film image(2, 1);
+  image.at(0, 0) = Rgb(1, 0, 0);
+  image.at(1, 0) = Rgb(0, 0, 1);
+  write_image(image, (std::filesystem::path(dir.path()) / "two.png").string());
+  dir.write("m.mtl", "newmtl painted\nKd 0.5 0.5 0.5\nmap_Kd two.png\nnewmtl lost\nKd 0.3 0.3 0.3\nmap_Kd gone.png\n");
+  const std::string quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
+  const std::string obj = dir.write("m.obj", "mtllib m.mtl\n" + quad + "usemtl painted\nf 1/1 2/2 3/3 4/4\n" +
+                                               "v 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nusemtl lost\nf 5/1 6/2 7/3 8/4\n");
+  ImportReport report;
+  const Scene s = load_scene_file(obj, &report);
+  ASSERT_EQ(s.textures.size(), 1u);
+  const Material& painted = s.materials.at(0);
+  ASSERT_EQ(painted.reflectance_texture, 0);
+  // The left texel at u = 0.25, the right one at u = 0.75 (point lookups).
+  EXPECT_EQ(eval_texture(s.textures[0], {0.25f, 0.5f}), Rgb(1, 0, 0));
+  EXPECT_EQ(eval_texture(s.textures[0], {0.75f, 0.5f}), Rgb(0, 0, 1));
+  EXPECT_EQ(s.materials.at(1).reflectance_texture, -1);
+  bool warned = false;
+  for (const std::string& w : report.warnings()) warned = warned || w.find("material 'lost': map_Kd not used") != std::string::npos;
+  EXPECT_TRUE(warned);
 }

@@ -71,6 +71,8 @@ FileMaterial read_material(const aiMaterial& m, bool trusted) {
   out.emission = colour(m, AI_MATKEY_COLOR_EMISSIVE, Rgb(0));
   float shininess = 0;
   if (m.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS) out.shininess = shininess;
+  aiString texture;
+  if (m.GetTexture(aiTextureType_DIFFUSE, 0, &texture) == AI_SUCCESS) out.diffuse_texture = texture.C_Str();
   return out;
 }
 

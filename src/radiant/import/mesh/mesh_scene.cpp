@@ -1,10 +1,13 @@
 #include "radiant/import/mesh/mesh_scene.h"
 
 #include <cmath>
+#include <filesystem>
 #include <map>
+#include <memory>
 #include <stdexcept>
 
 #include "radiant/geometry/shapes.h"
+#include "radiant/image/texture_image.h"
 #include "radiant/import/common/emitters.h"
 #include "radiant/scene/scene_error.h"
 
@@ -106,6 +109,30 @@ std::optional<Vec3> open_side(const std::vector<TriangleMesh>& meshes) {
   return best;
 }
 
+namespace {
+// The texture of a file material's map_Kd (an index into scene.textures), or -1 with a warning
+// when the image cannot be read: downloaded meshes often come without their images, and Kd
+// then stands in.
+int diffuse_texture(const FileMaterial& fm, const std::string& source, Scene& scene,
+                    std::map<std::string, int>& texture_of_file, ImportReport& report) {
+  std::filesystem::path path = fm.diffuse_texture;
+  if (path.is_relative()) path = std::filesystem::path(source).parent_path() / path;
+  if (const auto known = texture_of_file.find(path.string()); known != texture_of_file.end()) return known->second;
+  int index = -1;
+  try {
+    report.read_file(path.string());
+    ImageTexture t;
+    t.image = std::make_shared<const MipMap>(read_texture_image(path.string(), false));
+    index = static_cast<int>(scene.textures.size());
+    scene.textures.push_back(t);
+  } catch (const std::exception& e) {
+    report.warn(source, "material '" + fm.name + "': map_Kd not used (" + e.what() + "); Kd stands in");
+  }
+  texture_of_file[path.string()] = index;
+  return index;
+}
+}  // namespace
+
 Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportReport& report) {
   Scene scene;
   scene.source = source;
@@ -117,12 +144,15 @@ Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportRepo
     faces_of[whole.face_material.empty() ? 0 : whole.face_material[f]].push_back(f);
   bool grey_added = false;
   std::uint32_t grey = 0;
+  std::map<std::string, int> texture_of_file;  // each image read once
   for (const auto& [file_index, faces] : faces_of) {
     const FileMaterial& fm = loaded.materials.at(file_index);
     std::uint32_t material = 0;
     if (fm.from_file) {
       material = static_cast<std::uint32_t>(scene.materials.size());
       scene.materials.push_back(material_from_file(fm, source, report));
+      if (!fm.diffuse_texture.empty() && !whole.uvs.empty())
+        scene.materials.back().reflectance_texture = diffuse_texture(fm, source, scene, texture_of_file, report);
     } else {
       if (!grey_added) {
         grey = static_cast<std::uint32_t>(scene.materials.size());

@@ -4,6 +4,7 @@
 //   Kd            -> Lambert reflectance                (Ks black or absent)
 //   Kd, Ks, Ns    -> Phong kd = Kd, ks = Ks, exponent = Ns
 //   Ke            -> emission: the faces become an area light of radiance Ke
+//   map_Kd        -> an image texture giving the diffuse colour (decoded from sRGB)
 // Reflectances are clamped to [0, 1] and, where kd + ks > 1 in a channel, both are scaled by
 // 1 / (kd + ks) in that channel so the model conserves energy; each fix is a warning.
 
@@ -25,6 +26,7 @@ struct FileMaterial {
   // False for the material assimp invents for files without any (PLY and STL always, an OBJ
   // without MTL): such faces get Radiant's default grey.
   bool from_file = false;
+  std::string diffuse_texture = {};  // map_Kd: an image file, relative to the mesh file's folder
 };
 
 // The Radiant material for a file's material; problems fixed on the way are warnings in
