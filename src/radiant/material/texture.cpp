@@ -10,16 +10,24 @@ namespace radiant {
 
 namespace {
 
+// floor(x) without a libm call (SSE2 has no rounding instruction): exact for |x| < 2^52,
+// and the checkerboard's coordinates are far smaller.
+double fast_floor(double x) {
+  if (!(std::abs(x) < 4.5e15)) return std::floor(x);
+  const double t = double(static_cast<long long>(x));
+  return t > x ? t - 1 : t;
+}
+
 // The integral from 0 to x of the square wave of period 1 that is 0 on [0, 0.5) and 1 on
 // [0.5, 1): floor(2x) mod 2, one axis of the checkerboard.
 double square_wave_integral(double x) {
-  const double whole = std::floor(x);
+  const double whole = fast_floor(x);
   return whole / 2 + std::max(x - whole - 0.5, 0.0);
 }
 
 // The square wave's mean over [x - w/2, x + w/2] (its value at x for w = 0).
 double square_wave_mean(double x, double w) {
-  if (w <= 0) return x - std::floor(x) >= 0.5 ? 1 : 0;
+  if (w <= 0) return x - fast_floor(x) >= 0.5 ? 1 : 0;
   return (square_wave_integral(x + w / 2) - square_wave_integral(x - w / 2)) / w;
 }
 
