@@ -1,6 +1,7 @@
 // The `radiant` command line.
 
 #include <iostream>
+#include <new>
 #include <vector>
 
 #include "commands.h"
@@ -22,6 +23,11 @@ int main(int argc, char** argv) {
   try {
     for (const auto& command : commands)
       if (int code = command(); code >= 0) return code;
+  } catch (const std::bad_alloc&) {
+    // What the memory estimate does not foresee (a scene's own meshes): one line, not a crash.
+    std::cerr << "radiant: error: out of memory; the scene or the render is larger than this machine "
+                 "(or its limits) can hold\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "radiant: error: " << radiant::short_message(e.what()) << "\n";
     return 1;

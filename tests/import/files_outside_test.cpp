@@ -86,6 +86,15 @@ TEST_F(FilesOutside, AnMtlLibraryOutsideIsRefusedWhenConfinedNamingTheLibrary) {
   EXPECT_NE(refused.find("shared/m.mtl: refused: outside"), std::string::npos) << refused;
 }
 
+// assimp puts the mesh's folder before an absolute mtllib ("scene//abs/x.mtl"): the absolute
+// file is the one meant, listed, and refused when confined (it was taken for a missing file).
+TEST_F(FilesOutside, AnAbsoluteMtlLibraryIsTheFileItNames) {
+  const std::string mtl = write("shared/abs.mtl", "newmtl red\nKd 0.8 0.1 0.1\n");
+  const std::string obj = write("scene/m.obj", "mtllib " + mtl + "\nusemtl red\n" + kTriangleObj);
+  EXPECT_NE(warnings_loading(obj, false).find("from outside its folder: " + mtl), std::string::npos) << warnings_loading(obj, false);
+  EXPECT_NE(refusal_loading(obj).find(mtl + ": refused: outside"), std::string::npos) << refusal_loading(obj);
+}
+
 TEST_F(FilesOutside, AnMtlLibraryThatIsAFolderIsNamed) {
   const std::string obj = write("scene/m.obj", "mtllib ../\nusemtl red\n" + kTriangleObj);
   try {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 #include "radiant/color/srgb.h"
@@ -92,6 +93,21 @@ TEST(TextureImage, AHugeImageHeaderIsRefusedBeforeAnyAllocation) {
   }
   EXPECT_THROW(read_texture_image(dir.write("huger.png", png_header(100000)), false), std::runtime_error);
   EXPECT_THROW(read_texture_image(dir.write("text.png", "not an image at all"), false), std::runtime_error);
+}
+
+// Texels that are not finite or are negative (EXR, PFM and HDR can hold them) are refused,
+// naming the pixel: they would spread through every filtered lookup.
+TEST(TextureImage, NonFiniteOrNegativeTexelsAreRefused) {
+  const test::TempDir dir;
+  const float values[3] = {0.5f, std::numeric_limits<float>::quiet_NaN(), 0.5f};
+  std::string pfm = "PF\n1 1\n-1\n";
+  pfm.append(reinterpret_cast<const char*>(values), sizeof values);
+  try {
+    read_texture_image(dir.write("nan.pfm", pfm), true);
+    FAIL() << "read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("pixel (0, 0) is not a finite, non-negative value"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

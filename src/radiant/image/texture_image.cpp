@@ -31,9 +31,27 @@ std::string lowercase_extension(const std::string& path) {
   return ext;
 }
 
+// Texels are reflectances and radiances: a NaN, an infinity or a negative value (possible in
+// EXR, PFM and HDR files) would spread through every filtered lookup and MIP level.
+Film checked(Film film, const std::string& path) {
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x) {
+      const Rgb& p = film.at(x, y);
+      if (!p.is_finite() || p.min_component() < 0)
+        fail(path, "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is not a finite, non-negative value");
+    }
+  return film;
+}
+
+Film read_texture_image_unchecked(const std::string& path, bool raw);
+
 }  // namespace
 
-Film read_texture_image(const std::string& path, bool raw) {
+Film read_texture_image(const std::string& path, bool raw) { return checked(read_texture_image_unchecked(path, raw), path); }
+
+namespace {
+
+Film read_texture_image_unchecked(const std::string& path, bool raw) {
   try {
     require_regular_file(path);
   } catch (const std::runtime_error& e) {
@@ -46,7 +64,9 @@ Film read_texture_image(const std::string& path, bool raw) {
     const char* reason = stbi_failure_reason();
     fail(path, std::string("not an image Radiant reads (PNG, JPEG, BMP, TGA, HDR, EXR, PFM): ") + (reason ? reason : "unknown"));
   }
-  if (width < 1 || height < 1 || std::uint64_t(width) * std::uint64_t(height) > kMaxTexturePixels)
+  if (width < 1 || height < 1)
+    fail(path, "the header gives it no pixels (" + std::to_string(width) + " x " + std::to_string(height) + ")");
+  if (std::uint64_t(width) * std::uint64_t(height) > kMaxTexturePixels)
     fail(path, std::to_string(width) + " x " + std::to_string(height) + " pixels is more than a texture may have (" +
                    std::to_string(kMaxTexturePixels) + ")");
   constexpr int kChannels = 3;
@@ -76,5 +96,7 @@ Film read_texture_image(const std::string& path, bool raw) {
   }
   return film;
 }
+
+}  // namespace
 
 }  // namespace radiant

@@ -92,6 +92,9 @@ TEST(SceneLoader, OrthographicAndThinLensCameras) {
       {R"("focus_distance": 4)", "/camera/focus_distance: focus_distance needs a lens_radius"},
       {R"("lens_radius": -1)", "/camera/lens_radius"},
       {R"("type": "fisheye")", "/camera/type"},
+      // Origins this far out crashed the ray tracer (Embree's assertion on invalid rays).
+      {R"("lens_radius": 1e30)", "/camera/lens_radius"},
+      {R"("type": "orthographic", "height": 1e30)", "/camera/height"},
   };
   for (const auto& [keys, message] : refused) {
     try {

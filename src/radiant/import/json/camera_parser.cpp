@@ -6,6 +6,13 @@
 
 namespace radiant {
 
+namespace {
+// A view or lens wider than this would put ray origins beyond what single precision can
+// intersect (Embree asserts on them).
+constexpr float kMaxCameraExtent = 1e12f;
+constexpr Bounds kCameraExtent{0, kMaxCameraExtent, true, false};
+}  // namespace
+
 Camera parse_camera(const JsonNode& node) {
   node.allow_only({"type", "position", "look_at", "up", "fov", "height", "lens_radius", "focus_distance", "near", "far"});
   Camera c;
@@ -28,13 +35,13 @@ Camera parse_camera(const JsonNode& node) {
   if (orthographic) {
     c.projection = Projection::kOrthographic;
     if (node.has("fov")) node.at("fov").fail("an orthographic camera has no field of view (its \"height\" sets the view)");
-    c.ortho_height = node.number_or("height", 2, kPositive);
+    c.ortho_height = node.number_or("height", 2, kCameraExtent);
   } else {
     if (node.has("height")) node.at("height").fail("only an orthographic camera has a view \"height\" (a perspective one has \"fov\")");
     c.vfov = radians(node.number_or("fov", 40, {0, 180, true, true}));
   }
-  c.lens_radius = node.number_or("lens_radius", 0, kNonNegative);
-  c.focus_distance = node.number_or("focus_distance", 0, kNonNegative);
+  c.lens_radius = node.number_or("lens_radius", 0, {0, kMaxCameraExtent, false, false});
+  c.focus_distance = node.number_or("focus_distance", 0, {0, kMaxCameraExtent, false, false});
   if (c.focus_distance > 0 && c.lens_radius == 0)
     node.at("focus_distance").fail("focus_distance needs a lens_radius > 0 (a pinhole is in focus everywhere)");
   c.near = node.number_or("near", 0.01f, kPositive);

@@ -32,13 +32,32 @@ std::optional<Vec3> sphere_center(const JsonNode& object) {
 
 }  // namespace
 
+namespace {
+// What a uv sphere or a torus will come to: about resolution^2 triangles (0 for other shapes,
+// which are counted once made).
+std::size_t expected_triangles(const JsonNode& object) {
+  const nlohmann::json& j = object.json();
+  if (!j.contains("shape") || !j["shape"].is_string() || !j.contains("resolution") || !j["resolution"].is_number_integer())
+    return 0;
+  const std::string shape = j["shape"].get<std::string>();
+  const bool ico = j.contains("kind") && j["kind"] == "ico";
+  if ((shape != "sphere" || ico) && shape != "torus") return 0;
+  const long long n = j["resolution"].get<long long>();
+  return n > 0 && n <= 1 << 20 ? std::size_t(n) * std::size_t(n) : 0;
+}
+}  // namespace
+
 void parse_object(const JsonNode& object, const MaterialIndex& materials,
                   const std::string& base_dir, Scene& scene) {
   object.expect_object();
-  TriangleMesh mesh = parse_shape(object, base_dir);
   // Shapes are tessellated by Radiant itself, at the resolutions the file asks for: a budget
   // keeps a small file from asking for more than a machine holds (100 spheres of resolution
-  // 4096 are 3.4 billion triangles).
+  // 4096 are 1.7 billion triangles). The shapes whose size grows with the square of their
+  // resolution are counted before they are made.
+  if (scene.triangle_count() + expected_triangles(object) > kMaxSceneFileTriangles)
+    object.fail("the scene's objects would come to more than " + std::to_string(kMaxSceneFileTriangles) +
+                " triangles; lower their resolutions");
+  TriangleMesh mesh = parse_shape(object, base_dir);
   if (scene.triangle_count() + mesh.triangle_count() > kMaxSceneFileTriangles)
     object.fail("the scene's objects come to more than " + std::to_string(kMaxSceneFileTriangles) +
                 " triangles; lower their resolutions");

@@ -40,8 +40,8 @@ Transform parse_transform(const JsonNode& list);
 // Relative mesh file names are resolved against base_dir.
 TriangleMesh parse_shape(const JsonNode& object, const std::string& base_dir);
 
-// The most triangles the objects of one JSON scene may come to (about 6 GiB of meshes).
-inline constexpr std::size_t kMaxSceneFileTriangles = std::size_t(1) << 27;
+// The most triangles the objects of one JSON scene may come to (about 2 GiB of meshes).
+inline constexpr std::size_t kMaxSceneFileTriangles = std::size_t(1) << 25;
 
 // Appends one object of the "objects" array to the scene: its mesh baked into world space,
 // its material resolved and, if it emits, its area light.

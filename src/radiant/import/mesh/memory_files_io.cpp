@@ -81,8 +81,20 @@ Assimp::IOStream* MemoryFilesIO::Open(const char* name, const char* mode) {
 
 void MemoryFilesIO::Close(Assimp::IOStream* stream) { delete stream; }
 
-bool CheckedDiskIO::allowed(const char* name) const {
-  if (name == nullptr || !refusal_.empty()) return false;
+namespace {
+// assimp's OBJ and glTF readers put the mesh's folder before every name they open, absolute
+// ones too ("scene//abs/x.mtl"): the absolute name is the one meant.
+std::string meant(const char* name) {
+  const std::string s = name;
+  const std::size_t glued = s.find("//");
+  return glued != std::string::npos && glued > 0 ? s.substr(glued + 1) : s;
+}
+}  // namespace
+
+bool CheckedDiskIO::allowed(const char* raw_name) const {
+  if (raw_name == nullptr || !refusal_.empty()) return false;
+  const std::string meant_name = meant(raw_name);
+  const char* name = meant_name.c_str();
   try {
     access_.check(name);  // before anything is learnt of the file
   } catch (const std::runtime_error& e) {
@@ -110,8 +122,10 @@ bool CheckedDiskIO::allowed(const char* name) const {
 
 bool CheckedDiskIO::Exists(const char* name) const { return allowed(name); }
 
-Assimp::IOStream* CheckedDiskIO::Open(const char* name, const char* mode) {
-  if (!read_only(mode) || !allowed(name)) return nullptr;
+Assimp::IOStream* CheckedDiskIO::Open(const char* raw_name, const char* mode) {
+  if (!read_only(mode) || !allowed(raw_name)) return nullptr;
+  const std::string meant_name = meant(raw_name);
+  const char* name = meant_name.c_str();
   if (std::find(opened_.begin(), opened_.end(), name) == opened_.end()) opened_.emplace_back(name);
   if (!is_mtl(name)) return DefaultIOSystem::Open(name, mode);
   std::unique_ptr<Assimp::IOStream> file(DefaultIOSystem::Open(name, mode));

@@ -213,9 +213,9 @@ constexpr unsigned kImportSteps = aiProcess_Triangulate | aiProcess_JoinIdentica
 // post-processing then reads out of bounds on indices beyond the vertices, or aborts on an
 // assertion for faces without any; so faces are checked between the two.
 // assimp's triangulation of a polygon is quadratic in its corners (one face of 40000 corners
-// took 3.8 s, of 20 million for ever): the work, the sum of n^2 over the polygons, is bounded
-// (a face of 60000 corners, or a million faces of 64).
-constexpr double kMaxTriangulationWork = 4e9;
+// took 18 s, of 20 million for ever), and loading cannot be interrupted: the work, the sum of
+// n^2 over the polygons, is bounded (a face of 16000 corners, about 3 s, or a million of 16).
+constexpr double kMaxTriangulationWork = 2.56e8;
 
 void check_faces(const aiScene& scene, const std::string& path) {
   double work = 0;
@@ -225,7 +225,7 @@ void check_faces(const aiScene& scene, const std::string& path) {
       if (mesh.mFaces[f].mNumIndices > 4) work += double(mesh.mFaces[f].mNumIndices) * mesh.mFaces[f].mNumIndices;
     if (work > kMaxTriangulationWork)
       throw SceneError(path, "", "the polygons of mesh '" + excerpt(mesh.mName.C_Str()) +
-                                     "' have too many corners to triangulate (the sum of their squares passes 4e9); split them");
+                                     "' have too many corners to triangulate (the sum of their squares passes 2.56e8); split them");
   }
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh& mesh = *scene.mMeshes[m];

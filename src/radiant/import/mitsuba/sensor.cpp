@@ -113,8 +113,8 @@ void apply_mitsuba_sensor(const MitsubaElement& sensor, MitsubaContext& ctx) {
     if (!find_parameter(sensor, "focus_distance")) sensor.fail("missing parameter \"focus_distance\"");
     camera.lens_radius = float_parameter(sensor, "aperture_radius", 0);
     camera.focus_distance = float_parameter(sensor, "focus_distance", 0);
-    if (!(camera.lens_radius >= 0) || !std::isfinite(camera.lens_radius)) sensor.fail("aperture_radius must be >= 0");
-    if (!(camera.focus_distance > 0) || !std::isfinite(camera.focus_distance)) sensor.fail("focus_distance must be > 0");
+    if (!(camera.lens_radius >= 0 && camera.lens_radius <= 1e12f)) sensor.fail("aperture_radius must be in [0, 1e12]");
+    if (!(camera.focus_distance > 0 && camera.focus_distance <= 1e12f)) sensor.fail("focus_distance must be in (0, 1e12]");
   }
   camera.near = float_parameter(sensor, "near_clip", 0.01f);
   if (!(camera.near > 0)) sensor.fail("near_clip must be > 0");
@@ -137,7 +137,7 @@ void apply_mitsuba_sensor(const MitsubaElement& sensor, MitsubaContext& ctx) {
     const float sx = length(to_world.vector({1, 0, 0})), sy = length(up);
     if (std::abs(sx - sy) > 1e-4f * std::max(sx, sy)) ctx.report.count("sensor 'orthographic': unequal x and y scale (x used)");
     camera.ortho_height = 2 * sx / aspect;
-    if (!(camera.ortho_height > 0) || !std::isfinite(camera.ortho_height)) sensor.fail("to_world gives the view no size");
+    if (!(camera.ortho_height > 0 && camera.ortho_height <= 1e12f)) sensor.fail("to_world gives the view no size, or one beyond 1e12");
   }
   camera.position = to_world.point({0, 0, 0});
   camera.look_at = camera.position + normalize(forward);

@@ -45,9 +45,11 @@ void Builder::camera(const PbrtToken& d) {
   }
   lens_radius_ = params.number("lensradius", 0);
   focal_distance_ = params.number("focaldistance", 1e6);
-  if (!(lens_radius_ >= 0) || !std::isfinite(lens_radius_)) fail(params.find("lensradius")->place, "Camera: lensradius must be >= 0");
-  if (!(focal_distance_ > 0) || !std::isfinite(focal_distance_))
-    fail(params.find("focaldistance")->place, "Camera: focaldistance must be > 0");
+  // Beyond 1e12 ray origins leave what single precision can intersect.
+  if (!(lens_radius_ >= 0 && lens_radius_ <= 1e12)) fail(params.find("lensradius")->place, "Camera: lensradius must be in [0, 1e12]");
+  if (!(focal_distance_ > 0 && focal_distance_ <= 1e12))
+    fail(params.find("focaldistance")->place, "Camera: focaldistance must be in (0, 1e12]");
+  if (!(screen_height_ <= 1e12)) fail(params.find("screenwindow")->place, "Camera: screenwindow is beyond 1e12");
   count_unused(report_, "Camera \"" + type + "\"", params);
 }
 
