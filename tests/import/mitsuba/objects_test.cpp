@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "radiant/image/image_io.h"
 #include "radiant/material/conductor_ior.h"
 #include "radiant/import/mitsuba/context.h"
 #include "radiant/import/mitsuba/loader.h"
@@ -257,6 +258,38 @@ TEST(MitsubaObjects, SensorFovAxesAndIntegrator) {
   EXPECT_EQ(s.settings.width, 768);  // Mitsuba's film default
 }
 
+// A diffuse or plastic colour given as a checkerboard or a bitmap (nested, or a <ref> to a
+// top-level texture) becomes a texture of the scene, with Mitsuba's parameters.
+TEST(MitsubaObjects, CheckerboardAndBitmapTexturesGiveTheDiffuseColour) {
+  const test::TempDir dir;
+  Film image(2, 1);
+  image.at(0, 0) = Rgb(1, 0, 0);
+  image.at(1, 0) = Rgb(0, 0, 1);
+  write_image(image, (std::filesystem::path(dir.path()) / "two.png").string());
+  const Scene s = load_mitsuba_text(R"(<scene version="3.0.0">
+      <texture type="bitmap" id="picture"><string name="filename" value="two.png"/><string name="filter_type" value="nearest"/>
+        <string name="wrap_mode" value="clamp"/></texture>
+      <shape type="rectangle"><bsdf type="diffuse"><texture type="checkerboard" name="reflectance">
+        <rgb name="color0" value="0.8, 0.1, 0.1"/><float name="color1" value="0.3"/>
+        <transform name="to_uv"><scale x="4" y="2"/></transform></texture></bsdf></shape>
+      <shape type="rectangle"><bsdf type="plastic"><ref name="diffuse_reflectance" id="picture"/></bsdf></shape>
+    </scene>)", "t.xml", dir.path());
+  ASSERT_EQ(s.textures.size(), 2u);
+  const auto* checks = std::get_if<CheckerTexture>(&s.textures[0]);
+  ASSERT_NE(checks, nullptr);
+  EXPECT_EQ(checks->color0, Rgb(0.8f, 0.1f, 0.1f));
+  EXPECT_EQ(checks->color1, Rgb(0.3f));
+  EXPECT_EQ(checks->to_uv.a, 4);
+  EXPECT_EQ(checks->to_uv.e, 2);
+  const auto* picture = std::get_if<ImageTexture>(&s.textures[1]);
+  ASSERT_NE(picture, nullptr);
+  EXPECT_EQ(picture->filter, TextureFilter::kNearest);
+  EXPECT_EQ(picture->wrap, TextureWrap::kClamp);
+  int textured = 0;
+  for (const Material& m : s.materials) textured += m.reflectance_texture >= 0;
+  EXPECT_EQ(textured, 2);
+}
+
 TEST(MitsubaObjects, OrthographicAndThinLensSensors) {
   // x in [-1, 1] across the width, scaled by to_world: 6 units wide, 3 high on a 2:1 film.
   const Scene ortho = load(R"(<sensor type="orthographic"><transform name="to_world"><scale value="3"/>
@@ -312,8 +345,8 @@ TEST(MitsubaObjects, UnsupportedFeaturesAreListedInOneWarning) {
       <shape type="serialized"><string name="filename" value="x.serialized"/></shape>
       <shape type="cube"><ref id="p"/></shape>
       <shape type="cube"><bsdf type="hair"/></shape>
-      <shape type="cube"><bsdf type="diffuse"><texture type="bitmap" name="reflectance"><string name="filename" value="a.png"/></texture></bsdf></shape>
-      <shape type="cube"><bsdf type="diffuse"><texture type="bitmap" name="reflectance"/></bsdf><float name="wobble" value="1"/></shape>
+      <shape type="cube"><bsdf type="diffuse"><texture type="mesh_attribute" name="reflectance"><string name="name" value="vertex_color"/></texture></bsdf></shape>
+      <shape type="cube"><bsdf type="diffuse"><texture type="mesh_attribute" name="reflectance"/></bsdf><float name="wobble" value="1"/></shape>
       <medium type="homogeneous" id="fog"/>
       <emitter type="area"><rgb name="radiance" value="1,1,1"/></emitter>
       <bsdf type="roughdielectric" id="g"><float name="alpha" value="0.1"/></bsdf><shape type="disk"><ref id="g"/></shape>)");

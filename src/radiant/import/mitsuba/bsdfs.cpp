@@ -10,6 +10,7 @@
 
 #include "radiant/material/conductor_ior.h"
 #include "radiant/import/mitsuba/context.h"
+#include "radiant/import/mitsuba/textures.h"
 
 namespace radiant {
 
@@ -142,12 +143,12 @@ Material dielectric(const MitsubaElement& e, MitsubaContext& ctx) {
 
 Material plastic(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
   Plastic p;
-  p.diffuse = color_parameter(e, "diffuse_reflectance", Rgb(0.5f), ColorKind::kReflectance, ctx.report);
+  Material m;
+  p.diffuse = colour_or_texture(e, "diffuse_reflectance", Rgb(0.5f), ctx, m);
   p.eta = ior_parameter(e, "int_ior", 1.49f) / ior_parameter(e, "ext_ior", 1.000277f);
   p.roughness = rough ? std::max(alpha_parameter(e, ctx), kMinAlpha) : 0;
   if (boolean_parameter(e, "nonlinear", false)) ctx.report.count(plugin_name(e) + ": nonlinear");
   note_if_not_white(e, "specular_reflectance", ctx);
-  Material m;
   m.bsdf = p;
   m.two_sided = false;
   return m;
@@ -164,7 +165,7 @@ Material twosided(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
 
 Material diffuse(const MitsubaElement& e, MitsubaContext& ctx, int) {
   Material m;
-  m.bsdf = Lambert{color_parameter(e, "reflectance", Rgb(0.5f), ColorKind::kReflectance, ctx.report)};
+  m.bsdf = Lambert{colour_or_texture(e, "reflectance", Rgb(0.5f), ctx, m)};
   m.two_sided = false;
   return m;
 }

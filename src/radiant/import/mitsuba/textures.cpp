@@ -1,0 +1,87 @@
+#include "radiant/import/mitsuba/textures.h"
+
+#include <algorithm>
+#include <memory>
+
+#include "radiant/image/texture_image.h"
+#include "radiant/import/common/excerpt.h"
+#include "radiant/import/mitsuba/properties.h"
+#include "radiant/import/mitsuba/transform.h"
+
+namespace radiant {
+
+namespace {
+
+// <transform name="to_uv">: the 2D affine part of its matrix.
+UvTransform to_uv_of(const MitsubaElement& texture) {
+  UvTransform t;
+  const MitsubaElement* xf = find_parameter(texture, "to_uv");
+  if (!xf) return t;
+  if (xf->tag != "transform") xf->fail("to_uv must be a <transform>");
+  const Mat4 m = parse_mitsuba_transform(*xf).matrix();
+  t.a = m.m[0][0];
+  t.b = m.m[0][1];
+  t.c = m.m[0][3];
+  t.d = m.m[1][0];
+  t.e = m.m[1][1];
+  t.f = m.m[1][3];
+  return t;
+}
+
+Texture read_texture(const MitsubaElement& t, MitsubaContext& ctx) {
+  t.used = true;
+  if (t.type() == "checkerboard") {
+    CheckerTexture c;  // Mitsuba's defaults: 0.4 and 0.2
+    c.color0 = color_parameter(t, "color0", Rgb(0.4f), ColorKind::kReflectance, ctx.report);
+    c.color1 = color_parameter(t, "color1", Rgb(0.2f), ColorKind::kReflectance, ctx.report);
+    c.to_uv = to_uv_of(t);
+    note_unused(t, ctx.report);
+    return c;
+  }
+  ImageTexture image;
+  const MitsubaElement* file = find_parameter(t, "filename");
+  if (!file) t.fail("missing parameter \"filename\"");
+  const std::string path = ctx.resolve_path(string_parameter(t, "filename", ""), *file);
+  const bool raw = boolean_parameter(t, "raw", false);
+  try {
+    ctx.report.read_file(path);
+    image.image = std::make_shared<const MipMap>(read_texture_image(path, raw));
+  } catch (const std::exception& e) {
+    file->fail(e.what());
+  }
+  // Mitsuba filters bitmaps bilinearly, without MIP levels.
+  const std::string filter = string_parameter(t, "filter_type", "bilinear");
+  if (filter == "nearest") image.filter = TextureFilter::kNearest;
+  else if (filter == "bilinear") image.filter = TextureFilter::kBilinear;
+  else find_parameter(t, "filter_type")->fail("filter_type must be nearest or bilinear");
+  const std::string wrap = string_parameter(t, "wrap_mode", "repeat");
+  if (wrap == "repeat") image.wrap = TextureWrap::kRepeat;
+  else if (wrap == "mirror") image.wrap = TextureWrap::kMirror;
+  else if (wrap == "clamp") image.wrap = TextureWrap::kClamp;
+  else find_parameter(t, "wrap_mode")->fail("wrap_mode must be repeat, mirror or clamp");
+  image.to_uv = to_uv_of(t);
+  note_unused(t, ctx.report);
+  return image;
+}
+
+}  // namespace
+
+Rgb colour_or_texture(const MitsubaElement& bsdf, std::string_view name, Rgb fallback, MitsubaContext& ctx, Material& m) {
+  const MitsubaElement* p = find_parameter(bsdf, name);
+  if (!p || (p->tag != "texture" && p->tag != "ref")) return color_parameter(bsdf, name, fallback, ColorKind::kReflectance, ctx.report);
+  const MitsubaElement* texture = p;
+  if (p->tag == "ref") {
+    const auto found = ctx.ids.find(p->attribute("id"));
+    if (found == ctx.ids.end()) p->fail("no element with id \"" + excerpt(p->attribute("id")) + "\"");
+    texture = found->second;
+    p->used = true;
+  }
+  if (texture->tag != "texture" || (texture->type() != "checkerboard" && texture->type() != "bitmap"))
+    return color_parameter(bsdf, name, fallback, ColorKind::kReflectance, ctx.report);  // counts it
+  m.reflectance_texture = static_cast<int>(ctx.scene.textures.size());
+  ctx.scene.textures.push_back(read_texture(*texture, ctx));
+  const Rgb mean = texture_mean(ctx.scene.textures.back());
+  return {std::clamp(mean.r, 0.0f, 1.0f), std::clamp(mean.g, 0.0f, 1.0f), std::clamp(mean.b, 0.0f, 1.0f)};
+}
+
+}  // namespace radiant
