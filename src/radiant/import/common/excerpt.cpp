@@ -1,12 +1,13 @@
 #include "radiant/import/common/excerpt.h"
 
+#include "radiant/util/short_message.h"
+
 namespace radiant {
 
 std::string excerpt(std::string_view text) {
   const bool cut = text.size() > kExcerptBytes + 16;  // no shorter for the cut than the note it needs
-  std::string out(cut ? text.substr(0, kExcerptBytes) : text);
-  for (char& c : out)
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  // Control bytes and broken UTF-8 as '?', as in every message (a cut may split a character).
+  std::string out = short_message(cut ? text.substr(0, kExcerptBytes) : text);
   if (cut) {  // appended piece by piece: GCC 12 warns (-Wrestrict) on the chained form
     out += "... (";
     out += std::to_string(text.size());

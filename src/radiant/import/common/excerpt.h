@@ -1,7 +1,8 @@
 #pragma once
 // Text from a file quoted in a message. A hostile or mistaken file can put anything where a
 // name belongs (an Include of an unrelated file made a 312-character "directive"), so a quote
-// keeps at most kExcerptBytes of it and shows control bytes as '?': one line stays one short line.
+// keeps at most kExcerptBytes of it and shows control bytes and broken UTF-8 as '?' (as
+// short_message does): one line stays one short line.
 
 #include <cstddef>
 #include <string>

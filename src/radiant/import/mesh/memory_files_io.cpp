@@ -91,9 +91,8 @@ std::string meant(const char* name) {
 }
 }  // namespace
 
-bool CheckedDiskIO::allowed(const char* raw_name) const {
-  if (raw_name == nullptr || !refusal_.empty()) return false;
-  const std::string meant_name = meant(raw_name);
+bool CheckedDiskIO::allowed(const std::string& meant_name) const {
+  if (!refusal_.empty()) return false;
   const char* name = meant_name.c_str();
   try {
     access_.check(name);  // before anything is learnt of the file
@@ -120,11 +119,12 @@ bool CheckedDiskIO::allowed(const char* raw_name) const {
   return true;
 }
 
-bool CheckedDiskIO::Exists(const char* name) const { return allowed(name); }
+bool CheckedDiskIO::Exists(const char* name) const { return name != nullptr && allowed(meant(name)); }
 
 Assimp::IOStream* CheckedDiskIO::Open(const char* raw_name, const char* mode) {
-  if (!read_only(mode) || !allowed(raw_name)) return nullptr;
+  if (raw_name == nullptr || !read_only(mode)) return nullptr;
   const std::string meant_name = meant(raw_name);
+  if (!allowed(meant_name)) return nullptr;
   const char* name = meant_name.c_str();
   if (std::find(opened_.begin(), opened_.end(), name) == opened_.end()) opened_.emplace_back(name);
   if (!is_mtl(name)) return DefaultIOSystem::Open(name, mode);

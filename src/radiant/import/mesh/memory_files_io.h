@@ -65,8 +65,9 @@ class CheckedDiskIO : public Assimp::DefaultIOSystem {
   const std::vector<std::string>& missing() const { return missing_; }
 
  private:
-  // Whether `name` may be opened; records why not (a refusal, or a missing file).
-  bool allowed(const char* name) const;
+  // Whether `name` (as meant: see meant() in the .cpp) may be opened; records why not (a
+  // refusal, or a missing file).
+  bool allowed(const std::string& name) const;
 
   FileAccess access_;
   mutable std::string refusal_;

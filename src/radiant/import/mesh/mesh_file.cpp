@@ -209,24 +209,17 @@ namespace {
 // angle, which unlike assimp's area weighting does not depend on how polygons were split.
 constexpr unsigned kImportSteps = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices;
 
-// assimp's readers do not all check faces (its PLY reader takes them as they come) and its
-// post-processing then reads out of bounds on indices beyond the vertices, or aborts on an
-// assertion for faces without any; so faces are checked between the two.
 // assimp's triangulation of a polygon is quadratic in its corners (one face of 40000 corners
 // took 18 s, of 20 million for ever), and loading cannot be interrupted: the work, the sum of
 // n^2 over the polygons, is bounded (a face of 16000 corners, about 3 s, or a million of 16).
 constexpr double kMaxTriangulationWork = 2.56e8;
 
+// assimp's readers do not all check faces (its PLY reader takes them as they come) and its
+// post-processing then reads out of bounds on indices beyond the vertices, or aborts on an
+// assertion for faces without any; so faces are checked between the two, and so is the work
+// their triangulation will take.
 void check_faces(const aiScene& scene, const std::string& path) {
   double work = 0;
-  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
-    const aiMesh& mesh = *scene.mMeshes[m];
-    for (unsigned f = 0; f < mesh.mNumFaces; ++f)
-      if (mesh.mFaces[f].mNumIndices > 4) work += double(mesh.mFaces[f].mNumIndices) * mesh.mFaces[f].mNumIndices;
-    if (work > kMaxTriangulationWork)
-      throw SceneError(path, "", "the polygons of mesh '" + excerpt(mesh.mName.C_Str()) +
-                                     "' have too many corners to triangulate (the sum of their squares passes 2.56e8); split them");
-  }
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh& mesh = *scene.mMeshes[m];
     if (mesh.mNumVertices > 0 && mesh.mVertices == nullptr)
@@ -240,7 +233,11 @@ void check_faces(const aiScene& scene, const std::string& path) {
           throw SceneError(path, "", "face " + std::to_string(f) + " of mesh '" + mesh.mName.C_Str() +
                                          "' names vertex " + std::to_string(face.mIndices[c]) + " of " +
                                          std::to_string(mesh.mNumVertices));
+      if (face.mNumIndices > 4) work += double(face.mNumIndices) * face.mNumIndices;
     }
+    if (work > kMaxTriangulationWork)
+      throw SceneError(path, "", "the polygons of mesh '" + excerpt(mesh.mName.C_Str()) +
+                                     "' have too many corners to triangulate (the sum of their squares passes 2.56e8); split them");
   }
 }
 
@@ -371,7 +368,8 @@ LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& option
   const aiScene* scene = importer.ReadFile(path, 0);
   if (!io->refusal().empty()) throw SceneError(path, "", "cannot open " + io->refusal());
   if (report) {
-    for (const std::string& f : io->opened()) report->read_file(f);
+    for (const std::string& f : io->opened())
+      if (f != path) report->read_file(f);  // the mesh itself is recorded already
     if (!io->missing().empty()) {
       std::string names;
       for (const std::string& f : io->missing()) names += (names.empty() ? "" : ", ") + f;

@@ -88,12 +88,16 @@ class Renderer {
   // texture then modulates each pixel, as fixed-function pipelines do (GL_MODULATE): exact for
   // diffuse models, and a classic approximation for the specular part of the others.
   Rgb shade_at(const Material& material, Vec3 p, Vec3 ns, Vec3 ng) const {
-    if (is_textured(material)) {
-      Bsdf white = material.bsdf;
-      set_reflectance(white, Rgb(1));
-      return shade(white, material.two_sided, {p, ns, ng}, toward_viewer(p), lights_, options_.ambient, shadows_.get());
-    }
-    return shade(material.bsdf, material.two_sided, {p, ns, ng}, toward_viewer(p), lights_, options_.ambient, shadows_.get());
+    return shade_with(colour_set(material, Rgb(1)), material.two_sided, p, ns, ng);
+  }
+  Rgb shade_with(const Bsdf& bsdf, bool two_sided, Vec3 p, Vec3 ns, Vec3 ng) const {
+    return shade(bsdf, two_sided, {p, ns, ng}, toward_viewer(p), lights_, options_.ambient, shadows_.get());
+  }
+  // The material's BSDF, with `texel` as its main colour if it is textured.
+  static Bsdf colour_set(const Material& material, Rgb texel) {
+    Bsdf bsdf = material.bsdf;
+    if (is_textured(material)) set_reflectance(bsdf, texel);
+    return bsdf;
   }
 
   // The footprint of one pixel at p, in world units: the camera's ray cone.
@@ -180,12 +184,7 @@ class Renderer {
       case ShadingMode::kPhong: {
         const Vec3 n = mesh.normals[tri[0]] * w[0] + mesh.normals[tri[1]] * w[1] + mesh.normals[tri[2]] * w[2];
         const float len = length(n);
-        const Vec3 ns = len > 0 ? n / len : ng;
-        if (!is_textured(material)) return radiance + shade_at(material, p, ns, ng);
-        Bsdf textured = material.bsdf;
-        set_reflectance(textured, texel);
-        return radiance + shade(textured, material.two_sided, {p, ns, ng}, toward_viewer(p), lights_, options_.ambient,
-                                shadows_.get());
+        return radiance + shade_with(colour_set(material, texel), material.two_sided, p, len > 0 ? n / len : ng, ng);
       }
     }
     return radiance;
