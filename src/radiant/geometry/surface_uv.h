@@ -18,6 +18,29 @@ inline Vec2 uv_at(const TriangleMesh& mesh, std::uint32_t face, float u, float v
   return mesh.uvs[tri[0]] * (1 - u - v) + mesh.uvs[tri[1]] * u + mesh.uvs[tri[2]] * v;
 }
 
+// How the surface point moves with u and with v on one triangle (constant over it): the
+// tangents normal and bump maps perturb the normal along. A triangle whose uvs are degenerate
+// gets its first edge and the edge perpendicular to it in its plane.
+struct UvTangents {
+  Vec3 dpdu, dpdv;
+};
+inline UvTangents uv_tangents(const TriangleMesh& mesh, std::uint32_t face) {
+  const auto& tri = mesh.triangles[face];
+  const Vec3 p0 = mesh.positions[tri[0]], e1 = mesh.positions[tri[1]] - p0, e2 = mesh.positions[tri[2]] - p0;
+  Vec2 d1{1, 0}, d2{1, 1};  // pbrt's default uvs, (0,0), (1,0), (1,1)
+  if (!mesh.uvs.empty()) {
+    d1 = mesh.uvs[tri[1]] - mesh.uvs[tri[0]];
+    d2 = mesh.uvs[tri[2]] - mesh.uvs[tri[0]];
+  }
+  // e1 = dpdu d1.x + dpdv d1.y and e2 likewise: solve the 2x2 system.
+  const float det = d1.x * d2.y - d1.y * d2.x;
+  if (std::abs(det) > 1e-12f) {
+    const float inv = 1 / det;
+    return {(e1 * d2.y - e2 * d1.y) * inv, (e2 * d1.x - e1 * d2.x) * inv};
+  }
+  return {e1, cross(cross(e1, e2), e1)};
+}
+
 // The footprint of a lookup in uv: the two axes of the parallelogram it covers (full widths).
 // A point lookup has both zero.
 struct UvFootprint {

@@ -22,6 +22,22 @@ namespace radiant {
 using Bsdf = std::variant<Lambert, Phong, Blinn, Mirror, Glossy, Plastic, Conductor, Dielectric,
                           OrenNayar, Lunar>;
 
+// Which of a material's parameters come from textures: indices into Scene::textures, -1 for
+// none. Scalar parameters read the mean of a texture's three channels. See docs/textures.md.
+struct TextureSlots {
+  int reflectance = -1;  // the BSDF's main colour (set_reflectance, textured_bsdf.h)
+  int specular = -1;     // Phong's and Blinn's ks
+  int roughness = -1;    // the GGX alpha of Glossy, Plastic and Conductor
+  int exponent = -1;     // Phong's and Blinn's cosine exponent
+  int normal = -1;       // tangent-space normal map: colour (x, y, z) / 2 + 1/2, read raw
+  int bump = -1;         // height map, in world units times bump_scale along the normal
+  float bump_scale = 1;
+  int opacity = -1;      // coverage: 0 is a hole, 1 solid, between: that fraction of rays stop
+
+  bool any_parameter() const { return reflectance >= 0 || specular >= 0 || roughness >= 0 || exponent >= 0; }
+  bool any_detail() const { return normal >= 0 || bump >= 0; }
+};
+
 struct Material {
   std::string name;
   Bsdf bsdf = Lambert{};
@@ -30,9 +46,7 @@ struct Material {
   // surface reflects as if its normal were flipped. One-sided surfaces are black from behind.
   // Ignored for models that handle both sides themselves (see handles_both_sides).
   bool two_sided = true;
-  // Where the BSDF's main colour (see set_reflectance, textured_bsdf.h) comes from a texture:
-  // its index in Scene::textures; -1 for none.
-  int reflectance_texture = -1;
+  TextureSlots maps = {};  // the parameters and surface detail that textures give
 };
 
 [[gnu::always_inline]] inline Rgb eval(const Bsdf& bsdf, Vec3 wo, Vec3 wi) {

@@ -1,5 +1,7 @@
 #include "radiant/material/textured_bsdf.h"
 
+#include <algorithm>
+
 namespace radiant {
 
 namespace {
@@ -13,20 +15,64 @@ Rgb* reflectance_of(B& b) {
   else if constexpr (requires { b.single_scattering_albedo; }) return &b.single_scattering_albedo;
   else return nullptr;
 }
+template <class B>
+Rgb* specular_of(B& b) {
+  if constexpr (requires { b.ks; }) return &b.ks;
+  else return nullptr;
+}
+// Glossy, Plastic and Conductor: the GGX alpha.
+template <class B>
+float* roughness_of(B& b) {
+  if constexpr (requires { b.roughness; }) return &b.roughness;
+  else return nullptr;
+}
+template <class B>
+float* exponent_of(B& b) {
+  if constexpr (requires { b.exponent; }) return &b.exponent;
+  else return nullptr;
+}
+
+template <class Get>
+bool has(const Bsdf& bsdf, Get get) {
+  Bsdf copy = bsdf;
+  return switch_visit([&](auto& b) { return get(b) != nullptr; }, copy);
+}
+template <class Get, class T>
+void set(Bsdf& bsdf, Get get, T value) {
+  switch_visit(
+      [&](auto& b) {
+        if (auto* p = get(b)) *p = value;
+      },
+      bsdf);
+}
+
+constexpr auto kReflectance = [](auto& b) { return reflectance_of(b); };
+constexpr auto kSpecular = [](auto& b) { return specular_of(b); };
+constexpr auto kRoughness = [](auto& b) { return roughness_of(b); };
+constexpr auto kExponent = [](auto& b) { return exponent_of(b); };
+
+float channel_mean(Rgb c) { return (c.r + c.g + c.b) / 3; }
 
 }  // namespace
 
-bool has_reflectance(const Bsdf& bsdf) {
-  Bsdf copy = bsdf;
-  return switch_visit([](auto& b) { return reflectance_of(b) != nullptr; }, copy);
-}
+bool has_reflectance(const Bsdf& bsdf) { return has(bsdf, kReflectance); }
+bool has_specular(const Bsdf& bsdf) { return has(bsdf, kSpecular); }
+bool has_roughness(const Bsdf& bsdf) { return has(bsdf, kRoughness); }
+bool has_exponent(const Bsdf& bsdf) { return has(bsdf, kExponent); }
+void set_reflectance(Bsdf& bsdf, Rgb value) { set(bsdf, kReflectance, value); }
+void set_specular(Bsdf& bsdf, Rgb value) { set(bsdf, kSpecular, value); }
+void set_roughness(Bsdf& bsdf, float alpha) { set(bsdf, kRoughness, std::clamp(alpha, 0.0f, 1.0f)); }
+void set_exponent(Bsdf& bsdf, float exponent) { set(bsdf, kExponent, std::max(exponent, 0.0f)); }
 
-void set_reflectance(Bsdf& bsdf, Rgb value) {
-  switch_visit(
-      [&](auto& b) {
-        if (Rgb* r = reflectance_of(b)) *r = value;
-      },
-      bsdf);
+Bsdf bsdf_at(const Material& m, const std::vector<Texture>& textures, Vec2 uv, const UvFootprint& footprint) {
+  Bsdf b = m.bsdf;
+  auto look_up = [&](int slot) { return eval_texture(textures[std::size_t(slot)], uv, footprint); };
+  const TextureSlots& s = m.maps;
+  if (s.reflectance >= 0) set_reflectance(b, look_up(s.reflectance));
+  if (s.specular >= 0) set_specular(b, look_up(s.specular));
+  if (s.roughness >= 0) set_roughness(b, channel_mean(look_up(s.roughness)));
+  if (s.exponent >= 0) set_exponent(b, channel_mean(look_up(s.exponent)));
+  return b;
 }
 
 }  // namespace radiant

@@ -1,6 +1,6 @@
 #pragma once
 // A material's BSDF at one surface point: its textured parameters looked up there. The BSDF
-// models stay plain values; a textured material hands out a copy with the looked-up colour.
+// models stay plain values; a textured material hands out a copy with the looked-up values.
 
 #include <vector>
 
@@ -15,15 +15,18 @@ namespace radiant {
 bool has_reflectance(const Bsdf& bsdf);
 // Sets that colour (nothing for a model without one).
 void set_reflectance(Bsdf& bsdf, Rgb value);
+// The other textured parameters (textured_bsdf.cpp says which models have them); setting one
+// a model lacks does nothing.
+bool has_specular(const Bsdf& bsdf);
+bool has_roughness(const Bsdf& bsdf);
+bool has_exponent(const Bsdf& bsdf);
+void set_specular(Bsdf& bsdf, Rgb value);
+void set_roughness(Bsdf& bsdf, float alpha);
+void set_exponent(Bsdf& bsdf, float exponent);
 
-inline bool is_textured(const Material& m) { return m.reflectance_texture >= 0; }
+inline bool is_textured(const Material& m) { return m.maps.any_parameter(); }
 
 // m.bsdf with its textured parameters looked up at uv, over the footprint.
-inline Bsdf bsdf_at(const Material& m, const std::vector<Texture>& textures, Vec2 uv, const UvFootprint& footprint) {
-  Bsdf b = m.bsdf;
-  if (m.reflectance_texture >= 0)
-    set_reflectance(b, eval_texture(textures[std::size_t(m.reflectance_texture)], uv, footprint));
-  return b;
-}
+Bsdf bsdf_at(const Material& m, const std::vector<Texture>& textures, Vec2 uv, const UvFootprint& footprint);
 
 }  // namespace radiant

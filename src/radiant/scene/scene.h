@@ -17,7 +17,7 @@ struct Scene {
   std::string source;  // file path or built-in name, for messages
   std::vector<TriangleMesh> meshes;
   std::vector<Material> materials;
-  std::vector<Texture> textures;  // named by materials (Material::reflectance_texture)
+  std::vector<Texture> textures;  // named by materials (Material::maps)
   std::vector<Light> lights;
   Camera camera;
   RenderSettings settings;

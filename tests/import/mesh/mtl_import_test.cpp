@@ -183,11 +183,11 @@ TEST(MtlImport, MapKdBecomesAnImageTexture) {
   const Scene s = load_scene_file(obj, &report);
   ASSERT_EQ(s.textures.size(), 1u);
   const Material& painted = s.materials.at(0);
-  ASSERT_EQ(painted.reflectance_texture, 0);
+  ASSERT_EQ(painted.maps.reflectance, 0);
   // The left texel at u = 0.25, the right one at u = 0.75 (point lookups).
   EXPECT_EQ(eval_texture(s.textures[0], {0.25f, 0.5f}), Rgb(1, 0, 0));
   EXPECT_EQ(eval_texture(s.textures[0], {0.75f, 0.5f}), Rgb(0, 0, 1));
-  EXPECT_EQ(s.materials.at(1).reflectance_texture, -1);
+  EXPECT_EQ(s.materials.at(1).maps.reflectance, -1);
   bool warned = false;
   for (const std::string& w : report.warnings()) warned = warned || w.find("material 'lost': map_Kd not used") != std::string::npos;
   EXPECT_TRUE(warned);

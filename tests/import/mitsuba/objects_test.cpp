@@ -286,7 +286,7 @@ TEST(MitsubaObjects, CheckerboardAndBitmapTexturesGiveTheDiffuseColour) {
   EXPECT_EQ(picture->filter, TextureFilter::kNearest);
   EXPECT_EQ(picture->wrap, TextureWrap::kClamp);
   int textured = 0;
-  for (const Material& m : s.materials) textured += m.reflectance_texture >= 0;
+  for (const Material& m : s.materials) textured += m.maps.reflectance >= 0;
   EXPECT_EQ(textured, 2);
 }
 

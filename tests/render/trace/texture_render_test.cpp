@@ -25,7 +25,7 @@ Scene checker_plane(TriangleMesh quad, float checks_per_unit, Vec3 light_directi
   t.to_uv.a = t.to_uv.e = checks_per_unit / 2;  // two squares per period
   s.textures.push_back(t);
   Material m{"checks", Lambert{Rgb(0.5f)}, true};
-  m.reflectance_texture = 0;
+  m.maps.reflectance = 0;
   add_mesh(s, std::move(quad), add_material(s, m));
   DistantLight d;
   d.direction = light_direction;
@@ -63,7 +63,7 @@ TEST(TexturedRender, ACheckerboardPlaneAveragesToItsAnalyticMean) {
   r.progress = false;
   EXPECT_NEAR(mean_green(raster::render(s, r)), 0.5, 1e-3);
   // Untextured, the stand-in colour is the material's own.
-  s.materials[0].reflectance_texture = -1;
+  s.materials[0].maps.reflectance = -1;
   EXPECT_NEAR(mean_green(trace::render(s, trace_options(16, 16, 1))), 0.5, 1e-3);
 }
 

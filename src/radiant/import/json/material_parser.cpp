@@ -136,15 +136,47 @@ Bsdf parse_bsdf(const JsonNode& m) {
 }  // namespace
 
 namespace {
-// The key of the model's main colour, the one a texture may give (textured_bsdf.h).
-std::string colour_key(const JsonNode& m) {
-  if (!m.has("type") || !m.at("type").json().is_string()) return "";
-  const std::string type = m.at("type").json().get<std::string>();
-  if (type == "lambert" || type == "plastic" || type == "oren_nayar" || type == "lunar") return "albedo";
-  if (type == "phong" || type == "blinn") return "kd";
-  if (type == "mirror" || type == "glossy") return "reflectance";
-  return "";
+
+// The keys whose value may name a texture instead (textured_bsdf.h), for the model `type`.
+struct TexturedKey {
+  const char* key;
+  int TextureSlots::*slot;
+  bool colour;  // else a number, given by the texture's mean channel
+};
+std::vector<TexturedKey> textured_keys(const std::string& type) {
+  std::vector<TexturedKey> keys;
+  if (type == "lambert" || type == "plastic" || type == "oren_nayar" || type == "lunar")
+    keys.push_back({"albedo", &TextureSlots::reflectance, true});
+  if (type == "phong" || type == "blinn") {
+    keys.push_back({"kd", &TextureSlots::reflectance, true});
+    keys.push_back({"ks", &TextureSlots::specular, true});
+    keys.push_back({"exponent", &TextureSlots::exponent, false});
+  }
+  if (type == "mirror" || type == "glossy") keys.push_back({"reflectance", &TextureSlots::reflectance, true});
+  if (type == "glossy" || type == "plastic" || type == "conductor")
+    keys.push_back({"roughness", &TextureSlots::roughness, false});
+  return keys;
 }
+
+// Surface detail, for every model: the values name textures (bump_scale is a number).
+constexpr const char* kDetailKeys[] = {"normal_map", "bump_map", "bump_scale", "opacity"};
+
+std::uint32_t texture_named(const JsonNode& ref, const TextureIndex& textures) {
+  const auto t = textures.find(ref.string());
+  if (t == textures.end()) ref.fail("no texture named '" + ref.string() + "' in \"textures\"");
+  return t->second;
+}
+
+void parse_detail(const JsonNode& m, TextureSlots& maps, const TextureIndex& textures) {
+  if (const auto n = m.find("normal_map")) maps.normal = int(texture_named(*n, textures));
+  if (const auto b = m.find("bump_map")) maps.bump = int(texture_named(*b, textures));
+  if (const auto scale = m.find("bump_scale")) {
+    if (maps.bump < 0) scale->fail("\"bump_scale\" needs a \"bump_map\"");
+    maps.bump_scale = scale->number({-1e6, 1e6, false, false});
+  }
+  if (const auto o = m.find("opacity")) maps.opacity = int(texture_named(*o, textures));
+}
+
 }  // namespace
 
 MaterialIndex parse_materials(const JsonNode& node, std::vector<Material>& out, const TextureIndex& textures,
@@ -154,21 +186,24 @@ MaterialIndex parse_materials(const JsonNode& node, std::vector<Material>& out, 
     m.expect_object();
     Material material;
     material.name = name;
-    // A main colour that names a texture: the BSDF is parsed with the texture's mean (clamped
-    // to [0, 1]) standing in, and the texture gives the colour at each point.
-    const std::string key = colour_key(m);
-    if (!key.empty() && m.has(key) && m.at(key).json().is_string()) {
-      const JsonNode ref = m.at(key);
-      const auto t = textures.find(ref.string());
-      if (t == textures.end()) ref.fail("no texture named '" + ref.string() + "' in \"textures\"");
-      material.reflectance_texture = static_cast<int>(t->second);
-      const Rgb mean = texture_mean(texture_values[t->second]);
-      nlohmann::json with_mean = m.json();
-      with_mean[key] = {std::clamp(mean.r, 0.0f, 1.0f), std::clamp(mean.g, 0.0f, 1.0f), std::clamp(mean.b, 0.0f, 1.0f)};
-      material.bsdf = parse_bsdf(JsonNode(with_mean, m.pointer(), m.file(), m.report()));
-    } else {
-      material.bsdf = parse_bsdf(m);
+    // A parameter that names a texture: the BSDF is parsed with the texture's mean (clamped
+    // to [0, 1]) standing in, and the texture gives the value at each point. The detail keys
+    // are read here, not by the model's parser.
+    const std::string type = m.has("type") && m.at("type").json().is_string() ? m.at("type").json().get<std::string>() : "";
+    nlohmann::json stand_in = m.json();
+    for (const char* key : kDetailKeys) stand_in.erase(key);
+    for (const TexturedKey& k : textured_keys(type)) {
+      if (!m.has(k.key) || !m.at(k.key).json().is_string()) continue;
+      const std::uint32_t t = texture_named(m.at(k.key), textures);
+      material.maps.*k.slot = int(t);
+      const Rgb mean = texture_mean(texture_values[t]);
+      auto unit = [](float x) { return std::clamp(x, 0.0f, 1.0f); };
+      if (k.colour) stand_in[k.key] = {unit(mean.r), unit(mean.g), unit(mean.b)};
+      else if (k.slot == &TextureSlots::exponent) stand_in[k.key] = std::max(0.0f, (mean.r + mean.g + mean.b) / 3);
+      else stand_in[k.key] = unit((mean.r + mean.g + mean.b) / 3);
     }
+    material.bsdf = parse_bsdf(JsonNode(stand_in, m.pointer(), m.file(), m.report()));
+    parse_detail(m, material.maps, textures);
     material.two_sided = m.boolean_or("two_sided", true);
     index[name] = static_cast<std::uint32_t>(out.size());
     out.push_back(std::move(material));

@@ -152,7 +152,7 @@ Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportRepo
       material = static_cast<std::uint32_t>(scene.materials.size());
       scene.materials.push_back(material_from_file(fm, source, report));
       if (!fm.diffuse_texture.empty() && !whole.uvs.empty())
-        scene.materials.back().reflectance_texture = diffuse_texture(fm, source, scene, texture_of_file, report);
+        scene.materials.back().maps.reflectance = diffuse_texture(fm, source, scene, texture_of_file, report);
     } else {
       if (!grey_added) {
         grey = static_cast<std::uint32_t>(scene.materials.size());

@@ -78,7 +78,7 @@ Rgb colour_or_texture(const MitsubaElement& bsdf, std::string_view name, Rgb fal
   }
   if (texture->tag != "texture" || (texture->type() != "checkerboard" && texture->type() != "bitmap"))
     return color_parameter(bsdf, name, fallback, ColorKind::kReflectance, ctx.report);  // counts it
-  m.reflectance_texture = static_cast<int>(ctx.scene.textures.size());
+  m.maps.reflectance = static_cast<int>(ctx.scene.textures.size());
   ctx.scene.textures.push_back(read_texture(*texture, ctx));
   const Rgb mean = texture_mean(ctx.scene.textures.back());
   return {std::clamp(mean.r, 0.0f, 1.0f), std::clamp(mean.g, 0.0f, 1.0f), std::clamp(mean.b, 0.0f, 1.0f)};

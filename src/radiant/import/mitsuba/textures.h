@@ -9,7 +9,7 @@
 namespace radiant {
 
 // The colour parameter `name` of `bsdf`. Given as a texture Radiant reads, it becomes one of
-// ctx.scene.textures and `m` names it (Material::reflectance_texture); the texture's mean,
+// ctx.scene.textures and `m` names it (Material::maps); the texture's mean,
 // clamped to [0, 1], is returned to stand in where one colour is needed. Other textures are
 // counted as unsupported and `fallback` is returned; plain colours are read as colours.
 Rgb colour_or_texture(const MitsubaElement& bsdf, std::string_view name, Rgb fallback, MitsubaContext& ctx, Material& m);

@@ -8,6 +8,7 @@
 
 #include "radiant/image/downsample.h"
 #include "radiant/math/rng.h"
+#include "radiant/render/raster/fragment_mask.h"
 #include "radiant/render/raster/raster_view.h"
 #include "radiant/scene/camera_rays.h"
 #include "radiant/render/trace/embree_scene.h"
@@ -23,13 +24,14 @@ Film rasterize_elements(const Elements& el, const std::vector<Rgb>& radiosity, D
   const Mat4& vp = view.view_projection;
   std::vector<std::vector<Vec4>> clip(meshes.size());
   std::vector<raster::ClipSpaceMesh> clip_meshes(meshes.size());
+  const std::vector<raster::FragmentMask> masks = raster::fragment_masks(el.scene);
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     clip[m].resize(meshes[m].positions.size());
     tbb::parallel_for(std::size_t(0), clip[m].size(), [&](std::size_t v) {
       const Vec3 p = meshes[m].positions[v];
       clip[m][v] = vp * Vec4(p.x, p.y, p.z, 1);
     });
-    clip_meshes[m] = {clip[m], meshes[m].triangles, el.first_element[m]};
+    clip_meshes[m] = {clip[m], meshes[m].triangles, el.first_element[m], raster::mask_of(masks, m)};
   }
   const raster::VisibilityBuffer vis =
       raster::rasterize(clip_meshes, width, height, view.options);
@@ -75,7 +77,7 @@ class Gatherer {
         for (const auto& light : scene_.lights) total += throughput * escaped_radiance(light, ray.direction);
         break;
       }
-      const trace::SurfaceHit hit = trace::surface_at(scene_, *h);
+      const trace::SurfaceHit hit = trace::surface_at(scene_, *h, 0, ray.direction);
       const Vec3 wo = -ray.direction;
       if (hit.area_light >= 0)
         total += throughput * std::get<AreaLight>(scene_.lights[hit.area_light]).emitted(hit.geometric_normal, wo);

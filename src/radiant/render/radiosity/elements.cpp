@@ -149,23 +149,29 @@ Rgb exitance_of(const Scene& scene, const TriangleMesh& mesh) {
   return area ? area->radiance * kPi : Rgb(0);
 }
 
-// The reflectance of element f of the element mesh: a textured material's is its texture's
-// mean over the element (a lookup at its centroid filtered over its size in uv; the whole
-// texture's mean where the mesh has no uvs).
+// The reflectance of element f of the element mesh: a textured material's is its textures'
+// mean over the element (lookups at its centroid filtered over its size in uv; the whole
+// texture's mean where the mesh has no uvs). An element with an opacity mask reflects in
+// proportion to its mean opacity: what its holes let through, the hemicubes see through.
 Rgb element_reflectance(const Scene& source, const TriangleMesh& mesh, std::size_t f) {
   const Material& material = source.materials[mesh.face_material[f]];
-  if (!is_textured(material)) return diffuse_reflectance(material);
-  const Texture& texture = source.textures[std::size_t(material.reflectance_texture)];
-  Rgb texel = texture_mean(texture);
-  if (!mesh.uvs.empty()) {
-    const auto& tri = mesh.triangles[f];
-    const Vec2 a = mesh.uvs[tri[0]], b = mesh.uvs[tri[1]], c = mesh.uvs[tri[2]];
-    const float uv_area = 0.5f * std::abs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
-    texel = eval_texture(texture, {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3}, UvFootprint::isotropic(std::sqrt(uv_area)));
+  const TextureSlots& maps = material.maps;
+  if (!is_textured(material) && maps.opacity < 0) return diffuse_reflectance(material);
+  auto channel_mean = [](Rgb c) { return std::clamp((c.r + c.g + c.b) / 3, 0.0f, 1.0f); };
+  if (mesh.uvs.empty()) {
+    Bsdf bsdf = material.bsdf;
+    if (maps.reflectance >= 0) set_reflectance(bsdf, texture_mean(source.textures[std::size_t(maps.reflectance)]));
+    const float coverage = maps.opacity >= 0 ? channel_mean(texture_mean(source.textures[std::size_t(maps.opacity)])) : 1;
+    return albedo(bsdf, {0, 0, 1}) * coverage;
   }
-  Bsdf bsdf = material.bsdf;
-  set_reflectance(bsdf, texel);
-  return albedo(bsdf, {0, 0, 1});
+  const auto& tri = mesh.triangles[f];
+  const Vec2 a = mesh.uvs[tri[0]], b = mesh.uvs[tri[1]], c = mesh.uvs[tri[2]];
+  const float uv_area = 0.5f * std::abs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+  const Vec2 centroid{(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3};
+  const UvFootprint footprint = UvFootprint::isotropic(std::sqrt(uv_area));
+  const float coverage =
+      maps.opacity >= 0 ? channel_mean(eval_texture(source.textures[std::size_t(maps.opacity)], centroid, footprint)) : 1;
+  return albedo(bsdf_at(material, source.textures, centroid, footprint), {0, 0, 1}) * coverage;
 }
 
 // Centroid, unit normal (from the winding) and area of a triangle.
@@ -236,6 +242,7 @@ Elements make_elements(const Scene& scene, const MeshingOptions& options) {
 
   out.scene.source = scene.source;
   out.scene.materials = scene.materials;
+  out.scene.textures = scene.textures;  // the images are shared, not copied
   out.scene.lights = scene.lights;
   out.scene.camera = scene.camera;
   out.scene.settings = scene.settings;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "radiant/math/frame.h"
+#include "radiant/render/raster/fragment_mask.h"
 #include "radiant/render/raster/rasterize.h"
 #include "radiant/render/trace/surface.h"
 
@@ -153,6 +154,7 @@ void Hemicube::row(const Elements& elements, const Patch& shooter, float turn, s
   const auto& meshes = elements.scene.meshes;
   std::vector<std::vector<Vec4>> clip(meshes.size());
   std::vector<raster::ClipSpaceMesh> clip_meshes(meshes.size());
+  const std::vector<raster::FragmentMask> masks = raster::fragment_masks(elements.scene);
   const int r = resolution_;
   for (const Face& face : faces) {
     for (std::size_t m = 0; m < meshes.size(); ++m) {
@@ -163,7 +165,7 @@ void Hemicube::row(const Elements& elements, const Patch& shooter, float turn, s
         const float x = dot(d, face.right), y = dot(d, face.up), w = dot(d, face.forward);
         clip[m][k] = {x, face.top ? y : 2 * y - w, w - 2 * near, w};
       }
-      clip_meshes[m] = {clip[m], meshes[m].triangles, elements.first_element[m]};
+      clip_meshes[m] = {clip[m], meshes[m].triangles, elements.first_element[m], raster::mask_of(masks, m)};
     }
     const int height = face.top ? r : r / 2;
     const raster::VisibilityBuffer vis = raster::rasterize(clip_meshes, r, height, {.clip_far = false});

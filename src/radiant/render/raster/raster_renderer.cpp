@@ -10,7 +10,9 @@
 #include "radiant/image/downsample.h"
 #include "radiant/geometry/surface_uv.h"
 #include "radiant/light/light_queries.h"
+#include "radiant/material/surface_detail.h"
 #include "radiant/material/textured_bsdf.h"
+#include "radiant/render/raster/fragment_mask.h"
 #include "radiant/render/raster/raster_view.h"
 #include "radiant/render/raster/rasterize.h"
 #include "radiant/render/raster/shade.h"
@@ -50,6 +52,7 @@ class Renderer {
     first_ids_.resize(meshes.size());
     std::vector<ClipSpaceMesh> clip_meshes(meshes.size());
     std::uint32_t next_id = 0;
+    const std::vector<FragmentMask> masks = fragment_masks(scene_);
     for (std::size_t m = 0; m < meshes.size(); ++m) {
       const auto& positions = meshes[m].positions;
       auto& clip = clip_vertices_[m];
@@ -59,7 +62,7 @@ class Renderer {
         clip[v] = view_projection * Vec4(p.x, p.y, p.z, 1);
       });
       first_ids_[m] = next_id;
-      clip_meshes[m] = {clip, meshes[m].triangles, next_id};
+      clip_meshes[m] = {clip, meshes[m].triangles, next_id, mask_of(masks, m)};
       next_id += static_cast<std::uint32_t>(meshes[m].triangle_count());
     }
     if (options_.shading != ShadingMode::kPhong) pre_shade();
@@ -96,7 +99,7 @@ class Renderer {
   // The material's BSDF, with `texel` as its main colour if it is textured.
   static Bsdf colour_set(const Material& material, Rgb texel) {
     Bsdf bsdf = material.bsdf;
-    if (is_textured(material)) set_reflectance(bsdf, texel);
+    if (material.maps.reflectance >= 0) set_reflectance(bsdf, texel);
     return bsdf;
   }
 
@@ -168,10 +171,19 @@ class Renderer {
     if (mesh.area_light >= 0)
       radiance = std::get<AreaLight>(scene_.lights[mesh.area_light]).emitted(ng, toward_viewer(p));
     const Material& material = material_of(mesh, face);
-    Rgb texel(1);
-    if (is_textured(material))
-      texel = eval_texture(scene_.textures[std::size_t(material.reflectance_texture)], uv_at(mesh, std::uint32_t(face), w[1], w[2]),
-                           uv_footprint_at(mesh, std::uint32_t(face), pixel_width_at(p), ray.direction, ng));
+    const bool textured = is_textured(material), detailed = material.maps.any_detail();
+    Vec2 uv{0, 0};
+    UvFootprint footprint;
+    if (textured || detailed) {
+      uv = uv_at(mesh, std::uint32_t(face), w[1], w[2]);
+      footprint = uv_footprint_at(mesh, std::uint32_t(face), pixel_width_at(p), ray.direction, ng);
+    }
+    // Flat and Gouraud shading lit the vertices or faces already: the main colour's texture
+    // modulates them, and the other textures and maps, which need per-pixel shading, are
+    // Phong shading's alone.
+    const Rgb texel = material.maps.reflectance >= 0
+                          ? eval_texture(scene_.textures[std::size_t(material.maps.reflectance)], uv, footprint)
+                          : Rgb(1);
     switch (options_.shading) {
       case ShadingMode::kFlat:
         return radiance + pre_shaded_[m].colors[face] * texel;
@@ -184,7 +196,13 @@ class Renderer {
       case ShadingMode::kPhong: {
         const Vec3 n = mesh.normals[tri[0]] * w[0] + mesh.normals[tri[1]] * w[1] + mesh.normals[tri[2]] * w[2];
         const float len = length(n);
-        return radiance + shade_with(colour_set(material, texel), material.two_sided, p, len > 0 ? n / len : ng, ng);
+        Vec3 ns = len > 0 ? n / len : ng;
+        if (detailed) {
+          ns = detail_normal(material, scene_.textures, uv, footprint, ns, uv_tangents(mesh, std::uint32_t(face)));
+          ns = keep_reflection_above(ns, ng, toward_viewer(p));
+        }
+        const Bsdf bsdf = textured ? bsdf_at(material, scene_.textures, uv, footprint) : material.bsdf;
+        return radiance + shade_with(bsdf, material.two_sided, p, ns, ng);
       }
     }
     return radiance;

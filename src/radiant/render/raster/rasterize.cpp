@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "radiant/render/raster/clip.h"
+#include "radiant/render/raster/fragment_mask.h"
 #include "radiant/render/raster/triangle_setup.h"
 #include "radiant/util/huge_page_allocator.h"
 
@@ -98,9 +99,10 @@ void set_up_chunk(Chunk& chunk, const ClipSpaceMesh& mesh, int width, int height
 // triangle's source weights, or null when t.weights_index says they are the source's own.
 // kLinearDepth (an orthographic view, w = 1): t.inv_w holds depth keys, interpolated as they
 // are, and the weights are the screen-space barycentrics themselves.
-template <bool kLinearDepth>
+// kMasked: `mask` may discard fragments (triangle t.id - first_id of its mesh).
+template <bool kLinearDepth, bool kMasked>
 void draw(const SetupTriangle& t, const std::array<Vec3, 3>* weights, int x0, int y0, int x1, int y1,
-          VisibilityBuffer& vis) {
+          VisibilityBuffer& vis, const FragmentMask* mask = nullptr, std::uint32_t first_id = 0) {
   const int min_x = std::max(x0, t.min_x), max_x = std::min(x1, t.max_x);
   const int min_y = std::max(y0, t.min_y), max_y = std::min(y1, t.max_y);
   if (min_x > max_x || min_y > max_y) return;
@@ -121,19 +123,23 @@ void draw(const SetupTriangle& t, const std::array<Vec3, 3>* weights, int x0, in
                   p2 = kLinearDepth ? b2 : b2 * t.inv_w[2];
       const float inv_w = kLinearDepth ? b0 * t.inv_w[0] + b1 * t.inv_w[1] + b2 * t.inv_w[2] : p0 + p1 + p2;
       if (!(inv_w > vis.inv_w[index])) continue;
-      vis.inv_w[index] = inv_w;
-      vis.primitive[index] = t.id;
       const float norm = kLinearDepth ? 1.0f : 1.0f / inv_w;
+      Vec2 w12;
       if (weights) {
         const Vec3 w = (*weights)[0] * (p0 * norm) + (*weights)[1] * (p1 * norm) + (*weights)[2] * (p2 * norm);
-        vis.weights[index] = {w.y, w.z};
+        w12 = {w.y, w.z};
       } else if (t.weights_index == kSwappedWeights) {
         // Exactly what the weights (1,0,0), (0,0,1), (0,1,0) would give: the products with
         // 0 and 1 and the sums with +0 are exact.
-        vis.weights[index] = {p2 * norm, p1 * norm};
+        w12 = {p2 * norm, p1 * norm};
       } else {
-        vis.weights[index] = {p1 * norm, p2 * norm};
+        w12 = {p1 * norm, p2 * norm};
       }
+      if constexpr (kMasked)
+        if (!mask->keeps(t.id - first_id, w12, x, y)) continue;
+      vis.inv_w[index] = inv_w;
+      vis.primitive[index] = t.id;
+      vis.weights[index] = w12;
     }
   }
 }
@@ -167,10 +173,17 @@ VisibilityBuffer rasterize(std::span<const ClipSpaceMesh> meshes, int width, int
       for (std::uint32_t k = c.offsets[tile]; k < c.offsets[tile + 1]; ++k) {
         const SetupTriangle& t = c.setups[c.items[k]];
         const std::array<Vec3, 3>* w = t.weights_index >= 0 ? &c.weights[t.weights_index] : nullptr;
-        if (options.linear_depth)
-          draw<true>(t, w, x0, y0, x1, y1, vis);
-        else
-          draw<false>(t, w, x0, y0, x1, y1, vis);
+        const ClipSpaceMesh& mesh = meshes[c.mesh];
+        if (mesh.mask) {
+          if (options.linear_depth)
+            draw<true, true>(t, w, x0, y0, x1, y1, vis, mesh.mask, mesh.first_id);
+          else
+            draw<false, true>(t, w, x0, y0, x1, y1, vis, mesh.mask, mesh.first_id);
+        } else if (options.linear_depth) {
+          draw<true, false>(t, w, x0, y0, x1, y1, vis);
+        } else {
+          draw<false, false>(t, w, x0, y0, x1, y1, vis);
+        }
       }
   });
   return vis;

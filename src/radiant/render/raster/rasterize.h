@@ -11,12 +11,16 @@
 
 namespace radiant::raster {
 
+struct FragmentMask;
+
 // Triangles to draw, with vertices already in clip space. Triangle t of this mesh gets the
-// id first_id + t in the visibility buffer.
+// id first_id + t in the visibility buffer. `mask` (fragment_mask.h), when given, discards
+// the fragments where the mesh's opacity mask has holes.
 struct ClipSpaceMesh {
   std::span<const Vec4> vertices;
   std::span<const std::array<std::uint32_t, 3>> triangles;
   std::uint32_t first_id = 0;
+  const FragmentMask* mask = nullptr;
 };
 
 struct RasterizeOptions {

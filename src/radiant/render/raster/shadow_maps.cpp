@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "radiant/render/raster/fragment_mask.h"
 #include "radiant/render/raster/rasterize.h"
 #include "radiant/scene/camera.h"
 
@@ -96,11 +97,12 @@ ShadowMaps::Face ShadowMaps::draw(const Scene& scene, Vec3 eye, Vec3 forward, Ve
   std::vector<std::vector<Vec4>> clip(scene.meshes.size());
   std::vector<ClipSpaceMesh> meshes;
   std::uint32_t first = 0;
+  const std::vector<FragmentMask> masks = fragment_masks(scene);
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
     const TriangleMesh& mesh = scene.meshes[m];
     clip[m].reserve(mesh.positions.size());
     for (const Vec3& p : mesh.positions) clip[m].push_back(face.view_projection * Vec4(p.x, p.y, p.z, 1));
-    meshes.push_back({clip[m], mesh.triangles, first});
+    meshes.push_back({clip[m], mesh.triangles, first, mask_of(masks, m)});
     first += std::uint32_t(mesh.triangle_count());
   }
   const VisibilityBuffer vis = rasterize(meshes, size, size, {.clip_far = false});

@@ -10,13 +10,24 @@
 #endif
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "radiant/geometry/surface_uv.h"
+#include "radiant/material/opacity.h"
 
 namespace radiant::trace {
+
+// What the opacity filter of a masked mesh reads (Embree hands it back as user data).
+struct MaskedMesh {
+  const Scene* scene;
+  const TriangleMesh* mesh;
+};
 
 struct EmbreeScene::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::string error;  // the first error Embree reported, if any
+  std::vector<MaskedMesh> masked;  // reserved once: Embree holds pointers into it
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
     if (device) rtcReleaseDevice(device);
@@ -76,6 +87,25 @@ void fill_rtc16(RTCRay16& r, int i, const Ray& ray) {
   r.flags[i] = 0;
 }
 
+// Embree's filter function (its any-hit callback) for meshes with opacity masks, for both
+// nearest-hit and occlusion queries: a hit where the mask lets the ray through is dropped,
+// and traversal goes on behind it.
+void opacity_filter(const RTCFilterFunctionNArguments* args) {
+  const auto& masked = *static_cast<const MaskedMesh*>(args->geometryUserPtr);
+  const TriangleMesh& mesh = *masked.mesh;
+  const unsigned n = args->N;
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] != -1) continue;
+    const unsigned face = RTCHitN_primID(args->hit, n, i);
+    const Material& m = masked.scene->materials[mesh.face_material[face]];
+    if (m.maps.opacity < 0) continue;
+    const float a = opacity_at(m, masked.scene->textures, uv_at(mesh, face, RTCHitN_u(args->hit, n, i), RTCHitN_v(args->hit, n, i)));
+    const Vec3 o{RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i), RTCRayN_org_z(args->ray, n, i)};
+    const Vec3 d{RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i)};
+    if (!stops_at(a, ray_key(o, d))) args->valid[i] = 0;
+  }
+}
+
 }  // namespace
 
 EmbreeScene::EmbreeScene(const Scene& scene, const char* embree_config) : impl_(std::make_unique<Impl>()) {
@@ -91,6 +121,7 @@ EmbreeScene::EmbreeScene(const Scene& scene, const char* embree_config) : impl_(
   // Mrays/s, shadow rays 17.6 -> 33.1; the 69k-triangle bunny scene bounce 6.5 -> 8.2; with
   // all meshes merged into one, low and high quality trace at the same rate. See BENCHMARKS.md.
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_LOW);
+  impl_->masked.reserve(scene.meshes.size());
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
     const TriangleMesh& mesh = scene.meshes[m];
     if (mesh.triangles.empty()) continue;
@@ -102,6 +133,12 @@ EmbreeScene::EmbreeScene(const Scene& scene, const char* embree_config) : impl_(
     auto* indices = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
         geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), mesh.triangles.size()));
     std::memcpy(indices, mesh.triangles.data(), mesh.triangles.size() * 3 * sizeof(std::uint32_t));
+    if (has_opacity_mask(mesh, scene.materials)) {
+      impl_->masked.push_back({&scene, &mesh});
+      rtcSetGeometryUserData(geom, &impl_->masked.back());
+      rtcSetGeometryIntersectFilterFunction(geom, opacity_filter);
+      rtcSetGeometryOccludedFilterFunction(geom, opacity_filter);
+    }
     rtcCommitGeometry(geom);
     rtcAttachGeometryByID(impl_->scene, geom, static_cast<unsigned>(m));
     rtcReleaseGeometry(geom);

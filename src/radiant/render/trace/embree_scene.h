@@ -12,6 +12,7 @@ namespace radiant::trace {
 
 class EmbreeScene {
  public:
+  // The scene must outlive this object: the filters of meshes with opacity masks read it.
   // embree_config: Embree's device configuration string (nullptr: its defaults); tests use
   // "isa=avx2" or "isa=sse4.2" to run the kernels of CPUs without AVX-512.
   explicit EmbreeScene(const Scene& scene, const char* embree_config = nullptr);

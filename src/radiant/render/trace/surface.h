@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "radiant/geometry/surface_uv.h"
+#include "radiant/material/surface_detail.h"
 #include "radiant/material/textured_bsdf.h"
 #include "radiant/render/trace/ray.h"
 #include "radiant/scene/scene.h"
@@ -16,7 +17,7 @@ namespace radiant::trace {
 struct SurfaceHit {
   Vec3 position;
   Vec3 geometric_normal;  // unit, from the triangle's winding
-  Vec3 shading_normal;    // unit, interpolated from the vertex normals
+  Vec3 shading_normal;    // unit, interpolated from the vertex normals, bent by normal and bump maps
   const Material* material = nullptr;
   Bsdf bsdf;            // the material's, with its textures looked up here
   int area_light = -1;  // index into Scene::lights when the surface emits
@@ -36,12 +37,20 @@ inline SurfaceHit surface_at(const Scene& scene, const Hit& hit, float cone_widt
   const float len = length(n);
   s.shading_normal = len > 0 ? n * (1 / len) : s.geometric_normal;
   s.material = &scene.materials[mesh.face_material[hit.face]];
-  if (is_textured(*s.material))
-    s.bsdf = bsdf_at(*s.material, scene.textures, uv_at(mesh, hit.face, hit.u, hit.v),
-                     uv_footprint_at(mesh, hit.face, cone_width, direction, s.geometric_normal));
-  else
-    s.bsdf = s.material->bsdf;
   s.area_light = mesh.area_light;
+  const Material& m = *s.material;
+  if (!is_textured(m) && !m.maps.any_detail()) {
+    s.bsdf = m.bsdf;
+    return s;
+  }
+  const Vec2 uv = uv_at(mesh, hit.face, hit.u, hit.v);
+  const UvFootprint footprint = uv_footprint_at(mesh, hit.face, cone_width, direction, s.geometric_normal);
+  s.bsdf = is_textured(m) ? bsdf_at(m, scene.textures, uv, footprint) : m.bsdf;
+  if (m.maps.any_detail()) {
+    const Vec3 ns = detail_normal(m, scene.textures, uv, footprint, s.shading_normal, uv_tangents(mesh, hit.face));
+    // Made safe for the viewer (a zero direction: none known).
+    s.shading_normal = direction == Vec3(0, 0, 0) ? ns : keep_reflection_above(ns, s.geometric_normal, -direction);
+  }
   return s;
 }
 
