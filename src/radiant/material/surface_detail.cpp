@@ -29,6 +29,7 @@ Vec3 normal_mapped(Vec3 ns, const UvTangents& tangents, Rgb colour) {
   Vec3 b = cross(ns, t);
   if (dot(b, tangents.dpdv) < 0) b = -b;
   const Vec3 local{2 * colour.r - 1, 2 * colour.g - 1, 2 * colour.b - 1};
+  if (local.x == 0 && local.y == 0 && local.z > 0) return ns;  // exactly, not renormalised
   return normalized_or(t * local.x + b * local.y + ns * local.z, ns);
 }
 
