@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -191,4 +192,47 @@ TEST(MtlImport, MapKdBecomesAnImageTexture) {
   bool warned = false;
   for (const std::string& w : report.warnings()) warned = warned || w.find("material 'lost': map_Kd not used") != std::string::npos;
   EXPECT_TRUE(warned);
+}
+
+// map_Ks, map_Ns, bump (with -bm), norm and map_d fill their slots; the scalar maps are read
+// raw and multiplied by their constants (Ks, Ns, d) as the MTL format says; d alone is a
+// constant opacity. Each image is read once per decoding.
+TEST(MtlImport, EveryMapFillsItsSlot) {
+  const radiant::test::TempDir dir;
+  Film grey(1, 1);
+  grey.at(0, 0) = Rgb(0.5f);  // written sRGB-encoded: the byte 188 (0.737 raw)
+  write_image(grey, (std::filesystem::path(dir.path()) / "grey.png").string());
+  dir.write("m.mtl",
+            "newmtl shiny\nKd 0.4 0.4 0.4\nKs 0.5 0.5 0.5\nNs 100\nd 0.8\nmap_Ks grey.png\nmap_Ns grey.png\n"
+            "bump -bm 0.25 grey.png\nnorm grey.png\nmap_d grey.png\n"
+            "newmtl faint\nKd 0.5 0.5 0.5\nd 0.3\n");
+  const std::string quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
+  const std::string obj = dir.write("m.obj", "mtllib m.mtl\n" + quad + "usemtl shiny\nf 1/1 2/2 3/3 4/4\n" +
+                                               "v 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nusemtl faint\nf 5/1 6/2 7/3 8/4\n");
+  ImportReport report;
+  const Scene s = load_scene_file(obj, &report);
+  const Material& shiny = s.materials.at(0);
+  ASSERT_TRUE(std::holds_alternative<Phong>(shiny.bsdf));
+  const TextureSlots& m = shiny.maps;
+  ASSERT_GE(m.specular, 0);
+  ASSERT_GE(m.exponent, 0);
+  ASSERT_GE(m.bump, 0);
+  ASSERT_GE(m.normal, 0);
+  ASSERT_GE(m.opacity, 0);
+  EXPECT_EQ(m.reflectance, -1);
+  auto value = [&](int slot) { return eval_texture(s.textures.at(std::size_t(slot)), {0.5f, 0.5f}).g; };
+  const float raw = 188.0f / 255, srgb = std::pow((raw + 0.055f) / 1.055f, 2.4f);
+  EXPECT_NEAR(value(m.specular), 0.5f * srgb, 1e-4f);
+  EXPECT_NEAR(value(m.exponent), 100 * raw, 1e-3f);
+  EXPECT_NEAR(value(m.bump), raw, 1e-5f);
+  EXPECT_FLOAT_EQ(m.bump_scale, 0.25f);
+  EXPECT_NEAR(value(m.normal), raw, 1e-5f);
+  EXPECT_NEAR(value(m.opacity), 0.8f * raw, 1e-5f);
+  // The raw maps share one decoded image.
+  EXPECT_EQ(std::get<ImageTexture>(s.textures[std::size_t(m.bump)]).image,
+            std::get<ImageTexture>(s.textures[std::size_t(m.normal)]).image);
+  const Material& faint = s.materials.at(1);
+  ASSERT_GE(faint.maps.opacity, 0);
+  EXPECT_FLOAT_EQ(value(faint.maps.opacity), 0.3f);
+  EXPECT_TRUE(report.warnings().empty());
 }

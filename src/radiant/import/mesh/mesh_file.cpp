@@ -1,12 +1,14 @@
 #include "radiant/import/mesh/mesh_file.h"
 
 #include <assimp/Importer.hpp>
+#include <assimp/ObjMaterial.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -71,8 +73,21 @@ FileMaterial read_material(const aiMaterial& m, bool trusted) {
   out.emission = colour(m, AI_MATKEY_COLOR_EMISSIVE, Rgb(0));
   float shininess = 0;
   if (m.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS) out.shininess = shininess;
-  aiString texture;
-  if (m.GetTexture(aiTextureType_DIFFUSE, 0, &texture) == AI_SUCCESS) out.diffuse_texture = texture.C_Str();
+  float dissolve = 1;
+  if (m.Get(AI_MATKEY_OPACITY, dissolve) == AI_SUCCESS && std::isfinite(dissolve)) out.dissolve = std::clamp(dissolve, 0.0f, 1.0f);
+  auto file_of = [&](aiTextureType type) {
+    aiString texture;
+    return m.GetTexture(type, 0, &texture) == AI_SUCCESS ? std::string(texture.C_Str()) : std::string();
+  };
+  out.maps.diffuse = file_of(aiTextureType_DIFFUSE);
+  out.maps.specular = file_of(aiTextureType_SPECULAR);
+  out.maps.shininess = file_of(aiTextureType_SHININESS);
+  out.maps.bump = file_of(aiTextureType_HEIGHT);
+  out.maps.normal = file_of(aiTextureType_NORMALS);
+  out.maps.opacity = file_of(aiTextureType_OPACITY);
+  float multiplier = 1;
+  if (m.Get(AI_MATKEY_OBJ_BUMPMULT_HEIGHT(0), multiplier) == AI_SUCCESS && std::isfinite(multiplier))
+    out.maps.bump_multiplier = multiplier;
   return out;
 }
 

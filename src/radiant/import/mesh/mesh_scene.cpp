@@ -8,6 +8,7 @@
 
 #include "radiant/geometry/shapes.h"
 #include "radiant/image/texture_image.h"
+#include "radiant/material/textured_bsdf.h"
 #include "radiant/import/common/emitters.h"
 #include "radiant/scene/scene_error.h"
 
@@ -110,27 +111,63 @@ std::optional<Vec3> open_side(const std::vector<TriangleMesh>& meshes) {
 }
 
 namespace {
-// The texture of a file material's map_Kd (an index into scene.textures), or -1 with a warning
-// when the image cannot be read: downloaded meshes often come without their images, and Kd
-// then stands in.
-int diffuse_texture(const FileMaterial& fm, const std::string& source, Scene& scene,
-                    std::map<std::string, int>& texture_of_file, ImportReport& report) {
-  std::filesystem::path path = fm.diffuse_texture;
-  if (path.is_relative()) path = std::filesystem::path(source).parent_path() / path;
-  if (const auto known = texture_of_file.find(path.string()); known != texture_of_file.end()) return known->second;
-  int index = -1;
-  try {
-    report.read_file(path.string());
+
+// A file material's image textures, each file read once per decoding however many materials
+// name it. An image that cannot be read is a warning, not an error: downloaded meshes often
+// come without their images, and the material's constant values then stand in.
+class FileTextures {
+ public:
+  FileTextures(const std::string& source, Scene& scene, ImportReport& report)
+      : source_(source), scene_(scene), report_(report) {}
+
+  // The texture of `file` (an index into scene.textures), or -1; `what` names the slot.
+  int get(const FileMaterial& fm, const std::string& file, bool raw, Rgb scale, const char* what) {
+    if (file.empty()) return -1;
+    std::filesystem::path path = file;
+    if (path.is_relative()) path = std::filesystem::path(source_).parent_path() / path;
+    auto& image = images_[path.string() + (raw ? "\n raw" : "\n srgb")];
+    if (!image.tried) {
+      image.tried = true;
+      try {
+        report_.read_file(path.string());
+        image.pyramid = std::make_shared<const MipMap>(read_texture_image(path.string(), raw));
+      } catch (const std::exception& e) {
+        report_.warn(source_, "material '" + fm.name + "': " + what + " not used (" + e.what() + ")");
+      }
+    }
+    if (!image.pyramid) return -1;
     ImageTexture t;
-    t.image = std::make_shared<const MipMap>(read_texture_image(path.string(), false));
-    index = static_cast<int>(scene.textures.size());
-    scene.textures.push_back(t);
-  } catch (const std::exception& e) {
-    report.warn(source, "material '" + fm.name + "': map_Kd not used (" + e.what() + "); Kd stands in");
+    t.image = image.pyramid;
+    t.scale = scale;
+    scene_.textures.push_back(t);
+    return static_cast<int>(scene_.textures.size() - 1);
   }
-  texture_of_file[path.string()] = index;
-  return index;
+
+ private:
+  struct Image {
+    bool tried = false;
+    std::shared_ptr<const MipMap> pyramid;
+  };
+  const std::string& source_;
+  Scene& scene_;
+  ImportReport& report_;
+  std::map<std::string, Image> images_;
+};
+
+// Gives `m` the textures and maps of the file material (mtl_materials.h lists them).
+void attach_file_maps(const FileMaterial& fm, Material& m, FileTextures& files) {
+  TextureSlots& maps = m.maps;
+  maps.reflectance = has_reflectance(m.bsdf) ? files.get(fm, fm.maps.diffuse, false, Rgb(1), "map_Kd") : -1;
+  if (has_specular(m.bsdf)) {
+    maps.specular = files.get(fm, fm.maps.specular, false, fm.specular.is_black() ? Rgb(1) : fm.specular, "map_Ks");
+    maps.exponent = files.get(fm, fm.maps.shininess, true, Rgb(fm.shininess), "map_Ns");
+  }
+  maps.bump = files.get(fm, fm.maps.bump, true, Rgb(1), "bump");
+  maps.bump_scale = fm.maps.bump_multiplier;
+  maps.normal = files.get(fm, fm.maps.normal, true, Rgb(1), "norm");
+  maps.opacity = files.get(fm, fm.maps.opacity, true, Rgb(fm.dissolve), "map_d");
 }
+
 }  // namespace
 
 Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportReport& report) {
@@ -144,15 +181,18 @@ Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportRepo
     faces_of[whole.face_material.empty() ? 0 : whole.face_material[f]].push_back(f);
   bool grey_added = false;
   std::uint32_t grey = 0;
-  std::map<std::string, int> texture_of_file;  // each image read once
+  FileTextures files(source, scene, report);
   for (const auto& [file_index, faces] : faces_of) {
     const FileMaterial& fm = loaded.materials.at(file_index);
     std::uint32_t material = 0;
     if (fm.from_file) {
       material = static_cast<std::uint32_t>(scene.materials.size());
       scene.materials.push_back(material_from_file(fm, source, report));
-      if (!fm.diffuse_texture.empty() && !whole.uvs.empty())
-        scene.materials.back().maps.reflectance = diffuse_texture(fm, source, scene, texture_of_file, report);
+      if (!whole.uvs.empty()) attach_file_maps(fm, scene.materials.back(), files);
+      if (fm.dissolve < 1 && scene.materials.back().maps.opacity < 0) {  // d without map_d
+        scene.textures.push_back(ConstantTexture{Rgb(fm.dissolve)});
+        scene.materials.back().maps.opacity = static_cast<int>(scene.textures.size() - 1);
+      }
     } else {
       if (!grey_added) {
         grey = static_cast<std::uint32_t>(scene.materials.size());

@@ -27,7 +27,7 @@ Material material_from_file(const FileMaterial& m, const std::string& source, Im
   Rgb ks = clamp_unit(m.specular, clamped);
   if (clamped)
     report.warn(source, "material '" + m.name + "': Kd/Ks outside [0, 1] clamped");
-  if (ks.is_black()) {
+  if (ks.is_black() && m.maps.specular.empty()) {  // with map_Ks the texture gives ks
     out.bsdf = Lambert{kd};
     return out;
   }

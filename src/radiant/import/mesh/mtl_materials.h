@@ -5,6 +5,11 @@
 //   Kd, Ks, Ns    -> Phong kd = Kd, ks = Ks, exponent = Ns
 //   Ke            -> emission: the faces become an area light of radiance Ke
 //   map_Kd        -> an image texture giving the diffuse colour (decoded from sRGB)
+//   map_Ks        -> an image texture giving Phong's ks (sRGB), times Ks where Ks is given
+//   map_Ns        -> a scalar texture (raw) times Ns, Phong's exponent
+//   bump, map_bump-> a height map (raw), in world units times its -bm multiplier
+//   norm          -> a tangent-space normal map (raw)
+//   d, map_d      -> opacity: d alone a constant, map_d (raw) times d
 // Reflectances are clamped to [0, 1] and, where kd + ks > 1 in a channel, both are scaled by
 // 1 / (kd + ks) in that channel so the model conserves energy; each fix is a warning.
 
@@ -26,7 +31,13 @@ struct FileMaterial {
   // False for the material assimp invents for files without any (PLY and STL always, an OBJ
   // without MTL): such faces get Radiant's default grey.
   bool from_file = false;
-  std::string diffuse_texture = {};  // map_Kd: an image file, relative to the mesh file's folder
+  float dissolve = 1;   // d: opacity
+  // Image files, relative to the mesh file's folder; empty where the material has none.
+  struct Maps {
+    std::string diffuse, specular, shininess;  // map_Kd, map_Ks, map_Ns
+    std::string bump, normal, opacity;         // bump or map_bump, norm, map_d
+    float bump_multiplier = 1;                 // bump's -bm
+  } maps = {};
 };
 
 // The Radiant material for a file's material; problems fixed on the way are warnings in
