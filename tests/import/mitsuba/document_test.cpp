@@ -3,10 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "radiant/import/mitsuba/loader.h"
 #include "radiant/import/mitsuba/xml.h"
+#include "radiant/material/texture.h"
 #include "radiant/scene/scene_error.h"
 #include "support/scene_test_helpers.h"
 
@@ -17,6 +19,15 @@ namespace {
 std::string load_error(const std::string& text, const std::string& name = "t.xml", const std::string& dir = "") {
   try {
     load_mitsuba_text(text, name, dir);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string load_error_file(const std::string& path) {
+  try {
+    load_mitsuba_file(path);
   } catch (const SceneError& e) {
     return e.what();
   }
@@ -128,6 +139,53 @@ TEST(MitsubaDocument, IncludesAreSplicedRelativeToTheIncludingFile) {
   const auto& lambert = std::get<Lambert>(s.materials[0].bsdf);
   EXPECT_FLOAT_EQ(lambert.reflectance.r, 0.8f);
   EXPECT_FLOAT_EQ(lambert.reflectance.b, 0.1f);
+}
+
+// Mitsuba's lookup: a relative name is tried in the main scene's folder, then in the <path>
+// search folders, then beside the file that names it. A scene that keeps its parts, meshes and
+// textures in a shared folder loads through one <path>.
+TEST(MitsubaDocument, PathAddsSearchFoldersForIncludesMeshesAndTextures) {
+  namespace fs = std::filesystem;
+  test::TempDir dir;
+  fs::create_directories(dir.path() + "/scene");
+  fs::create_directories(dir.path() + "/shared/parts");
+  fs::create_directories(dir.path() + "/shared/meshes");
+  fs::create_directories(dir.path() + "/shared/textures");
+  dir.write("scene/main.xml", R"(<scene version="3.0.0">
+      <path value="../shared"/>
+      <include filename="parts/objects.xml"/>
+    </scene>)");
+  // Included from the shared folder; its own include names a file that exists both in the
+  // main scene's folder and beside it: the main folder's wins.
+  dir.write("shared/parts/objects.xml", R"(<scene version="3.0.0">
+      <include filename="colour.xml"/>
+      <shape type="obj"><string name="filename" value="meshes/quad.obj"/>
+        <bsdf type="diffuse"><texture type="bitmap" name="reflectance">
+          <string name="filename" value="textures/grey.pfm"/></texture></bsdf></shape>
+      <shape type="rectangle"><bsdf type="diffuse"><rgb name="reflectance" value="$red"/></bsdf></shape>
+    </scene>)");
+  dir.write("scene/colour.xml", R"(<scene version="3.0.0"><default name="red" value="0.9, 0.1, 0.1"/></scene>)");
+  dir.write("shared/parts/colour.xml", R"(<scene version="3.0.0"><default name="red" value="0.1, 0.1, 0.9"/></scene>)");
+  dir.write("shared/meshes/quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n");
+  dir.write("shared/textures/grey.pfm", std::string("PF\n1 1\n-1\n") + std::string("\0\0\0?\0\0\0?\0\0\0?", 12));
+  const Scene s = load_mitsuba_file(dir.path() + "/scene/main.xml");
+  ASSERT_EQ(s.meshes.size(), 2u);
+  ASSERT_EQ(s.textures.size(), 1u);
+  EXPECT_FLOAT_EQ(eval_texture(s.textures[0], {0.5f, 0.5f}).g, 0.5f);
+  const auto& red = std::get<Lambert>(s.materials.at(s.meshes[1].face_material[0]).bsdf);
+  EXPECT_FLOAT_EQ(red.reflectance.r, 0.9f);
+  // Without the <path>, the mesh is not found: one line naming the file and the element.
+  dir.write("scene/alone.xml", R"(<scene version="3.0.0">
+      <shape type="obj"><string name="filename" value="meshes/quad.obj"/></shape></scene>)");
+  const std::string missing = load_error_file(dir.path() + "/scene/alone.xml");
+  EXPECT_NE(missing.find("alone.xml:2:"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("quad.obj: file not found"), std::string::npos) << missing;
+  EXPECT_EQ(missing.find('\n'), std::string::npos) << missing;
+  // A search folder that does not exist is an error naming the element.
+  dir.write("scene/nowhere.xml", R"(<scene version="3.0.0"><path value="no/such/folder"/></scene>)");
+  const std::string no_folder = load_error_file(dir.path() + "/scene/nowhere.xml");
+  EXPECT_NE(no_folder.find("nowhere.xml:1:"), std::string::npos) << no_folder;
+  EXPECT_NE(no_folder.find("search folder"), std::string::npos) << no_folder;
 }
 
 TEST(MitsubaDocument, IncludeCyclesAndMissingFilesAreErrors) {

@@ -22,15 +22,8 @@ Transform MitsubaContext::placement(const MitsubaElement& object) const {
 
 std::string MitsubaContext::resolve_path(const std::string& name, const MitsubaElement& where) const {
   namespace fs = std::filesystem;
-  const fs::path p(name);
+  const fs::path found = mitsuba_lookup(name, base_dir, search_dirs, where.file);
   std::error_code ec;
-  fs::path found = p;
-  if (!p.is_absolute()) {
-    const fs::path from_scene = base_dir.empty() ? p : fs::path(base_dir) / p;
-    const fs::path here = fs::path(where.file).parent_path();
-    const fs::path from_file = here.empty() ? p : here / p;
-    found = !fs::exists(from_scene, ec) && fs::exists(from_file, ec) ? from_file : from_scene;
-  }
   if (!fs::exists(found, ec)) where.fail(found.string() + ": file not found");
   if (!fs::is_regular_file(found, ec)) where.fail(found.string() + " is not a regular file");
   return found.string();

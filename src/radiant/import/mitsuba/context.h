@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "radiant/math/transform.h"
 #include "radiant/import/mitsuba/properties.h"
@@ -19,6 +20,7 @@ namespace radiant {
 struct MitsubaContext {
   std::string source;    // the scene file, for messages
   std::string base_dir;  // its folder: mesh and image files resolve against it first
+  std::vector<std::string> search_dirs;  // then in these (<path>), then beside the naming file
   std::map<std::string, const MitsubaElement*> ids;
   Scene scene;
   std::map<const MitsubaElement*, std::uint32_t> materials;  // bsdf element -> Scene::materials index
@@ -36,8 +38,7 @@ struct MitsubaContext {
   // An object's to_world (identity if absent), then the enclosing instance's, then the world
   // mirroring.
   Transform placement(const MitsubaElement& object) const;
-  // A file name found relative to the scene's folder or else to the folder of the XML file
-  // the element came from (Mitsuba searches both).
+  // A file name found as mitsuba_lookup() finds it.
   // Fails naming the element unless the result is a regular file (a device could hang a reader).
   std::string resolve_path(const std::string& name, const MitsubaElement& where) const;
 };

@@ -66,6 +66,7 @@ Scene build(const MitsubaDocument& doc, const std::string& source_name, const st
   if (report) ctx.report.set_access(report->access());
   ctx.source = source_name;
   ctx.base_dir = base_dir;
+  ctx.search_dirs = doc.search_dirs;
   ctx.scene.source = source_name;
   const MitsubaElement& root = doc.root;
   collect_ids(root, ctx.ids);

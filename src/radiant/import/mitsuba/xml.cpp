@@ -122,10 +122,13 @@ void upgrade_from_version_0(MitsubaElement& e) {
 
 class DocumentReader {
  public:
-  DocumentReader(const std::string& source_name, FileAccess access) : source_name_(source_name), access_(std::move(access)) {}
+  DocumentReader(const std::string& source_name, const std::string& base_dir, FileAccess access)
+      : source_name_(source_name), base_dir_(base_dir), access_(std::move(access)) {}
 
-  // Every file <include> has read, in order (handed over once, after read()).
+  // Every file <include> has read, in order, and every search folder (handed over once,
+  // after read()).
   std::vector<std::string> take_included() { return std::move(included_); }
+  std::vector<std::string> take_search_dirs() { return std::move(search_dirs_); }
 
   // Marks a file as being read, so that including it again is a cycle.
   void enter(const std::filesystem::path& path) { stack_.push_back(canonical_key(path)); }
@@ -208,6 +211,8 @@ class DocumentReader {
         parameters_.emplace(e.attribute("name"), e.attribute("value"));
       } else if (e.tag == "include") {
         include(e, source, depth, out);
+      } else if (e.tag == "path") {
+        add_search_dir(e);
       } else {
         convert_children(node, source, nesting + 1, depth, e.children);
         out.push_back(std::move(e));
@@ -215,9 +220,17 @@ class DocumentReader {
     }
   }
 
+  void add_search_dir(const MitsubaElement& e) {
+    std::filesystem::path dir(e.attribute("value"));
+    if (dir.is_relative() && !base_dir_.empty()) dir = std::filesystem::path(base_dir_) / dir;
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) e.fail("search folder " + excerpt(dir.string()) + " not found");
+    if (search_dirs_.size() >= 64) e.fail("more than 64 <path> search folders");
+    search_dirs_.push_back(dir.string());
+  }
+
   void include(const MitsubaElement& e, const Source& source, int depth, std::vector<MitsubaElement>& out) {
-    const std::filesystem::path name(e.attribute("filename"));
-    const std::filesystem::path path = name.is_absolute() || source.dir.empty() ? name : std::filesystem::path(source.dir) / name;
+    const std::filesystem::path path = mitsuba_lookup(e.attribute("filename"), base_dir_, search_dirs_, source.name);
     if (depth >= kMaxMitsubaIncludeDepth) e.fail("includes nested more than " + std::to_string(kMaxMitsubaIncludeDepth) + " deep");
     if (++includes_ > kMaxMitsubaIncludes) e.fail("more than " + std::to_string(kMaxMitsubaIncludes) + " includes");
     std::error_code ec;
@@ -257,7 +270,9 @@ class DocumentReader {
   }
 
   const std::string& source_name_;
+  const std::string& base_dir_;
   FileAccess access_;
+  std::vector<std::string> search_dirs_;
   std::map<std::string, std::string> parameters_;
   std::vector<std::string> stack_;
   int includes_ = 0;
@@ -271,13 +286,29 @@ class DocumentReader {
 
 MitsubaDocument read_mitsuba_document(const std::string& text, const std::string& source_name,
                                       const std::string& base_dir, const FileAccess& access) {
-  DocumentReader reader(source_name, access);
+  DocumentReader reader(source_name, base_dir, access);
   std::error_code ec;
   if (std::filesystem::is_regular_file(source_name, ec)) reader.enter(source_name);
   MitsubaDocument doc;
   doc.root = reader.read(text, source_name, base_dir, 0, doc.major_version);
   doc.included_files = reader.take_included();
+  doc.search_dirs = reader.take_search_dirs();
   return doc;
+}
+
+std::string mitsuba_lookup(const std::string& name, const std::string& base_dir,
+                           const std::vector<std::string>& search_dirs, const std::string& naming_file) {
+  namespace fs = std::filesystem;
+  const fs::path p(name);
+  if (p.is_absolute()) return name;
+  const fs::path first = base_dir.empty() ? p : fs::path(base_dir) / p;
+  std::error_code ec;
+  if (fs::exists(first, ec)) return first.string();
+  for (const std::string& dir : search_dirs)
+    if (const fs::path candidate = fs::path(dir) / p; fs::exists(candidate, ec)) return candidate.string();
+  const fs::path here = fs::path(naming_file).parent_path();
+  if (const fs::path beside = here / p; !here.empty() && fs::exists(beside, ec)) return beside.string();
+  return first.string();
 }
 
 }  // namespace radiant

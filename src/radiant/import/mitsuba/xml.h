@@ -40,7 +40,15 @@ struct MitsubaDocument {
   MitsubaElement root;  // the <scene> element
   int major_version = 3;
   std::vector<std::string> included_files;  // every <include> read, in order
+  std::vector<std::string> search_dirs;     // every <path value>, in order
 };
+
+// Where Mitsuba looks for a relative file name: in the main scene's folder, then in the
+// search folders that <path> elements added, then beside the file that names it. The first
+// that exists; else the candidate in the scene's folder (for the message). Absolute names
+// are themselves.
+std::string mitsuba_lookup(const std::string& name, const std::string& base_dir,
+                           const std::vector<std::string>& search_dirs, const std::string& naming_file);
 
 // Limits that keep hostile input from exhausting the machine.
 inline constexpr int kMaxMitsubaIncludeDepth = 16;
@@ -48,8 +56,9 @@ inline constexpr int kMaxMitsubaIncludes = 256;
 inline constexpr int kMaxMitsubaNesting = 128;
 inline constexpr std::size_t kMaxMitsubaElements = 1'000'000;
 
-// Parses the text of a scene file. <include filename> is resolved against the folder of the
-// including file (base_dir for `text` itself; empty: the working directory). Files written for
+// Parses the text of a scene file (base_dir: its folder; empty: the working directory).
+// <path value> adds a search folder (relative to base_dir; it must exist) for what follows
+// it; <include filename> is looked up by mitsuba_lookup(). Files written for
 // Mitsuba 0.x / 2.x (version < 3) get their camelCase parameter names converted as Mitsuba
 // does ("toWorld" -> "to_world", "lookAt" -> "lookat").
 // <include> reads only the files `access` allows.
