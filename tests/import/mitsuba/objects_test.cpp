@@ -290,6 +290,42 @@ TEST(MitsubaObjects, CheckerboardAndBitmapTexturesGiveTheDiffuseColour) {
   EXPECT_EQ(textured, 2);
 }
 
+// normalmap, bumpmap and mask wrap a bsdf and add their maps to its material; a roughness
+// given as a texture becomes the roughness slot. A referenced bitmap is decoded once.
+TEST(MitsubaObjects, NormalmapBumpmapAndMaskWrappersAddTheirMaps) {
+  const test::TempDir dir;
+  Film image(2, 1);
+  image.at(0, 0) = Rgb(0.5f, 0.5f, 1);
+  image.at(1, 0) = Rgb(0.25f);
+  write_image(image, (std::filesystem::path(dir.path()) / "map.exr").string(), {.exr_half = false});
+  const Scene s = load_mitsuba_text(R"(<scene version="3.0.0">
+      <texture type="bitmap" id="map"><string name="filename" value="map.exr"/><boolean name="raw" value="true"/></texture>
+      <shape type="rectangle"><bsdf type="normalmap"><ref name="normalmap" id="map"/>
+        <bsdf type="diffuse"/></bsdf></shape>
+      <shape type="rectangle"><bsdf type="bumpmap"><ref name="arbitrary" id="map"/><float name="scale" value="0.05"/>
+        <bsdf type="roughconductor"><ref name="alpha" id="map"/></bsdf></bsdf></shape>
+      <shape type="rectangle"><bsdf type="mask"><float name="opacity" value="0.3"/>
+        <bsdf type="twosided"><bsdf type="diffuse"/></bsdf></bsdf></shape>
+      <shape type="rectangle"><bsdf type="mask"><ref name="opacity" id="map"/><bsdf type="diffuse"/></bsdf></shape>
+    </scene>)", "t.xml", dir.path());
+  ASSERT_EQ(s.meshes.size(), 4u);
+  auto material_of = [&](std::size_t mesh) -> const Material& { return s.materials.at(s.meshes[mesh].face_material[0]); };
+  const int map = material_of(0).maps.normal;
+  ASSERT_GE(map, 0);
+  EXPECT_EQ(eval_texture(s.textures[std::size_t(map)], {0.25f, 0.5f}), Rgb(0.5f, 0.5f, 1));  // raw, bilinear
+  EXPECT_EQ(material_of(1).maps.bump, map);
+  EXPECT_FLOAT_EQ(material_of(1).maps.bump_scale, 0.05f);
+  EXPECT_EQ(material_of(1).maps.roughness, map);
+  ASSERT_TRUE(std::holds_alternative<Glossy>(material_of(1).bsdf));  // Mitsuba's default: material "none"
+  const int faint = material_of(2).maps.opacity;
+  ASSERT_GE(faint, 0);
+  EXPECT_EQ(eval_texture(s.textures[std::size_t(faint)], {0.5f, 0.5f}), Rgb(0.3f));
+  EXPECT_TRUE(material_of(2).two_sided);
+  EXPECT_EQ(material_of(3).maps.opacity, map);
+  EXPECT_EQ(std::count_if(s.textures.begin(), s.textures.end(),
+                          [](const Texture& t) { return std::holds_alternative<ImageTexture>(t); }), 1);
+}
+
 TEST(MitsubaObjects, OrthographicAndThinLensSensors) {
   // x in [-1, 1] across the width, scaled by to_world: 6 units wide, 3 high on a 2:1 film.
   const Scene ortho = load(R"(<sensor type="orthographic"><transform name="to_world"><scale value="3"/>

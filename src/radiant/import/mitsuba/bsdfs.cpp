@@ -49,8 +49,17 @@ float ior_parameter(const MitsubaElement& bsdf, std::string_view name, float fal
   return ior;
 }
 
-// Microfacet roughness: alpha, or the mean of alpha_u and alpha_v (anisotropy is noted).
-float alpha_parameter(const MitsubaElement& bsdf, MitsubaContext& ctx) {
+// Microfacet roughness: alpha, or the mean of alpha_u and alpha_v (anisotropy is noted). An
+// alpha given as a texture becomes m's roughness texture; its mean stands in.
+float alpha_parameter(const MitsubaElement& bsdf, MitsubaContext& ctx, Material& m) {
+  if (const MitsubaElement* p = find_parameter(bsdf, "alpha"); p && (p->tag == "texture" || p->tag == "ref")) {
+    m.maps.roughness = texture_slot(bsdf, "alpha", ctx);
+    if (m.maps.roughness >= 0) {
+      const Rgb mean = texture_mean(ctx.scene.textures[std::size_t(m.maps.roughness)]);
+      return std::clamp((mean.r + mean.g + mean.b) / 3, 0.0f, 1.0f);
+    }
+    return 0.1f;
+  }
   float alpha = float_parameter(bsdf, "alpha", 0.1f);
   if (find_parameter(bsdf, "alpha_u") || find_parameter(bsdf, "alpha_v")) {
     const float u = float_parameter(bsdf, "alpha_u", alpha), v = float_parameter(bsdf, "alpha_v", alpha);
@@ -88,7 +97,7 @@ Material convert(const MitsubaElement& e, MitsubaContext& ctx, int depth);
 Material conductor(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
   Material m;
   m.two_sided = false;
-  const float alpha = rough ? alpha_parameter(e, ctx) : 0;
+  const float alpha = rough ? alpha_parameter(e, ctx, m) : 0;
   const bool explicit_ior = find_parameter(e, "eta") || find_parameter(e, "k");
   const std::string material = string_parameter(e, "material", "none");
   if (!explicit_ior && material == "none") {  // Mitsuba's ideal mirror (eta 0, k 1: R = 1)
@@ -146,7 +155,7 @@ Material plastic(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
   Material m;
   p.diffuse = colour_or_texture(e, "diffuse_reflectance", Rgb(0.5f), ctx, m);
   p.eta = ior_parameter(e, "int_ior", 1.49f) / ior_parameter(e, "ext_ior", 1.000277f);
-  p.roughness = rough ? std::max(alpha_parameter(e, ctx), kMinAlpha) : 0;
+  p.roughness = rough ? std::max(alpha_parameter(e, ctx, m), kMinAlpha) : 0;
   if (boolean_parameter(e, "nonlinear", false)) ctx.report.count(plugin_name(e) + ": nonlinear");
   note_if_not_white(e, "specular_reflectance", ctx);
   m.bsdf = p;
@@ -179,13 +188,37 @@ Material unknown(const MitsubaElement& e, MitsubaContext& ctx, int) {
   return m;
 }
 
-// mask, bumpmap, normalmap: wrappers whose effect Radiant cannot show.
+// normalmap (texture "normalmap"), bumpmap (its one texture, times "scale") and mask (texture
+// or value "opacity") wrap a nested bsdf and add their map to its material.
 Material wrapper(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
   const auto inner = nested_bsdfs(e, ctx);
   if (inner.empty()) return unknown(e, ctx, depth);
-  ctx.report.count(plugin_name(e) + " (its nested bsdf is used alone)");
-  for (const MitsubaElement& c : e.children) c.used = true;
-  return convert(*inner.front(), ctx, depth + 1);
+  Material m = convert(*inner.front(), ctx, depth + 1);
+  const std::string type = e.type();
+  if (type == "normalmap") {
+    if (!find_parameter(e, "normalmap")) e.fail("normalmap needs a texture named \"normalmap\"");
+    m.maps.normal = texture_slot(e, "normalmap", ctx);
+  } else if (type == "mask") {
+    m.maps.opacity = find_parameter(e, "opacity") ? texture_slot(e, "opacity", ctx) : -1;
+    if (m.maps.opacity < 0) {  // Mitsuba's default opacity is 0.5
+      ctx.scene.textures.push_back(ConstantTexture{Rgb(0.5f)});
+      m.maps.opacity = static_cast<int>(ctx.scene.textures.size() - 1);
+    }
+  } else {  // bumpmap: its height texture, whatever its name
+    for (const MitsubaElement& c : e.children) {
+      if (c.tag != "texture" && c.tag != "ref") continue;
+      const MitsubaElement* texture = texture_element(c, ctx);
+      if (!texture) continue;
+      c.used = texture->used = true;
+      m.maps.bump = texture_index(*texture, ctx);
+      if (m.maps.bump < 0) ctx.report.count("bumpmap texture '" + texture->type() + "'");
+      break;
+    }
+    if (m.maps.bump < 0 && !std::any_of(e.children.begin(), e.children.end(), [](const MitsubaElement& c) { return c.used; }))
+      e.fail("bumpmap needs a nested <texture>");
+    m.maps.bump_scale = float_parameter(e, "scale", 1);
+  }
+  return m;
 }
 
 Material principled(const MitsubaElement& e, MitsubaContext& ctx, int) {

@@ -24,6 +24,7 @@ struct MitsubaContext {
   std::map<std::string, const MitsubaElement*> ids;
   Scene scene;
   std::map<const MitsubaElement*, std::uint32_t> materials;  // bsdf element -> Scene::materials index
+  std::map<const MitsubaElement*, int> textures;             // texture element -> Scene::textures index
   std::optional<std::uint32_t> default_material;           // for shapes without a bsdf
   ImportReport report;
   // Set when the sensor's to_world mirrors (negative determinant): applied to everything in

@@ -66,21 +66,51 @@ Texture read_texture(const MitsubaElement& t, MitsubaContext& ctx) {
 
 }  // namespace
 
+const MitsubaElement* texture_element(const MitsubaElement& p, MitsubaContext& ctx) {
+  const MitsubaElement* texture = &p;
+  if (p.tag == "ref") {
+    const auto found = ctx.ids.find(p.attribute("id"));
+    if (found == ctx.ids.end()) p.fail("no element with id \"" + excerpt(p.attribute("id")) + "\"");
+    texture = found->second;
+  }
+  return texture->tag == "texture" ? texture : nullptr;
+}
+
+int texture_index(const MitsubaElement& texture, MitsubaContext& ctx) {
+  if (texture.type() != "checkerboard" && texture.type() != "bitmap") return -1;
+  if (const auto known = ctx.textures.find(&texture); known != ctx.textures.end()) return known->second;
+  const int index = static_cast<int>(ctx.scene.textures.size());
+  ctx.scene.textures.push_back(read_texture(texture, ctx));
+  ctx.textures.emplace(&texture, index);
+  return index;
+}
+
+int texture_slot(const MitsubaElement& parent, std::string_view name, MitsubaContext& ctx) {
+  const MitsubaElement* p = find_parameter(parent, name);
+  if (!p) return -1;
+  if (p->tag == "texture" || p->tag == "ref") {
+    p->used = true;
+    const MitsubaElement* texture = texture_element(*p, ctx);
+    if (!texture) p->fail("expected a <texture>");
+    texture->used = true;
+    const int index = texture_index(*texture, ctx);
+    if (index < 0) ctx.report.count("texture '" + texture->type() + "'");
+    return index;
+  }
+  ctx.scene.textures.push_back(ConstantTexture{color_parameter(parent, name, Rgb(1), ColorKind::kUnbounded, ctx.report)});
+  return static_cast<int>(ctx.scene.textures.size() - 1);
+}
+
 Rgb colour_or_texture(const MitsubaElement& bsdf, std::string_view name, Rgb fallback, MitsubaContext& ctx, Material& m) {
   const MitsubaElement* p = find_parameter(bsdf, name);
   if (!p || (p->tag != "texture" && p->tag != "ref")) return color_parameter(bsdf, name, fallback, ColorKind::kReflectance, ctx.report);
-  const MitsubaElement* texture = p;
-  if (p->tag == "ref") {
-    const auto found = ctx.ids.find(p->attribute("id"));
-    if (found == ctx.ids.end()) p->fail("no element with id \"" + excerpt(p->attribute("id")) + "\"");
-    texture = found->second;
-    p->used = true;
-  }
-  if (texture->tag != "texture" || (texture->type() != "checkerboard" && texture->type() != "bitmap"))
-    return color_parameter(bsdf, name, fallback, ColorKind::kReflectance, ctx.report);  // counts it
-  m.maps.reflectance = static_cast<int>(ctx.scene.textures.size());
-  ctx.scene.textures.push_back(read_texture(*texture, ctx));
-  const Rgb mean = texture_mean(ctx.scene.textures.back());
+  const MitsubaElement* texture = texture_element(*p, ctx);
+  const int index = texture ? texture_index(*texture, ctx) : -1;
+  if (index < 0) return color_parameter(bsdf, name, fallback, ColorKind::kReflectance, ctx.report);  // counts it
+  p->used = true;
+  texture->used = true;
+  m.maps.reflectance = index;
+  const Rgb mean = texture_mean(ctx.scene.textures[std::size_t(index)]);
   return {std::clamp(mean.r, 0.0f, 1.0f), std::clamp(mean.g, 0.0f, 1.0f), std::clamp(mean.b, 0.0f, 1.0f)};
 }
 

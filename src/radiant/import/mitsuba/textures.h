@@ -1,6 +1,7 @@
 #pragma once
-// Mitsuba's textures for a material's main colour: <texture type="checkerboard"> and
-// <texture type="bitmap">, nested in the bsdf or named by <ref id>. Internal to the importer.
+// Mitsuba's textures: <texture type="checkerboard"> and <texture type="bitmap">, nested in
+// the bsdf or named by <ref id>, for a material's parameters and its normal, bump and
+// opacity maps. Internal to the importer.
 
 #include <string_view>
 
@@ -13,5 +14,14 @@ namespace radiant {
 // clamped to [0, 1], is returned to stand in where one colour is needed. Other textures are
 // counted as unsupported and `fallback` is returned; plain colours are read as colours.
 Rgb colour_or_texture(const MitsubaElement& bsdf, std::string_view name, Rgb fallback, MitsubaContext& ctx, Material& m);
+
+// The <texture> a parameter element is or refers to (<ref id>), or null if it is no texture.
+const MitsubaElement* texture_element(const MitsubaElement& parameter, MitsubaContext& ctx);
+// The index in ctx.scene.textures of a texture element Radiant reads (converted once per
+// element); -1 for other types.
+int texture_index(const MitsubaElement& texture, MitsubaContext& ctx);
+// Parameter `name` as a texture index: a texture (nested or by reference), or a plain value
+// made a constant texture; -1 if absent or a texture type Radiant does not read (counted).
+int texture_slot(const MitsubaElement& parent, std::string_view name, MitsubaContext& ctx);
 
 }  // namespace radiant
