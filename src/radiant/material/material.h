@@ -28,6 +28,7 @@ struct TextureSlots {
   int reflectance = -1;  // the BSDF's main colour (set_reflectance, textured_bsdf.h)
   int specular = -1;     // Phong's and Blinn's ks
   int roughness = -1;    // the GGX alpha of Glossy, Plastic and Conductor
+  bool sqrt_roughness = false;  // the texture gives alpha^2 (pbrt-v4's remapped roughness)
   int exponent = -1;     // Phong's and Blinn's cosine exponent
   int normal = -1;       // tangent-space normal map: colour (x, y, z) / 2 + 1/2, read raw
   int bump = -1;         // height map, in world units times bump_scale along the normal

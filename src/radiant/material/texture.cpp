@@ -71,6 +71,11 @@ Rgb eval_image(const ImageTexture& t, Vec2 uv, const UvFootprint& f) {
   }
 }
 
+Rgb mix(Rgb a, Rgb b, Rgb amount) {
+  const float t = (amount.r + amount.g + amount.b) / 3;
+  return a * (1 - t) + b * t;
+}
+
 }  // namespace
 
 Rgb eval_texture(const Texture& texture, Vec2 uv, const UvFootprint& width) {
@@ -79,7 +84,11 @@ Rgb eval_texture(const Texture& texture, Vec2 uv, const UvFootprint& width) {
         using T = std::decay_t<decltype(t)>;
         if constexpr (std::is_same_v<T, ConstantTexture>) return t.value;
         else if constexpr (std::is_same_v<T, CheckerTexture>) return eval_checker(t, uv, width);
-        else return eval_image(t, uv, width);
+        else if constexpr (std::is_same_v<T, ImageTexture>) return eval_image(t, uv, width);
+        else if constexpr (std::is_same_v<T, ScaleTexture>)
+          return eval_texture(t.a->texture, uv, width) * eval_texture(t.b->texture, uv, width);
+        else return mix(eval_texture(t.a->texture, uv, width), eval_texture(t.b->texture, uv, width),
+                        eval_texture(t.amount->texture, uv, width));
       },
       texture);
 }
@@ -90,7 +99,9 @@ Rgb texture_mean(const Texture& texture) {
         using T = std::decay_t<decltype(t)>;
         if constexpr (std::is_same_v<T, ConstantTexture>) return t.value;
         else if constexpr (std::is_same_v<T, CheckerTexture>) return (t.color0 + t.color1) * 0.5f;
-        else return t.image->mean() * t.scale;
+        else if constexpr (std::is_same_v<T, ImageTexture>) return t.image->mean() * t.scale;
+        else if constexpr (std::is_same_v<T, ScaleTexture>) return texture_mean(t.a->texture) * texture_mean(t.b->texture);
+        else return mix(texture_mean(t.a->texture), texture_mean(t.b->texture), texture_mean(t.amount->texture));
       },
       texture);
 }

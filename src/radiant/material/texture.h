@@ -45,13 +45,33 @@ struct ImageTexture {
   Rgb scale{1};  // multiplies the texel values
 };
 
-using Texture = std::variant<ConstantTexture, CheckerTexture, ImageTexture>;
+struct TextureNode;  // a texture that another one is made of
+
+// a x b, channel by channel (pbrt's "scale").
+struct ScaleTexture {
+  std::shared_ptr<const TextureNode> a, b;
+};
+// (1 - t) a + t b with t the mean channel of `amount` (pbrt's "mix").
+struct MixTexture {
+  std::shared_ptr<const TextureNode> a, b, amount;
+};
+
+using Texture = std::variant<ConstantTexture, CheckerTexture, ImageTexture, ScaleTexture, MixTexture>;
+
+struct TextureNode {
+  Texture texture;
+};
+inline std::shared_ptr<const TextureNode> texture_node(Texture t) {
+  return std::make_shared<const TextureNode>(TextureNode{std::move(t)});
+}
 
 // The texture's value at uv, averaged over the footprint (none: at the point). Images are
 // filtered anisotropically: up to 8 trilinear probes along the footprint's major axis, at
 // the level of its minor one.
 Rgb eval_texture(const Texture& texture, Vec2 uv, const UvFootprint& footprint = {});
 // Its mean over one period of uv, [0, 1)^2 (what radiosity uses where it needs one colour).
+// A scale or mix takes the product or blend of its parts' means: exact where the parts do
+// not vary together.
 Rgb texture_mean(const Texture& texture);
 
 }  // namespace radiant

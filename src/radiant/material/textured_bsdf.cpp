@@ -1,6 +1,7 @@
 #include "radiant/material/textured_bsdf.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace radiant {
 
@@ -70,7 +71,10 @@ Bsdf bsdf_at(const Material& m, const std::vector<Texture>& textures, Vec2 uv, c
   const TextureSlots& s = m.maps;
   if (s.reflectance >= 0) set_reflectance(b, look_up(s.reflectance));
   if (s.specular >= 0) set_specular(b, look_up(s.specular));
-  if (s.roughness >= 0) set_roughness(b, channel_mean(look_up(s.roughness)));
+  if (s.roughness >= 0) {
+    const float r = channel_mean(look_up(s.roughness));
+    set_roughness(b, s.sqrt_roughness ? std::sqrt(std::max(r, 0.0f)) : r);
+  }
   if (s.exponent >= 0) set_exponent(b, channel_mean(look_up(s.exponent)));
   return b;
 }

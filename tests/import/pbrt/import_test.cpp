@@ -400,9 +400,11 @@ TEST(PbrtImport, DegenerateTrianglesAreDropped) {
 
 TEST(PbrtImport, UnsupportedFeaturesAreListedWithCounts) {
   const auto r = import("Scale -1 1 1\nCamera \"realistic\" \"float lensradius\" 0.1\nWorldBegin\n"
+                        "Texture \"noise\" \"spectrum\" \"fbm\"\n"
                         "Texture \"checks\" \"spectrum\" \"checkerboard\"\n"
                         "Material \"hair\"\n"
                         "Material \"diffuse\" \"texture reflectance\" \"checks\" \"float sigma\" 3\n"
+                        "Material \"conductor\" \"texture reflectance\" \"checks\"\n"
                         "Shape \"curve\" \"point3 P\" [0 0 0 1 1 1 2 2 2 3 3 3]\n"
                         "Shape \"curve\" \"point3 P\" [0 0 0 1 1 1 2 2 2 3 3 3]\n"
                         "LightSource \"goniometric\"\n" + kUnitTriangle);
@@ -410,8 +412,9 @@ TEST(PbrtImport, UnsupportedFeaturesAreListedWithCounts) {
   const std::string& w = r.report.warnings()[0];
   EXPECT_EQ(w.rfind("test.pbrt: unsupported pbrt-v4 features", 0), 0u) << w;
   for (const auto& [feature, n] : std::vector<std::pair<std::string, int>>{
-           {"Camera \"realistic\" (a perspective camera stands in)", 1}, {"Texture \"checkerboard\"", 1},
-           {"Material \"hair\" (grey diffuse used)", 1}, {"Material \"diffuse\" texture-valued \"reflectance\"", 1},
+           {"Camera \"realistic\" (a perspective camera stands in)", 1}, {"Texture \"fbm\"", 1},
+           {"Material \"hair\" (grey diffuse used)", 1},
+           {"Material \"conductor\" texture-valued \"reflectance\" (no such parameter in Radiant's model)", 1},
            {"Material \"diffuse\" parameter \"float sigma\"", 1}, {"Shape \"curve\"", 2},
            {"LightSource \"goniometric\"", 1}}) {
     EXPECT_EQ(count_of(r, feature), n) << feature << " in: " << w;

@@ -178,7 +178,10 @@ int Builder::make_material(const std::string& name, const std::string& type, con
   }
   const int index = static_cast<int>(scene_.materials.size());
   if (type == "interface") interface_materials_.insert(index);
-  scene_.materials.push_back(pbrt_material(name, type, params, report_));
+  textures_.bind(type, params);
+  Material m = pbrt_material(name, type, params, report_);
+  textures_.apply(m, type);
+  scene_.materials.push_back(std::move(m));
   return index;
 }
 

@@ -19,6 +19,7 @@
 
 #include "radiant/import/common/emitters.h"
 #include "radiant/import/common/import_report.h"
+#include "radiant/import/pbrt/textures.h"
 #include "radiant/import/pbrt/importer.h"
 #include "radiant/import/pbrt/lights.h"
 #include "radiant/import/pbrt/params.h"
@@ -123,6 +124,8 @@ class Builder {
   std::string source_, base_dir_;
   Scene scene_;
   ImportReport report_;
+  PbrtTextures textures_{scene_, report_, base_dir_};
+  std::map<std::pair<int, int>, int> masked_materials_;  // (material, alpha texture) -> material
 
   GraphicsState gs_;
   std::vector<std::pair<char, GraphicsState>> stack_;  // 'a' attributes, 't' transform, 'o' object

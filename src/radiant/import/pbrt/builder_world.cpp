@@ -94,11 +94,10 @@ void Builder::named_material(const PbrtToken& d) {
 
 void Builder::texture(const PbrtToken& d) {
   require_world(d, true);
-  read_string(d);
-  read_string(d);
+  const std::string name = read_string(d);
+  const std::string kind = read_string(d);
   const std::string cls = read_string(d);
-  read_params();
-  report_.count("Texture \"" + cls + "\"");
+  textures_.define(name, kind, cls, read_params(), d.place);
 }
 
 void Builder::light_source(const PbrtToken& d) {
@@ -119,6 +118,7 @@ void Builder::shape(const PbrtToken& d) {
   require_world(d, true);
   const std::string type = read_string(d);
   const PbrtParams params = read_params();
+  const int alpha = textures_.shape_alpha(params);
   auto shape = pbrt_shape(type, params, base_dir_, d.place, report_);
   if (!shape) return;
   if (interface_materials_.count(gs_.material)) {
@@ -143,7 +143,17 @@ void Builder::shape(const PbrtToken& d) {
   if (m.triangles.empty()) return;
   if (!std::isfinite(m.area())) fail(d.place, "Shape: the shape is too large for single precision");
   if (m.normals.empty()) apply_crease_normals(m, 0);  // pbrt shades such meshes flat
-  const int material = current_material();
+  int material = current_material();
+  if (alpha >= 0) {  // a cut-out: the material with the shape's alpha as its opacity
+    auto [it, added] = masked_materials_.try_emplace({material, alpha}, int(scene_.materials.size()));
+    if (added) {
+      Material masked = scene_.materials[std::size_t(material)];
+      masked.maps.opacity = alpha;
+      masked.name += " (alpha)";
+      scene_.materials.push_back(std::move(masked));
+    }
+    material = it->second;
+  }
   m.face_material.assign(m.triangle_count(), static_cast<std::uint32_t>(material));
   m.name = scene_.materials[std::size_t(material)].name;
   const auto sphere = type == "sphere" ? exact_sphere(m, gs_.ctm.point({0, 0, 0})) : std::nullopt;

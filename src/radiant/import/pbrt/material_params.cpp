@@ -55,6 +55,7 @@ bool pbrt_is_texture(const PbrtParams& params, const std::string& name, const st
   if (!params.has(name)) return false;
   const PbrtParam* p = params.find(name);
   if (p->type != "texture") return false;
+  if (p->bound) return true;
   report.count("Material \"" + material_type + "\" texture-valued \"" + name + "\"");
   return true;
 }

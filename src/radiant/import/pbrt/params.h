@@ -22,6 +22,9 @@ struct PbrtParam {
   std::vector<std::string> strings;
   std::vector<bool> bools;
   mutable bool used = false;
+  // A texture-valued parameter the importer has bound to a texture (pbrt/textures.h), so the
+  // material parameter readers do not count it as unsupported.
+  mutable bool bound = false;
 
   // "float roughness": how messages and the unsupported list name it.
   std::string declaration() const { return type + " " + name; }
