@@ -7,6 +7,7 @@
 #include "radiant/import/common/bake.h"
 #include "radiant/import/common/excerpt.h"
 #include "radiant/import/pbrt/camera.h"
+#include "radiant/import/pbrt/environment_map.h"
 #include "radiant/import/pbrt/materials.h"
 #include "radiant/import/pbrt/unsupported.h"
 #include "radiant/scene/scene_error.h"
@@ -127,6 +128,10 @@ void Builder::finish(PbrtImport& out) {
         }
         if (auto* dl = std::get_if<DistantLight>(&light)) dl->direction = cam.mirror->vector(dl->direction);
       }
+    }
+    for (const PbrtImageEnvironment& env : image_environments_) {
+      const Transform light_from_world = cam.mirror ? env.to_world.inverse() * cam.mirror->inverse() : env.to_world.inverse();
+      s.lights.push_back(EnvironmentLight::from_image(lat_long_from_equal_area(env.square, light_from_world)));
     }
   } catch (const std::invalid_argument& e) {
     fail(camera_place_.file ? camera_place_ : PbrtPlace{&source_, 1, 1}, std::string("Camera: ") + e.what());

@@ -126,6 +126,7 @@ class Builder {
   ImportReport report_;
   PbrtTextures textures_{scene_, report_, base_dir_};
   std::map<std::pair<int, int>, int> masked_materials_;  // (material, alpha texture) -> material
+  std::vector<PbrtImageEnvironment> image_environments_;  // made lights in finish()
 
   GraphicsState gs_;
   std::vector<std::pair<char, GraphicsState>> stack_;  // 'a' attributes, 't' transform, 'o' object

@@ -104,6 +104,10 @@ void Builder::light_source(const PbrtToken& d) {
   require_world(d, true);
   const std::string type = read_string(d);
   const PbrtParams params = read_params();
+  if (type == "infinite" && params.has("filename")) {
+    image_environments_.push_back(*pbrt_image_environment(params, gs_.ctm, base_dir_, report_));
+    return;
+  }
   if (auto light = pbrt_light(type, params, gs_.ctm, report_)) scene_.lights.push_back(std::move(*light));
 }
 

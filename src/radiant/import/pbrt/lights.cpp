@@ -1,6 +1,9 @@
 #include "radiant/import/pbrt/lights.h"
 
 #include <cmath>
+#include <filesystem>
+
+#include "radiant/image/texture_image.h"
 
 #include "radiant/import/pbrt/blackbody.h"
 #include "radiant/scene/scene_error.h"
@@ -109,10 +112,8 @@ std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& param
     // to a surface facing it.
     light = DistantLight{direction(params.find("to"), to_world, from, to), irradiance};
   } else if (type == "infinite") {
-    if (params.has("filename") || params.has("mapname")) {
-      // pbrt-v4's maps are equal-area octahedral images, pbrt-v3's ("mapname") z-up lat-long
-      // ones under an arbitrary light transform: neither is Radiant's y-up lat-long map.
-      params.find("filename");
+    if (params.has("mapname")) {
+      // pbrt-v3's maps ("mapname") are z-up lat-long images under the light's transform.
       params.find("mapname");
       params.find("L");
       params.find("scale");
@@ -129,6 +130,36 @@ std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& param
   }
   count_unused(report, context, params);
   return light;
+}
+
+std::optional<PbrtImageEnvironment> pbrt_image_environment(const PbrtParams& params, const Transform& to_world,
+                                                           const std::string& base_dir, ImportReport& report) {
+  const PbrtParam* file = params.find("filename");
+  if (!file) return std::nullopt;
+  if (file->strings.size() != 1) fail(*file, "expected one file name");
+  if (params.has("L")) fail(*params.find("L"), "an infinite light takes \"L\" or \"filename\", not both");
+  std::filesystem::path path(file->strings[0]);
+  if (path.is_relative() && !base_dir.empty()) path = std::filesystem::path(base_dir) / path;
+  PbrtImageEnvironment env{Film(1, 1), to_world};
+  try {
+    report.read_file(path.string());
+    env.square = read_texture_image(path.string(), true);
+  } catch (const std::exception& e) {
+    fail(*file, e.what());
+  }
+  if (env.square.width() != env.square.height())
+    fail(*file, "pbrt-v4 environment maps are square (equal-area), this one is " + std::to_string(env.square.width()) + " x " +
+                    std::to_string(env.square.height()));
+  const PbrtParam* s = params.find("scale");
+  const float scale = static_cast<float>(params.number("scale", 1));
+  if (s && !(scale >= 0)) fail(*s, "scale must be >= 0");
+  for (Rgb& p : env.square.pixels()) p = p * scale;
+  if (params.has("illuminance")) {
+    params.find("illuminance");
+    report.count("LightSource \"infinite\" \"illuminance\" (the map's own scale used)");
+  }
+  count_unused(report, "LightSource \"infinite\"", params);
+  return env;
 }
 
 std::optional<PbrtEmission> pbrt_area_emission(const std::string& type, const PbrtParams& params,

@@ -17,6 +17,16 @@ namespace radiant {
 std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& params, const Transform& to_world,
                                 ImportReport& report);
 
+// An `infinite` light with a "filename" (pbrt-v4: a square equal-area map): its map, read
+// linear and times "scale", and the light's frame. The builder makes it an environment light
+// once the world's final orientation is known (environment_map.h).
+struct PbrtImageEnvironment {
+  Film square;
+  Transform to_world;
+};
+std::optional<PbrtImageEnvironment> pbrt_image_environment(const PbrtParams& params, const Transform& to_world,
+                                                           const std::string& base_dir, ImportReport& report);
+
 // What an `AreaLightSource "diffuse"` makes the following shapes emit.
 struct PbrtEmission {
   Rgb radiance;
