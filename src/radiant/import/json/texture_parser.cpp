@@ -1,9 +1,12 @@
 // The "textures" section: named checkerboards, images and constants, which material colours
 // name instead of giving a value (docs/scene-format.md, "textures").
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "radiant/image/texture_image.h"
 #include "radiant/import/json/scene_parsers.h"
@@ -33,59 +36,101 @@ UvTransform parse_uv_transform(const JsonNode& node) {
   return t;
 }
 
-Texture parse_texture(const JsonNode& node, const std::string& base_dir,
-                      std::map<std::string, std::shared_ptr<const MipMap>>& images) {
-  node.expect_object();
-  switch (node.at("type").choice({"checkerboard", "image", "constant"})) {
-    case 0: {
-      node.allow_only({"type", "color0", "color1", "scale", "offset"});
-      CheckerTexture c;
-      c.color0 = node.rgb_or("color0", c.color0);
-      c.color1 = node.rgb_or("color1", c.color1);
-      c.to_uv = parse_uv_transform(node);
-      return c;
-    }
-    case 1: {
-      node.allow_only({"type", "file", "raw", "filter", "wrap", "scale", "offset", "multiply"});
-      const JsonNode file = node.at("file");
-      std::filesystem::path path(file.string());
-      if (path.is_relative() && !base_dir.empty()) path = std::filesystem::path(base_dir) / path;
-      const bool raw = node.boolean_or("raw", false);
-      ImageTexture t;
-      // Each file is read once, however many textures name it (per decoding).
-      const std::string key = path.string() + (raw ? "\n raw" : "\n srgb");
-      auto& image = images[key];
-      if (!image) {
-        try {
-          node.report().read_file(path.string());
-          image = std::make_shared<const MipMap>(read_texture_image(path.string(), raw));
-        } catch (const std::exception& e) {
-          file.fail(e.what());
-        }
+// Parses the textures by name, on demand: a "scale" or "mix" names its parts, which may come
+// anywhere in the section (JSON objects have no order), so each is parsed when first needed
+// and a cycle of names is an error.
+class TextureSection {
+ public:
+  TextureSection(const JsonNode& section, const std::string& base_dir) : section_(section), base_dir_(base_dir) {}
+
+  const Texture& get(const std::string& name, const JsonNode& from) {
+    if (const auto done = parsed_.find(name); done != parsed_.end()) return done->second;
+    if (!section_.has(name)) from.fail("no texture named '" + name + "' in \"textures\"");
+    if (std::find(stack_.begin(), stack_.end(), name) != stack_.end()) from.fail("texture '" + name + "' is made of itself");
+    stack_.push_back(name);
+    Texture t = parse(section_.at(name));
+    stack_.pop_back();
+    return parsed_.emplace(name, std::move(t)).first->second;
+  }
+
+ private:
+  // A part of a scale or mix: a texture's name or a colour (a number is a grey).
+  std::shared_ptr<const TextureNode> part(const JsonNode& node, const char* key, Rgb fallback) {
+    const auto p = node.find(key);
+    if (!p) return texture_node(ConstantTexture{fallback});
+    if (p->json().is_string()) return texture_node(get(p->string(), *p));
+    return texture_node(ConstantTexture{p->rgb()});
+  }
+
+  Texture parse(const JsonNode& node) {
+    node.expect_object();
+    switch (node.at("type").choice({"checkerboard", "image", "constant", "scale", "mix"})) {
+      case 0: {
+        node.allow_only({"type", "color0", "color1", "scale", "offset"});
+        CheckerTexture c;
+        c.color0 = node.rgb_or("color0", c.color0);
+        c.color1 = node.rgb_or("color1", c.color1);
+        c.to_uv = parse_uv_transform(node);
+        return c;
       }
-      t.image = image;
-      if (const auto f = node.find("filter"))
-        t.filter = static_cast<TextureFilter>(f->choice({"nearest", "bilinear", "trilinear"}));
-      if (const auto w = node.find("wrap")) t.wrap = static_cast<TextureWrap>(w->choice({"repeat", "mirror", "clamp"}));
-      t.scale = node.rgb_or("multiply", Rgb(1));
-      t.to_uv = parse_uv_transform(node);
-      return t;
-    }
-    default: {
-      node.allow_only({"type", "value"});
-      return ConstantTexture{node.at("value").rgb()};
+      case 1: return parse_image(node);
+      case 2: {
+        node.allow_only({"type", "value"});
+        return ConstantTexture{node.at("value").rgb()};
+      }
+      case 3: {
+        node.allow_only({"type", "a", "b"});
+        return ScaleTexture{part(node, "a", Rgb(1)), part(node, "b", Rgb(1))};
+      }
+      default: {
+        node.allow_only({"type", "a", "b", "amount"});
+        return MixTexture{part(node, "a", Rgb(0)), part(node, "b", Rgb(1)), part(node, "amount", Rgb(0.5f))};
+      }
     }
   }
-}
+
+  ImageTexture parse_image(const JsonNode& node) {
+    node.allow_only({"type", "file", "raw", "filter", "wrap", "scale", "offset", "multiply"});
+    const JsonNode file = node.at("file");
+    std::filesystem::path path(file.string());
+    if (path.is_relative() && !base_dir_.empty()) path = std::filesystem::path(base_dir_) / path;
+    const bool raw = node.boolean_or("raw", false);
+    ImageTexture t;
+    // Each file is read once, however many textures name it (per decoding).
+    const std::string key = path.string() + (raw ? "\n raw" : "\n srgb");
+    auto& image = images_[key];
+    if (!image) {
+      try {
+        node.report().read_file(path.string());
+        image = std::make_shared<const MipMap>(read_texture_image(path.string(), raw));
+      } catch (const std::exception& e) {
+        file.fail(e.what());
+      }
+    }
+    t.image = image;
+    if (const auto f = node.find("filter"))
+      t.filter = static_cast<TextureFilter>(f->choice({"nearest", "bilinear", "trilinear"}));
+    if (const auto w = node.find("wrap")) t.wrap = static_cast<TextureWrap>(w->choice({"repeat", "mirror", "clamp"}));
+    t.scale = node.rgb_or("multiply", Rgb(1));
+    t.to_uv = parse_uv_transform(node);
+    return t;
+  }
+
+  const JsonNode& section_;
+  const std::string& base_dir_;
+  std::map<std::string, Texture> parsed_;
+  std::vector<std::string> stack_;
+  std::map<std::string, std::shared_ptr<const MipMap>> images_;
+};
 
 }  // namespace
 
 TextureIndex parse_textures(const JsonNode& node, const std::string& base_dir, std::vector<Texture>& out) {
   TextureIndex index;
-  std::map<std::string, std::shared_ptr<const MipMap>> images;
+  TextureSection section(node, base_dir);
   for (const auto& [name, t] : node.members()) {
     index[name] = static_cast<std::uint32_t>(out.size());
-    out.push_back(parse_texture(t, base_dir, images));
+    out.push_back(section.get(name, t));
   }
   return index;
 }
