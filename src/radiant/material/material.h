@@ -31,6 +31,9 @@ struct TextureSlots {
   bool sqrt_roughness = false;  // the texture gives alpha^2 (pbrt-v4's remapped roughness)
   int exponent = -1;     // Phong's and Blinn's cosine exponent
   int normal = -1;       // tangent-space normal map: colour (x, y, z) / 2 + 1/2, read raw
+  // The tangent frame's y axis: along dpdv (glTF's and Blender's handedness, which follows
+  // mirrored uvs), or n x tangent whatever the uvs do (pbrt's and Mitsuba's).
+  bool bitangent_from_uv = true;
   int bump = -1;         // height map, in world units times bump_scale along the normal
   float bump_scale = 1;
   int opacity = -1;      // coverage: 0 is a hole, 1 solid, between: that fraction of rays stop

@@ -23,11 +23,11 @@ float difference_step(float major, float minor) {
 
 }  // namespace
 
-Vec3 normal_mapped(Vec3 ns, const UvTangents& tangents, Rgb colour) {
+Vec3 normal_mapped(Vec3 ns, const UvTangents& tangents, Rgb colour, bool bitangent_from_uv) {
   const Vec3 t = normalized_or(tangents.dpdu - ns * dot(ns, tangents.dpdu), Vec3(0, 0, 0));
   if (t == Vec3(0, 0, 0)) return ns;
   Vec3 b = cross(ns, t);
-  if (dot(b, tangents.dpdv) < 0) b = -b;
+  if (bitangent_from_uv && dot(b, tangents.dpdv) < 0) b = -b;
   const Vec3 local{2 * colour.r - 1, 2 * colour.g - 1, 2 * colour.b - 1};
   if (local.x == 0 && local.y == 0 && local.z > 0) return ns;  // exactly, not renormalised
   return normalized_or(t * local.x + b * local.y + ns * local.z, ns);
@@ -42,7 +42,8 @@ Vec3 bumped(Vec3 ns, const UvTangents& tangents, float dhdu, float dhdv) {
 Vec3 detail_normal(const Material& m, const std::vector<Texture>& textures, Vec2 uv, const UvFootprint& footprint,
                    Vec3 ns, const UvTangents& tangents) {
   const TextureSlots& s = m.maps;
-  if (s.normal >= 0) ns = normal_mapped(ns, tangents, eval_texture(textures[std::size_t(s.normal)], uv, footprint));
+  if (s.normal >= 0)
+    ns = normal_mapped(ns, tangents, eval_texture(textures[std::size_t(s.normal)], uv, footprint), s.bitangent_from_uv);
   if (s.bump >= 0) {
     const Texture& height = textures[std::size_t(s.bump)];
     const float du = difference_step(footprint.major.x, footprint.minor.x);

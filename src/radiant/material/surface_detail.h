@@ -11,9 +11,10 @@
 namespace radiant {
 
 // The normal a tangent-space normal map's colour stands for: (2c - 1) in the frame of the
-// tangent (dpdu made perpendicular to ns), the bitangent (ns x tangent, turned toward dpdv so
-// that mirrored uvs work) and ns. A colour of (0.5, 0.5, 1) gives ns itself.
-Vec3 normal_mapped(Vec3 ns, const UvTangents& tangents, Rgb colour);
+// tangent (dpdu made perpendicular to ns), the bitangent (ns x tangent, turned toward dpdv
+// when `bitangent_from_uv`, so that mirrored uvs work) and ns. A colour of (0.5, 0.5, 1)
+// gives ns itself.
+Vec3 normal_mapped(Vec3 ns, const UvTangents& tangents, Rgb colour, bool bitangent_from_uv = true);
 
 // The normal of the surface displaced by h along ns, p'(u, v) = p + h(u, v) ns, from the
 // height's derivatives: n' = dp'/du x dp'/dv with dp'/du = dpdu + ns dh/du (the term in

@@ -326,6 +326,38 @@ TEST(MitsubaObjects, NormalmapBumpmapAndMaskWrappersAddTheirMaps) {
                           [](const Texture& t) { return std::holds_alternative<ImageTexture>(t); }), 1);
 }
 
+// Images land where Mitsuba puts them: its bitmaps are looked up with v running down the
+// image, OBJ uvs are turned over (flip_tex_coords, on by default) and spheres are parametrised
+// z up, v = theta / pi.
+TEST(MitsubaObjects, TexturesFollowMitsubasUvConventions) {
+  const test::TempDir dir;
+  Film image(1, 2);
+  image.at(0, 0) = Rgb(1, 0, 0);  // the top row
+  image.at(0, 1) = Rgb(0, 0, 1);
+  write_image(image, (std::filesystem::path(dir.path()) / "rows.exr").string(), {.exr_half = false});
+  dir.write("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nf 1/1 2/2 3/3\n");
+  const Scene s = load_mitsuba_text(R"(<scene version="3.0.0">
+      <texture type="bitmap" id="rows"><string name="filename" value="rows.exr"/><string name="filter_type" value="nearest"/></texture>
+      <shape type="obj"><string name="filename" value="quad.obj"/></shape>
+      <shape type="obj"><string name="filename" value="quad.obj"/><boolean name="flip_tex_coords" value="false"/></shape>
+      <shape type="sphere"><bsdf type="diffuse"><ref name="reflectance" id="rows"/></bsdf></shape>
+    </scene>)", "t.xml", dir.path());
+  ASSERT_EQ(s.textures.size(), 1u);
+  // Mitsuba's uv (u, 0.25) is in the image's top half.
+  EXPECT_EQ(eval_texture(s.textures[0], {0.5f, 0.25f}), Rgb(1, 0, 0));
+  EXPECT_EQ(eval_texture(s.textures[0], {0.5f, 0.75f}), Rgb(0, 0, 1));
+  EXPECT_EQ(s.meshes[0].uvs.at(0), Vec2(0, 1));  // vt (0, 0) turned over
+  EXPECT_EQ(s.meshes[1].uvs.at(0), Vec2(0, 0));
+  // The sphere's north pole (+z) has v = 0, its south pole v = 1; u = 1/4 lies toward +y.
+  const TriangleMesh& sphere = s.meshes[2];
+  for (std::size_t i = 0; i < sphere.positions.size(); ++i) {
+    const Vec3 p = sphere.positions[i];
+    const Vec2 uv = sphere.uvs[i];
+    ASSERT_NEAR(uv.y, std::acos(std::clamp(p.z, -1.0f, 1.0f)) / kPi, 1e-4f);
+    if (std::abs(uv.x - 0.25f) < 1e-6f && uv.y > 0.1f && uv.y < 0.9f) ASSERT_GT(p.y, 0);
+  }
+}
+
 TEST(MitsubaObjects, OrthographicAndThinLensSensors) {
   // x in [-1, 1] across the width, scaled by to_world: 6 units wide, 3 high on a 2:1 film.
   const Scene ortho = load(R"(<sensor type="orthographic"><transform name="to_world"><scale value="3"/>

@@ -198,6 +198,7 @@ Material wrapper(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
   if (type == "normalmap") {
     if (!find_parameter(e, "normalmap")) e.fail("normalmap needs a texture named \"normalmap\"");
     m.maps.normal = texture_slot(e, "normalmap", ctx);
+    m.maps.bitangent_from_uv = false;  // Mitsuba's shading frame: t = n x s
   } else if (type == "mask") {
     m.maps.opacity = find_parameter(e, "opacity") ? texture_slot(e, "opacity", ctx) : -1;
     if (m.maps.opacity < 0) {  // Mitsuba's default opacity is 0.5

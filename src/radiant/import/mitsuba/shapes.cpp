@@ -28,10 +28,14 @@ TriangleMesh mesh_file(const MitsubaElement& shape, MitsubaContext& ctx) {
   if (!file) shape.fail("missing parameter \"filename\"");
   MeshFileOptions options;
   options.flat_normals = boolean_parameter(shape, "face_normals", false);
-  find_parameter(shape, "flip_tex_coords");  // Radiant does not texture, so uv orientation does not matter
+  // Mitsuba turns the files' v over by default (OBJ's v runs up, its bitmaps' down).
+  const bool flip = boolean_parameter(shape, "flip_tex_coords", true);
   const std::string path = ctx.resolve_path(name, *file);
   try {
-    return load_mesh_reporting_removals(path, ctx.report, options);
+    TriangleMesh mesh = load_mesh_reporting_removals(path, ctx.report, options);
+    if (flip)
+      for (Vec2& uv : mesh.uvs) uv.y = 1 - uv.y;
+    return mesh;
   } catch (const SceneError& e) {
     file->fail(e.what());
   }
@@ -68,7 +72,13 @@ TriangleMesh sphere(const MitsubaElement& shape, MitsubaContext&, Transform&, bo
   const float radius = float_parameter(shape, "radius", 1);
   if (!(radius > 0)) shape.fail("radius must be > 0");
   is_sphere = true;
-  return make_uv_sphere(center, radius, kSphereSegments, kSphereRings);
+  // Mitsuba's parametrisation: z up, u = phi / 2 pi from +x toward +y, v = theta / pi from +z.
+  // Radiant's uv sphere has y up and v = 1 - theta / pi: (x, y, z) -> (x, -z, y) turns it.
+  TriangleMesh m = make_uv_sphere({0, 0, 0}, radius, kSphereSegments, kSphereRings);
+  for (Vec3& p : m.positions) p = center + Vec3{p.x, -p.z, p.y};
+  for (Vec3& n : m.normals) n = {n.x, -n.z, n.y};
+  for (Vec2& uv : m.uvs) uv.y = 1 - uv.y;
+  return m;
 }
 
 // Every shape plugin Radiant reads, by type: the geometry in the shape's own space; `local`

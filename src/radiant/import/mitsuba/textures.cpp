@@ -59,7 +59,11 @@ Texture read_texture(const MitsubaElement& t, MitsubaContext& ctx) {
   else if (wrap == "mirror") image.wrap = TextureWrap::kMirror;
   else if (wrap == "clamp") image.wrap = TextureWrap::kClamp;
   else find_parameter(t, "wrap_mode")->fail("wrap_mode must be repeat, mirror or clamp");
-  image.to_uv = to_uv_of(t);
+  // Mitsuba looks bitmaps up with v running down the image (uv (0, 0) is the first texel's
+  // corner), Radiant with v running up: v is turned over after to_uv.
+  UvTransform m = to_uv_of(t);
+  m = {m.a, m.b, m.c, -m.d, -m.e, 1 - m.f};
+  image.to_uv = m;
   note_unused(t, ctx.report);
   return image;
 }

@@ -183,6 +183,7 @@ void PbrtTextures::apply(Material& m, const std::string& type) {
   }
   m.maps.bump = bound_.bump;
   m.maps.normal = bound_.normal;
+  m.maps.bitangent_from_uv = false;  // pbrt's frame: y = n x dpdu
 }
 
 int PbrtTextures::shape_alpha(const PbrtParams& params) {
