@@ -43,10 +43,35 @@ inline UvTangents uv_tangents(const TriangleMesh& mesh, std::uint32_t face) {
 
 // The footprint of a lookup in uv: the two axes of the parallelogram it covers (full widths).
 // A point lookup has both zero.
+// A coarse footprint (see coarse_uv_footprint_at) is isotropic and asks for the cheapest
+// filter that covers it.
 struct UvFootprint {
   Vec2 major{0, 0}, minor{0, 0};
+  bool coarse = false;
   static UvFootprint isotropic(float width) { return {{width, 0}, {0, width}}; }
 };
+
+// The footprint for light that arrives averaged over a non-specular lobe, where texture detail
+// is blurred anyway: isotropic, as wide as the cone's stretched width mapped by the triangle's
+// mean uv scale (the square root of its uv area over its surface area). A fraction of the
+// work of the exact axes below, and of the filtering.
+inline UvFootprint coarse_uv_footprint_at(const TriangleMesh& mesh, std::uint32_t face, float world_width, Vec3 direction,
+                                          Vec3 ng) {
+  if (!(world_width > 0)) return {};
+  const auto& tri = mesh.triangles[face];
+  const Vec3 p0 = mesh.positions[tri[0]];
+  const float surface = length(cross(mesh.positions[tri[1]] - p0, mesh.positions[tri[2]] - p0));
+  float uv_area = 1;  // pbrt's default uvs: half the unit square, per half the triangle's
+  if (!mesh.uvs.empty()) {
+    const Vec2 a = mesh.uvs[tri[0]], d1 = mesh.uvs[tri[1]] - a, d2 = mesh.uvs[tri[2]] - a;
+    uv_area = std::abs(d1.x * d2.y - d1.y * d2.x);
+  }
+  if (!(surface > 0)) return {};
+  const float stretch = std::min(1000.0f, 1 / std::max(std::abs(dot(direction, ng)), 1e-3f));
+  UvFootprint f = UvFootprint::isotropic(world_width * stretch * std::sqrt(uv_area / surface));
+  f.coarse = true;
+  return f;
+}
 
 // The footprint in uv of a ray cone `world_width` wide meeting the triangle along `direction`:
 // across the view it is the cone's width; along the view's projection on the surface it is

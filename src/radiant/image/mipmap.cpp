@@ -7,8 +7,11 @@ namespace radiant {
 
 namespace {
 
-// Integer coordinate i of a level n texels long, wrapped.
-int wrapped(int i, int n, TextureWrap wrap) {
+// Integer coordinate i of a level n texels long, wrapped. Inside the level (nearly every
+// lookup) no division is needed: the integer remainders of the general case cost more than
+// the rest of a bilinear lookup.
+inline int wrapped(int i, int n, TextureWrap wrap) {
+  if (static_cast<unsigned>(i) < static_cast<unsigned>(n)) return i;
   switch (wrap) {
     case TextureWrap::kClamp: return std::clamp(i, 0, n - 1);
     case TextureWrap::kMirror: {
@@ -83,19 +86,31 @@ Rgb MipMap::bilinear(int level, Vec2 st, TextureWrap wrap) const {
   const float fx = std::floor(x), fy = std::floor(y);
   const int x0 = int(fx), y0 = int(fy);
   const float tx = x - fx, ty = y - fy;
-  return (texel(level, x0, y0, wrap) * (1 - tx) + texel(level, x0 + 1, y0, wrap) * tx) * (1 - ty) +
-         (texel(level, x0, y0 + 1, wrap) * (1 - tx) + texel(level, x0 + 1, y0 + 1, wrap) * tx) * ty;
+  // Each axis wrapped once, the four texels read directly.
+  const int xa = wrapped(x0, f.width(), wrap), xb = wrapped(x0 + 1, f.width(), wrap);
+  const int ya = wrapped(y0, f.height(), wrap), yb = wrapped(y0 + 1, f.height(), wrap);
+  return (f.at(xa, ya) * (1 - tx) + f.at(xb, ya) * tx) * (1 - ty) + (f.at(xa, yb) * (1 - tx) + f.at(xb, yb) * tx) * ty;
 }
 
-Rgb MipMap::trilinear(Vec2 st, float width, TextureWrap wrap) const {
+Rgb MipMap::trilinear(Vec2 st, float width, TextureWrap wrap) const { return trilinear_probes(st, {0, 0}, 1, width, wrap); }
+
+Rgb MipMap::trilinear_probes(Vec2 first, Vec2 step, int n, float width, TextureWrap wrap) const {
   // Level l has texels 2^l times the finest's: the level whose texel matches the footprint.
   const float texels = width * float(std::max(levels_[0].width(), levels_[0].height()));
-  if (!(texels > 1)) return bilinear(0, st, wrap);
-  const float l = std::min(std::log2(texels), float(levels() - 1));
-  const int l0 = int(std::floor(l));
-  const float t = l - float(l0);
-  if (l0 >= levels() - 1) return bilinear(levels() - 1, st, wrap);
-  return bilinear(l0, st, wrap) * (1 - t) + bilinear(l0 + 1, st, wrap) * t;
+  int l0 = 0;
+  float t = 0;
+  if (texels > 1) {
+    const float l = std::min(std::log2(texels), float(levels() - 1));
+    l0 = std::min(int(l), levels() - 1);
+    t = l0 == levels() - 1 ? 0 : l - float(l0);
+  }
+  Rgb sum(0);
+  Vec2 st = first;
+  for (int i = 0; i < n; ++i, st = st + step) {
+    sum += bilinear(l0, st, wrap) * (1 - t);
+    if (t > 0) sum += bilinear(l0 + 1, st, wrap) * t;
+  }
+  return n == 1 ? sum : sum * (1 / float(n));
 }
 
 }  // namespace radiant

@@ -30,6 +30,9 @@ class MipMap {
   // Bilinear lookups in the two levels whose texels are closest to `width` (the lookup's
   // footprint, in st units), blended linearly in log2 of the texel size.
   Rgb trilinear(Vec2 st, float width, TextureWrap wrap) const;
+  // The mean of trilinear lookups at n points from first to first + (n - 1) step, all of
+  // footprint `width` (an anisotropic lookup's probes): the levels are chosen once.
+  Rgb trilinear_probes(Vec2 first, Vec2 step, int n, float width, TextureWrap wrap) const;
   // The mean of the whole image (the 1 x 1 level).
   Rgb mean() const { return levels_.back().at(0, 0); }
 

@@ -50,6 +50,12 @@ Rgb eval_image(const ImageTexture& t, Vec2 uv, const UvFootprint& f) {
     case TextureFilter::kBilinear: return t.image->bilinear(0, st, t.wrap) * t.scale;
     case TextureFilter::kTrilinear:
     default: {
+      if (f.coarse) {  // one bilinear lookup in the level whose texels are nearest the footprint
+        const float scale = std::sqrt(std::abs(t.to_uv.a * t.to_uv.e - t.to_uv.b * t.to_uv.d));
+        const float texels = f.major.x * scale * float(std::max(t.image->width(0), t.image->height(0)));
+        const int level = texels > 1 ? std::min(int(std::log2(texels) + 0.5f), t.image->levels() - 1) : 0;
+        return t.image->bilinear(level, st, t.wrap) * t.scale;
+      }
       // In st, v runs down: the axes' v components change sign.
       Vec2 major = t.to_uv.apply_linear(f.major), minor = t.to_uv.apply_linear(f.minor);
       major.y = -major.y;
@@ -62,11 +68,8 @@ Rgb eval_image(const ImageTexture& t, Vec2 uv, const UvFootprint& f) {
       }
       const int probes = short_side > 0 ? std::clamp(int(std::ceil(long_side / short_side)), 1, 8) : 1;
       const float width = std::max(short_side, long_side / float(probes));
-      if (probes == 1) return t.image->trilinear(st, width, t.wrap) * t.scale;
-      Rgb sum(0);
-      for (int i = 0; i < probes; ++i)
-        sum += t.image->trilinear(st + major * ((float(i) + 0.5f) / float(probes) - 0.5f), width, t.wrap);
-      return sum * (t.scale / float(probes));
+      const float spacing = 1 / float(probes);
+      return t.image->trilinear_probes(st + major * (0.5f * spacing - 0.5f), major * spacing, probes, width, t.wrap) * t.scale;
     }
   }
 }

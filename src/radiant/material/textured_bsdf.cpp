@@ -69,8 +69,10 @@ Bsdf bsdf_at(const Material& m, const std::vector<Texture>& textures, Vec2 uv, c
   Bsdf b = m.bsdf;
   auto look_up = [&](int slot) { return eval_texture(textures[std::size_t(slot)], uv, footprint); };
   const TextureSlots& s = m.maps;
-  if (s.reflectance >= 0) set_reflectance(b, look_up(s.reflectance));
-  if (s.specular >= 0) set_specular(b, look_up(s.specular));
+  // Reflectances beyond [0, 1] would make energy (pbrt clamps them likewise).
+  auto unit = [](Rgb c) { return Rgb(std::clamp(c.r, 0.0f, 1.0f), std::clamp(c.g, 0.0f, 1.0f), std::clamp(c.b, 0.0f, 1.0f)); };
+  if (s.reflectance >= 0) set_reflectance(b, unit(look_up(s.reflectance)));
+  if (s.specular >= 0) set_specular(b, unit(look_up(s.specular)));
   if (s.roughness >= 0) {
     const float r = channel_mean(look_up(s.roughness));
     set_roughness(b, s.sqrt_roughness ? std::sqrt(std::max(r, 0.0f)) : r);

@@ -93,3 +93,38 @@ TEST(TexturedRender, FilteringOverTheRayConeConvergesAtOneSamplePerPixel) {
 
 }  // namespace
 }  // namespace radiant
+
+namespace radiant {
+namespace {
+
+// Inside a closed sphere emitting 1 everywhere whose albedo is a fine image of 0.5 and 0.9
+// texels (mean 0.7), every bounce lands on a uniformly random point, so the light converges to
+// Le / (1 - mean) = 1 / 0.3 (PHYSICS.md's furnace). The lookups after the first bounce are
+// coarse (one bilinear probe in a coarse MIP level): they must keep the texture's mean, with
+// filtering on as with it off.
+TEST(TexturedRender, CoarseLookupsAfterABounceKeepTheTexturesMean) {
+  Film texels(64, 64);
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) texels.at(x, y) = Rgb((x + y) % 2 == 0 ? 0.5f : 0.9f);
+  Scene s;
+  ImageTexture t;
+  t.image = std::make_shared<const MipMap>(texels);
+  s.textures.push_back(t);
+  Material m{"speckled", Lambert{Rgb(0.7f)}, true};
+  m.maps.reflectance = 0;
+  add_mesh(s, make_uv_sphere({0, 0, 0}, 1, 64, 32), add_material(s, m));
+  test::make_emitter(s, 0, Rgb(1), true);
+  s.camera = test::camera_at({0.1f, 0.2f, 0.3f}, {1, 0, 0}, 90);
+  for (const bool filtered : {true, false}) {
+    trace::TraceOptions o;
+    o.width = o.height = 8;
+    o.spp = 1024;
+    o.progress = false;
+    o.integrator.kind = trace::IntegratorKind::kPath;
+    o.filter_textures = filtered;
+    EXPECT_NEAR(mean_green(trace::render(s, o)), 1 / 0.3, 0.06) << "filtered " << filtered;
+  }
+}
+
+}  // namespace
+}  // namespace radiant

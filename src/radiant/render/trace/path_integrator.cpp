@@ -19,6 +19,11 @@
 
 namespace radiant::trace {
 
+namespace {
+// The spread (radians) that a non-specular bounce gives a path's ray cone.
+constexpr float kScatteredSpread = 0.125f;
+}  // namespace
+
 PathIntegrator::PathIntegrator(const Scene& scene, const EmbreeScene& accel, const IntegratorSettings& settings,
                                bool direct_only)
     : scene_(scene), accel_(accel), settings_(settings), direct_only_(direct_only) {
@@ -50,7 +55,12 @@ void PathIntegrator::path_step(PathState& s, const Hit* h) const {
     return;
   }
   s.distance += h->t;
-  const SurfaceHit hit = surface_at(scene_, *h, settings_.cone.width + settings_.cone.spread * s.distance, ray.direction);
+  // After a non-specular bounce the ray stands for a lobe of directions, not a pixel: its
+  // footprint widens by the lobe's spread over the last segment (ray cones, Akenine-Moller et
+  // al. 2019, with a fixed spread for every non-specular lobe), which keeps the lookups of
+  // indirect light in coarse, cache-resident MIP levels.
+  const float cone = settings_.cone.width + settings_.cone.spread * s.distance + (s.scattered ? kScatteredSpread * h->t : 0);
+  const SurfaceHit hit = surface_at(scene_, *h, cone, ray.direction, s.scattered);
   const Vec3 wo_world = -ray.direction;
   if (hit.area_light >= 0) {
     const auto& area = std::get<AreaLight>(lights[hit.area_light]);
@@ -104,6 +114,7 @@ void PathIntegrator::path_step(PathState& s, const Hit* h) const {
   s.throughput = s.throughput * bs.value;
   const Vec3 wi_world = sf.frame.to_world(bs.wi);
   s.prev = {hit.position, sf.frame.n, bs.pdf, (bs.flags & kBsdfSpecular) != 0};
+  s.scattered = s.scattered || !s.prev.specular;
   s.ray = spawn_ray(hit.position, sf.geometric_normal, wi_world);
   ++s.depth;
 

@@ -23,6 +23,9 @@ struct PathState {
   PathVertex prev;
   int depth = 0;
   float distance = 0;  // along the path so far: the pixel's cone has widened over it
+  // Whether the path has left a non-specular surface: its light is then an average over a
+  // lobe, and textures are looked up over a coarse, isotropic footprint (surface.h).
+  bool scattered = false;
   bool alive = true;
   // Next-event estimation of the last vertex: its contribution counts if nothing blocks
   // shadow_ray.

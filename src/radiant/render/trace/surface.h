@@ -24,8 +24,11 @@ struct SurfaceHit {
 };
 
 // `cone_width`: the width of the ray's footprint at the hit (the pixel's cone), for filtering
-// textures; 0 looks them up at the point.
-inline SurfaceHit surface_at(const Scene& scene, const Hit& hit, float cone_width = 0, Vec3 direction = {0, 0, 0}) {
+// textures; 0 looks them up at the point. `coarse`: the ray carries light averaged over a
+// non-specular lobe, which blurs any texture detail, so lookups take a coarse isotropic
+// footprint (surface_uv.h) and the cheapest filter that covers it (a fraction of the cost).
+inline SurfaceHit surface_at(const Scene& scene, const Hit& hit, float cone_width = 0, Vec3 direction = {0, 0, 0},
+                             bool coarse = false) {
   const TriangleMesh& mesh = scene.meshes[hit.mesh];
   const auto& tri = mesh.triangles[hit.face];
   const float w0 = 1 - hit.u - hit.v;
@@ -44,7 +47,8 @@ inline SurfaceHit surface_at(const Scene& scene, const Hit& hit, float cone_widt
     return s;
   }
   const Vec2 uv = uv_at(mesh, hit.face, hit.u, hit.v);
-  const UvFootprint footprint = uv_footprint_at(mesh, hit.face, cone_width, direction, s.geometric_normal);
+  const UvFootprint footprint = coarse ? coarse_uv_footprint_at(mesh, hit.face, cone_width, direction, s.geometric_normal)
+                                       : uv_footprint_at(mesh, hit.face, cone_width, direction, s.geometric_normal);
   s.bsdf = is_textured(m) ? bsdf_at(m, scene.textures, uv, footprint) : m.bsdf;
   if (m.maps.any_detail()) {
     const Vec3 ns = detail_normal(m, scene.textures, uv, footprint, s.shading_normal, uv_tangents(mesh, hit.face));
