@@ -8,10 +8,10 @@
 namespace radiant {
 namespace {
 
-// Uniform point in a triangle: the square-root warp folds the unit square onto it.
-Vec3 uniform_in_triangle(const EmitterTriangle& t, Vec2 u) {
-  const float su = std::sqrt(u.x);
-  return t.p0 + t.e1 * (su * (1 - u.y)) + t.e2 * (su * u.y);
+// Uniform point in a triangle: the square-root warp folds the unit square onto it; its uv too.
+EmitterPoint uniform_in_triangle(const EmitterTriangle& t, Vec2 u) {
+  const float su = std::sqrt(u.x), b1 = su * (1 - u.y), b2 = su * u.y;
+  return {t.p0 + t.e1 * b1 + t.e2 * b2, t.normal, t.uv0 + t.duv1 * b1 + t.duv2 * b2};
 }
 
 // Two triangles (a, b, c), (a, c, d) with b - a = c - d: the layout every quad shape has.
@@ -43,7 +43,17 @@ void AreaLight::measure(const TriangleMesh& m) {
     c += (m.vertex(f, 0) + m.vertex(f, 1) + m.vertex(f, 2)) * (fa / 3);
     n += fn * 0.5f;
     if (fa > 0) {
-      triangles.push_back({m.vertex(f, 0), m.vertex(f, 1) - m.vertex(f, 0), m.vertex(f, 2) - m.vertex(f, 0), fn / (2 * fa)});
+      EmitterTriangle t{m.vertex(f, 0), m.vertex(f, 1) - m.vertex(f, 0), m.vertex(f, 2) - m.vertex(f, 0), fn / (2 * fa)};
+      if (texture) {
+        const auto& tri = m.triangles[f];
+        // pbrt's default uvs for a mesh without its own (geometry/surface_uv.h).
+        const Vec2 a = m.uvs.empty() ? Vec2(0, 0) : m.uvs[tri[0]], b = m.uvs.empty() ? Vec2(1, 0) : m.uvs[tri[1]],
+                   c = m.uvs.empty() ? Vec2(1, 1) : m.uvs[tri[2]];
+        t.uv0 = a;
+        t.duv1 = b - a;
+        t.duv2 = c - a;
+      }
+      triangles.push_back(t);
       areas.push_back(fa);
     }
   }
@@ -54,15 +64,16 @@ void AreaLight::measure(const TriangleMesh& m) {
   parallelogram = as_parallelogram(m);
 }
 
-EmitterPoint AreaLight::sample_point(Vec2 u) const {
-  if (parallelogram) {
+EmitterPoint AreaLight::sample_point(Vec2 u) const { return point_at(u, texture != nullptr); }
+
+EmitterPoint AreaLight::point_at(Vec2 u, bool by_triangles) const {
+  if (parallelogram && !by_triangles) {
     const EmitterParallelogram& q = *parallelogram;
     return {q.corner + q.eu * u.x + q.ev * u.y, q.normal};
   }
   float u_in_triangle = 0;
   const std::size_t i = triangle_by_area.sample_discrete(u.x, nullptr, &u_in_triangle);
-  const EmitterTriangle& t = triangles[i];
-  return {uniform_in_triangle(t, {u_in_triangle, u.y}), t.normal};
+  return uniform_in_triangle(triangles[i], {u_in_triangle, u.y});
 }
 
 LightSample AreaLight::sample_li(Vec3 receiver, Vec3 /*receiver_normal*/, Vec2 u) const {
@@ -77,7 +88,7 @@ LightSample AreaLight::sample_li(Vec3 receiver, Vec3 /*receiver_normal*/, Vec2 u
   const float cos_light = -dot(p.normal, wi);
   if (cos_light == 0 || (!two_sided && cos_light < 0)) return {};
   // Area density 1/A becomes solid-angle density r^2 / (|cos| A).
-  return {radiance, wi, r, r2 / (std::abs(cos_light) * area), false};
+  return {radiance_at(p.uv), wi, r, r2 / (std::abs(cos_light) * area), false};
 }
 
 float AreaLight::pdf_li(Vec3 receiver, const EmitterPoint& hit) const {
@@ -95,7 +106,7 @@ float AreaLight::pdf_li(Vec3 receiver, const EmitterPoint& hit) const {
 }
 
 bool AreaLight::sees_sphere_from_outside(Vec3 receiver) const {
-  return sphere && length_squared(sphere->center - receiver) > sphere->radius * sphere->radius * 1.0001f;
+  return sphere && !texture && length_squared(sphere->center - receiver) > sphere->radius * sphere->radius * 1.0001f;
 }
 
 // Uniform in the cone of directions the sphere subtends (pbrt-v4, Sphere::Sample): the cone's
@@ -130,20 +141,20 @@ LightSample AreaLight::sample_sphere_cone(Vec3 receiver, Vec2 u) const {
 }
 
 PointLight AreaLight::as_point_light() const {
-  return {centroid, radiance * area, mean_normal, two_sided};
+  return {centroid, mean_radiance() * area, mean_normal, two_sided};
 }
 
 std::vector<PointLight> AreaLight::as_point_lights(int n) const {
   if (n <= 1 || triangles.empty()) return {as_point_light()};
   std::vector<PointLight> points;
   points.reserve(std::size_t(n));
-  const Rgb share = radiance * (area / float(n));  // intensity L (A/n) cos: power pi L A / n each
+  const Rgb share = mean_radiance() * (area / float(n));  // intensity L (A/n) cos: power pi L A / n each
   const int k = int(std::lround(std::sqrt(float(n))));
   if (k * k == n) {
     // A k x k grid of cell centres: on a parallelogram exactly the N x N split into equal cells.
     for (int j = 0; j < k; ++j)
       for (int i = 0; i < k; ++i) {
-        const EmitterPoint p = sample_point({(float(i) + 0.5f) / float(k), (float(j) + 0.5f) / float(k)});
+        const EmitterPoint p = point_at({(float(i) + 0.5f) / float(k), (float(j) + 0.5f) / float(k)}, false);
         points.push_back({p.position, share, p.normal, two_sided});
       }
   } else {
@@ -151,7 +162,7 @@ std::vector<PointLight> AreaLight::as_point_lights(int n) const {
     for (int i = 0; i < n; ++i) {
       unsigned bits = unsigned(i), reversed = 0;
       for (int b = 0; b < 16; ++b, bits >>= 1) reversed = (reversed << 1) | (bits & 1u);
-      const EmitterPoint p = sample_point({(float(i) + 0.5f) / float(n), float(reversed) / 65536.0f});
+      const EmitterPoint p = point_at({(float(i) + 0.5f) / float(n), float(reversed) / 65536.0f}, false);
       points.push_back({p.position, share, p.normal, two_sided});
     }
   }

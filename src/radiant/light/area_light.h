@@ -1,16 +1,19 @@
 #pragma once
-// An emitting surface: a scene mesh that also emits uniform radiance L (W sr^-1 m^-2),
-// from its front face (the side its triangles' winding faces) or from both faces.
+// An emitting surface: a scene mesh that also emits radiance L (W sr^-1 m^-2), uniform or
+// times a texture looked up by the surface's uv, from its front face (the side its
+// triangles' winding faces) or from both faces.
 // The emitter keeps its material, so it also reflects.
 //
 // Sampling: points uniformly by area (a triangle chosen in proportion to its area, then a
 // uniform point in it), converted to solid angle; an emitter known to be a sphere is sampled
 // uniformly in the cone it subtends instead, which wastes no samples on its hidden side.
 
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "radiant/light/piecewise_constant.h"
+#include "radiant/material/texture.h"
 #include "radiant/light/point_light.h"
 #include "radiant/geometry/mesh.h"
 
@@ -20,6 +23,7 @@ namespace radiant {
 struct EmitterTriangle {
   Vec3 p0, e1, e2;  // p1 = p0 + e1, p2 = p0 + e2
   Vec3 normal;      // unit, front face
+  Vec2 uv0{0, 0}, duv1{0, 0}, duv2{0, 0};  // the corners' uvs, as p0 and the edges (textured emitters)
 };
 
 // A flat parallelogram emitter (a quad): corner + s eu + t ev for s, t in [0, 1].
@@ -37,12 +41,17 @@ struct EmitterSphere {
 struct EmitterPoint {
   Vec3 position;
   Vec3 normal;  // unit, front face
+  Vec2 uv{0, 0};  // set by sample_point() for textured emitters
 };
 
 struct AreaLight {
   int mesh = -1;  // index into Scene::meshes
   Rgb radiance;
   bool two_sided = false;
+  // Multiplies `radiance` where given: looked up (at a point, unfiltered) at the emitting
+  // point's uv. Set before measure(); a textured emitter is sampled by its triangles, whose
+  // uvs it keeps, not as a parallelogram or a sphere's cone.
+  std::shared_ptr<const Texture> texture;
 
   // Set at scene load from the mesh geometry (measure()).
   float area = 0;
@@ -55,11 +64,15 @@ struct AreaLight {
   // Set by use_sphere_sampling() when the mesh tessellates a sphere.
   std::optional<EmitterSphere> sphere;
 
-  // Radiant flux: pi L A one-sided, twice that two-sided.
-  Rgb power() const { return radiance * (kPi * area * (two_sided ? 2.0f : 1.0f)); }
+  // Radiant flux: pi L A one-sided, twice that two-sided (L the texture's mean times radiance).
+  Rgb power() const { return mean_radiance() * (kPi * area * (two_sided ? 2.0f : 1.0f)); }
   bool is_delta() const { return false; }
-  // Radiance leaving the emitter towards direction w (world), from a face with normal n.
-  Rgb emitted(Vec3 n, Vec3 w) const { return two_sided || dot(n, w) > 0 ? radiance : Rgb(0); }
+  // The radiance at uv, and its mean over the texture.
+  Rgb radiance_at(Vec2 uv) const { return texture ? radiance * eval_texture(*texture, uv) : radiance; }
+  Rgb mean_radiance() const { return texture ? radiance * texture_mean(*texture) : radiance; }
+  // Radiance leaving the emitter towards direction w (world), from a face with normal n, at
+  // uv on the surface.
+  Rgb emitted(Vec3 n, Vec3 w, Vec2 uv = {0, 0}) const { return two_sided || dot(n, w) > 0 ? radiance_at(uv) : Rgb(0); }
 
   // A direction towards the emitter with the radiance arriving along it; pdf in solid angle.
   // Invalid (pdf 0) when the sampled point turns its back on a one-sided emitter's receiver.
@@ -72,6 +85,9 @@ struct AreaLight {
 
   // A uniformly distributed point on the surface (density 1 / area).
   EmitterPoint sample_point(Vec2 u) const;
+  // The point u maps to, on the parallelogram where the emitter is one unless `by_triangles`
+  // (a textured emitter's points need their triangle's uvs); uniform by area either way.
+  EmitterPoint point_at(Vec2 u, bool by_triangles) const;
 
   // The far-field approximation by one point source at the centroid: intensity L A cos,
   // about the mean normal. It has the emitter's power.

@@ -82,3 +82,29 @@ TEST(TextureJson, BadReferencesAreErrorsNamingThePlace) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(TextureJson, EmissionNamesATexture) {
+  const Scene s = load_scene_json(R"({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]},
+      "textures": {"glow": {"type": "checkerboard", "color0": 0, "color1": 3}},
+      "materials": {"m": {"type": "lambert"}},
+      "objects": [{"shape": "quad", "material": "m", "emission": "glow"}]})", "t.json", "");
+  ASSERT_EQ(s.lights.size(), 1u);
+  const auto& area = std::get<AreaLight>(s.lights[0]);
+  ASSERT_NE(area.texture, nullptr);
+  EXPECT_EQ(area.radiance_at({0.25f, 0.25f}), Rgb(0));
+  EXPECT_EQ(area.radiance_at({0.75f, 0.25f}), Rgb(3));
+  EXPECT_EQ(area.mean_radiance(), Rgb(1.5f));
+  const std::string missing = error_of(R"({})", R"({"type": "lambert"})");
+  EXPECT_EQ(missing, "");
+  try {
+    load_scene_json(R"({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]}, "materials": {"m": {"type": "lambert"}},
+        "objects": [{"shape": "quad", "material": "m", "emission": "nope"}]})", "t.json", "");
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("/objects/0/emission"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace

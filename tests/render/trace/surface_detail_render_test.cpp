@@ -8,6 +8,9 @@
 
 #include "radiant/geometry/shapes.h"
 #include "radiant/math/rng.h"
+#include "radiant/render/radiosity/display.h"
+#include "radiant/render/radiosity/elements.h"
+#include "radiant/render/radiosity/solver.h"
 #include "radiant/render/raster/raster_renderer.h"
 #include "radiant/render/trace/trace_renderer.h"
 #include "trace_test_scenes.h"
@@ -203,6 +206,74 @@ TEST(OpacityMask, AHalfOpaqueScreenPassesHalfTheLight) {
     EXPECT_NEAR(mean_green(trace::render(s, direct_options(64, 4))), through, 0.01) << "checker " << checker;
     EXPECT_NEAR(mean_green(raster::render(s, r)), through, 0.02) << "checker " << checker;
   }
+}
+
+}  // namespace
+}  // namespace radiant
+
+namespace radiant {
+namespace {
+
+// An emitter whose radiance is a fine checkerboard of 0 and 2 lights a floor like the uniform
+// emitter of radiance 1, in the ray tracer (light sampling), the rasterizer (point lights of
+// the mean radiance) and radiosity (elements of the mean exitance over them); seen directly,
+// a point on it shows its own square's radiance.
+TEST(TexturedEmission, AFineCheckerEmitterLightsLikeItsMean) {
+  auto scene = [](bool textured) {
+    Scene s;
+    add_mesh(s, make_quad({-4, -4, 0}, {4, -4, 0}, {4, 4, 0}, {-4, 4, 0}), add_material(s, lambert()));
+    const auto black = add_material(s, {"black", Lambert{Rgb(0)}, true});
+    add_mesh(s, make_quad({-1, -1, 2}, {-1, 1, 2}, {1, 1, 2}, {1, -1, 2}), black);  // facing down
+    Emission e{.radiance = Rgb(1)};
+    if (textured) {  // radiance 0.5 times squares of 0 and 4: 0 or 2, mean 1
+      e.radiance = Rgb(0.5f);
+      CheckerTexture checks{Rgb(0), Rgb(4), {}};
+      checks.to_uv.a = checks.to_uv.e = 16;
+      e.texture = std::make_shared<const Texture>(checks);
+    }
+    attach_area_light(s.meshes[1], 1, e, s.lights);
+    s.camera = test::camera_at({0, 0, 1}, {0, 0, 0}, 40);
+    s.camera.projection = Projection::kOrthographic;
+    s.camera.ortho_height = 1;
+    return s;
+  };
+  const Scene uniform = scene(false), textured = scene(true);
+  const double lit = mean_green(trace::render(uniform, direct_options(16, 256)));
+  ASSERT_GT(lit, 0.05);
+  EXPECT_NEAR(mean_green(trace::render(textured, direct_options(16, 256))), lit, 0.015 * lit);  // ~4 sigma
+  raster::RasterOptions r = phong_options(16);
+  EXPECT_NEAR(mean_green(raster::render(textured, r)), mean_green(raster::render(uniform, r)), 0.01 * lit);
+  // Radiosity: each emitting element's exitance is the texture's mean over it.
+  auto radiosity_floor = [](const Scene& s) {
+    radiosity::Elements el = radiosity::make_elements(s, {.element_size = 0.5f});
+    radiosity::SolveOptions so;
+    so.hemicube_resolution = 32;
+    const radiosity::Solution solution = radiosity::solve(el, so);
+    radiosity::DisplayOptions d;
+    d.width = d.height = 16;
+    d.progress = false;
+    return mean_green(radiosity::render(el, solution, radiosity::DisplayMode::kFlat, d));
+  };
+  const double uniform_floor = radiosity_floor(uniform);
+  ASSERT_GT(uniform_floor, 0.05);
+  EXPECT_NEAR(radiosity_floor(textured), uniform_floor, 0.01 * uniform_floor);
+  // Seen from below, the emitter shows its squares: 0 or 2, and 1 on average.
+  Scene looking_up = textured;
+  looking_up.camera = test::camera_at({0, 0, 1}, {0, 0, 2}, 40);
+  looking_up.camera.projection = Projection::kOrthographic;
+  looking_up.camera.ortho_height = 2;
+  trace::TraceOptions point = direct_options(64, 1);
+  point.filter = trace::FilterKind::kBox;
+  point.filter_textures = false;
+  const Film seen = trace::render(looking_up, point);
+  EXPECT_NEAR(mean_green(seen), 1, 0.05);
+  int dark = 0, bright = 0;
+  for (const Rgb& p : seen.pixels()) {
+    dark += p.g < 0.01f;
+    bright += p.g > 1.99f;
+  }
+  EXPECT_GT(dark, 1000);
+  EXPECT_GT(bright, 1000);
 }
 
 }  // namespace

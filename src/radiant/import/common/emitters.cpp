@@ -16,11 +16,12 @@ std::optional<EmitterSphere> exact_sphere(const TriangleMesh& m, Vec3 center) {
 }
 
 bool attach_area_light(TriangleMesh& mesh, int mesh_index, const Emission& emission, std::vector<Light>& lights) {
-  if (emission.radiance.is_black()) return false;
+  if (emission.radiance.is_black() || (emission.texture && texture_mean(*emission.texture).is_black())) return false;
   AreaLight light;
   light.mesh = mesh_index;
   light.radiance = emission.radiance;
   light.two_sided = emission.two_sided;
+  light.texture = emission.texture;
   light.measure(mesh);
   if (!(light.area > 0)) throw std::invalid_argument("the emitting shape has no area");
   if (emission.sphere) light.use_sphere_sampling(emission.sphere->center, emission.sphere->radius);

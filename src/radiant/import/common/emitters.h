@@ -2,6 +2,7 @@
 // Emitting meshes become area lights, the same way from every scene format: the mesh stays
 // a mesh (it is seen and reflects through its material) and an AreaLight points back at it.
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct Emission {
   Rgb radiance;  // W sr^-1 m^-2, non-negative
   bool two_sided = false;
   std::optional<EmitterSphere> sphere = std::nullopt;  // from exact_sphere()
+  std::shared_ptr<const Texture> texture = nullptr;    // multiplies radiance (AreaLight::texture)
 };
 
 // Makes `mesh` (scene mesh number mesh_index, whether or not it is in the list yet) emit:

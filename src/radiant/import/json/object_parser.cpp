@@ -1,6 +1,7 @@
 // One entry of the "objects" array: geometry, placement, material and emission.
 
 #include <cmath>
+#include <memory>
 
 #include "radiant/geometry/shapes.h"
 #include "radiant/import/common/bake.h"
@@ -47,7 +48,7 @@ std::size_t expected_triangles(const JsonNode& object) {
 }
 }  // namespace
 
-void parse_object(const JsonNode& object, const MaterialIndex& materials,
+void parse_object(const JsonNode& object, const MaterialIndex& materials, const TextureIndex& textures,
                   const std::string& base_dir, Scene& scene) {
   object.expect_object();
   // Shapes are tessellated by Radiant itself, at the resolutions the file asks for: a budget
@@ -76,12 +77,20 @@ void parse_object(const JsonNode& object, const MaterialIndex& materials,
   if (!emission && object.has("two_sided_emission"))
     object.at("two_sided_emission").fail("two_sided_emission without emission");
   const int mesh_index = static_cast<int>(scene.meshes.size());
-  const Rgb radiance = emission ? emission->rgb(kNonNegative) : Rgb(0);
+  std::shared_ptr<const Texture> texture;
+  if (emission && emission->json().is_string()) {
+    const auto t = textures.find(emission->string());
+    if (t == textures.end()) emission->fail("no texture named '" + emission->string() + "' in \"textures\"");
+    texture = std::make_shared<const Texture>(scene.textures[t->second]);
+    const Rgb mean = texture_mean(*texture);
+    if (!(mean.min_component() >= 0 && mean.is_finite())) emission->fail("an emission texture must be non-negative");
+  }
+  const Rgb radiance = texture ? Rgb(1) : emission ? emission->rgb(kNonNegative) : Rgb(0);
   if (!radiance.is_black()) {
     const auto center = sphere_center(object);
     const auto sphere = center ? exact_sphere(mesh, *center) : std::nullopt;
     try {
-      attach_area_light(mesh, mesh_index, {radiance, two_sided, sphere}, scene.lights);
+      attach_area_light(mesh, mesh_index, {radiance, two_sided, sphere, texture}, scene.lights);
     } catch (const std::invalid_argument& e) {
       emission->fail(e.what());
     }

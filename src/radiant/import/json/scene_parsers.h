@@ -44,8 +44,9 @@ TriangleMesh parse_shape(const JsonNode& object, const std::string& base_dir);
 inline constexpr std::size_t kMaxSceneFileTriangles = std::size_t(1) << 25;
 
 // Appends one object of the "objects" array to the scene: its mesh baked into world space,
-// its material resolved and, if it emits, its area light.
-void parse_object(const JsonNode& object, const MaterialIndex& materials,
+// its material resolved and, if it emits, its area light ("emission" a colour, or the name of
+// a texture of scene.textures that gives the radiance over the surface).
+void parse_object(const JsonNode& object, const MaterialIndex& materials, const TextureIndex& textures,
                   const std::string& base_dir, Scene& scene);
 
 }  // namespace radiant

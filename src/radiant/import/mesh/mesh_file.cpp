@@ -85,6 +85,7 @@ FileMaterial read_material(const aiMaterial& m, bool trusted) {
   out.maps.bump = file_of(aiTextureType_HEIGHT);
   out.maps.normal = file_of(aiTextureType_NORMALS);
   out.maps.opacity = file_of(aiTextureType_OPACITY);
+  out.maps.emission = file_of(aiTextureType_EMISSIVE);
   float multiplier = 1;
   if (m.Get(AI_MATKEY_OBJ_BUMPMULT_HEIGHT(0), multiplier) == AI_SUCCESS && std::isfinite(multiplier))
     out.maps.bump_multiplier = multiplier;

@@ -220,8 +220,15 @@ Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportRepo
     }
     assign_material(part, material);
     if (fm.from_file) {
+      // map_Ke multiplies Ke (1 where the material gives none): the texture is copied into
+      // the light, which looks it up at the emitting points.
+      Emission emission{.radiance = fm.emission};
+      if (const int t = whole.uvs.empty() ? -1 : files.get(fm, fm.maps.emission, false, Rgb(1), "map_Ke"); t >= 0) {
+        emission.texture = std::make_shared<const Texture>(scene.textures[std::size_t(t)]);
+        if (emission.radiance.is_black()) emission.radiance = Rgb(1);
+      }
       try {
-        attach_area_light(part, static_cast<int>(scene.meshes.size()), {.radiance = fm.emission}, scene.lights);
+        attach_area_light(part, static_cast<int>(scene.meshes.size()), emission, scene.lights);
       } catch (const std::invalid_argument& e) {
         throw SceneError(source, "material \"" + fm.name + "\"", e.what());
       }

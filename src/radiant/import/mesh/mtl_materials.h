@@ -10,6 +10,7 @@
 //   bump, map_bump-> a height map (raw), in world units times its -bm multiplier
 //   norm          -> a tangent-space normal map (raw)
 //   d, map_d      -> opacity: d alone a constant, map_d (raw) times d
+//   map_Ke        -> the emission's texture (sRGB), times Ke where Ke is given
 // Reflectances are clamped to [0, 1] and, where kd + ks > 1 in a channel, both are scaled by
 // 1 / (kd + ks) in that channel so the model conserves energy; each fix is a warning.
 
@@ -36,6 +37,7 @@ struct FileMaterial {
   struct Maps {
     std::string diffuse, specular, shininess;  // map_Kd, map_Ks, map_Ns
     std::string bump, normal, opacity;         // bump or map_bump, norm, map_d
+    std::string emission;                      // map_Ke (glTF: the emissive texture)
     float bump_multiplier = 1;                 // bump's -bm
   } maps = {};
 };

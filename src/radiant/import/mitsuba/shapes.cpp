@@ -4,12 +4,14 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 
 #include "radiant/geometry/shapes.h"
 #include "radiant/import/common/bake.h"
 #include "radiant/import/common/emitters.h"
 #include "radiant/import/mesh/mesh_file.h"
 #include "radiant/import/mitsuba/context.h"
+#include "radiant/import/mitsuba/textures.h"
 #include "radiant/import/mitsuba/transform.h"
 #include "radiant/scene/scene_error.h"
 
@@ -143,10 +145,19 @@ void attach_emitter(const MitsubaElement& emitter, const MitsubaElement& shape, 
     for (const MitsubaElement& c : emitter.children) c.used = true;
     return;
   }
-  const Rgb radiance = color_parameter(emitter, "radiance", Rgb(1), ColorKind::kUnbounded, ctx.report);
+  // A textured radiance (a bitmap or checkerboard) is looked up at the emitting points.
+  std::shared_ptr<const Texture> texture;
+  Rgb radiance(1);
+  const MitsubaElement* given = find_parameter(emitter, "radiance");
+  if (given && (given->tag == "texture" || given->tag == "ref")) {
+    if (const int t = texture_slot(emitter, "radiance", ctx); t >= 0)
+      texture = std::make_shared<const Texture>(ctx.scene.textures[std::size_t(t)]);
+  } else {
+    radiance = color_parameter(emitter, "radiance", Rgb(1), ColorKind::kUnbounded, ctx.report);
+  }
   note_unused(emitter, ctx.report);
   try {
-    attach_area_light(mesh, static_cast<int>(ctx.scene.meshes.size()), {radiance, false, sphere}, ctx.scene.lights);
+    attach_area_light(mesh, static_cast<int>(ctx.scene.meshes.size()), {radiance, false, sphere, texture}, ctx.scene.lights);
   } catch (const std::invalid_argument& e) {
     shape.fail(e.what());
   }

@@ -80,7 +80,7 @@ class Gatherer {
       const trace::SurfaceHit hit = trace::surface_at(scene_, *h, 0, ray.direction);
       const Vec3 wo = -ray.direction;
       if (hit.area_light >= 0)
-        total += throughput * std::get<AreaLight>(scene_.lights[hit.area_light]).emitted(hit.geometric_normal, wo);
+        total += throughput * std::get<AreaLight>(scene_.lights[hit.area_light]).emitted(hit.geometric_normal, wo, hit.uv);
       const trace::ShadingFrame sf = trace::shading_frame(hit, wo);
       if (!sf.reflects) break;
       const Bsdf& bsdf = hit.bsdf;
@@ -122,7 +122,7 @@ class Gatherer {
     const auto& v = reflected_[h.mesh];
     Rgb l = v[tri[0]] * (1 - h.u - h.v) + v[tri[1]] * h.u + v[tri[2]] * h.v;
     if (with_emission && mesh.area_light >= 0)
-      l += std::get<AreaLight>(scene_.lights[mesh.area_light]).emitted(normalize(ng), -direction);
+      l += std::get<AreaLight>(scene_.lights[mesh.area_light]).emitted(normalize(ng), -direction, uv_at(mesh, h.face, h.u, h.v));
     return l;
   }
 

@@ -143,16 +143,35 @@ Rgb diffuse_reflectance(const Material& material) { return albedo(material.bsdf,
 
 namespace {
 
-Rgb exitance_of(const Scene& scene, const TriangleMesh& mesh) {
+// Where an element looks its textures up: at its centroid's uv, over its size in uv (the
+// square root of its uv area), so that it sees a texture's mean over itself.
+struct ElementLookup {
+  Vec2 uv;
+  UvFootprint footprint;
+};
+ElementLookup element_lookup(const TriangleMesh& mesh, std::size_t f) {
+  const auto& tri = mesh.triangles[f];
+  const Vec2 a = mesh.uvs[tri[0]], b = mesh.uvs[tri[1]], c = mesh.uvs[tri[2]];
+  const float uv_area = 0.5f * std::abs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+  return {{(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3}, UvFootprint::isotropic(std::sqrt(uv_area))};
+}
+
+// The exitance pi L of element f; a textured emitter's is its texture's mean over the element
+// (the whole texture's where the mesh has no uvs).
+Rgb exitance_of(const Scene& scene, const TriangleMesh& mesh, std::size_t f) {
   if (mesh.area_light < 0) return Rgb(0);
   const auto* area = std::get_if<AreaLight>(&scene.lights[mesh.area_light]);
-  return area ? area->radiance * kPi : Rgb(0);
+  if (!area) return Rgb(0);
+  if (!area->texture) return area->radiance * kPi;
+  if (mesh.uvs.empty()) return area->mean_radiance() * kPi;
+  const ElementLookup at = element_lookup(mesh, f);
+  return area->radiance * eval_texture(*area->texture, at.uv, at.footprint) * kPi;
 }
 
 // The reflectance of element f of the element mesh: a textured material's is its textures'
-// mean over the element (lookups at its centroid filtered over its size in uv; the whole
-// texture's mean where the mesh has no uvs). An element with an opacity mask reflects in
-// proportion to its mean opacity: what its holes let through, the hemicubes see through.
+// mean over the element (the whole texture's mean where the mesh has no uvs). An element with
+// an opacity mask reflects in proportion to its mean opacity: what its holes let through, the
+// hemicubes see through.
 Rgb element_reflectance(const Scene& source, const TriangleMesh& mesh, std::size_t f) {
   const Material& material = source.materials[mesh.face_material[f]];
   const TextureSlots& maps = material.maps;
@@ -164,14 +183,10 @@ Rgb element_reflectance(const Scene& source, const TriangleMesh& mesh, std::size
     const float coverage = maps.opacity >= 0 ? channel_mean(texture_mean(source.textures[std::size_t(maps.opacity)])) : 1;
     return albedo(bsdf, {0, 0, 1}) * coverage;
   }
-  const auto& tri = mesh.triangles[f];
-  const Vec2 a = mesh.uvs[tri[0]], b = mesh.uvs[tri[1]], c = mesh.uvs[tri[2]];
-  const float uv_area = 0.5f * std::abs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
-  const Vec2 centroid{(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3};
-  const UvFootprint footprint = UvFootprint::isotropic(std::sqrt(uv_area));
+  const ElementLookup at = element_lookup(mesh, f);
   const float coverage =
-      maps.opacity >= 0 ? channel_mean(eval_texture(source.textures[std::size_t(maps.opacity)], centroid, footprint)) : 1;
-  return albedo(bsdf_at(material, source.textures, centroid, footprint), {0, 0, 1}) * coverage;
+      maps.opacity >= 0 ? channel_mean(eval_texture(source.textures[std::size_t(maps.opacity)], at.uv, at.footprint)) : 1;
+  return albedo(bsdf_at(material, source.textures, at.uv, at.footprint), {0, 0, 1}) * coverage;
 }
 
 // Centroid, unit normal (from the winding) and area of a triangle.
@@ -191,7 +206,6 @@ void build_elements(const Scene& source, Elements& out) {
   for (std::size_t m = 0; m < out.adaptive.size(); ++m) {
     AdaptiveMesh::Triangulation t = out.adaptive[m].triangulate();
     out.first_element.push_back(std::uint32_t(out.elements.size()));
-    const Rgb exitance = exitance_of(source, t.mesh);
     for (std::size_t f = 0; f < t.mesh.triangle_count(); ++f) {
       Element e;
       e.mesh = std::uint32_t(m);
@@ -201,7 +215,7 @@ void build_elements(const Scene& source, Elements& out) {
       e.source_face = out.patch_source_face[e.patch];
       triangle_geometry(t.mesh.vertex(f, 0), t.mesh.vertex(f, 1), t.mesh.vertex(f, 2), e.centroid, e.normal, e.area);
       e.reflectance = element_reflectance(source, t.mesh, f);
-      e.exitance = exitance;
+      e.exitance = exitance_of(source, t.mesh, f);
       out.elements.push_back(e);
     }
     out.scene.meshes[m] = std::move(t.mesh);

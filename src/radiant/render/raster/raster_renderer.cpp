@@ -169,7 +169,7 @@ class Renderer {
 
     Rgb radiance(0);
     if (mesh.area_light >= 0)
-      radiance = std::get<AreaLight>(scene_.lights[mesh.area_light]).emitted(ng, toward_viewer(p));
+      radiance = std::get<AreaLight>(scene_.lights[mesh.area_light]).emitted(ng, toward_viewer(p), uv_at(mesh, std::uint32_t(face), w[1], w[2]));
     const Material& material = material_of(mesh, face);
     const bool textured = is_textured(material), detailed = material.maps.any_detail();
     Vec2 uv{0, 0};
@@ -181,17 +181,18 @@ class Renderer {
     // Flat and Gouraud shading lit the vertices or faces already: the main colour's texture
     // modulates them, and the other textures and maps, which need per-pixel shading, are
     // Phong shading's alone.
-    const Rgb texel = material.maps.reflectance >= 0
-                          ? eval_texture(scene_.textures[std::size_t(material.maps.reflectance)], uv, footprint)
-                          : Rgb(1);
+    auto texel = [&] {
+      return material.maps.reflectance >= 0 ? eval_texture(scene_.textures[std::size_t(material.maps.reflectance)], uv, footprint)
+                                            : Rgb(1);
+    };
     switch (options_.shading) {
       case ShadingMode::kFlat:
-        return radiance + pre_shaded_[m].colors[face] * texel;
+        return radiance + pre_shaded_[m].colors[face] * texel();
       case ShadingMode::kGouraud: {
         const PreShaded& ps = pre_shaded_[m];
         Rgb lit(0);
         for (int c = 0; c < 3; ++c) lit += ps.colors[ps.per_corner ? 3 * face + c : tri[c]] * w[c];
-        return radiance + lit * texel;
+        return radiance + lit * texel();
       }
       case ShadingMode::kPhong: {
         const Vec3 n = mesh.normals[tri[0]] * w[0] + mesh.normals[tri[1]] * w[1] + mesh.normals[tri[2]] * w[2];

@@ -64,7 +64,7 @@ void PathIntegrator::path_step(PathState& s, const Hit* h) const {
   const Vec3 wo_world = -ray.direction;
   if (hit.area_light >= 0) {
     const auto& area = std::get<AreaLight>(lights[hit.area_light]);
-    const Rgb le = area.emitted(hit.geometric_normal, wo_world);
+    const Rgb le = area.emitted(hit.geometric_normal, wo_world, hit.uv);
     if (!le.is_black()) {
       const float w = s.prev.specular ? 1
                       : power_heuristic(s.prev.bsdf_pdf, light_select_pdf *

@@ -21,6 +21,7 @@ struct SurfaceHit {
   const Material* material = nullptr;
   Bsdf bsdf;            // the material's, with its textures looked up here
   int area_light = -1;  // index into Scene::lights when the surface emits
+  Vec2 uv{0, 0};        // set where textures, maps or a textured emitter need it
 };
 
 // `cone_width`: the width of the ray's footprint at the hit (the pixel's cone), for filtering
@@ -42,11 +43,12 @@ inline SurfaceHit surface_at(const Scene& scene, const Hit& hit, float cone_widt
   s.material = &scene.materials[mesh.face_material[hit.face]];
   s.area_light = mesh.area_light;
   const Material& m = *s.material;
+  if (mesh.area_light >= 0) s.uv = uv_at(mesh, hit.face, hit.u, hit.v);
   if (!is_textured(m) && !m.maps.any_detail()) {
     s.bsdf = m.bsdf;
     return s;
   }
-  const Vec2 uv = uv_at(mesh, hit.face, hit.u, hit.v);
+  const Vec2 uv = s.uv = uv_at(mesh, hit.face, hit.u, hit.v);
   const UvFootprint footprint = coarse ? coarse_uv_footprint_at(mesh, hit.face, cone_width, direction, s.geometric_normal)
                                        : uv_footprint_at(mesh, hit.face, cone_width, direction, s.geometric_normal);
   s.bsdf = is_textured(m) ? bsdf_at(m, scene.textures, uv, footprint) : m.bsdf;

@@ -44,7 +44,7 @@ Rgb WhittedIntegrator::trace_ray(const Ray& ray, PixelSampler& sampler, int dept
   const Vec3 wo_world = -ray.direction;
   Rgb radiance(0);
   if (hit.area_light >= 0)
-    radiance += std::get<AreaLight>(scene_.lights[hit.area_light]).emitted(hit.geometric_normal, wo_world);
+    radiance += std::get<AreaLight>(scene_.lights[hit.area_light]).emitted(hit.geometric_normal, wo_world, hit.uv);
   const ShadingFrame sf = shading_frame(hit, wo_world);
   if (!sf.reflects) return radiance;
   const Bsdf& bsdf = hit.bsdf;
