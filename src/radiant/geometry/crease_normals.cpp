@@ -76,6 +76,7 @@ void apply_crease_normals(TriangleMesh& mesh, float crease_angle) {
   std::vector<std::uint32_t> new_vertex;
   std::vector<Vec3> positions, normals;
   std::vector<Vec2> uvs;
+  std::vector<Rgb> colors;
   std::vector<std::array<std::uint32_t, 3>> triangles(face_count);
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
     const std::pair<std::uint32_t, int>* around = corners.data() + start[v];
@@ -122,6 +123,7 @@ void apply_crease_normals(TriangleMesh& mesh, float crease_angle) {
         positions.push_back(mesh.positions[v]);
         normals.push_back(len > 0 ? sum[r] / len : face_normal[around[r].first]);
         if (!mesh.uvs.empty()) uvs.push_back(mesh.uvs[v]);
+        if (!mesh.colors.empty()) colors.push_back(mesh.colors[v]);
       }
       triangles[around[i].first][around[i].second] = new_vertex[r];
     }
@@ -129,6 +131,7 @@ void apply_crease_normals(TriangleMesh& mesh, float crease_angle) {
   mesh.positions = std::move(positions);
   mesh.normals = std::move(normals);
   mesh.uvs = std::move(uvs);
+  mesh.colors = std::move(colors);
   mesh.triangles = std::move(triangles);
 }
 
@@ -136,6 +139,7 @@ void apply_flat_normals(TriangleMesh& mesh) {
   TriangleMesh& m = mesh;
   std::vector<Vec3> positions, normals;
   std::vector<Vec2> uvs;
+  std::vector<Rgb> colors;
   positions.reserve(3 * m.triangles.size());
   normals.reserve(3 * m.triangles.size());
   for (std::size_t f = 0; f < m.triangles.size(); ++f) {
@@ -145,12 +149,14 @@ void apply_flat_normals(TriangleMesh& mesh) {
       positions.push_back(m.positions[old]);
       normals.push_back(n);
       if (!m.uvs.empty()) uvs.push_back(m.uvs[old]);
+      if (!m.colors.empty()) colors.push_back(m.colors[old]);
       m.triangles[f][c] = static_cast<std::uint32_t>(positions.size() - 1);
     }
   }
   m.positions = std::move(positions);
   m.normals = std::move(normals);
   m.uvs = std::move(uvs);
+  m.colors = std::move(colors);
 }
 
 }  // namespace radiant

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "radiant/color/rgb.h"
 #include "radiant/math/vec.h"
 
 namespace radiant {
@@ -15,6 +16,7 @@ struct TriangleMesh {
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;  // per vertex, unit length; empty only before finalize()
   std::vector<Vec2> uvs;      // per vertex, or empty
+  std::vector<Rgb> colors;    // per vertex (PLY, glTF COLOR_0, Mitsuba's vertex_color), or empty
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::uint32_t> face_material;  // per triangle, an index into Scene::materials
   int area_light = -1;  // index into Scene::lights when the mesh emits, else -1

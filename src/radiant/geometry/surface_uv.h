@@ -41,6 +41,12 @@ inline UvTangents uv_tangents(const TriangleMesh& mesh, std::uint32_t face) {
   return {e1, cross(cross(e1, e2), e1)};
 }
 
+// The mesh's vertex colour interpolated at barycentrics (u, v); the mesh must have colours.
+inline Rgb color_at(const TriangleMesh& mesh, std::uint32_t face, float u, float v) {
+  const auto& tri = mesh.triangles[face];
+  return mesh.colors[tri[0]] * (1 - u - v) + mesh.colors[tri[1]] * u + mesh.colors[tri[2]] * v;
+}
+
 // The footprint of a lookup in uv: the two axes of the parallelogram it covers (full widths).
 // A point lookup has both zero.
 // A coarse footprint (see coarse_uv_footprint_at) is isotropic and asks for the cheapest

@@ -37,8 +37,13 @@ struct TextureSlots {
   int bump = -1;         // height map, in world units times bump_scale along the normal
   float bump_scale = 1;
   int opacity = -1;      // coverage: 0 is a hole, 1 solid, between: that fraction of rays stop
+  // The main colour is the mesh's interpolated vertex colour (times the reflectance texture,
+  // if any) where the mesh has vertex colours.
+  bool vertex_colors = false;
 
-  bool any_parameter() const { return reflectance >= 0 || specular >= 0 || roughness >= 0 || exponent >= 0; }
+  bool any_parameter() const {
+    return reflectance >= 0 || specular >= 0 || roughness >= 0 || exponent >= 0 || vertex_colors;
+  }
   bool any_detail() const { return normal >= 0 || bump >= 0; }
 };
 

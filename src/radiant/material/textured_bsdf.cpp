@@ -61,17 +61,31 @@ bool has_specular(const Bsdf& bsdf) { return has(bsdf, kSpecular); }
 bool has_roughness(const Bsdf& bsdf) { return has(bsdf, kRoughness); }
 bool has_exponent(const Bsdf& bsdf) { return has(bsdf, kExponent); }
 void set_reflectance(Bsdf& bsdf, Rgb value) { set(bsdf, kReflectance, value); }
+Rgb reflectance_of(const Bsdf& bsdf) {
+  Bsdf copy = bsdf;
+  return switch_visit(
+      [](auto& b) {
+        const Rgb* r = reflectance_of(b);
+        return r ? *r : Rgb(1);
+      },
+      copy);
+}
 void set_specular(Bsdf& bsdf, Rgb value) { set(bsdf, kSpecular, value); }
 void set_roughness(Bsdf& bsdf, float alpha) { set(bsdf, kRoughness, std::clamp(alpha, 0.0f, 1.0f)); }
 void set_exponent(Bsdf& bsdf, float exponent) { set(bsdf, kExponent, std::max(exponent, 0.0f)); }
 
-Bsdf bsdf_at(const Material& m, const std::vector<Texture>& textures, Vec2 uv, const UvFootprint& footprint) {
+Bsdf bsdf_at(const Material& m, const std::vector<Texture>& textures, Vec2 uv, const UvFootprint& footprint,
+             const Rgb* vertex_colour) {
   Bsdf b = m.bsdf;
   auto look_up = [&](int slot) { return eval_texture(textures[std::size_t(slot)], uv, footprint); };
   const TextureSlots& s = m.maps;
   // Reflectances beyond [0, 1] would make energy (pbrt clamps them likewise).
   auto unit = [](Rgb c) { return Rgb(std::clamp(c.r, 0.0f, 1.0f), std::clamp(c.g, 0.0f, 1.0f), std::clamp(c.b, 0.0f, 1.0f)); };
-  if (s.reflectance >= 0) set_reflectance(b, unit(look_up(s.reflectance)));
+  if (s.reflectance >= 0 || (s.vertex_colors && vertex_colour)) {
+    Rgb main = s.reflectance >= 0 ? look_up(s.reflectance) : Rgb(1);
+    if (s.vertex_colors && vertex_colour) main = main * *vertex_colour;
+    set_reflectance(b, unit(main));
+  }
   if (s.specular >= 0) set_specular(b, unit(look_up(s.specular)));
   if (s.roughness >= 0) {
     const float r = channel_mean(look_up(s.roughness));

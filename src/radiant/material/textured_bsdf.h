@@ -13,8 +13,9 @@ namespace radiant {
 // Oren-Nayar, Glossy and Mirror, the kd of Phong and Blinn, Plastic's diffuse and Lunar's
 // single-scattering albedo. Conductors and dielectrics take their colour from optics.
 bool has_reflectance(const Bsdf& bsdf);
-// Sets that colour (nothing for a model without one).
+// Sets that colour (nothing for a model without one), or reads it (white for none).
 void set_reflectance(Bsdf& bsdf, Rgb value);
+Rgb reflectance_of(const Bsdf& bsdf);
 // The other textured parameters (textured_bsdf.cpp says which models have them); setting one
 // a model lacks does nothing.
 bool has_specular(const Bsdf& bsdf);
@@ -26,7 +27,9 @@ void set_exponent(Bsdf& bsdf, float exponent);
 
 inline bool is_textured(const Material& m) { return m.maps.any_parameter(); }
 
-// m.bsdf with its textured parameters looked up at uv, over the footprint.
-Bsdf bsdf_at(const Material& m, const std::vector<Texture>& textures, Vec2 uv, const UvFootprint& footprint);
+// m.bsdf with its textured parameters looked up at uv, over the footprint; `vertex_colour`,
+// the mesh's colour there (null: the mesh has none), for a material that takes it.
+Bsdf bsdf_at(const Material& m, const std::vector<Texture>& textures, Vec2 uv, const UvFootprint& footprint,
+             const Rgb* vertex_colour = nullptr);
 
 }  // namespace radiant

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "radiant/render/raster/raster_renderer.h"
+#include "radiant/render/trace/trace_renderer.h"
 #include "radiant/scene/scene_error.h"
 #include "radiant/import/scene_loader.h"
 #include "support/scene_test_helpers.h"
@@ -168,8 +170,9 @@ TEST(MeshFile, APolygonOfTooManyCornersIsRefused) {
   std::string obj, face = "f";
   for (int i = 0; i < 70000; ++i) {
     const double phi = 2 * 3.14159265358979323846 * i / 70000;
-    obj += "v " + std::to_string(std::cos(phi)) + " " + std::to_string(std::sin(phi)) + " 0\n";
-    face += " " + std::to_string(i + 1);
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + to_string(..).
+    obj.append("v ").append(std::to_string(std::cos(phi))).append(" ").append(std::to_string(std::sin(phi))).append(" 0\n");
+    face.append(" ").append(std::to_string(i + 1));
   }
   const std::string text = obj + face + "\n";
   const radiant::MemoryFile file{"circle.obj", text};
@@ -178,5 +181,51 @@ TEST(MeshFile, APolygonOfTooManyCornersIsRefused) {
     FAIL() << "loaded";
   } catch (const radiant::SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("too many corners to triangulate"), std::string::npos) << e.what();
+  }
+}
+
+// A PLY's vertex colours are the colour of a mesh without materials: the mesh keeps them (on
+// through crease splitting), its material takes them, and both renderers show them.
+TEST(MeshFile, PlyVertexColoursColourTheMesh) {
+  const radiant::test::TempDir dir;
+  const std::string ply = dir.write("painted.ply",
+                                    "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                                    "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+                                    "element face 2\nproperty list uchar int vertex_indices\nend_header\n"
+                                    "-1 -1 0 255 0 0\n1 -1 0 255 0 0\n1 1 0 0 0 255\n-1 1 0 0 0 255\n3 0 1 2\n3 0 2 3\n");
+  const LoadedMesh loaded = load_mesh_file(ply);
+  ASSERT_EQ(loaded.mesh.colors.size(), loaded.mesh.positions.size());
+  Scene s = load_scene_file(ply);
+  ASSERT_EQ(s.materials.size(), 1u);
+  EXPECT_TRUE(s.materials[0].maps.vertex_colors);
+  const TriangleMesh& m = s.meshes.at(0);
+  ASSERT_EQ(m.colors.size(), m.positions.size());
+  for (std::size_t v = 0; v < m.positions.size(); ++v)
+    EXPECT_EQ(m.colors[v], m.positions[v].y < 0 ? Rgb(1, 0, 0) : Rgb(0, 0, 1));
+  // Lit head-on by a distant light of irradiance pi, a Lambertian surface shows its albedo:
+  // red below, blue above, blended between (the colours interpolate across the faces).
+  s.lights.clear();
+  DistantLight d;
+  d.direction = {0, 0, -1};
+  d.irradiance = Rgb(kPi);
+  s.lights.push_back(d);
+  s.camera.position = {0, 0, 3};
+  s.camera.look_at = {0, 0, 0};
+  s.camera.up = {0, 1, 0};
+  s.camera.projection = Projection::kOrthographic;
+  s.camera.ortho_height = 2;
+  trace::TraceOptions o;
+  o.width = o.height = 16;
+  o.spp = 4;
+  o.progress = false;
+  o.integrator.kind = trace::IntegratorKind::kDirect;
+  raster::RasterOptions r;
+  r.width = r.height = 16;
+  r.progress = false;
+  for (const Film& f : {trace::render(s, o), raster::render(s, r)}) {
+    EXPECT_NEAR(f.at(8, 15).r, 15.5f / 16, 0.03f);  // the bottom row: nearly all red
+    EXPECT_NEAR(f.at(8, 15).b, 0.5f / 16, 0.03f);
+    EXPECT_NEAR(f.at(8, 0).b, 15.5f / 16, 0.03f);
+    EXPECT_NEAR(f.at(8, 0).g, 0, 1e-4f);
   }
 }

@@ -421,7 +421,7 @@ TEST(MitsubaObjects, UnsupportedFeaturesAreListedInOneWarning) {
   EXPECT_EQ(std::count(w.begin(), w.end(), '\n'), 1) << w;
   EXPECT_EQ(w.rfind("t.xml: Mitsuba features not supported", 0), 0u) << w;
   for (const char* what : {"bsdf 'principled' (a diffuse of its base_color stands in)", "bsdf 'hair' (a grey diffuse stands in)", "shape 'serialized' (skipped)",
-                           "bsdf 'diffuse': textured 'reflectance' (x2)", "shape 'cube': parameter 'wobble'",
+                           "bsdf 'diffuse': textured 'reflectance'", "shape 'cube': parameter 'wobble'",
                            "top-level <medium type='homogeneous'> (ignored)", "emitter 'area' not attached to a shape",
                            "bsdf 'roughdielectric' (rendered as a smooth dielectric)", "no sensor"})
     EXPECT_NE(w.find(what), std::string::npos) << what << "\nin: " << w;

@@ -158,8 +158,9 @@ std::vector<TexturedKey> textured_keys(const std::string& type) {
   return keys;
 }
 
-// Surface detail, for every model: the values name textures (bump_scale is a number).
-constexpr const char* kDetailKeys[] = {"normal_map", "bump_map", "bump_scale", "opacity"};
+// Surface detail, for every model: the values name textures (bump_scale is a number,
+// vertex_colors a boolean: the main colour comes from the mesh's vertex colours).
+constexpr const char* kDetailKeys[] = {"normal_map", "bump_map", "bump_scale", "opacity", "vertex_colors"};
 
 std::uint32_t texture_named(const JsonNode& ref, const TextureIndex& textures) {
   const auto t = textures.find(ref.string());
@@ -175,6 +176,7 @@ void parse_detail(const JsonNode& m, TextureSlots& maps, const TextureIndex& tex
     maps.bump_scale = scale->number({-1e6, 1e6, false, false});
   }
   if (const auto o = m.find("opacity")) maps.opacity = int(texture_named(*o, textures));
+  maps.vertex_colors = m.boolean_or("vertex_colors", false);
 }
 
 }  // namespace

@@ -158,6 +158,19 @@ struct MeshAssembler {
         part.uvs.push_back({in.mTextureCoords[0][v].x, in.mTextureCoords[0][v].y});
     else
       has_all_uvs = false;
+    // Vertex colours (PLY's red/green/blue, glTF's COLOR_0), clamped to reflectances; a
+    // non-finite one makes the whole set unusable.
+    if (in.HasVertexColors(0)) {
+      for (unsigned v = 0; v < in.mNumVertices && has_all_colors; ++v) {
+        const aiColor4D& c = in.mColors[0][v];
+        const Rgb colour{c.r, c.g, c.b};
+        if (!colour.is_finite()) has_all_colors = false;
+        part.colors.push_back({std::clamp(c.r, 0.0f, 1.0f), std::clamp(c.g, 0.0f, 1.0f), std::clamp(c.b, 0.0f, 1.0f)});
+      }
+    } else {
+      has_all_colors = false;
+    }
+    if (!has_all_colors) part.colors.clear();
     if (!options.flat_normals) part.normals = file_normals(in, to_file);
     result.degenerate_triangles_removed += remove_degenerate_triangles(part);
     if (part.triangles.empty()) return;
@@ -171,6 +184,7 @@ struct MeshAssembler {
     out.positions.insert(out.positions.end(), part.positions.begin(), part.positions.end());
     out.normals.insert(out.normals.end(), part.normals.begin(), part.normals.end());
     out.uvs.insert(out.uvs.end(), part.uvs.begin(), part.uvs.end());
+    out.colors.insert(out.colors.end(), part.colors.begin(), part.colors.end());
     for (auto t : part.triangles) {
       out.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
       out.face_material.push_back(in.mMaterialIndex);
@@ -178,6 +192,7 @@ struct MeshAssembler {
   }
 
   bool has_all_uvs = true;
+  bool has_all_colors = true;
 };
 
 }  // namespace
@@ -334,6 +349,7 @@ LoadedMesh assemble(Assimp::Importer& importer, const aiScene* scene, const std:
   LoadedMesh result = std::move(assembler.result);
   // uvs are kept only if every part of the file had them; a partial set would misalign.
   if (!assembler.has_all_uvs) result.mesh.uvs.clear();
+  if (!assembler.has_all_colors) result.mesh.colors.clear();
   result.mesh.name = std::filesystem::path(path).stem().string();
   for (unsigned i = 0; i < scene->mNumMaterials; ++i) {
     FileMaterial m = read_material(*scene->mMaterials[i], format_has_materials(path));

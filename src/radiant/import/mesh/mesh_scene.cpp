@@ -1,6 +1,7 @@
 #include "radiant/import/mesh/mesh_scene.h"
 
 #include <cmath>
+#include <cctype>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -154,6 +155,12 @@ class FileTextures {
   std::map<std::string, Image> images_;
 };
 
+bool is_gltf(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".gltf" || ext == ".glb";
+}
+
 // Gives `m` the textures and maps of the file material (mtl_materials.h lists them).
 void attach_file_maps(const FileMaterial& fm, Material& m, FileTextures& files) {
   TextureSlots& maps = m.maps;
@@ -193,10 +200,17 @@ Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportRepo
         scene.textures.push_back(ConstantTexture{Rgb(fm.dissolve)});
         scene.materials.back().maps.opacity = static_cast<int>(scene.textures.size() - 1);
       }
+      // glTF's COLOR_0 multiplies the base colour; OBJ's rare vertex colours are ignored
+      // where an MTL gives the material, as Blender does.
+      scene.materials.back().maps.vertex_colors = !whole.colors.empty() && is_gltf(source);
     } else {
       if (!grey_added) {
+        // Without materials (PLY, STL, a bare OBJ) the vertex colours, where the file has
+        // them, are the colour: scanned and painted meshes look as their viewers show them.
         grey = static_cast<std::uint32_t>(scene.materials.size());
-        scene.materials.push_back({"default", Lambert{Rgb(0.8f)}, true});
+        Material fallback{"default", Lambert{Rgb(0.8f)}, true};
+        fallback.maps.vertex_colors = !whole.colors.empty();
+        scene.materials.push_back(fallback);
         grey_added = true;
       }
       material = grey;
@@ -213,6 +227,7 @@ Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportRepo
           part.positions.push_back(whole.positions[old]);
           part.normals.push_back(whole.normals[old]);
           if (!whole.uvs.empty()) part.uvs.push_back(whole.uvs[old]);
+          if (!whole.colors.empty()) part.colors.push_back(whole.colors[old]);
         }
         t[c] = new_index[old];
       }

@@ -109,6 +109,14 @@ Rgb colour_or_texture(const MitsubaElement& bsdf, std::string_view name, Rgb fal
   const MitsubaElement* p = find_parameter(bsdf, name);
   if (!p || (p->tag != "texture" && p->tag != "ref")) return color_parameter(bsdf, name, fallback, ColorKind::kReflectance, ctx.report);
   const MitsubaElement* texture = texture_element(*p, ctx);
+  if (texture && texture->type() == "mesh_attribute" && string_parameter(*texture, "name", "") == "vertex_color") {
+    // The mesh's vertex colours (Mitsuba reads a PLY's as "vertex_color"); the fallback
+    // stands in where one colour is needed.
+    p->used = texture->used = true;
+    m.maps.vertex_colors = true;
+    note_unused(*texture, ctx.report);
+    return fallback;
+  }
   const int index = texture ? texture_index(*texture, ctx) : -1;
   if (index < 0) return color_parameter(bsdf, name, fallback, ColorKind::kReflectance, ctx.report);  // counts it
   p->used = true;

@@ -33,6 +33,7 @@ std::uint32_t AdaptiveMesh::make_midpoint(std::uint32_t a, std::uint32_t b) {
     base_.normals.push_back(len > 0 ? n / len : base_.normals[a]);
   }
   if (!base_.uvs.empty()) base_.uvs.push_back((base_.uvs[a] + base_.uvs[b]) * 0.5f);
+  if (!base_.colors.empty()) base_.colors.push_back((base_.colors[a] + base_.colors[b]) * 0.5f);
   return it->second;
 }
 
@@ -90,6 +91,7 @@ AdaptiveMesh::Triangulation AdaptiveMesh::triangulate() const {
   t.mesh.positions = base_.positions;
   t.mesh.normals = base_.normals;
   t.mesh.uvs = base_.uvs;
+  t.mesh.colors = base_.colors;
   auto emit = [&](std::array<std::uint32_t, 3> v, const Leaf& leaf, std::size_t k) {
     t.mesh.triangles.push_back(v);
     t.mesh.face_material.push_back(leaf.material);

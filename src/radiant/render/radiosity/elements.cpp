@@ -39,6 +39,7 @@ class Subdivider {
     out_.positions = src_.positions;  // the corners keep their indices
     out_.normals = src_.normals;
     out_.uvs = src_.uvs;
+    out_.colors = src_.colors;
     const int n = n_;
     std::vector<std::uint32_t> lattice;
     for (std::size_t f = 0; f < src_.triangle_count(); ++f) {
@@ -66,10 +67,12 @@ class Subdivider {
   std::uint32_t new_vertex(const std::array<std::uint32_t, 3>& v, const std::array<float, 3>& w) {
     Vec3 p, nrm;
     Vec2 uv;
+    Rgb colour(0);
     for (int k = 0; k < 3; ++k) {
       p += src_.positions[v[k]] * w[k];
       if (!src_.normals.empty()) nrm += src_.normals[v[k]] * w[k];
       if (!src_.uvs.empty()) uv = uv + src_.uvs[v[k]] * w[k];
+      if (!src_.colors.empty()) colour += src_.colors[v[k]] * w[k];
     }
     out_.positions.push_back(p);
     if (!src_.normals.empty()) {
@@ -77,6 +80,7 @@ class Subdivider {
       out_.normals.push_back(len > 0 ? nrm / len : src_.normals[v[0]]);
     }
     if (!src_.uvs.empty()) out_.uvs.push_back(uv);
+    if (!src_.colors.empty()) out_.colors.push_back(colour);
     return std::uint32_t(out_.positions.size() - 1);
   }
 
@@ -177,16 +181,20 @@ Rgb element_reflectance(const Scene& source, const TriangleMesh& mesh, std::size
   const TextureSlots& maps = material.maps;
   if (!is_textured(material) && maps.opacity < 0) return diffuse_reflectance(material);
   auto channel_mean = [](Rgb c) { return std::clamp((c.r + c.g + c.b) / 3, 0.0f, 1.0f); };
+  Rgb colour;  // the vertex colours' mean over the element
+  const bool coloured = maps.vertex_colors && !mesh.colors.empty();
+  if (coloured) colour = color_at(mesh, std::uint32_t(f), 1.0f / 3, 1.0f / 3);
   if (mesh.uvs.empty()) {
     Bsdf bsdf = material.bsdf;
-    if (maps.reflectance >= 0) set_reflectance(bsdf, texture_mean(source.textures[std::size_t(maps.reflectance)]));
+    const Rgb main = maps.reflectance >= 0 ? texture_mean(source.textures[std::size_t(maps.reflectance)]) : Rgb(1);
+    if (maps.reflectance >= 0 || coloured) set_reflectance(bsdf, coloured ? main * colour : main);
     const float coverage = maps.opacity >= 0 ? channel_mean(texture_mean(source.textures[std::size_t(maps.opacity)])) : 1;
     return albedo(bsdf, {0, 0, 1}) * coverage;
   }
   const ElementLookup at = element_lookup(mesh, f);
   const float coverage =
       maps.opacity >= 0 ? channel_mean(eval_texture(source.textures[std::size_t(maps.opacity)], at.uv, at.footprint)) : 1;
-  return albedo(bsdf_at(material, source.textures, at.uv, at.footprint), {0, 0, 1}) * coverage;
+  return albedo(bsdf_at(material, source.textures, at.uv, at.footprint, coloured ? &colour : nullptr), {0, 0, 1}) * coverage;
 }
 
 // Centroid, unit normal (from the winding) and area of a triangle.

@@ -96,10 +96,11 @@ class Renderer {
   Rgb shade_with(const Bsdf& bsdf, bool two_sided, Vec3 p, Vec3 ns, Vec3 ng) const {
     return shade(bsdf, two_sided, {p, ns, ng}, toward_viewer(p), lights_, options_.ambient, shadows_.get());
   }
-  // The material's BSDF, with `texel` as its main colour if it is textured.
+  // The material's BSDF, with `texel` as its main colour if a texture or the vertex colours
+  // give that colour.
   static Bsdf colour_set(const Material& material, Rgb texel) {
     Bsdf bsdf = material.bsdf;
-    if (material.maps.reflectance >= 0) set_reflectance(bsdf, texel);
+    if (material.maps.reflectance >= 0 || material.maps.vertex_colors) set_reflectance(bsdf, texel);
     return bsdf;
   }
 
@@ -181,9 +182,16 @@ class Renderer {
     // Flat and Gouraud shading lit the vertices or faces already: the main colour's texture
     // modulates them, and the other textures and maps, which need per-pixel shading, are
     // Phong shading's alone.
+    Rgb colour(1);
+    const bool coloured = material.maps.vertex_colors && !mesh.colors.empty();
+    if (coloured) colour = color_at(mesh, std::uint32_t(face), w[1], w[2]);
     auto texel = [&] {
-      return material.maps.reflectance >= 0 ? eval_texture(scene_.textures[std::size_t(material.maps.reflectance)], uv, footprint)
-                                            : Rgb(1);
+      const Rgb t = material.maps.reflectance >= 0
+                        ? eval_texture(scene_.textures[std::size_t(material.maps.reflectance)], uv, footprint)
+                        : Rgb(1);
+      if (coloured) return t * colour;
+      // A material that takes vertex colours on a mesh without them: its own colour.
+      return material.maps.vertex_colors && material.maps.reflectance < 0 ? reflectance_of(material.bsdf) : t;
     };
     switch (options_.shading) {
       case ShadingMode::kFlat:
@@ -202,7 +210,7 @@ class Renderer {
           ns = detail_normal(material, scene_.textures, uv, footprint, ns, uv_tangents(mesh, std::uint32_t(face)));
           ns = keep_reflection_above(ns, ng, toward_viewer(p));
         }
-        const Bsdf bsdf = textured ? bsdf_at(material, scene_.textures, uv, footprint) : material.bsdf;
+        const Bsdf bsdf = textured ? bsdf_at(material, scene_.textures, uv, footprint, coloured ? &colour : nullptr) : material.bsdf;
         return radiance + shade_with(bsdf, material.two_sided, p, ns, ng);
       }
     }

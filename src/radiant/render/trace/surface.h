@@ -51,7 +51,10 @@ inline SurfaceHit surface_at(const Scene& scene, const Hit& hit, float cone_widt
   const Vec2 uv = s.uv = uv_at(mesh, hit.face, hit.u, hit.v);
   const UvFootprint footprint = coarse ? coarse_uv_footprint_at(mesh, hit.face, cone_width, direction, s.geometric_normal)
                                        : uv_footprint_at(mesh, hit.face, cone_width, direction, s.geometric_normal);
-  s.bsdf = is_textured(m) ? bsdf_at(m, scene.textures, uv, footprint) : m.bsdf;
+  Rgb colour;
+  const bool coloured = m.maps.vertex_colors && !mesh.colors.empty();
+  if (coloured) colour = color_at(mesh, hit.face, hit.u, hit.v);
+  s.bsdf = is_textured(m) ? bsdf_at(m, scene.textures, uv, footprint, coloured ? &colour : nullptr) : m.bsdf;
   if (m.maps.any_detail()) {
     const Vec3 ns = detail_normal(m, scene.textures, uv, footprint, s.shading_normal, uv_tangents(mesh, hit.face));
     // Made safe for the viewer (a zero direction: none known).
