@@ -51,16 +51,29 @@ Film read_texture_image(const std::string& path, bool raw) { return checked(read
 
 namespace {
 
-Film read_texture_image_unchecked(const std::string& path, bool raw) {
-  try {
-    require_regular_file(path);
-  } catch (const std::runtime_error& e) {
-    fail(path, e.what());
+// Where stb_image reads from: a file, or bytes in memory.
+struct StbSource {
+  const std::string& name;
+  const unsigned char* bytes = nullptr;  // null: the file `name`
+  int size = 0;
+
+  bool info(int& w, int& h, int& c) const {
+    return bytes ? stbi_info_from_memory(bytes, size, &w, &h, &c) : stbi_info(name.c_str(), &w, &h, &c);
   }
-  const std::string ext = lowercase_extension(path);
-  if (ext == ".exr" || ext == ".pfm") return read_image(path);  // linear; their readers check sizes
+  bool is_hdr() const { return bytes ? stbi_is_hdr_from_memory(bytes, size) : stbi_is_hdr(name.c_str()); }
+  float* load_float(int& w, int& h, int& c, int want) const {
+    return bytes ? stbi_loadf_from_memory(bytes, size, &w, &h, &c, want) : stbi_loadf(name.c_str(), &w, &h, &c, want);
+  }
+  stbi_us* load_16(int& w, int& h, int& c, int want) const {
+    return bytes ? stbi_load_16_from_memory(bytes, size, &w, &h, &c, want) : stbi_load_16(name.c_str(), &w, &h, &c, want);
+  }
+};
+
+// The formats stb_image reads, checked from the header before the pixels are allocated.
+Film read_stb(const StbSource& source, bool raw) {
+  const std::string& path = source.name;
   int width = 0, height = 0, channels = 0;
-  if (!stbi_info(path.c_str(), &width, &height, &channels)) {
+  if (!source.info(width, height, channels)) {
     const char* reason = stbi_failure_reason();
     fail(path, std::string("not an image Radiant reads (PNG, JPEG, BMP, TGA, HDR, EXR, PFM): ") + (reason ? reason : "unknown"));
   }
@@ -71,9 +84,8 @@ Film read_texture_image_unchecked(const std::string& path, bool raw) {
                    std::to_string(kMaxTexturePixels) + ")");
   constexpr int kChannels = 3;
   Film film(width, height);
-  if (stbi_is_hdr(path.c_str())) {
-    std::unique_ptr<float, void (*)(void*)> data(stbi_loadf(path.c_str(), &width, &height, &channels, kChannels),
-                                                 stbi_image_free);
+  if (source.is_hdr()) {
+    std::unique_ptr<float, void (*)(void*)> data(source.load_float(width, height, channels, kChannels), stbi_image_free);
     if (!data) fail(path, stbi_failure_reason() ? stbi_failure_reason() : "unknown error");
     const float* v = data.get();
     for (Rgb& p : film.pixels()) {
@@ -82,8 +94,7 @@ Film read_texture_image_unchecked(const std::string& path, bool raw) {
     }
     return film;
   }
-  std::unique_ptr<stbi_us, void (*)(void*)> data(stbi_load_16(path.c_str(), &width, &height, &channels, kChannels),
-                                                 stbi_image_free);
+  std::unique_ptr<stbi_us, void (*)(void*)> data(source.load_16(width, height, channels, kChannels), stbi_image_free);
   if (!data) fail(path, stbi_failure_reason() ? stbi_failure_reason() : "unknown error");
   const stbi_us* v = data.get();
   auto decode = [raw](stbi_us value) {
@@ -97,6 +108,22 @@ Film read_texture_image_unchecked(const std::string& path, bool raw) {
   return film;
 }
 
+Film read_texture_image_unchecked(const std::string& path, bool raw) {
+  try {
+    require_regular_file(path);
+  } catch (const std::runtime_error& e) {
+    fail(path, e.what());
+  }
+  const std::string ext = lowercase_extension(path);
+  if (ext == ".exr" || ext == ".pfm") return read_image(path);  // linear; their readers check sizes
+  return read_stb({path}, raw);
+}
+
 }  // namespace
+
+Film read_texture_image_memory(const unsigned char* bytes, std::size_t size, bool raw, const std::string& name) {
+  if (size == 0 || size > std::size_t(1) << 30) fail(name, "an embedded image of " + std::to_string(size) + " bytes");
+  return checked(read_stb({name, bytes, int(size)}, raw), name);
+}
 
 }  // namespace radiant

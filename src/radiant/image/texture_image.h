@@ -18,4 +18,8 @@ inline constexpr std::uint64_t kMaxTexturePixels = std::uint64_t(1) << 28;
 // Throws std::runtime_error naming the file: unreadable, not an image, or too large.
 Film read_texture_image(const std::string& path, bool raw);
 
+// The same for an image held in memory (a glTF file's embedded PNG or JPEG): the formats
+// stb_image reads; `name` names it in messages.
+Film read_texture_image_memory(const unsigned char* bytes, std::size_t size, bool raw, const std::string& name);
+
 }  // namespace radiant

@@ -4,7 +4,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
+#include "radiant/image/image_io.h"
 #include "radiant/render/raster/raster_renderer.h"
 #include "radiant/render/trace/trace_renderer.h"
 #include "radiant/scene/scene_error.h"
@@ -228,4 +233,66 @@ TEST(MeshFile, PlyVertexColoursColourTheMesh) {
     EXPECT_NEAR(f.at(8, 0).b, 15.5f / 16, 0.03f);
     EXPECT_NEAR(f.at(8, 0).g, 0, 1e-4f);
   }
+}
+
+namespace {
+
+std::string base64(const std::vector<unsigned char>& bytes) {
+  static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const unsigned v = unsigned(bytes[i]) << 16 | (i + 1 < bytes.size() ? unsigned(bytes[i + 1]) << 8 : 0u) |
+                       (i + 2 < bytes.size() ? unsigned(bytes[i + 2]) : 0u);
+    out += kDigits[(v >> 18) & 63];
+    out += kDigits[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? kDigits[(v >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kDigits[v & 63] : '=';
+  }
+  return out;
+}
+
+}  // namespace
+
+// A glTF whose base colour texture is embedded (a data URI, as exporters write them): the
+// image is decoded from the file itself and textures the quad.
+TEST(MeshFile, GltfEmbeddedBaseColourTexture) {
+  const TempDir dir;
+  Film image(2, 1);
+  image.at(0, 0) = Rgb(1, 0, 0);
+  image.at(1, 0) = Rgb(0, 0, 1);
+  const std::string png = (std::filesystem::path(dir.path()) / "two.png").string();
+  write_image(image, png);
+  std::ifstream in(png, std::ios::binary);
+  const std::vector<unsigned char> png_bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::filesystem::remove(png);  // only the embedded copy remains
+  const float positions[12] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, uvs[8] = {0, 1, 1, 1, 1, 0, 0, 0};  // glTF: v down
+  const std::uint16_t indices[6] = {0, 1, 2, 0, 2, 3};
+  std::vector<unsigned char> buffer(sizeof positions + sizeof uvs + sizeof indices);
+  std::memcpy(buffer.data(), positions, sizeof positions);
+  std::memcpy(buffer.data() + sizeof positions, uvs, sizeof uvs);
+  std::memcpy(buffer.data() + sizeof positions + sizeof uvs, indices, sizeof indices);
+  const std::string gltf = dir.write("quad.gltf", R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+    "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "indices": 2, "material": 0}]}],
+    "materials": [{"name": "painted", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}, "metallicFactor": 0}}],
+    "textures": [{"source": 0}],
+    "images": [{"uri": "data:image/png;base64,)" + base64(png_bytes) + R"("}],
+    "buffers": [{"byteLength": 92, "uri": "data:application/octet-stream;base64,)" + base64(buffer) + R"("}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 32},
+                    {"buffer": 0, "byteOffset": 80, "byteLength": 12}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+                  {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC2"},
+                  {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}]})");
+  ImportReport report;
+  const Scene s = load_scene_file(gltf, &report);
+  ASSERT_EQ(s.meshes.size(), 1u);
+  const Material& m = s.materials.at(s.meshes[0].face_material[0]);
+  ASSERT_GE(m.maps.reflectance, 0) << (report.warnings().empty() ? "" : report.warnings()[0]);
+  // The left of the quad (x = 0.25) shows the left texel, red.
+  const TriangleMesh& mesh = s.meshes[0];
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+    if (mesh.positions[v] == Vec3(0, 0, 0)) {
+      const Vec2 uv = mesh.uvs[v];
+      EXPECT_EQ(eval_texture(s.textures[std::size_t(m.maps.reflectance)], {uv.x + 0.25f, uv.y}), Rgb(1, 0, 0));
+    }
 }

@@ -350,6 +350,14 @@ LoadedMesh assemble(Assimp::Importer& importer, const aiScene* scene, const std:
   // uvs are kept only if every part of the file had them; a partial set would misalign.
   if (!assembler.has_all_uvs) result.mesh.uvs.clear();
   if (!assembler.has_all_colors) result.mesh.colors.clear();
+  for (unsigned i = 0; i < scene->mNumTextures; ++i) {
+    const aiTexture& t = *scene->mTextures[i];
+    if (t.mHeight != 0 || t.pcData == nullptr) continue;  // uncompressed texels: not read (materials warn)
+    const auto* bytes = reinterpret_cast<const unsigned char*>(t.pcData);
+    std::vector<unsigned char> encoded(bytes, bytes + t.mWidth);
+    if (t.mFilename.length > 0) result.embedded_images[t.mFilename.C_Str()] = encoded;
+    result.embedded_images["*" + std::to_string(i)] = std::move(encoded);
+  }
   result.mesh.name = std::filesystem::path(path).stem().string();
   for (unsigned i = 0; i < scene->mNumMaterials; ++i) {
     FileMaterial m = read_material(*scene->mMaterials[i], format_has_materials(path));

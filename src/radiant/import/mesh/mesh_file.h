@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <span>
 #include <string>
 #include <string_view>
@@ -32,6 +33,9 @@ struct LoadedMesh {
   // `materials` (the file's own, in the file's order).
   TriangleMesh mesh;
   std::vector<FileMaterial> materials;
+  // Images the file carries inside it (glTF's buffers, GLB), encoded (PNG, JPEG), by the
+  // names its materials use for them ("*0", and the image's own name where it has one).
+  std::map<std::string, std::vector<unsigned char>> embedded_images;
   std::size_t degenerate_triangles_removed = 0;  // repeated corners or zero area
   std::size_t duplicate_triangles_removed = 0;   // the same three corner positions as an earlier one
   std::size_t non_triangles_skipped = 0;         // points and lines, which have no area to draw

@@ -118,20 +118,29 @@ namespace {
 // come without their images, and the material's constant values then stand in.
 class FileTextures {
  public:
-  FileTextures(const std::string& source, Scene& scene, ImportReport& report)
-      : source_(source), scene_(scene), report_(report) {}
+  FileTextures(const std::string& source, const std::map<std::string, std::vector<unsigned char>>& embedded, Scene& scene,
+               ImportReport& report)
+      : source_(source), embedded_(embedded), scene_(scene), report_(report) {}
 
-  // The texture of `file` (an index into scene.textures), or -1; `what` names the slot.
+  // The texture of `file` (an index into scene.textures), or -1; `what` names the slot. A
+  // name the file embeds ("*0") is its embedded image.
   int get(const FileMaterial& fm, const std::string& file, bool raw, Rgb scale, const char* what) {
     if (file.empty()) return -1;
+    const auto inside = embedded_.find(file);
     std::filesystem::path path = file;
-    if (path.is_relative()) path = std::filesystem::path(source_).parent_path() / path;
+    if (path.is_relative() && inside == embedded_.end()) path = std::filesystem::path(source_).parent_path() / path;
     auto& image = images_[path.string() + (raw ? "\n raw" : "\n srgb")];
     if (!image.tried) {
       image.tried = true;
       try {
-        report_.read_file(path.string());
-        image.pyramid = std::make_shared<const MipMap>(read_texture_image(path.string(), raw));
+        if (inside != embedded_.end()) {
+          const std::string name = source_ + " (embedded image " + file + ")";
+          image.pyramid = std::make_shared<const MipMap>(
+              read_texture_image_memory(inside->second.data(), inside->second.size(), raw, name));
+        } else {
+          report_.read_file(path.string());
+          image.pyramid = std::make_shared<const MipMap>(read_texture_image(path.string(), raw));
+        }
       } catch (const std::exception& e) {
         report_.warn(source_, "material '" + fm.name + "': " + what + " not used (" + e.what() + ")");
       }
@@ -150,6 +159,7 @@ class FileTextures {
     std::shared_ptr<const MipMap> pyramid;
   };
   const std::string& source_;
+  const std::map<std::string, std::vector<unsigned char>>& embedded_;
   Scene& scene_;
   ImportReport& report_;
   std::map<std::string, Image> images_;
@@ -188,7 +198,7 @@ Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportRepo
     faces_of[whole.face_material.empty() ? 0 : whole.face_material[f]].push_back(f);
   bool grey_added = false;
   std::uint32_t grey = 0;
-  FileTextures files(source, scene, report);
+  FileTextures files(source, loaded.embedded_images, scene, report);
   for (const auto& [file_index, faces] : faces_of) {
     const FileMaterial& fm = loaded.materials.at(file_index);
     std::uint32_t material = 0;
