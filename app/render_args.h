@@ -54,6 +54,7 @@ struct RenderArgs {
   int threads = 0;
   std::uint64_t seed = 0;
   double max_memory_gib = 0;  // 0: three quarters of the machine's memory
+  int texture_cache_mib = 0;  // most MiB of texture tiles in memory; 0: no limit
   bool quiet = false;
   bool flat_normals = false;
   bool confine_to_scene_dir = false;  // refuse files outside the scene's folder

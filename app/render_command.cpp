@@ -20,6 +20,7 @@
 #include "radiant/geometry/crease_normals.h"
 #include "radiant/image/image_format.h"
 #include "radiant/image/image_io.h"
+#include "radiant/image/texture_cache.h"
 #include "radiant/import/builtin_scenes.h"
 #include "radiant/import/scene_loader.h"
 #include "radiant/util/interrupt.h"
@@ -145,6 +146,12 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
   if (args.trace.resume && args.trace.checkpoint.empty()) throw std::invalid_argument("--resume needs --checkpoint FILE");
   const RendererEntry& renderer = find_renderer(args.renderer);
   check_outputs(args, output);
+  // Before the scene loads: each image's pyramid goes to the cache's file as it is built.
+  if (args.texture_cache_mib > 0) {
+    TextureCacheSettings cache;
+    cache.limit_bytes = std::uint64_t(args.texture_cache_mib) << 20;
+    set_texture_cache(cache);
+  }
   std::vector<std::string> read;
   Scene scene = load(args.scene, args.confine_to_scene_dir, read);
   // A signal while the scene loaded (which is not interruptible) means: do not render.
@@ -181,6 +188,8 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
 
   const Rendered rendered = renderer.render(scene, settings, args, common);
   const auto done = std::chrono::steady_clock::now();
+  // A texture tile that could not be read back (an I/O error) saw black: nothing is written.
+  if (const auto failure = texture_cache_failure()) throw std::runtime_error(*failure + "; nothing written");
 
   WriteReport written;
   try {
@@ -226,6 +235,10 @@ Command add_render_command(CLI::App& app) {
   r->add_option("--max-memory", a.max_memory_gib,
                 "Refuse a render whose buffers would need more than this many GiB (default: 3/4 of the memory)")
       ->check(finite_number())->check(CLI::Range(0.0, 1e6));
+  r->add_option("--texture-cache", a.texture_cache_mib,
+                "Keep at most this many MiB of image texture texels in memory, the rest in a temporary file "
+                "(default: no limit, every texture in memory)")
+      ->check(CLI::Range(1, 1 << 20));
   r->add_flag("-q,--quiet", a.quiet, "Print nothing but errors");
   r->add_flag("--confine-to-scene-dir", a.confine_to_scene_dir,
               "Refuse to read any file outside the scene file's folder (includes, meshes, maps, MTL, buffers)");

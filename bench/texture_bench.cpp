@@ -8,6 +8,11 @@
 // anisotropic probes). The box's scale of two checkerboards stays. 1 and 2 threads. The
 // scene is built once, before any timing.
 //
+// PathTexturedImagesCached: the same with the pyramids built under a texture cache limit
+// (image/texture_cache.h) of limit_mib MiB, so every lookup of a level larger than 64 x 64
+// goes through the tile cache; the cache is emptied before each run, and "tile_reads" counts
+// the tiles read from the backing file (the misses). The seven images take 7 x 16.8 MB.
+//
 // Reported: wall-clock time (UseRealTime); "Msamples/s" (kIsRate), and "Msamples/cpu-s", the
 // same work per CPU-second of the whole process (the figure a busy neighbour disturbs least).
 //
@@ -25,6 +30,7 @@
 #include <variant>
 
 #include "radiant/image/mipmap.h"
+#include "radiant/image/texture_cache.h"
 #include "radiant/import/builtin_scenes.h"
 #include "radiant/material/texture.h"
 #include "radiant/math/rng.h"
@@ -99,6 +105,17 @@ void BM_PathTexturedImages(benchmark::State& state) {
   render_textured(state, scene);
 }
 
+void BM_PathTexturedImagesCached(benchmark::State& state) {
+  TextureCacheSettings cache;
+  cache.limit_bytes = std::uint64_t(state.range(1)) << 20;
+  set_texture_cache(cache);
+  static const Scene scene = load_image_textured();
+  const std::uint64_t reads = texture_cache_stats().reads;
+  render_textured(state, scene);
+  state.counters["tile_reads"] = double(texture_cache_stats().reads - reads);
+  set_texture_cache({});
+}
+
 }  // namespace
 
 BENCHMARK(BM_PathTexturedImages)
@@ -106,6 +123,14 @@ BENCHMARK(BM_PathTexturedImages)
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(2)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PathTexturedImagesCached)
+    ->Name("PathTexturedImagesCached400x225/spp16")
+    ->ArgNames({"threads", "limit_mib"})
+    ->Args({1, 16})
+    ->Args({2, 16})
     ->UseRealTime()
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);

@@ -1,7 +1,7 @@
 #pragma once
 // FileOps that fail as real disks do, for the tests of everything that writes files: a device
 // that fills up after `capacity` bytes (ENOSPC), writes that make little progress or are
-// interrupted (EINTR), and an fsync, close or rename that fails. A small tmpfs shows the
+// interrupted (EINTR), an fsync, close or rename that fails, and reads that fail. A small tmpfs shows the
 // same where a test may mount one (tests/support/small_disk.h).
 
 #include <cerrno>
@@ -20,6 +20,7 @@ class FaultyFileOps : public FileOps {
   std::size_t most_per_write = std::numeric_limits<std::size_t>::max();
   int interrupt_every = 0;  // every n-th write fails with EINTR (0: none)
   int fsync_error = 0, close_error = 0, rename_error = 0, sync_folder_error = 0;  // errno to fail with (0: succeed)
+  int read_error = 0;  // every pread fails with it (0: none)
   mutable std::vector<std::string> folders_synced;
   mutable std::vector<std::string> opened;                 // every temporary made
   mutable std::size_t written = 0;
@@ -29,18 +30,13 @@ class FaultyFileOps : public FileOps {
     return FileOps::open_new(path);
   }
   ssize_t write(int fd, const void* data, std::size_t size) const override {
-    if (interrupt_every > 0 && ++calls_ % interrupt_every == 0) {
-      errno = EINTR;
-      return -1;
-    }
-    if (written >= capacity) {
-      errno = ENOSPC;
-      return -1;
-    }
-    const std::size_t n = std::min({size, most_per_write, capacity - written});
-    const ssize_t done = FileOps::write(fd, data, n);
-    if (done > 0) written += std::size_t(done);
-    return done;
+    return limited(size, [&](std::size_t n) { return FileOps::write(fd, data, n); });
+  }
+  ssize_t pwrite(int fd, const void* data, std::size_t size, off_t offset) const override {
+    return limited(size, [&](std::size_t n) { return FileOps::pwrite(fd, data, n, offset); });
+  }
+  ssize_t pread(int fd, void* data, std::size_t size, off_t offset) const override {
+    return read_error ? fail_or(read_error, -1) : FileOps::pread(fd, data, size, offset);
   }
   int fsync(int fd) const override { return fail_or(fsync_error, FileOps::fsync(fd)); }
   int close(int fd) const override {
@@ -56,6 +52,22 @@ class FaultyFileOps : public FileOps {
   }
 
  private:
+  // A write of at most `size` bytes through `write(n)`, as the device allows.
+  template <class Write>
+  ssize_t limited(std::size_t size, const Write& write) const {
+    if (interrupt_every > 0 && ++calls_ % interrupt_every == 0) {
+      errno = EINTR;
+      return -1;
+    }
+    if (written >= capacity) {
+      errno = ENOSPC;
+      return -1;
+    }
+    const std::size_t n = std::min({size, most_per_write, capacity - written});
+    const ssize_t done = write(n);
+    if (done > 0) written += std::size_t(done);
+    return done;
+  }
   static int fail_or(int error, int result) {
     if (!error) return result;
     errno = error;

@@ -20,6 +20,10 @@ int FileOps::open_new(const std::string& path) const {
   return ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
 }
 ssize_t FileOps::write(int fd, const void* data, std::size_t size) const { return ::write(fd, data, size); }
+ssize_t FileOps::pwrite(int fd, const void* data, std::size_t size, off_t offset) const {
+  return ::pwrite(fd, data, size, offset);
+}
+ssize_t FileOps::pread(int fd, void* data, std::size_t size, off_t offset) const { return ::pread(fd, data, size, offset); }
 int FileOps::fsync(int fd) const { return ::fsync(fd); }
 int FileOps::close(int fd) const { return ::close(fd); }
 int FileOps::rename(const std::string& from, const std::string& to) const {

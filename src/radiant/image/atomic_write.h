@@ -10,15 +10,17 @@
 
 namespace radiant {
 
-// The system calls the writer makes, as an interface so that tests can make a disk fill up or
-// a close fail where they cannot mount a small filesystem. Each returns what the POSIX call
-// returns and sets errno the same way.
+// The system calls the writer makes (and the texture cache's backing file, image/tile_file.h),
+// as an interface so that tests can make a disk fill up or a close fail where they cannot
+// mount a small filesystem. Each returns what the POSIX call returns and sets errno the same way.
 class FileOps {
  public:
   virtual ~FileOps() = default;
   // open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666): a new file, the umask applied.
   virtual int open_new(const std::string& path) const;
   virtual ssize_t write(int fd, const void* data, std::size_t size) const;
+  virtual ssize_t pwrite(int fd, const void* data, std::size_t size, off_t offset) const;
+  virtual ssize_t pread(int fd, void* data, std::size_t size, off_t offset) const;
   virtual int fsync(int fd) const;
   virtual int close(int fd) const;
   virtual int rename(const std::string& from, const std::string& to) const;

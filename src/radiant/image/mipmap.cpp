@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "radiant/image/texture_cache.h"
+#include "radiant/image/tiled_levels.h"
+
 namespace radiant {
 
 namespace {
@@ -59,43 +62,106 @@ Film halved(const Film& f) {
   return out;
 }
 
-}  // namespace
-
-MipMap::MipMap(const Film& image) {
-  levels_.push_back(image);
-  while (levels_.back().width() > 1 || levels_.back().height() > 1) levels_.push_back(halved(levels_.back()));
-}
-
-Rgb MipMap::texel(int level, int x, int y, TextureWrap wrap) const {
-  const Film& f = levels_[std::size_t(level)];
+Rgb texel_of(const Film& f, int x, int y, TextureWrap wrap) {
   return f.at(wrapped(x, f.width(), wrap), wrapped(y, f.height(), wrap));
 }
 
+// The one expression of bilinear interpolation, for levels in memory and in tiles alike, so
+// that both round the same way.
+Rgb blend(Rgb x0y0, Rgb x1y0, Rgb x0y1, Rgb x1y1, float tx, float ty) {
+  return (x0y0 * (1 - tx) + x1y0 * tx) * (1 - ty) + (x0y1 * (1 - tx) + x1y1 * tx) * ty;
+}
+
+}  // namespace
+
+MipMap::MipMap(Film image, std::string_view name) {
+  for (int w = image.width(), h = image.height();; w = std::max(1, (w + 1) / 2), h = std::max(1, (h + 1) / 2)) {
+    sizes_.push_back({w, h});
+    if (w == 1 && h == 1) break;
+  }
+  // Levels that fit in one tile stay in memory (at most 64 KiB a texture): the mean, and the
+  // coarse lookups of distant surfaces, never wait for the cache.
+  if (texture_cache_settings().limit_bytes > 0) {
+    std::vector<TiledLevels::Size> tiled;
+    for (const Size& s : sizes_)
+      if (s.width > 64 || s.height > 64) tiled.push_back({s.width, s.height});
+    tiled_levels_ = int(tiled.size());
+    if (!tiled.empty()) tiles_ = std::make_unique<const TiledLevels>(tiled, name);
+  }
+  // Each tiled level goes to the file as soon as it is made and is dropped once the next one
+  // is made from it: the image and one level below it are all that is ever in memory.
+  Film level = std::move(image);
+  for (int l = 0;; ++l) {
+    if (l < tiled_levels_) tiles_->write(l, level);
+    if (l + 1 == levels()) {
+      resident_.push_back(std::move(level));
+      break;
+    }
+    Film next = halved(level);
+    if (l >= tiled_levels_) resident_.push_back(std::move(level));
+    level = std::move(next);
+  }
+}
+
+MipMap::~MipMap() = default;
+
 Rgb MipMap::nearest(int level, Vec2 st, TextureWrap wrap) const {
-  const Film& f = levels_[std::size_t(level)];
+  if (level < tiled_levels_) return tiled_nearest(level, st, wrap);
+  const Film& f = resident_[std::size_t(level - tiled_levels_)];
   const float x = reduced(st.x, wrap) * float(f.width()), y = reduced(st.y, wrap) * float(f.height());
-  return texel(level, int(std::floor(x)), int(std::floor(y)), wrap);
+  return texel_of(f, int(std::floor(x)), int(std::floor(y)), wrap);
 }
 
 Rgb MipMap::bilinear(int level, Vec2 st, TextureWrap wrap) const {
-  const Film& f = levels_[std::size_t(level)];
+  if (level < tiled_levels_) return tiled_bilinear(level, st, wrap);
+  const Film& f = resident_[std::size_t(level - tiled_levels_)];
   const float x = reduced(st.x, wrap) * float(f.width()) - 0.5f, y = reduced(st.y, wrap) * float(f.height()) - 0.5f;
   const float fx = std::floor(x), fy = std::floor(y);
   const int x0 = int(fx), y0 = int(fy);
   const float tx = x - fx, ty = y - fy;
-  return (texel(level, x0, y0, wrap) * (1 - tx) + texel(level, x0 + 1, y0, wrap) * tx) * (1 - ty) +
-         (texel(level, x0, y0 + 1, wrap) * (1 - tx) + texel(level, x0 + 1, y0 + 1, wrap) * tx) * ty;
+  return blend(texel_of(f, x0, y0, wrap), texel_of(f, x0 + 1, y0, wrap), texel_of(f, x0, y0 + 1, wrap),
+               texel_of(f, x0 + 1, y0 + 1, wrap), tx, ty);
 }
 
 Rgb MipMap::trilinear(Vec2 st, float width, TextureWrap wrap) const {
   // Level l has texels 2^l times the finest's: the level whose texel matches the footprint.
-  const float texels = width * float(std::max(levels_[0].width(), levels_[0].height()));
+  const float texels = width * float(std::max(sizes_[0].width, sizes_[0].height));
   if (!(texels > 1)) return bilinear(0, st, wrap);
   const float l = std::min(std::log2(texels), float(levels() - 1));
   const int l0 = int(std::floor(l));
   const float t = l - float(l0);
   if (l0 >= levels() - 1) return bilinear(levels() - 1, st, wrap);
   return bilinear(l0, st, wrap) * (1 - t) + bilinear(l0 + 1, st, wrap) * t;
+}
+
+// The tiled lookups compute every coordinate exactly as the ones above, from the same sizes.
+
+Rgb MipMap::tiled_texel(int level, int x, int y, TextureWrap wrap) const {
+  const Size s = sizes_[std::size_t(level)];
+  return tiles_->texel(level, wrapped(x, s.width, wrap), wrapped(y, s.height, wrap));
+}
+
+Rgb MipMap::tiled_nearest(int level, Vec2 st, TextureWrap wrap) const {
+  const Size s = sizes_[std::size_t(level)];
+  const float x = reduced(st.x, wrap) * float(s.width), y = reduced(st.y, wrap) * float(s.height);
+  return tiled_texel(level, int(std::floor(x)), int(std::floor(y)), wrap);
+}
+
+Rgb MipMap::tiled_bilinear(int level, Vec2 st, TextureWrap wrap) const {
+  const Size s = sizes_[std::size_t(level)];
+  const float x = reduced(st.x, wrap) * float(s.width) - 0.5f, y = reduced(st.y, wrap) * float(s.height) - 0.5f;
+  const float fx = std::floor(x), fy = std::floor(y);
+  const int x0 = int(fx), y0 = int(fy);
+  const float tx = x - fx, ty = y - fy;
+  // Inside the level every wrap mode leaves the four texels where they are, and one tile
+  // holds them; across an edge each is wrapped and read on its own.
+  if (x0 >= 0 && y0 >= 0 && x0 < s.width - 1 && y0 < s.height - 1) {
+    Rgb q[4];
+    tiles_->block(level, x0, y0, q);
+    return blend(q[0], q[1], q[2], q[3], tx, ty);
+  }
+  return blend(tiled_texel(level, x0, y0, wrap), tiled_texel(level, x0 + 1, y0, wrap), tiled_texel(level, x0, y0 + 1, wrap),
+               tiled_texel(level, x0 + 1, y0 + 1, wrap), tx, ty);
 }
 
 }  // namespace radiant

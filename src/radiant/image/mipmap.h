@@ -3,8 +3,14 @@
 // before, rounded up, down to 1 x 1) with nearest, bilinear and trilinear lookups under a wrap
 // mode. Texel (i, j) of a level covers [i, i+1) x [j, j+1) of it; st = (0, 0) is the image's
 // top-left corner and (1, 1) its bottom-right.
+//
+// Under a texture cache limit (image/texture_cache.h) the levels larger than one tile are
+// kept out of memory and read back through the cache (image/tiled_levels.h); lookups give the
+// same values, bit for bit, either way.
 
 #include <cstddef>
+#include <memory>
+#include <string_view>
 #include <vector>
 
 #include "radiant/image/film.h"
@@ -14,14 +20,23 @@ namespace radiant {
 
 enum class TextureWrap { kRepeat, kMirror, kClamp };
 
+class TiledLevels;
+
 class MipMap {
  public:
-  explicit MipMap(const Film& image);  // the image must have at least one pixel
+  // The image must have at least one pixel. `name` (its file) names the texture in errors:
+  // under a texture cache limit, a backing file that cannot be made or written (a full disk)
+  // throws std::runtime_error naming it.
+  explicit MipMap(Film image, std::string_view name = {});
+  ~MipMap();
+  MipMap(const MipMap&) = delete;
+  MipMap& operator=(const MipMap&) = delete;
 
-  int levels() const { return static_cast<int>(levels_.size()); }
-  int width(int level) const { return levels_[std::size_t(level)].width(); }
-  int height(int level) const { return levels_[std::size_t(level)].height(); }
-  const Film& level(int l) const { return levels_[std::size_t(l)]; }
+  int levels() const { return static_cast<int>(sizes_.size()); }
+  int width(int level) const { return sizes_[std::size_t(level)].width; }
+  int height(int level) const { return sizes_[std::size_t(level)].height; }
+  // How many of the finest levels live in the texture cache rather than in memory.
+  int tiled_levels() const { return tiled_levels_; }
 
   // The texel of `level` holding st (no interpolation).
   Rgb nearest(int level, Vec2 st, TextureWrap wrap) const;
@@ -30,13 +45,21 @@ class MipMap {
   // Bilinear lookups in the two levels whose texels are closest to `width` (the lookup's
   // footprint, in st units), blended linearly in log2 of the texel size.
   Rgb trilinear(Vec2 st, float width, TextureWrap wrap) const;
-  // The mean of the whole image (the 1 x 1 level).
-  Rgb mean() const { return levels_.back().at(0, 0); }
+  // The mean of the whole image (the 1 x 1 level, always in memory).
+  Rgb mean() const { return resident_.back().at(0, 0); }
 
  private:
-  Rgb texel(int level, int x, int y, TextureWrap wrap) const;
+  struct Size {
+    int width, height;
+  };
+  Rgb tiled_nearest(int level, Vec2 st, TextureWrap wrap) const;
+  Rgb tiled_bilinear(int level, Vec2 st, TextureWrap wrap) const;
+  Rgb tiled_texel(int level, int x, int y, TextureWrap wrap) const;
 
-  std::vector<Film> levels_;
+  std::vector<Size> sizes_;
+  int tiled_levels_ = 0;          // levels [0, tiled_levels_) are in tiles_
+  std::vector<Film> resident_;    // levels [tiled_levels_, levels()) in memory
+  std::unique_ptr<const TiledLevels> tiles_;
 };
 
 }  // namespace radiant

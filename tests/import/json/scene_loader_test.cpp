@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <variant>
+#include <vector>
 
+#include "radiant/image/image_io.h"
 #include "radiant/scene/scene_error.h"
 #include "support/scene_test_helpers.h"
 
@@ -264,4 +267,26 @@ TEST(SceneLoader, BareMeshFileGetsAFramingCameraAndALight) {
     EXPECT_GT(depth, s.camera.near);
     EXPECT_LT(depth, s.camera.far);
   }
+}
+
+// Each image file is decoded once, however many textures name it (per decoding: raw and sRGB
+// are two), so a scene that uses one map on many materials holds it once, also in the
+// texture cache.
+TEST(SceneLoader, AnImageNamedByManyTexturesIsDecodedOnce) {
+  TempDir dir;
+  Film image(4, 4);
+  write_image(image, dir.path() + "/map.png");
+  const std::string path = dir.write("scene.json", std::string("{") + kCamera + R"(,
+      "textures": {"a": {"type": "image", "file": "map.png"}, "b": {"type": "image", "file": "map.png", "scale": 2},
+                   "c": {"type": "image", "file": "map.png", "raw": true}},
+      "materials": {"m": {"type": "lambert", "albedo": "a"}, "n": {"type": "lambert", "albedo": "b"},
+                    "o": {"type": "lambert", "albedo": "c"}},
+      "objects": [{"shape": "quad", "material": "m"}, {"shape": "quad", "material": "n"}, {"shape": "quad", "material": "o"}]})");
+  const Scene s = load_scene_file(path);
+  std::vector<const MipMap*> images;
+  for (const Texture& t : s.textures)
+    if (const auto* i = std::get_if<ImageTexture>(&t)) images.push_back(i->image.get());
+  ASSERT_EQ(images.size(), 3u);
+  EXPECT_EQ(images[0], images[1]);
+  EXPECT_NE(images[0], images[2]);
 }

@@ -290,6 +290,22 @@ TEST(MitsubaObjects, CheckerboardAndBitmapTexturesGiveTheDiffuseColour) {
   EXPECT_EQ(textured, 2);
 }
 
+// A bitmap file named by several <texture> elements is decoded once (per decoding).
+TEST(MitsubaObjects, ABitmapNamedByManyTexturesIsDecodedOnce) {
+  const test::TempDir dir;
+  write_image(Film(2, 2), (std::filesystem::path(dir.path()) / "two.png").string());
+  const std::string bitmap = R"(<texture type="bitmap" name="reflectance"><string name="filename" value="two.png"/>)";
+  const Scene s = load_mitsuba_text(R"(<scene version="3.0.0">
+      <shape type="rectangle"><bsdf type="diffuse">)" + bitmap + R"(</texture></bsdf></shape>
+      <shape type="rectangle"><bsdf type="diffuse">)" + bitmap + R"(</texture></bsdf></shape>
+      <shape type="rectangle"><bsdf type="diffuse">)" + bitmap + R"(<boolean name="raw" value="true"/></texture></bsdf></shape>
+    </scene>)", "t.xml", dir.path());
+  ASSERT_EQ(s.textures.size(), 3u);
+  const MipMap* first = std::get<ImageTexture>(s.textures[0]).image.get();
+  EXPECT_EQ(std::get<ImageTexture>(s.textures[1]).image.get(), first);
+  EXPECT_NE(std::get<ImageTexture>(s.textures[2]).image.get(), first);
+}
+
 // normalmap, bumpmap and mask wrap a bsdf and add their maps to its material; a roughness
 // given as a texture becomes the roughness slot. A referenced bitmap is decoded once.
 TEST(MitsubaObjects, NormalmapBumpmapAndMaskWrappersAddTheirMaps) {

@@ -58,7 +58,7 @@ Texture parse_texture(const JsonNode& node, const std::string& base_dir,
       if (!image) {
         try {
           node.report().read_file(path.string());
-          image = std::make_shared<const MipMap>(read_texture_image(path.string(), raw));
+          image = std::make_shared<const MipMap>(read_texture_image(path.string(), raw), path.string());
         } catch (const std::exception& e) {
           file.fail(e.what());
         }

@@ -128,11 +128,21 @@ class FileTextures {
     auto& image = images_[path.string() + (raw ? "\n raw" : "\n srgb")];
     if (!image.tried) {
       image.tried = true;
+      Film decoded;
       try {
         report_.read_file(path.string());
-        image.pyramid = std::make_shared<const MipMap>(read_texture_image(path.string(), raw));
+        decoded = read_texture_image(path.string(), raw);
       } catch (const std::exception& e) {
         report_.warn(source_, "material '" + fm.name + "': " + what + " not used (" + e.what() + ")");
+      }
+      // An image that was read but cannot go to the texture cache (a full disk) is an error:
+      // the machine, not the download, is at fault.
+      if (decoded.width() > 0) {
+        try {
+          image.pyramid = std::make_shared<const MipMap>(std::move(decoded), path.string());
+        } catch (const std::runtime_error& e) {
+          throw SceneError(source_, "material \"" + fm.name + "\"", std::string(what) + ": " + e.what());
+        }
       }
     }
     if (!image.pyramid) return -1;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,8 @@ struct MitsubaContext {
   Scene scene;
   std::map<const MitsubaElement*, std::uint32_t> materials;  // bsdf element -> Scene::materials index
   std::map<const MitsubaElement*, int> textures;             // texture element -> Scene::textures index
+  // Decoded bitmaps by file and decoding: a file named by several <texture> elements is read once.
+  std::map<std::string, std::shared_ptr<const MipMap>> images;
   std::optional<std::uint32_t> default_material;           // for shapes without a bsdf
   ImportReport report;
   // Set when the sensor's to_world mirrors (negative determinant): applied to everything in

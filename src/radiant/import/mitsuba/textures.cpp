@@ -43,12 +43,16 @@ Texture read_texture(const MitsubaElement& t, MitsubaContext& ctx) {
   if (!file) t.fail("missing parameter \"filename\"");
   const std::string path = ctx.resolve_path(string_parameter(t, "filename", ""), *file);
   const bool raw = boolean_parameter(t, "raw", false);
-  try {
-    ctx.report.read_file(path);
-    image.image = std::make_shared<const MipMap>(read_texture_image(path, raw));
-  } catch (const std::exception& e) {
-    file->fail(e.what());
+  auto& decoded = ctx.images[path + (raw ? "\n raw" : "\n srgb")];
+  if (!decoded) {
+    try {
+      ctx.report.read_file(path);
+      decoded = std::make_shared<const MipMap>(read_texture_image(path, raw), path);
+    } catch (const std::exception& e) {
+      file->fail(e.what());
+    }
   }
+  image.image = decoded;
   // Mitsuba filters bitmaps bilinearly, without MIP levels.
   const std::string filter = string_parameter(t, "filter_type", "bilinear");
   if (filter == "nearest") image.filter = TextureFilter::kNearest;

@@ -57,7 +57,7 @@ std::shared_ptr<const MipMap> PbrtTextures::image(const std::string& file, bool 
   if (!cached) {
     try {
       report_.read_file(path.string());
-      cached = std::make_shared<const MipMap>(read_texture_image(path.string(), raw));
+      cached = std::make_shared<const MipMap>(read_texture_image(path.string(), raw), path.string());
     } catch (const std::exception& e) {
       fail(where, e.what());
     }

@@ -1,5 +1,7 @@
 #include "radiant/render/trace/trace_renderer.h"
 
+#include "radiant/image/texture_cache.h"
+
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -74,7 +76,9 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
     std::string checkpoint_error;  // the first failed checkpoint; later ones are not tried
 
     auto stop_requested = [&] {
-      if (interrupt_requested()) return true;
+      // A texture tile that could not be read back makes the image wrong: stop, and let the
+      // caller refuse it (image/texture_cache.h).
+      if (interrupt_requested() || texture_cache_failed()) return true;
       if (o.time_limit > 0 && seconds_since(start) >= o.time_limit) out_of_time = true;
       return out_of_time.load();
     };
@@ -103,8 +107,8 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
             progress.update(unlimited ? seconds_since(start) : double(done.load()));
           });
       const bool finished = pass_spp >= target_spp;
-      const bool stopping = interrupt_requested() || out_of_time || finished;
-      if (!o.checkpoint.empty() && checkpoint_error.empty() &&
+      const bool stopping = interrupt_requested() || out_of_time || finished || texture_cache_failed();
+      if (!o.checkpoint.empty() && checkpoint_error.empty() && !texture_cache_failed() &&
           (stopping || seconds_since(last_checkpoint) >= o.checkpoint_interval)) {
         // A checkpoint that cannot be written (a full disk) must not cost the render: it is
         // reported, and the image is still returned.
