@@ -62,6 +62,11 @@ Film halved(const Film& f) {
   return out;
 }
 
+// wrapped(), with no division for a coordinate inside the level (where every mode leaves it).
+int wrapped_inside_first(int i, int n, TextureWrap wrap) {
+  return static_cast<unsigned>(i) < static_cast<unsigned>(n) ? i : wrapped(i, n, wrap);
+}
+
 Rgb texel_of(const Film& f, int x, int y, TextureWrap wrap) {
   return f.at(wrapped(x, f.width(), wrap), wrapped(y, f.height(), wrap));
 }
@@ -138,7 +143,7 @@ Rgb MipMap::trilinear(Vec2 st, float width, TextureWrap wrap) const {
 
 Rgb MipMap::tiled_texel(int level, int x, int y, TextureWrap wrap) const {
   const Size s = sizes_[std::size_t(level)];
-  return tiles_->texel(level, wrapped(x, s.width, wrap), wrapped(y, s.height, wrap));
+  return tiles_->texel(level, wrapped_inside_first(x, s.width, wrap), wrapped_inside_first(y, s.height, wrap));
 }
 
 Rgb MipMap::tiled_nearest(int level, Vec2 st, TextureWrap wrap) const {
@@ -153,15 +158,21 @@ Rgb MipMap::tiled_bilinear(int level, Vec2 st, TextureWrap wrap) const {
   const float fx = std::floor(x), fy = std::floor(y);
   const int x0 = int(fx), y0 = int(fy);
   const float tx = x - fx, ty = y - fy;
-  // Inside the level every wrap mode leaves the four texels where they are, and one tile
-  // holds them; across an edge each is wrapped and read on its own.
-  if (x0 >= 0 && y0 >= 0 && x0 < s.width - 1 && y0 < s.height - 1) {
+  // The texels the lookup in memory reads: each axis wrapped once.
+  const int xa = wrapped_inside_first(x0, s.width, wrap), xb = wrapped_inside_first(x0 + 1, s.width, wrap);
+  const int ya = wrapped_inside_first(y0, s.height, wrap), yb = wrapped_inside_first(y0 + 1, s.height, wrap);
+  // Neighbours on both axes (inside the level, and in every period of a repeated or mirrored
+  // one, mirrored periods running backwards) are a 2 x 2 block that one tile holds. Only at
+  // the image's edges (a clamp, a mirror's turn, a repeat's seam) is each texel read alone.
+  const int bx = std::min(xa, xb), by = std::min(ya, yb);
+  if (std::max(xa, xb) == bx + 1 && std::max(ya, yb) == by + 1) {
     Rgb q[4];
-    tiles_->block(level, x0, y0, q);
-    return blend(q[0], q[1], q[2], q[3], tx, ty);
+    tiles_->block(level, bx, by, q);
+    auto at = [&](int i, int j) { return q[(i != bx) + 2 * (j != by)]; };
+    return blend(at(xa, ya), at(xb, ya), at(xa, yb), at(xb, yb), tx, ty);
   }
-  return blend(tiled_texel(level, x0, y0, wrap), tiled_texel(level, x0 + 1, y0, wrap), tiled_texel(level, x0, y0 + 1, wrap),
-               tiled_texel(level, x0 + 1, y0 + 1, wrap), tx, ty);
+  return blend(tiles_->texel(level, xa, ya), tiles_->texel(level, xb, ya), tiles_->texel(level, xa, yb),
+               tiles_->texel(level, xb, yb), tx, ty);
 }
 
 }  // namespace radiant
