@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "radiant/image/texture_cache.h"
+#include "radiant/image/tiled_levels.h"
+
 namespace radiant {
 
 namespace {
@@ -62,26 +65,59 @@ Film halved(const Film& f) {
   return out;
 }
 
-}  // namespace
-
-MipMap::MipMap(const Film& image) {
-  levels_.push_back(image);
-  while (levels_.back().width() > 1 || levels_.back().height() > 1) levels_.push_back(halved(levels_.back()));
-}
-
-Rgb MipMap::texel(int level, int x, int y, TextureWrap wrap) const {
-  const Film& f = levels_[std::size_t(level)];
+Rgb texel_of(const Film& f, int x, int y, TextureWrap wrap) {
   return f.at(wrapped(x, f.width(), wrap), wrapped(y, f.height(), wrap));
 }
 
+// The one expression of bilinear interpolation, for levels in memory and in tiles alike, so
+// that both round the same way.
+Rgb blend(Rgb x0y0, Rgb x1y0, Rgb x0y1, Rgb x1y1, float tx, float ty) {
+  return (x0y0 * (1 - tx) + x1y0 * tx) * (1 - ty) + (x0y1 * (1 - tx) + x1y1 * tx) * ty;
+}
+
+}  // namespace
+
+MipMap::MipMap(Film image, std::string_view name) {
+  for (int w = image.width(), h = image.height();; w = std::max(1, (w + 1) / 2), h = std::max(1, (h + 1) / 2)) {
+    sizes_.push_back({w, h});
+    if (w == 1 && h == 1) break;
+  }
+  // Levels that fit in one tile stay in memory (at most 64 KiB a texture): the mean, and the
+  // coarse lookups of distant surfaces, never wait for the cache.
+  if (texture_cache_settings().limit_bytes > 0) {
+    std::vector<TiledLevels::Size> tiled;
+    for (const Size& s : sizes_)
+      if (s.width > 64 || s.height > 64) tiled.push_back({s.width, s.height});
+    tiled_levels_ = int(tiled.size());
+    if (!tiled.empty()) tiles_ = std::make_unique<const TiledLevels>(tiled, name);
+  }
+  // Each tiled level goes to the file as soon as it is made and is dropped once the next one
+  // is made from it: the image and one level below it are all that is ever in memory.
+  Film level = std::move(image);
+  for (int l = 0;; ++l) {
+    if (l < tiled_levels_) tiles_->write(l, level);
+    if (l + 1 == levels()) {
+      resident_.push_back(std::move(level));
+      break;
+    }
+    Film next = halved(level);
+    if (l >= tiled_levels_) resident_.push_back(std::move(level));
+    level = std::move(next);
+  }
+}
+
+MipMap::~MipMap() = default;
+
 Rgb MipMap::nearest(int level, Vec2 st, TextureWrap wrap) const {
-  const Film& f = levels_[std::size_t(level)];
+  if (level < tiled_levels_) return tiled_nearest(level, st, wrap);
+  const Film& f = resident_[std::size_t(level - tiled_levels_)];
   const float x = reduced(st.x, wrap) * float(f.width()), y = reduced(st.y, wrap) * float(f.height());
-  return texel(level, int(std::floor(x)), int(std::floor(y)), wrap);
+  return texel_of(f, int(std::floor(x)), int(std::floor(y)), wrap);
 }
 
 Rgb MipMap::bilinear(int level, Vec2 st, TextureWrap wrap) const {
-  const Film& f = levels_[std::size_t(level)];
+  if (level < tiled_levels_) return tiled_bilinear(level, st, wrap);
+  const Film& f = resident_[std::size_t(level - tiled_levels_)];
   const float x = reduced(st.x, wrap) * float(f.width()) - 0.5f, y = reduced(st.y, wrap) * float(f.height()) - 0.5f;
   const float fx = std::floor(x), fy = std::floor(y);
   const int x0 = int(fx), y0 = int(fy);
@@ -89,14 +125,14 @@ Rgb MipMap::bilinear(int level, Vec2 st, TextureWrap wrap) const {
   // Each axis wrapped once, the four texels read directly.
   const int xa = wrapped(x0, f.width(), wrap), xb = wrapped(x0 + 1, f.width(), wrap);
   const int ya = wrapped(y0, f.height(), wrap), yb = wrapped(y0 + 1, f.height(), wrap);
-  return (f.at(xa, ya) * (1 - tx) + f.at(xb, ya) * tx) * (1 - ty) + (f.at(xa, yb) * (1 - tx) + f.at(xb, yb) * tx) * ty;
+  return blend(f.at(xa, ya), f.at(xb, ya), f.at(xa, yb), f.at(xb, yb), tx, ty);
 }
 
 Rgb MipMap::trilinear(Vec2 st, float width, TextureWrap wrap) const { return trilinear_probes(st, {0, 0}, 1, width, wrap); }
 
 Rgb MipMap::trilinear_probes(Vec2 first, Vec2 step, int n, float width, TextureWrap wrap) const {
   // Level l has texels 2^l times the finest's: the level whose texel matches the footprint.
-  const float texels = width * float(std::max(levels_[0].width(), levels_[0].height()));
+  const float texels = width * float(std::max(sizes_[0].width, sizes_[0].height));
   int l0 = 0;
   float t = 0;
   if (texels > 1) {
@@ -111,6 +147,42 @@ Rgb MipMap::trilinear_probes(Vec2 first, Vec2 step, int n, float width, TextureW
     if (t > 0) sum += bilinear(l0 + 1, st, wrap) * t;
   }
   return n == 1 ? sum : sum * (1 / float(n));
+}
+
+// The tiled lookups compute every coordinate exactly as the ones above, from the same sizes.
+
+Rgb MipMap::tiled_texel(int level, int x, int y, TextureWrap wrap) const {
+  const Size s = sizes_[std::size_t(level)];
+  return tiles_->texel(level, wrapped(x, s.width, wrap), wrapped(y, s.height, wrap));
+}
+
+Rgb MipMap::tiled_nearest(int level, Vec2 st, TextureWrap wrap) const {
+  const Size s = sizes_[std::size_t(level)];
+  const float x = reduced(st.x, wrap) * float(s.width), y = reduced(st.y, wrap) * float(s.height);
+  return tiled_texel(level, int(std::floor(x)), int(std::floor(y)), wrap);
+}
+
+Rgb MipMap::tiled_bilinear(int level, Vec2 st, TextureWrap wrap) const {
+  const Size s = sizes_[std::size_t(level)];
+  const float x = reduced(st.x, wrap) * float(s.width) - 0.5f, y = reduced(st.y, wrap) * float(s.height) - 0.5f;
+  const float fx = std::floor(x), fy = std::floor(y);
+  const int x0 = int(fx), y0 = int(fy);
+  const float tx = x - fx, ty = y - fy;
+  // The texels the lookup in memory reads: each axis wrapped once.
+  const int xa = wrapped(x0, s.width, wrap), xb = wrapped(x0 + 1, s.width, wrap);
+  const int ya = wrapped(y0, s.height, wrap), yb = wrapped(y0 + 1, s.height, wrap);
+  // Neighbours on both axes (inside the level, and in every period of a repeated or mirrored
+  // one, mirrored periods running backwards) are a 2 x 2 block that one tile holds. Only at
+  // the image's edges (a clamp, a mirror's turn, a repeat's seam) is each texel read alone.
+  const int bx = std::min(xa, xb), by = std::min(ya, yb);
+  if (std::max(xa, xb) == bx + 1 && std::max(ya, yb) == by + 1) {
+    Rgb q[4];
+    tiles_->block(level, bx, by, q);
+    auto at = [&](int i, int j) { return q[(i != bx) + 2 * (j != by)]; };
+    return blend(at(xa, ya), at(xb, ya), at(xa, yb), at(xb, yb), tx, ty);
+  }
+  return blend(tiles_->texel(level, xa, ya), tiles_->texel(level, xb, ya), tiles_->texel(level, xa, yb),
+               tiles_->texel(level, xb, yb), tx, ty);
 }
 
 }  // namespace radiant

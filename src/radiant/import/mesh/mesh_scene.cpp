@@ -132,17 +132,26 @@ class FileTextures {
     auto& image = images_[path.string() + (raw ? "\n raw" : "\n srgb")];
     if (!image.tried) {
       image.tried = true;
+      Film decoded;
+      const std::string name = inside != embedded_.end() ? source_ + " (embedded image " + file + ")" : path.string();
       try {
         if (inside != embedded_.end()) {
-          const std::string name = source_ + " (embedded image " + file + ")";
-          image.pyramid = std::make_shared<const MipMap>(
-              read_texture_image_memory(inside->second.data(), inside->second.size(), raw, name));
+          decoded = read_texture_image_memory(inside->second.data(), inside->second.size(), raw, name);
         } else {
           report_.read_file(path.string());
-          image.pyramid = std::make_shared<const MipMap>(read_texture_image(path.string(), raw));
+          decoded = read_texture_image(path.string(), raw);
         }
       } catch (const std::exception& e) {
         report_.warn(source_, "material '" + fm.name + "': " + what + " not used (" + e.what() + ")");
+      }
+      // An image that was read but cannot go to the texture cache (a full disk) is an error:
+      // the machine, not the download, is at fault.
+      if (decoded.width() > 0) {
+        try {
+          image.pyramid = std::make_shared<const MipMap>(std::move(decoded), name);
+        } catch (const std::runtime_error& e) {
+          throw SceneError(source_, "material \"" + fm.name + "\"", std::string(what) + ": " + e.what());
+        }
       }
     }
     if (!image.pyramid) return -1;
