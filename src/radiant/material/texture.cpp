@@ -96,6 +96,24 @@ Rgb eval_texture(const Texture& texture, Vec2 uv, const UvFootprint& width) {
       texture);
 }
 
+std::uint64_t texture_lookups(const Texture& texture, std::uint64_t cap) {
+  std::uint64_t n = 0;
+  auto add = [&](const std::shared_ptr<const TextureNode>& part) {
+    if (n <= cap) n += texture_lookups(part->texture, cap - n);
+  };
+  if (const auto* s = std::get_if<ScaleTexture>(&texture)) {
+    add(s->a);
+    add(s->b);
+  } else if (const auto* m = std::get_if<MixTexture>(&texture)) {
+    add(m->a);
+    add(m->b);
+    add(m->amount);
+  } else {
+    n = 1;
+  }
+  return std::min(n, cap + 1);
+}
+
 Rgb texture_mean(const Texture& texture) {
   return switch_visit(
       [&](const auto& t) -> Rgb {

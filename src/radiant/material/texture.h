@@ -4,6 +4,7 @@
 // corner and (1, 1) its top-right (OBJ's and pbrt's convention); every lookup takes the
 // footprint it covers in uv (geometry/surface_uv.h), for filtering.
 
+#include <cstdint>
 #include <memory>
 #include <variant>
 
@@ -69,6 +70,13 @@ inline std::shared_ptr<const TextureNode> texture_node(Texture t) {
 // filtered anisotropically: up to 8 trilinear probes along the footprint's major axis, at
 // the level of its minor one.
 Rgb eval_texture(const Texture& texture, Vec2 uv, const UvFootprint& footprint = {});
+// How many leaf lookups (constants, checkerboards, images) one evaluation makes: a scale or
+// mix makes its parts' together. Counted up to `cap` and then given as cap + 1, so that a
+// hostile chain of textures made twice of the one before (2^n lookups) is refused at once.
+std::uint64_t texture_lookups(const Texture& texture, std::uint64_t cap);
+// The most lookups a texture made of others may make (importers refuse more).
+inline constexpr std::uint64_t kMaxTextureLookups = 64;
+
 // Its mean over one period of uv, [0, 1)^2 (what radiosity uses where it needs one colour).
 // A scale or mix takes the product or blend of its parts' means: exact where the parts do
 // not vary together.

@@ -76,6 +76,23 @@ TEST(TextureJson, BadReferencesAreErrorsNamingThePlace) {
   EXPECT_NE(map.find("/materials/m/normal_map"), std::string::npos) << map;
   const std::string scale = error_of(R"({})", R"({"type": "lambert", "bump_scale": 2})");
   EXPECT_NE(scale.find("needs a \"bump_map\""), std::string::npos) << scale;
+  // A chain of textures each made three times of the one before would make 3^30 lookups per
+  // evaluation: refused at load, as is a chain too deep to parse.
+  std::string dag = R"({"t0": {"type": "checkerboard"})";
+  for (int i = 1; i <= 30; ++i) {
+    const std::string prev = "\"t" + std::to_string(i - 1) + "\"";
+    dag.append(", \"t").append(std::to_string(i)).append("\": {\"type\": \"mix\", \"a\": ").append(prev);
+    dag.append(", \"b\": ").append(prev).append(", \"amount\": ").append(prev).append("}");
+  }
+  dag += "}";
+  const std::string exploding = error_of(dag, R"({"type": "lambert", "albedo": "t30"})");
+  EXPECT_NE(exploding.find("more than 64 lookups"), std::string::npos) << exploding;
+  std::string chain = R"({"c0": {"type": "constant", "value": 0.5})";
+  for (int i = 1; i <= 5000; ++i)
+    chain.append(", \"c").append(std::to_string(i)).append("\": {\"type\": \"scale\", \"a\": \"c").append(std::to_string(i - 1)).append("\"}");
+  chain += "}";
+  const std::string deep = error_of(chain, R"({"type": "lambert", "albedo": "c5000"})");
+  EXPECT_NE(deep.find("more than 64"), std::string::npos) << deep;
   // A model without the parameter refuses the key as before.
   const std::string ks = error_of(R"({"c": {"type": "constant", "value": 0.3}})", R"({"type": "lambert", "ks": "c"})");
   EXPECT_NE(ks.find("ks"), std::string::npos) << ks;

@@ -47,9 +47,12 @@ class TextureSection {
     if (const auto done = parsed_.find(name); done != parsed_.end()) return done->second;
     if (!section_.has(name)) from.fail("no texture named '" + name + "' in \"textures\"");
     if (std::find(stack_.begin(), stack_.end(), name) != stack_.end()) from.fail("texture '" + name + "' is made of itself");
+    if (stack_.size() >= kMaxTextureLookups) from.fail("textures made of textures more than " + std::to_string(kMaxTextureLookups) + " deep");
     stack_.push_back(name);
     Texture t = parse(section_.at(name));
     stack_.pop_back();
+    if (texture_lookups(t, kMaxTextureLookups) > kMaxTextureLookups)
+      section_.at(name).fail("texture '" + name + "' is made of more than " + std::to_string(kMaxTextureLookups) + " lookups");
     return parsed_.emplace(name, std::move(t)).first->second;
   }
 

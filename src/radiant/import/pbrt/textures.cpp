@@ -130,6 +130,8 @@ void PbrtTextures::define(const std::string& name, const std::string& kind, cons
     return;
   }
   count_unused(report_, "Texture \"" + cls + "\"", params);
+  if (texture_lookups(t, kMaxTextureLookups) > kMaxTextureLookups)
+    throw SceneError(at.str(), "", "Texture \"" + name + "\": made of more than " + std::to_string(kMaxTextureLookups) + " lookups");
   (spectrum ? spectrum_ : float_)[name] = add(std::move(t));
 }
 
