@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
-"""The cost of texturing (issue 15): the Cornell box with image-textured walls and
-normal-mapped blocks against the same box with the textures' mean colours, rendered
-alternately by the path tracer (samples/s) and the rasterizer (render time), one thread.
+"""The cost of texturing (issue 15): the Cornell box with every wall image-textured and
+the tall block normal-mapped (the issue's scene, "textured"), and the harsher variant where
+every white surface is normal-mapped too ("all-mapped"), against the same box with the
+images' mean colours ("plain"), rendered alternately by the path tracer (samples/s) and the
+rasterizer (render time), one thread.
 
 usage: bench/texture_cost.py [RADIANT_BINARY] [ROUNDS]
+  ROUNDS 0 writes the scenes (to $TEXTURE_COST_DIR if set), prints their folder and stops.
 """
 import json, math, os, re, statistics, struct, subprocess, sys, tempfile, zlib
 
@@ -42,7 +45,8 @@ def render(scene, args):
 
 
 def main():
-    tmp = tempfile.mkdtemp(prefix="radiant-texture-cost-")
+    tmp = os.environ.get("TEXTURE_COST_DIR") or tempfile.mkdtemp(prefix="radiant-texture-cost-")
+    os.makedirs(tmp, exist_ok=True)
     write_png(os.path.join(tmp, "wall.png"), 512, 512, wall)
     write_png(os.path.join(tmp, "bumps.png"), 512, 512, bumps)
     base = json.loads(subprocess.run([radiant, "show-scene", "cornell"], capture_output=True, text=True, check=True).stdout)
@@ -55,28 +59,39 @@ def main():
     for name in ("white", "red", "green"):
         colour = base["materials"][name]["albedo"]
         textured["textures"][name] = {"type": "scale", "a": "wall", "b": [c / mean for c in colour]}
-        textured["materials"][name] = {"type": "lambert", "albedo": name, "normal_map": "bumps"} if name == "white" else \
-                                      {"type": "lambert", "albedo": name}
+        textured["materials"][name] = {"type": "lambert", "albedo": name}
+    all_mapped = json.loads(json.dumps(textured))
+    all_mapped["materials"]["white"]["normal_map"] = "bumps"
+    textured["materials"]["block"] = {"type": "lambert", "albedo": "white", "normal_map": "bumps"}
+    tall = [o for o in textured["objects"] if o.get("name") == "tall block"]
+    assert len(tall) == 1, "the Cornell box has one tall block"
+    tall[0]["material"] = "block"
+    scenes = {"plain": plain, "textured": textured, "all-mapped": all_mapped}
     paths = {}
-    for kind, scene in (("plain", plain), ("textured", textured)):
+    for kind, scene in scenes.items():
         paths[kind] = os.path.join(tmp, kind + ".json")
         with open(paths[kind], "w") as f:
             json.dump(scene, f)
-    rates = {"plain": [], "textured": []}
-    times = {"plain": [], "textured": []}
+    if rounds == 0:
+        print(tmp)
+        return
+    rates = {kind: [] for kind in scenes}
+    times = {kind: [] for kind in scenes}
     for _ in range(rounds):
-        for kind in ("plain", "textured"):
+        for kind in scenes:
             log = render(paths[kind], ["--renderer", "path", "--spp", "16", "--size", "256x256"])
             rates[kind].append(float(re.search(r"([0-9.]+) Msamples/s", log).group(1)))
             log = render(paths[kind], ["--renderer", "raster", "--size", "1024x1024"])
             times[kind].append(float(re.search(r"render ([0-9.]+) ms", log).group(1)))
-    for kind in ("plain", "textured"):
-        print(f"{kind:9s} path {statistics.median(rates[kind]):.3f} Msamples/s {rates[kind]}   "
+    for kind in scenes:
+        print(f"{kind:10s} path {statistics.median(rates[kind]):.3f} Msamples/s {rates[kind]}   "
               f"raster {statistics.median(times[kind]):.1f} ms {times[kind]}")
-    path_ratio = statistics.median(rates["textured"]) / statistics.median(rates["plain"])
-    raster_ratio = statistics.median(times["plain"]) / statistics.median(times["textured"])
-    print(f"textured / plain: path tracer {path_ratio:.3f} of the samples/s (cost {100 * (1 - path_ratio):.1f}%), "
-          f"rasterizer {raster_ratio:.3f} of the speed (cost {100 * (1 / raster_ratio - 1):.1f}% more time)")
+    for kind in ("textured", "all-mapped"):
+        # The ratio of each round's pair, then their median: rounds share the machine's state.
+        path_ratio = statistics.median(t / p for t, p in zip(rates[kind], rates["plain"]))
+        raster_ratio = statistics.median(p / t for t, p in zip(times[kind], times["plain"]))
+        print(f"{kind} / plain: path tracer {path_ratio:.3f} of the samples/s (cost {100 * (1 - path_ratio):.1f}%), "
+              f"rasterizer {raster_ratio:.3f} of the speed (cost {100 * (1 / raster_ratio - 1):.1f}% more time)")
 
 
 if __name__ == "__main__":

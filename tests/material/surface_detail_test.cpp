@@ -90,8 +90,20 @@ TEST(ShadingNormalSafety, TheMirroredViewDirectionStaysAboveTheSurface) {
     const float threshold = std::min(0.01f, 0.9f * std::abs(dot(wo, ng)));
     ASSERT_GE(dot(reflect(wo, n * side), ng * side), threshold * 0.999f);
     const bool was_valid = dot(wo, ns * side) > 0 && dot(reflect(wo, ns * side), ng * side) >= threshold;
-    if (was_valid) ASSERT_EQ(n, ns);
-    else ++changed;
+    if (was_valid) {
+      ASSERT_EQ(n, ns);
+    } else {
+      ++changed;
+      // The least turn: no more than a fine bisection along the great circle needs.
+      auto valid = [&](Vec3 m) { return dot(wo, m * side) > 0 && dot(reflect(wo, m * side), ng * side) >= threshold; };
+      float bad = 0, good = 1;
+      for (int k = 0; k < 40; ++k) {
+        const float mid = (bad + good) / 2;
+        (valid(normalize(ns * (1 - mid) + ng * mid)) ? good : bad) = mid;
+      }
+      const Vec3 least = normalize(ns * (1 - good) + ng * good);
+      ASSERT_GE(dot(n, ns), dot(least, ns) - 1e-4f) << "turned further than it needs to";
+    }
   }
   EXPECT_GT(changed, 1000);  // the random normals are bent enough to need the rule often
 }

@@ -110,5 +110,31 @@ TEST(TextureImage, NonFiniteOrNegativeTexelsAreRefused) {
   }
 }
 
+// A scale with a constant folds into the other texture: the same values, one lookup.
+TEST(ScaleTexture, AConstantFoldsIntoAnImageCheckerOrConstant) {
+  Film ramp(8, 8);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) ramp.at(x, y) = Rgb(float(x) / 8, float(y) / 8, 0.5f);
+  ImageTexture image;
+  image.image = std::make_shared<const MipMap>(ramp);
+  const Rgb c{0.5f, 2, 0.25f};
+  const Texture folded = scale_texture(texture_node(image), texture_node(ConstantTexture{c}));
+  ASSERT_TRUE(std::holds_alternative<ImageTexture>(folded));
+  EXPECT_EQ(texture_lookups(folded, 64), 1u);
+  for (const Vec2 uv : {Vec2{0.1f, 0.2f}, Vec2{0.7f, 0.4f}}) {
+    const Rgb expect = eval_texture(image, uv) * c, got = eval_texture(folded, uv);
+    EXPECT_FLOAT_EQ(got.r, expect.r);
+    EXPECT_FLOAT_EQ(got.g, expect.g);
+    EXPECT_FLOAT_EQ(got.b, expect.b);
+  }
+  const Texture checker = scale_texture(texture_node(ConstantTexture{c}), texture_node(CheckerTexture{}));
+  ASSERT_TRUE(std::holds_alternative<CheckerTexture>(checker));
+  EXPECT_FLOAT_EQ(eval_texture(checker, {0.1f, 0.1f}).g, 2 * eval_texture(CheckerTexture{}, {0.1f, 0.1f}).g);
+  const Texture two = scale_texture(texture_node(ConstantTexture{c}), texture_node(ConstantTexture{Rgb(3)}));
+  EXPECT_FLOAT_EQ(eval_texture(two, {}).b, 0.75f);
+  // Two images stay a product of two lookups.
+  EXPECT_TRUE(std::holds_alternative<ScaleTexture>(scale_texture(texture_node(image), texture_node(image))));
+}
+
 }  // namespace
 }  // namespace radiant

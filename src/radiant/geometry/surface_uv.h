@@ -99,9 +99,10 @@ inline UvFootprint uv_footprint_at(const TriangleMesh& mesh, std::uint32_t face,
   const float g11 = dot(e1, e1), g12 = dot(e1, e2), g22 = dot(e2, e2);
   const float det = g11 * g22 - g12 * g12;
   if (!(det > 0)) return {};
+  const float inv_det = 1 / det;
   auto to_uv = [&](Vec3 w) {
     const float r1 = dot(w, e1), r2 = dot(w, e2);
-    const float alpha = (g22 * r1 - g12 * r2) / det, beta = (g11 * r2 - g12 * r1) / det;
+    const float alpha = (g22 * r1 - g12 * r2) * inv_det, beta = (g11 * r2 - g12 * r1) * inv_det;
     return d1 * alpha + d2 * beta;
   };
   const float cosine = std::abs(dot(direction, ng));

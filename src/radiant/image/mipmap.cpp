@@ -65,7 +65,8 @@ Film halved(const Film& f) {
   return out;
 }
 
-Rgb texel_of(const Film& f, int x, int y, TextureWrap wrap) {
+template <class Level>
+Rgb texel_of(const Level& f, int x, int y, TextureWrap wrap) {
   return f.at(wrapped(x, f.width(), wrap), wrapped(y, f.height(), wrap));
 }
 
@@ -73,6 +74,24 @@ Rgb texel_of(const Film& f, int x, int y, TextureWrap wrap) {
 // that both round the same way.
 Rgb blend(Rgb x0y0, Rgb x1y0, Rgb x0y1, Rgb x1y1, float tx, float ty) {
   return (x0y0 * (1 - tx) + x1y0 * tx) * (1 - ty) + (x0y1 * (1 - tx) + x1y1 * tx) * ty;
+}
+
+template <class Level>
+Rgb nearest_in(const Level& f, Vec2 st, TextureWrap wrap) {
+  const float x = reduced(st.x, wrap) * float(f.width()), y = reduced(st.y, wrap) * float(f.height());
+  return texel_of(f, int(std::floor(x)), int(std::floor(y)), wrap);
+}
+
+template <class Level>
+Rgb bilinear_in(const Level& f, Vec2 st, TextureWrap wrap) {
+  const float x = reduced(st.x, wrap) * float(f.width()) - 0.5f, y = reduced(st.y, wrap) * float(f.height()) - 0.5f;
+  const float fx = std::floor(x), fy = std::floor(y);
+  const int x0 = int(fx), y0 = int(fy);
+  const float tx = x - fx, ty = y - fy;
+  // Each axis wrapped once, the four texels read directly.
+  const int xa = wrapped(x0, f.width(), wrap), xb = wrapped(x0 + 1, f.width(), wrap);
+  const int ya = wrapped(y0, f.height(), wrap), yb = wrapped(y0 + 1, f.height(), wrap);
+  return blend(f.at(xa, ya), f.at(xb, ya), f.at(xa, yb), f.at(xb, yb), tx, ty);
 }
 
 }  // namespace
@@ -101,7 +120,8 @@ MipMap::MipMap(Film image, std::string_view name) {
       break;
     }
     Film next = halved(level);
-    if (l >= tiled_levels_) resident_.push_back(std::move(level));
+    if (l == 0 && tiled_levels_ == 0) bytes_ = ByteLevel::exactly(level);
+    if (l >= tiled_levels_ && !(l == 0 && bytes_)) resident_.push_back(std::move(level));
     level = std::move(next);
   }
 }
@@ -110,22 +130,14 @@ MipMap::~MipMap() = default;
 
 Rgb MipMap::nearest(int level, Vec2 st, TextureWrap wrap) const {
   if (level < tiled_levels_) return tiled_nearest(level, st, wrap);
-  const Film& f = resident_[std::size_t(level - tiled_levels_)];
-  const float x = reduced(st.x, wrap) * float(f.width()), y = reduced(st.y, wrap) * float(f.height());
-  return texel_of(f, int(std::floor(x)), int(std::floor(y)), wrap);
+  if (level == 0 && bytes_) return nearest_in(*bytes_, st, wrap);
+  return nearest_in(resident(level), st, wrap);
 }
 
 Rgb MipMap::bilinear(int level, Vec2 st, TextureWrap wrap) const {
   if (level < tiled_levels_) return tiled_bilinear(level, st, wrap);
-  const Film& f = resident_[std::size_t(level - tiled_levels_)];
-  const float x = reduced(st.x, wrap) * float(f.width()) - 0.5f, y = reduced(st.y, wrap) * float(f.height()) - 0.5f;
-  const float fx = std::floor(x), fy = std::floor(y);
-  const int x0 = int(fx), y0 = int(fy);
-  const float tx = x - fx, ty = y - fy;
-  // Each axis wrapped once, the four texels read directly.
-  const int xa = wrapped(x0, f.width(), wrap), xb = wrapped(x0 + 1, f.width(), wrap);
-  const int ya = wrapped(y0, f.height(), wrap), yb = wrapped(y0 + 1, f.height(), wrap);
-  return blend(f.at(xa, ya), f.at(xb, ya), f.at(xa, yb), f.at(xb, yb), tx, ty);
+  if (level == 0 && bytes_) return bilinear_in(*bytes_, st, wrap);
+  return bilinear_in(resident(level), st, wrap);
 }
 
 Rgb MipMap::trilinear(Vec2 st, float width, TextureWrap wrap) const { return trilinear_probes(st, {0, 0}, 1, width, wrap); }

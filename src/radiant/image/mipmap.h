@@ -6,13 +6,16 @@
 //
 // Under a texture cache limit (image/texture_cache.h) the levels larger than one tile are
 // kept out of memory and read back through the cache (image/tiled_levels.h); lookups give the
-// same values, bit for bit, either way.
+// same values, bit for bit, either way. A finest level in memory that an 8-bit file gave is
+// kept as its 8-bit codes (image/byte_level.h), again with the same values.
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string_view>
 #include <vector>
 
+#include "radiant/image/byte_level.h"
 #include "radiant/image/film.h"
 #include "radiant/math/vec.h"
 
@@ -37,6 +40,8 @@ class MipMap {
   int height(int level) const { return sizes_[std::size_t(level)].height; }
   // How many of the finest levels live in the texture cache rather than in memory.
   int tiled_levels() const { return tiled_levels_; }
+  // Whether the finest level is held as 8-bit codes (byte_level.h).
+  bool finest_level_in_bytes() const { return bytes_.has_value(); }
 
   // The texel of `level` holding st (no interpolation).
   Rgb nearest(int level, Vec2 st, TextureWrap wrap) const;
@@ -58,10 +63,12 @@ class MipMap {
   Rgb tiled_nearest(int level, Vec2 st, TextureWrap wrap) const;
   Rgb tiled_bilinear(int level, Vec2 st, TextureWrap wrap) const;
   Rgb tiled_texel(int level, int x, int y, TextureWrap wrap) const;
+  const Film& resident(int level) const { return resident_[std::size_t(level - tiled_levels_ - (bytes_ ? 1 : 0))]; }
 
   std::vector<Size> sizes_;
   int tiled_levels_ = 0;          // levels [0, tiled_levels_) are in tiles_
-  std::vector<Film> resident_;    // levels [tiled_levels_, levels()) in memory
+  std::optional<ByteLevel> bytes_;  // level 0 as 8-bit codes, when it is in memory and can be
+  std::vector<Film> resident_;    // the other levels [tiled_levels_, levels()) in memory
   std::unique_ptr<const TiledLevels> tiles_;
 };
 

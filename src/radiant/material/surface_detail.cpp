@@ -63,10 +63,34 @@ Vec3 keep_reflection_above(Vec3 ns, Vec3 ng, Vec3 wo) {
   const float threshold = std::min(0.01f, 0.9f * cos_g);
   auto valid = [&](Vec3 n) { return dot(wo, n) > 0 && dot(reflect(wo, n), ng) >= threshold; };
   if (valid(ns)) return ns;
-  // ng itself is valid (its mirror direction rises as high as wo): bisect between the two,
-  // keeping the end that is valid.
+  // Along m(t) = ns + t (ng - ns) the mirror direction's height over the surface is
+  // 2 (wo.m)(m.ng) / |m|^2 - cos_g, so the boundary of the valid normals is the root of the
+  // quadratic g(t) = 2 (wo.m)(m.ng) - (cos_g + threshold) |m|^2. g(0) < 0 (ns is not valid),
+  // g(1) = cos_g - threshold > 0 (ng is), so one root lies between, beyond the one of wo.m
+  // (g is negative there): the least turn that makes ns valid.
+  const Vec3 d = ng - ns;
+  const float a0 = dot(wo, ns), a1 = dot(wo, d), b0 = dot(ns, ng), b1 = dot(d, ng);
+  const float k = cos_g + threshold;
+  const float q2 = 2 * a1 * b1 - k * dot(d, d), q1 = 2 * (a0 * b1 + a1 * b0) - 2 * k * dot(ns, d),
+              q0 = 2 * a0 * b0 - k * dot(ns, ns);
+  float t = -1;
+  if (std::abs(q2) < 1e-6f * (std::abs(q1) + std::abs(q0))) {
+    if (q1 != 0) t = -q0 / q1;
+  } else {
+    const float s = std::sqrt(std::max(0.0f, q1 * q1 - 4 * q2 * q0));
+    const float q = -0.5f * (q1 + std::copysign(s, q1));
+    const float r1 = q / q2, r2 = q != 0 ? q0 / q : -1;
+    t = (r1 >= 0 && r1 <= 1) ? r1 : r2;
+  }
+  // A hair past the root, so that rounding leaves it valid.
+  if (t >= 0 && t <= 1) {
+    const float past = std::min(1.0f, t + 1e-5f);
+    const Vec3 n = normalized_or(lerp(past, ns, ng), ng);
+    if (valid(n)) return n;
+  }
+  // Rounding defeated the closed form (nearly parallel normals): bisect, keeping the valid end.
   float bad = 0, good = 1;
-  for (int i = 0; i < 16; ++i) {
+  for (int i = 0; i < 24; ++i) {
     const float mid = (bad + good) / 2;
     (valid(normalized_or(lerp(mid, ns, ng), ng)) ? good : bad) = mid;
   }

@@ -30,7 +30,8 @@ Vec3 detail_normal(const Material& m, const std::vector<Texture>& textures, Vec2
 // direction into the surface, and a BSDF in its frame would then be black there. Where that
 // happens the normal is turned toward the geometric one (along their great circle) until wo is
 // above it and its mirror direction of wo rises at least min(0.01, 0.9 cos) above the
-// surface: the fix Blender Cycles applies (ensure_valid_reflection), here found by bisection.
+// surface: the fix Blender Cycles applies (ensure_valid_reflection), here in closed form (the
+// root of a quadratic along the great circle).
 // ns and ng are the stored normals (on the same side); the result is too, whichever side wo
 // is on.
 Vec3 keep_reflection_above(Vec3 ns, Vec3 ng, Vec3 wo);

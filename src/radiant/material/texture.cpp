@@ -81,6 +81,19 @@ Rgb mix(Rgb a, Rgb b, Rgb amount) {
 
 }  // namespace
 
+Texture scale_texture(std::shared_ptr<const TextureNode> a, std::shared_ptr<const TextureNode> b) {
+  const auto* ca = std::get_if<ConstantTexture>(&a->texture);
+  const auto* cb = std::get_if<ConstantTexture>(&b->texture);
+  if (!ca && !cb) return ScaleTexture{std::move(a), std::move(b)};
+  const Rgb factor = ca ? ca->value : cb->value;
+  Texture other = ca ? b->texture : a->texture;
+  if (auto* c = std::get_if<ConstantTexture>(&other)) c->value = c->value * factor;
+  else if (auto* k = std::get_if<CheckerTexture>(&other)) k->color0 = k->color0 * factor, k->color1 = k->color1 * factor;
+  else if (auto* i = std::get_if<ImageTexture>(&other)) i->scale = i->scale * factor;
+  else return ScaleTexture{std::move(a), std::move(b)};
+  return other;
+}
+
 Rgb eval_texture(const Texture& texture, Vec2 uv, const UvFootprint& width) {
   return switch_visit(
       [&](const auto& t) -> Rgb {

@@ -66,6 +66,11 @@ inline std::shared_ptr<const TextureNode> texture_node(Texture t) {
   return std::make_shared<const TextureNode>(TextureNode{std::move(t)});
 }
 
+// a x b as one texture where that is exact: a constant times a constant, checkerboard or image
+// folds into it (its colours or its texel scale; one lookup instead of three); otherwise a
+// ScaleTexture of the two.
+Texture scale_texture(std::shared_ptr<const TextureNode> a, std::shared_ptr<const TextureNode> b);
+
 // The texture's value at uv, averaged over the footprint (none: at the point). Images are
 // filtered anisotropically: up to 8 trilinear probes along the footprint's major axis, at
 // the level of its minor one.

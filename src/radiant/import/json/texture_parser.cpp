@@ -83,7 +83,7 @@ class TextureSection {
       }
       case 3: {
         node.allow_only({"type", "a", "b"});
-        return ScaleTexture{part(node, "a", Rgb(1)), part(node, "b", Rgb(1))};
+        return scale_texture(part(node, "a", Rgb(1)), part(node, "b", Rgb(1)));
       }
       default: {
         node.allow_only({"type", "a", "b", "amount"});

@@ -120,7 +120,7 @@ void PbrtTextures::define(const std::string& name, const std::string& kind, cons
   } else if (cls == "constant") {
     t = operand(params, "value", Rgb(1), spectrum);
   } else if (cls == "scale") {
-    t = ScaleTexture{texture_node(operand(params, "tex", Rgb(1), spectrum)), texture_node(operand(params, "scale", Rgb(1), false))};
+    t = scale_texture(texture_node(operand(params, "tex", Rgb(1), spectrum)), texture_node(operand(params, "scale", Rgb(1), false)));
   } else if (cls == "mix") {
     t = MixTexture{texture_node(operand(params, "tex1", Rgb(0), spectrum)), texture_node(operand(params, "tex2", Rgb(1), spectrum)),
                    texture_node(operand(params, "amount", Rgb(0.5f), false))};

@@ -40,13 +40,19 @@ std::uint64_t fingerprint(const Scene& scene, const TraceOptions& o) {
   return h;
 }
 
-// The settings with the camera's ray cone: one pixel's width, which grows with distance in
-// a perspective view (spread) and stays in an orthographic one.
-IntegratorSettings with_pixel_cone(IntegratorSettings s, const Camera& camera, int height) {
+// The settings with the camera's ray cone: a pixel's width, which grows with distance in a
+// perspective view (spread) and stays in an orthographic one, divided by sqrt(spp) (at most
+// by 8, and by 8 when the count is open-ended): the spp samples of a pixel tile it, each
+// needs to filter only its share, and the pixel filter averages the rest. Filtering every
+// sample over the whole pixel would blur the image by a second pixel width and cost
+// anisotropic probes that the sample count makes redundant (pbrt-v4 scales its ray
+// differentials the same way).
+IntegratorSettings with_pixel_cone(IntegratorSettings s, const Camera& camera, int height, int spp) {
+  const float share = spp > 0 ? std::max(0.125f, 1 / std::sqrt(float(spp))) : 0.125f;
   if (camera.orthographic())
-    s.cone = {camera.ortho_height / float(height), 0};
+    s.cone = {share * camera.ortho_height / float(height), 0};
   else
-    s.cone = {0, 2 * std::tan(camera.vfov / 2) / float(height)};
+    s.cone = {0, share * 2 * std::tan(camera.vfov / 2) / float(height)};
   return s;
 }
 
@@ -59,7 +65,7 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
   return arena.execute([&] {
     const auto start = Clock::now();
     const EmbreeScene accel(scene);
-    const Integrator integrator(scene, accel, o.filter_textures ? with_pixel_cone(o.integrator, scene.camera, o.height) : o.integrator);
+    const Integrator integrator(scene, accel, o.filter_textures ? with_pixel_cone(o.integrator, scene.camera, o.height, o.spp <= 0 && o.time_limit > 0 ? 0 : std::max(1, o.spp)) : o.integrator);
     const CameraRays camera(scene.camera, o.width, o.height);
     const SampleSettings samples{camera, o.filter, o.sampler, o.seed};
     const std::uint64_t fp = fingerprint(scene, o);
