@@ -75,7 +75,7 @@ Scene load_scene_json(const std::string& text, const std::string& source_name,
   if (const auto t = root.find("textures")) textures = parse_textures(*t, base_dir, scene.textures);
   MaterialIndex materials;
   if (const auto m = root.find("materials")) materials = parse_materials(*m, scene.materials, textures, scene.textures);
-  if (const auto lights = root.find("lights")) scene.lights = parse_lights(*lights, base_dir);
+  if (const auto lights = root.find("lights")) scene.lights = parse_lights(*lights, base_dir, textures, scene.textures);
   for (const JsonNode& object : root.at("objects").elements())
     parse_object(object, materials, textures, base_dir, scene);
   fit_lights_to_scene(scene.lights, bounds_of(scene.meshes));

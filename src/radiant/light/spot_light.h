@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "radiant/light/light_pattern.h"
 #include "radiant/light/light_sample.h"
 
 namespace radiant {
@@ -16,6 +17,7 @@ struct SpotLight {
   Rgb intensity;             // W/sr per channel, on the axis
   float cos_inner = 1;       // full intensity inside this cone (cosine of the half-angle)
   float cos_outer = 0;       // zero outside this one; cos_outer < cos_inner
+  LightPattern pattern;      // an image it casts, if any
 
   // 1 inside the inner cone, 0 outside the outer one, a smoothstep in cos(angle) between.
   float falloff(Vec3 w_from_light) const {
@@ -27,12 +29,22 @@ struct SpotLight {
   }
 
   LightSample sample_li(Vec3 receiver, Vec3 /*receiver_normal*/ = {}, Vec2 /*u*/ = {}) const {
-    return point_source_sample(position, intensity, receiver, [&](Vec3 w) { return falloff(w); });
+    if (!pattern) return point_source_sample(position, intensity, receiver, [&](Vec3 w) { return falloff(w); });
+    return point_source_sample(position, intensity, receiver, [&](Vec3 w) {
+      const float f = falloff(w);
+      return f > 0 ? pattern.at(w, direction) * f : Rgb(0);
+    });
   }
 
   // 2 pi I times the integral of the falloff over cos: 1 - cos_inner for the full cone,
-  // plus half the smoothstep band (a smoothstep averages 1/2 over its interval).
-  Rgb power() const { return intensity * (2 * kPi * ((1 - cos_inner) + 0.5f * (cos_inner - cos_outer))); }
+  // plus half the smoothstep band (a smoothstep averages 1/2 over its interval). With a
+  // pattern: a projector's from its image (light_pattern.h); a spot's scaled by the image's
+  // mean (exact for a constant one; power only weighs lights against each other).
+  Rgb power() const {
+    if (pattern && pattern.dark_outside && cos_inner <= -1) return intensity * pattern.projected_power_factor();
+    const Rgb cone = intensity * (2 * kPi * ((1 - cos_inner) + 0.5f * (cos_inner - cos_outer)));
+    return pattern ? cone * texture_mean(*pattern.image) : cone;
+  }
   bool is_delta() const { return true; }
 };
 

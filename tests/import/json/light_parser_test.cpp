@@ -117,3 +117,83 @@ TEST(LightParser, BadParametersGiveClearErrors) {
     EXPECT_NE(e.find(c.message), std::string::npos) << e;
   }
 }
+
+namespace {
+
+Scene load_patterned(const std::string& lights, const std::string& dir = ".") {
+  return load_scene_json(R"({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]},
+      "textures": {"checks": {"type": "checkerboard", "scale": 4})" +
+                         std::string(dir == "." ? "" : R"(, "slide": {"type": "image", "file": "slide.png"})") + R"(},
+      "lights": [)" + lights + R"(], "objects": []})", "lights.json", dir);
+}
+
+std::string patterned_error(const std::string& lights) {
+  try {
+    load_patterned(lights);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+// A projector: a spot light without falloff whose image spans fov vertically and the image's
+// aspect horizontally, x to the right and y up as seen from behind it.
+TEST(LightParser, ProjectorCastsItsImageThroughItsFrustum) {
+  const TempDir dir;
+  Film slide(40, 20);
+  write_image(slide, dir.path() + "/slide.png");
+  const Scene s = load_patterned(R"({"type": "projector", "position": [0, 0, 4], "direction": [0, 0, -1],
+                                     "image": "slide", "fov": 40, "intensity": 3})", dir.path());
+  const auto& p = std::get<SpotLight>(s.lights.at(0));
+  EXPECT_EQ(p.intensity, Rgb(3));
+  EXPECT_LE(p.cos_inner, -1.0f);
+  ASSERT_TRUE(p.pattern);
+  EXPECT_TRUE(p.pattern.dark_outside);
+  EXPECT_NEAR(p.pattern.tan_y, std::tan(radians(20)), 1e-6f);
+  EXPECT_NEAR(p.pattern.tan_x, 2 * std::tan(radians(20)), 1e-6f);  // the image's aspect, 40 / 20
+  expect_near(p.pattern.x_axis, {1, 0, 0});                        // looking along -z with +y up: right is +x
+  expect_near(p.pattern.y_axis, {0, 1, 0});
+  const Scene wide = load_patterned(R"({"type": "projector", "position": [0, 0, 4], "direction": [0, 0, -1],
+                                        "image": "checks", "aspect": 1.5, "up": [1, 0, 0]})");
+  const auto& w = std::get<SpotLight>(wide.lights.at(0));
+  EXPECT_NEAR(w.pattern.tan_x, 1.5f * std::tan(radians(15)), 1e-6f);  // fov 30 by default
+  expect_near(w.pattern.y_axis, {1, 0, 0});
+  expect_near(w.pattern.x_axis, {0, -1, 0});
+}
+
+TEST(LightParser, SpotLightImageSpansItsOuterCone) {
+  const Scene s = load_patterned(R"({"type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0],
+                                     "intensity": 5, "outer_angle": 25, "image": "checks"})");
+  const auto& spot = std::get<SpotLight>(s.lights.at(0));
+  ASSERT_TRUE(spot.pattern);
+  EXPECT_FALSE(spot.pattern.dark_outside);
+  EXPECT_NEAR(spot.pattern.tan_x, std::tan(radians(25)), 1e-6f);
+  EXPECT_NEAR(dot(spot.pattern.x_axis, spot.direction), 0, 1e-6f);
+  EXPECT_NEAR(dot(spot.pattern.y_axis, spot.direction), 0, 1e-6f);
+}
+
+TEST(LightParser, LightImageErrorsNameThePlace) {
+  EXPECT_NE(patterned_error(R"({"type": "projector", "position": [0, 0, 0], "direction": [0, 0, -1]})").find("/lights/0"),
+            std::string::npos);
+  EXPECT_NE(patterned_error(R"({"type": "projector", "position": [0, 0, 0], "direction": [0, 0, -1], "image": "nope"})")
+                .find("no texture named 'nope'"),
+            std::string::npos);
+  EXPECT_NE(patterned_error(R"({"type": "projector", "position": [0, 0, 0], "direction": [0, 0, -1], "image": "checks",
+                                "up": [0, 0, 2]})")
+                .find("parallel"),
+            std::string::npos);
+  EXPECT_NE(patterned_error(R"({"type": "spot", "position": [0, 0, 0], "direction": [0, 0, -1], "intensity": 1,
+                                "up": [0, 1, 0]})")
+                .find("has none"),
+            std::string::npos);
+  EXPECT_NE(patterned_error(R"({"type": "spot", "position": [0, 0, 0], "direction": [0, 0, -1], "intensity": 1,
+                                "outer_angle": 100, "image": "checks"})")
+                .find("outer_angle < 90"),
+            std::string::npos);
+  EXPECT_NE(patterned_error(R"({"type": "projector", "position": [0, 0, 0], "direction": [0, 0, -1], "image": "checks",
+                                "fov": 180})")
+                .find("fov"),
+            std::string::npos);
+}

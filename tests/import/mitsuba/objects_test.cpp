@@ -475,3 +475,4 @@ TEST(MitsubaObjects, BadValuesAreErrorsNamingThePlace) {
 
 }  // namespace
 }  // namespace radiant
+

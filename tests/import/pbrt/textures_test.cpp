@@ -115,5 +115,41 @@ TEST(PbrtTextures, BadTexturesAreErrorsNamingTheParameter) {
   EXPECT_NE(alpha.find("must be in [0, 1]"), std::string::npos) << alpha;
 }
 
+// A projection light casts its image (nearest texels) through a frustum of fov across the
+// image's shorter side, upright: its first row towards the light's +y, first column to -x.
+TEST(PbrtTextures, ProjectionLightCastsItsImage) {
+  test::TempDir dir;
+  Film image(4, 2);
+  for (int x = 0; x < 4; ++x) {
+    image.at(x, 0) = Rgb(1, 0, 0) * float(x + 1);  // top row: red, brighter to the right
+    image.at(x, 1) = Rgb(0, 0, 1) * float(x + 1);  // bottom row: blue
+  }
+  write_image(image, (std::filesystem::path(dir.path()) / "slide.exr").string(), {.exr_half = false});
+  const PbrtImport p = import_pbrt(
+      "Camera \"perspective\"\nWorldBegin\n"
+      "LightSource \"projection\" \"string filename\" \"slide.exr\" \"float fov\" 60 \"float scale\" 3\n",
+      "t.pbrt", dir.path());
+  EXPECT_TRUE(p.report.empty()) << p.report.warnings()[0];
+  ASSERT_EQ(p.scene.lights.size(), 1u);
+  const auto& l = std::get<SpotLight>(p.scene.lights[0]);
+  ASSERT_TRUE(l.pattern);
+  const float t = std::tan(radians(30));
+  EXPECT_NEAR(l.pattern.tan_y, t, 1e-6f);
+  EXPECT_NEAR(l.pattern.tan_x, 2 * t, 1e-6f);
+  // At unit distance along direction + s tan_x x_axis + u tan_y y_axis.
+  auto cast = [&](float s, float u) {
+    const Vec3 w = l.direction + l.pattern.x_axis * (s * l.pattern.tan_x) + l.pattern.y_axis * (u * l.pattern.tan_y);
+    const Vec3 receiver = l.position + w;
+    return l.sample_li(receiver).value * length_squared(w);  // the intensity I(w)
+  };
+  auto near = [](Rgb a, Rgb b) { return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) < 1e-4f; };
+  EXPECT_TRUE(near(cast(-0.9f, 0.5f), Rgb(3, 0, 0)));   // top left
+  EXPECT_TRUE(near(cast(0.9f, 0.5f), Rgb(12, 0, 0)));   // top right
+  EXPECT_TRUE(near(cast(-0.4f, -0.5f), Rgb(0, 0, 6)));  // bottom, second column
+  EXPECT_EQ(cast(0, 1.1f), Rgb(0));                     // beyond the image
+  EXPECT_THROW(import_pbrt("WorldBegin\nLightSource \"projection\" \"float fov\" 30\n", "t.pbrt", dir.path()),
+               SceneError);
+}
+
 }  // namespace
 }  // namespace radiant

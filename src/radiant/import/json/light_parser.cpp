@@ -1,4 +1,4 @@
-// The "lights" section: point, distant, spot, line, sky and environment lights (area lights
+// The "lights" section: point, distant, spot, projector, line, sky and environment lights (area lights
 // come from emitting objects). Units and meaning: docs/lights.md.
 
 #include <cmath>
@@ -36,8 +36,29 @@ DistantLight parse_distant_light(const JsonNode& node) {
   return light;
 }
 
-SpotLight parse_spot_light(const JsonNode& node) {
-  node.allow_only({"type", "position", "direction", "intensity", "inner_angle", "outer_angle"});
+// The texture that "image" names, shared by the light.
+std::shared_ptr<const Texture> light_image(const JsonNode& image, const TextureIndex& textures,
+                                           const std::vector<Texture>& values) {
+  const auto t = textures.find(image.string());
+  if (t == textures.end()) image.fail("no texture named '" + image.string() + "' in \"textures\"");
+  auto texture = std::make_shared<const Texture>(values[t->second]);
+  const Rgb mean = texture_mean(*texture);
+  if (!(mean.min_component() >= 0 && mean.is_finite())) image.fail("a light's image must be non-negative");
+  return texture;
+}
+
+// The image plane's axes for a light shining along `axis`: x to the right and y up as seen
+// from behind the light, `up` (default +y, or +z for a light shining along y) giving up.
+void orient(LightPattern& p, Vec3 axis, const JsonNode& node) {
+  Vec3 up = node.has("up") ? direction_at(node, "up") : std::abs(axis.y) > 0.999f ? Vec3(0, 0, 1) : Vec3(0, 1, 0);
+  const Vec3 right = cross(axis, up);
+  if (!(length(right) > 1e-4f)) node.at("up").fail("up is parallel to the light's direction");
+  p.x_axis = normalize(right);
+  p.y_axis = normalize(cross(p.x_axis, axis));
+}
+
+SpotLight parse_spot_light(const JsonNode& node, const TextureIndex& textures, const std::vector<Texture>& values) {
+  node.allow_only({"type", "position", "direction", "intensity", "inner_angle", "outer_angle", "image", "up"});
   SpotLight light;
   light.position = node.at("position").vec3();
   light.direction = direction_at(node, "direction");
@@ -48,6 +69,40 @@ SpotLight parse_spot_light(const JsonNode& node) {
                                                  " exceeds outer_angle " + format_number(outer));
   light.cos_inner = std::cos(radians(inner));
   light.cos_outer = std::cos(radians(outer));
+  if (const auto image = node.find("image")) {
+    // The image spans the outer cone (a square inscribing its circle, Mitsuba's mapping).
+    if (!(outer < 90)) node.at("outer_angle").fail("a spot light with an image needs outer_angle < 90");
+    light.pattern.image = light_image(*image, textures, values);
+    light.pattern.tan_x = light.pattern.tan_y = std::tan(radians(outer));
+    light.pattern.dark_outside = false;
+    orient(light.pattern, light.direction, node);
+  } else if (node.has("up")) {
+    node.at("up").fail("up orients a spot light's image; this light has none");
+  }
+  return light;
+}
+
+// A projector: a point source casting an image through a frustum (a slide projector). Its
+// intensity where the image is 1 is "intensity" (W/sr); no light leaves outside the image.
+SpotLight parse_projector(const JsonNode& node, const TextureIndex& textures, const std::vector<Texture>& values) {
+  node.allow_only({"type", "position", "direction", "up", "image", "fov", "aspect", "intensity"});
+  SpotLight light;
+  light.position = node.at("position").vec3();
+  light.direction = direction_at(node, "direction");
+  light.intensity = node.has("intensity") ? node.at("intensity").rgb(kNonNegative) : Rgb(1);
+  light.cos_inner = -1;  // no falloff: the image bounds the light
+  light.cos_outer = -2;
+  light.pattern.image = light_image(node.at("image"), textures, values);
+  const float fov = node.number_or("fov", 30, {0, 180, true, true});
+  float aspect = 1;
+  if (const auto* image = std::get_if<ImageTexture>(light.pattern.image.get()))
+    aspect = float(image->image->width(0)) / float(image->image->height(0));
+  aspect = node.number_or("aspect", aspect, {0, 1e4f, true, false});
+  light.pattern.tan_y = std::tan(radians(fov) / 2);
+  light.pattern.tan_x = light.pattern.tan_y * aspect;
+  if (!(light.pattern.tan_x < 1e6f)) node.at("aspect").fail("the image is too wide for this fov");
+  light.pattern.dark_outside = true;
+  orient(light.pattern, light.direction, node);
   return light;
 }
 
@@ -96,17 +151,19 @@ EnvironmentLight parse_environment_light(const JsonNode& node, const std::string
 
 }  // namespace
 
-std::vector<Light> parse_lights(const JsonNode& node, const std::string& base_dir) {
+std::vector<Light> parse_lights(const JsonNode& node, const std::string& base_dir, const TextureIndex& textures,
+                               const std::vector<Texture>& texture_values) {
   std::vector<Light> lights;
   for (const JsonNode& l : node.elements()) {
     l.expect_object();
-    switch (l.at("type").choice({"point", "distant", "spot", "line", "sky", "environment"})) {
+    switch (l.at("type").choice({"point", "distant", "spot", "line", "sky", "environment", "projector"})) {
       case 0: lights.emplace_back(parse_point_light(l)); break;
       case 1: lights.emplace_back(parse_distant_light(l)); break;
-      case 2: lights.emplace_back(parse_spot_light(l)); break;
+      case 2: lights.emplace_back(parse_spot_light(l, textures, texture_values)); break;
       case 3: lights.emplace_back(parse_line_light(l)); break;
       case 4: lights.emplace_back(parse_sky_light(l)); break;
-      default: lights.emplace_back(parse_environment_light(l, base_dir)); break;
+      case 5: lights.emplace_back(parse_environment_light(l, base_dir)); break;
+      default: lights.emplace_back(parse_projector(l, textures, texture_values)); break;
     }
   }
   return lights;

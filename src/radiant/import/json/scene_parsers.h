@@ -30,8 +30,10 @@ using MaterialIndex = std::map<std::string, std::uint32_t>;
 MaterialIndex parse_materials(const JsonNode& node, std::vector<Material>& out, const TextureIndex& textures = {},
                               const std::vector<Texture>& texture_values = {});
 
-// The lights of the "lights" array; relative environment-map files are resolved against base_dir.
-std::vector<Light> parse_lights(const JsonNode& node, const std::string& base_dir);
+// The lights of the "lights" array; relative environment-map files are resolved against
+// base_dir; spot lights' and projectors' "image" names one of `textures`.
+std::vector<Light> parse_lights(const JsonNode& node, const std::string& base_dir, const TextureIndex& textures = {},
+                               const std::vector<Texture>& texture_values = {});
 
 // A list of transform steps, applied to the object in the order they are listed.
 Transform parse_transform(const JsonNode& list);

@@ -59,6 +59,10 @@ void add_mitsuba_shape(const MitsubaElement& shape, MitsubaContext& ctx);
 // constant, envmap).
 void add_mitsuba_emitter(const MitsubaElement& emitter, MitsubaContext& ctx);
 
+// Radiant's vertical field of view (radians) from a sensor's or projector's fov along
+// fov_axis, or its 35 mm equivalent focal_length, for an image of this aspect (width / height).
+float vertical_fov(const MitsubaElement& sensor, float aspect);
+
 // The camera, image size and samples of a <sensor>; sets ctx.world if the sensor mirrors.
 void apply_mitsuba_sensor(const MitsubaElement& sensor, MitsubaContext& ctx);
 // The integrator's max_depth as Radiant's.

@@ -1,5 +1,5 @@
-// Mitsuba emitter plugins that stand on their own -> Radiant lights: point, spot,
-// directional, constant (a uniform environment) and envmap. Area emitters belong to shapes
+// Mitsuba emitter plugins that stand on their own -> Radiant lights: point, spot (with its
+// texture), projector, directional, constant (a uniform environment) and envmap. Area emitters belong to shapes
 // (shapes.cpp).
 
 #include <cmath>
@@ -7,6 +7,7 @@
 
 #include "radiant/image/image_io.h"
 #include "radiant/import/mitsuba/context.h"
+#include "radiant/import/mitsuba/textures.h"
 
 namespace radiant {
 
@@ -52,7 +53,48 @@ SpotLight spot(const MitsubaElement& e, MitsubaContext& ctx) {
   light.cos_outer = std::cos(radians(cutoff));
   light.cos_inner = std::cos(radians(beam));
   if (light.cos_inner <= light.cos_outer) light.cos_inner = std::nextafter(light.cos_outer, 2.0f);
-  if (find_parameter(e, "texture")) ctx.report.count("emitter 'spot': texture");
+  if (find_parameter(e, "texture")) {
+    // Mitsuba looks the texture up at uv = (1 + x / (z tan(cutoff))) / 2 and likewise for y,
+    // (x, y, z) the direction in the light's frame.
+    if (cutoff >= 90) {
+      ctx.report.count("emitter 'spot': texture with cutoff_angle >= 90 (ignored)");
+    } else if (const int t = texture_slot(e, "texture", ctx); t >= 0) {
+      light.pattern.image = std::make_shared<const Texture>(ctx.scene.textures[std::size_t(t)]);
+      light.pattern.x_axis = normalize(place.vector({1, 0, 0}));
+      light.pattern.y_axis = normalize(place.vector({0, 1, 0}));
+      light.pattern.tan_x = light.pattern.tan_y = std::tan(radians(cutoff));
+      light.pattern.dark_outside = false;
+    }
+  }
+  return light;
+}
+
+// Mitsuba's projector: the reverse of its perspective camera. The irradiance texture is
+// looked up where a direction meets the image plane of a camera with the same fov (its +x
+// to the image's left, +y up), and the intensity is pi scale texture / cos^3 (a constant
+// texture lights the plane z = 1 evenly); nothing leaves outside the image.
+SpotLight projector(const MitsubaElement& e, MitsubaContext& ctx) {
+  SpotLight light;
+  const float scale = float_parameter(e, "scale", 1);
+  if (!(scale >= 0 && std::isfinite(scale))) e.fail("scale must be >= 0");
+  light.intensity = Rgb(kPi * scale);
+  const Transform place = ctx.placement(e);
+  light.position = place.point({0, 0, 0});
+  light.direction = shine_direction(e, ctx, nullptr);
+  light.cos_inner = -1;  // no falloff: the image bounds the light
+  light.cos_outer = -2;
+  if (!find_parameter(e, "irradiance")) e.fail("missing parameter \"irradiance\"");
+  const int t = texture_slot(e, "irradiance", ctx);  // -1: a texture Radiant does not read (counted)
+  light.pattern.image = std::make_shared<const Texture>(t >= 0 ? ctx.scene.textures[std::size_t(t)] : Texture(ConstantTexture{Rgb(1)}));
+  float aspect = 1;  // Mitsuba's: the texture's resolution, 1 x 1 for all but bitmaps
+  if (const auto* image = std::get_if<ImageTexture>(light.pattern.image.get()))
+    aspect = float(image->image->width(0)) / float(image->image->height(0));
+  light.pattern.tan_y = std::tan(vertical_fov(e, aspect) / 2);
+  light.pattern.tan_x = light.pattern.tan_y * aspect;
+  light.pattern.x_axis = -normalize(place.vector({1, 0, 0}));
+  light.pattern.y_axis = -normalize(place.vector({0, 1, 0}));
+  light.pattern.dark_outside = true;
+  light.pattern.even_on_plane = true;
   return light;
 }
 
@@ -109,6 +151,7 @@ const std::map<std::string, EmitterPlugin, std::less<>>& emitter_plugins() {
   static const std::map<std::string, EmitterPlugin, std::less<>> table = {
       {"point", [](const MitsubaElement& e, MitsubaContext& ctx) { ctx.scene.lights.emplace_back(point(e, ctx)); }},
       {"spot", [](const MitsubaElement& e, MitsubaContext& ctx) { ctx.scene.lights.emplace_back(spot(e, ctx)); }},
+      {"projector", [](const MitsubaElement& e, MitsubaContext& ctx) { ctx.scene.lights.emplace_back(projector(e, ctx)); }},
       {"directional",
        [](const MitsubaElement& e, MitsubaContext& ctx) { ctx.scene.lights.emplace_back(directional(e, ctx)); }},
       {"constant", [](const MitsubaElement& e, MitsubaContext& ctx) { ctx.scene.lights.emplace_back(constant(e, ctx)); }},

@@ -27,6 +27,30 @@ const MitsubaElement* child_object(const MitsubaElement& parent, const char* tag
   return nullptr;
 }
 
+void read_film(const MitsubaElement& film, MitsubaContext& ctx) {
+  RenderSettings& s = ctx.scene.settings;
+  // Mitsuba's hdrfilm defaults to 768 x 576.
+  s.width = integer_parameter(film, "width", 768, 1, kMaxImageSide);
+  s.height = integer_parameter(film, "height", 576, 1, kMaxImageSide);
+  // Output encoding and the reconstruction filter: Radiant's image writer and --filter decide.
+  for (const char* key : {"file_format", "pixel_format", "component_format", "banner"}) find_parameter(film, key);
+  if (const MitsubaElement* filter = child_object(film, "rfilter"))
+    for (const MitsubaElement& c : filter->children) c.used = true;
+  if (film.type() != "hdrfilm") ctx.report.count(plugin_name(film) + " (read as hdrfilm)");
+  note_unused(film, ctx.report);
+}
+
+void read_sampler(const MitsubaElement& sampler, MitsubaContext& ctx) {
+  // Mitsuba's samplers default to 4 samples per pixel; the kind of sampler is Radiant's --sampler.
+  ctx.scene.settings.spp = integer_parameter(sampler, "sample_count", 4, 0, 1 << 24);
+  for (const char* key : {"seed", "jitter", "scramble_seed"}) find_parameter(sampler, key);
+  note_unused(sampler, ctx.report);
+}
+
+Transform mirror_x() { return Transform::scale({-1, 1, 1}); }
+
+}  // namespace
+
 // Radiant's vertical field of view (radians) from Mitsuba's fov along fov_axis, or from the
 // 35 mm equivalent focal_length (measured along the film diagonal, 36 x 24 mm).
 float vertical_fov(const MitsubaElement& sensor, float aspect) {
@@ -66,30 +90,6 @@ float vertical_fov(const MitsubaElement& sensor, float aspect) {
     sensor.fail("the vertical field of view for this film is not in (0, 180) degrees");
   return vfov;
 }
-
-void read_film(const MitsubaElement& film, MitsubaContext& ctx) {
-  RenderSettings& s = ctx.scene.settings;
-  // Mitsuba's hdrfilm defaults to 768 x 576.
-  s.width = integer_parameter(film, "width", 768, 1, kMaxImageSide);
-  s.height = integer_parameter(film, "height", 576, 1, kMaxImageSide);
-  // Output encoding and the reconstruction filter: Radiant's image writer and --filter decide.
-  for (const char* key : {"file_format", "pixel_format", "component_format", "banner"}) find_parameter(film, key);
-  if (const MitsubaElement* filter = child_object(film, "rfilter"))
-    for (const MitsubaElement& c : filter->children) c.used = true;
-  if (film.type() != "hdrfilm") ctx.report.count(plugin_name(film) + " (read as hdrfilm)");
-  note_unused(film, ctx.report);
-}
-
-void read_sampler(const MitsubaElement& sampler, MitsubaContext& ctx) {
-  // Mitsuba's samplers default to 4 samples per pixel; the kind of sampler is Radiant's --sampler.
-  ctx.scene.settings.spp = integer_parameter(sampler, "sample_count", 4, 0, 1 << 24);
-  for (const char* key : {"seed", "jitter", "scramble_seed"}) find_parameter(sampler, key);
-  note_unused(sampler, ctx.report);
-}
-
-Transform mirror_x() { return Transform::scale({-1, 1, 1}); }
-
-}  // namespace
 
 void apply_mitsuba_sensor(const MitsubaElement& sensor, MitsubaContext& ctx) {
   sensor.used = true;

@@ -125,6 +125,8 @@ void Builder::finish(PbrtImport& out) {
         if (auto* sp = std::get_if<SpotLight>(&light)) {
           sp->position = cam.mirror->point(sp->position);
           sp->direction = cam.mirror->vector(sp->direction);
+          sp->pattern.x_axis = cam.mirror->vector(sp->pattern.x_axis);
+          sp->pattern.y_axis = cam.mirror->vector(sp->pattern.y_axis);
         }
         if (auto* dl = std::get_if<DistantLight>(&light)) dl->direction = cam.mirror->vector(dl->direction);
       }

@@ -4,6 +4,7 @@
 // object instancing, media and included files.
 
 #include <cmath>
+#include <stdexcept>
 
 #include "radiant/geometry/crease_normals.h"
 #include "radiant/import/common/bake.h"
@@ -106,6 +107,14 @@ void Builder::light_source(const PbrtToken& d) {
   const PbrtParams params = read_params();
   if (type == "infinite" && params.has("filename")) {
     image_environments_.push_back(*pbrt_image_environment(params, gs_.ctm, base_dir_, report_));
+    return;
+  }
+  if (type == "projection") {
+    try {
+      scene_.lights.push_back(pbrt_projection_light(params, gs_.ctm, base_dir_, report_));
+    } catch (const std::invalid_argument& e) {
+      fail(d.place, e.what());
+    }
     return;
   }
   if (auto light = pbrt_light(type, params, gs_.ctm, report_)) scene_.lights.push_back(std::move(*light));

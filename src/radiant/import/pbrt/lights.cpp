@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "radiant/image/texture_image.h"
 
@@ -160,6 +161,54 @@ std::optional<PbrtImageEnvironment> pbrt_image_environment(const PbrtParams& par
   }
   count_unused(report, "LightSource \"infinite\"", params);
   return env;
+}
+
+SpotLight pbrt_projection_light(const PbrtParams& params, const Transform& to_world, const std::string& base_dir,
+                                ImportReport& report) {
+  const std::string context = "LightSource \"projection\"";
+  const PbrtParam* file = params.find("filename");
+  if (!file || file->strings.size() != 1) throw std::invalid_argument(context + " needs \"string filename\"");
+  std::filesystem::path path(file->strings[0]);
+  if (path.is_relative() && !base_dir.empty()) path = std::filesystem::path(base_dir) / path;
+  ImageTexture image;
+  try {
+    report.read_file(path.string());
+    image.image = std::make_shared<const MipMap>(read_texture_image(path.string(), false), path.string());
+  } catch (const std::exception& e) {
+    fail(*file, e.what());
+  }
+  image.wrap = TextureWrap::kClamp;
+  image.filter = TextureFilter::kNearest;
+  const PbrtParam* s = params.find("scale");
+  const float scale = static_cast<float>(params.number("scale", 1));
+  if (s && !(scale >= 0 && std::isfinite(scale))) fail(*s, "scale must be >= 0");
+  if (params.has("power")) {
+    params.find("power");
+    report.count(context + " \"power\" (scale used as given)");
+  }
+  const PbrtParam* f = params.find("fov");
+  const double fov = params.number("fov", 90);
+  if (f && !(fov > 0 && fov < 180)) fail(*f, "fov must be in (0, 180) degrees");
+  SpotLight light;
+  light.position = to_world.point({0, 0, 0});
+  const Vec3 axis = to_world.vector({0, 0, 1}), x = to_world.vector({1, 0, 0}), y = to_world.vector({0, 1, 0});
+  if (!(length(axis) > 0 && length(x) > 0 && length(y) > 0) || !is_finite(axis))
+    throw std::invalid_argument(context + ": the transform collapses the light's frame");
+  light.direction = normalize(axis);
+  light.intensity = Rgb(scale);
+  light.cos_inner = -1;  // no falloff: the image bounds the light
+  light.cos_outer = -2;
+  const float aspect = float(image.image->width(0)) / float(image.image->height(0));
+  const float t = static_cast<float>(std::tan(fov * kPi / 360));
+  light.pattern.tan_x = t * std::max(aspect, 1.0f);
+  light.pattern.tan_y = t * std::max(1.0f, 1 / aspect);
+  // The image's left column at the frame's -x, its top row at +y (after pbrt's flip).
+  light.pattern.x_axis = normalize(x);
+  light.pattern.y_axis = normalize(y);
+  light.pattern.dark_outside = true;
+  light.pattern.image = std::make_shared<const Texture>(image);
+  count_unused(report, context, params);
+  return light;
 }
 
 std::optional<PbrtEmission> pbrt_area_emission(const std::string& type, const PbrtParams& params,

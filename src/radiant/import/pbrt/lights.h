@@ -27,6 +27,13 @@ struct PbrtImageEnvironment {
 std::optional<PbrtImageEnvironment> pbrt_image_environment(const PbrtParams& params, const Transform& to_world,
                                                            const std::string& base_dir, ImportReport& report);
 
+// A `LightSource "projection"`: a point source casting "filename" (an sRGB or linear image)
+// through a frustum of "fov" degrees across the image's shorter side, its intensity "scale"
+// times the texel (pbrt-v4's nearest lookup), nothing outside the image. Its frame is pbrt-v4's
+// with y flipped, so that the image is cast the right way up.
+SpotLight pbrt_projection_light(const PbrtParams& params, const Transform& to_world, const std::string& base_dir,
+                                ImportReport& report);
+
 // What an `AreaLightSource "diffuse"` makes the following shapes emit.
 struct PbrtEmission {
   Rgb radiance;
