@@ -61,6 +61,36 @@ TEST(TexturedBsdf, TheTextureSetsTheMainColourOfEveryModelThatHasOne) {
   EXPECT_FALSE(has_reflectance(Dielectric{}));
 }
 
+// A channel texture gives one channel of its source in all three, at every point and in its
+// mean, and costs its source's lookups.
+TEST(ChannelTexture, PicksOneChannelOfItsSource) {
+  const auto checks = texture_node(CheckerTexture{Rgb(0.1f, 0.2f, 0.3f), Rgb(0.7f, 0.8f, 0.9f), {}});
+  const ChannelTexture green{checks, 1}, blue{checks, 2};
+  EXPECT_EQ(eval_texture(green, {0.1f, 0.1f}), Rgb(0.2f));
+  EXPECT_EQ(eval_texture(green, {0.6f, 0.1f}), Rgb(0.8f));
+  EXPECT_EQ(eval_texture(blue, {0.6f, 0.1f}), Rgb(0.9f));
+  EXPECT_EQ(eval_texture(ChannelTexture{checks, 0}, {0.1f, 0.1f}), Rgb(0.1f));
+  EXPECT_NEAR(texture_mean(green).r, 0.5f, 1e-6f);
+  EXPECT_NEAR(texture_mean(blue).b, 0.6f, 1e-6f);
+  EXPECT_EQ(texture_lookups(green, kMaxTextureLookups), 1u);
+  EXPECT_EQ(texture_lookups(ChannelTexture{texture_node(ScaleTexture{checks, checks}), 1}, kMaxTextureLookups), 2u);
+}
+
+// A roughness texture's value becomes the GGX alpha as the material says: as it is, its
+// square root (pbrt's remapping) or its square (glTF's perceptual roughness).
+TEST(TexturedBsdf, TheRoughnessMapTurnsTheTextureIntoTheAlpha) {
+  const std::vector<Texture> textures{ConstantTexture{Rgb(0.25f)}};
+  Material m{"rough", Glossy{}, true};
+  m.maps.roughness = 0;
+  const auto alpha = [&](RoughnessMap map) {
+    m.maps.roughness_map = map;
+    return std::get<Glossy>(bsdf_at(m, textures, {0.5f, 0.5f}, {})).roughness;
+  };
+  EXPECT_FLOAT_EQ(alpha(RoughnessMap::kAlpha), 0.25f);
+  EXPECT_FLOAT_EQ(alpha(RoughnessMap::kSqrt), 0.5f);
+  EXPECT_FLOAT_EQ(alpha(RoughnessMap::kSquare), 0.0625f);
+}
+
 // An 8-bit image is decoded from sRGB: mid-grey 128 is 0.2158605 linear; raw, it is 128/255.
 TEST(TextureImage, EightBitValuesAreDecodedFromSrgbUnlessRaw) {
   const test::TempDir dir;

@@ -2,6 +2,9 @@
 // A named material: one BSDF model (a tagged union, so hot loops dispatch without virtual
 // calls) and whether it reflects from both faces. See docs/materials.md.
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <string>
 #include <variant>
 
@@ -22,13 +25,25 @@ namespace radiant {
 using Bsdf = std::variant<Lambert, Phong, Blinn, Mirror, Glossy, Plastic, Conductor, Dielectric,
                           OrenNayar, Lunar>;
 
+// How a roughness texture's value t (clamped to [0, 1]) becomes the GGX alpha of the models.
+enum class RoughnessMap : std::uint8_t {
+  kAlpha,   // alpha = t (JSON, Mitsuba)
+  kSqrt,    // alpha = sqrt(t): t is alpha^2 (pbrt-v4's remapped roughness)
+  kSquare,  // alpha = t^2: t is perceptual roughness (glTF)
+};
+inline float alpha_of(RoughnessMap map, float t) {
+  t = std::clamp(t, 0.0f, 1.0f);
+  return map == RoughnessMap::kSqrt ? std::sqrt(t) : map == RoughnessMap::kSquare ? t * t : t;
+}
+
 // Which of a material's parameters come from textures: indices into Scene::textures, -1 for
-// none. Scalar parameters read the mean of a texture's three channels. See docs/textures.md.
+// none. Scalar parameters read the mean of a texture's three channels (a ChannelTexture picks
+// one of them). See docs/textures.md.
 struct TextureSlots {
   int reflectance = -1;  // the BSDF's main colour (set_reflectance, textured_bsdf.h)
   int specular = -1;     // Phong's and Blinn's ks
   int roughness = -1;    // the GGX alpha of Glossy, Plastic and Conductor
-  bool sqrt_roughness = false;  // the texture gives alpha^2 (pbrt-v4's remapped roughness)
+  RoughnessMap roughness_map = RoughnessMap::kAlpha;  // what the roughness texture gives
   int exponent = -1;     // Phong's and Blinn's cosine exponent
   int normal = -1;       // tangent-space normal map: colour (x, y, z) / 2 + 1/2, read raw
   // The tangent frame's y axis: along dpdv (glTF's and Blender's handedness, which follows

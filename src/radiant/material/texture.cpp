@@ -79,6 +79,8 @@ Rgb mix(Rgb a, Rgb b, Rgb amount) {
   return a * (1 - t) + b * t;
 }
 
+Rgb channel_of(Rgb c, int channel) { return Rgb(channel == 0 ? c.r : channel == 1 ? c.g : c.b); }
+
 }  // namespace
 
 Rgb eval_texture(const Texture& texture, Vec2 uv, const UvFootprint& width) {
@@ -90,6 +92,7 @@ Rgb eval_texture(const Texture& texture, Vec2 uv, const UvFootprint& width) {
         else if constexpr (std::is_same_v<T, ImageTexture>) return eval_image(t, uv, width);
         else if constexpr (std::is_same_v<T, ScaleTexture>)
           return eval_texture(t.a->texture, uv, width) * eval_texture(t.b->texture, uv, width);
+        else if constexpr (std::is_same_v<T, ChannelTexture>) return channel_of(eval_texture(t.source->texture, uv, width), t.channel);
         else return mix(eval_texture(t.a->texture, uv, width), eval_texture(t.b->texture, uv, width),
                         eval_texture(t.amount->texture, uv, width));
       },
@@ -108,6 +111,8 @@ std::uint64_t texture_lookups(const Texture& texture, std::uint64_t cap) {
     add(m->a);
     add(m->b);
     add(m->amount);
+  } else if (const auto* c = std::get_if<ChannelTexture>(&texture)) {
+    add(c->source);
   } else {
     n = 1;
   }
@@ -122,6 +127,7 @@ Rgb texture_mean(const Texture& texture) {
         else if constexpr (std::is_same_v<T, CheckerTexture>) return (t.color0 + t.color1) * 0.5f;
         else if constexpr (std::is_same_v<T, ImageTexture>) return t.image->mean() * t.scale;
         else if constexpr (std::is_same_v<T, ScaleTexture>) return texture_mean(t.a->texture) * texture_mean(t.b->texture);
+        else if constexpr (std::is_same_v<T, ChannelTexture>) return channel_of(texture_mean(t.source->texture), t.channel);
         else return mix(texture_mean(t.a->texture), texture_mean(t.b->texture), texture_mean(t.amount->texture));
       },
       texture);

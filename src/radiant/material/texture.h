@@ -56,8 +56,14 @@ struct ScaleTexture {
 struct MixTexture {
   std::shared_ptr<const TextureNode> a, b, amount;
 };
+// One channel of another texture (0 red, 1 green, 2 blue) in all three: a scalar packed with
+// others in one image, as glTF packs roughness in green and metalness in blue.
+struct ChannelTexture {
+  std::shared_ptr<const TextureNode> source;
+  int channel = 0;
+};
 
-using Texture = std::variant<ConstantTexture, CheckerTexture, ImageTexture, ScaleTexture, MixTexture>;
+using Texture = std::variant<ConstantTexture, CheckerTexture, ImageTexture, ScaleTexture, MixTexture, ChannelTexture>;
 
 struct TextureNode {
   Texture texture;
@@ -71,7 +77,7 @@ inline std::shared_ptr<const TextureNode> texture_node(Texture t) {
 // the level of its minor one.
 Rgb eval_texture(const Texture& texture, Vec2 uv, const UvFootprint& footprint = {});
 // How many leaf lookups (constants, checkerboards, images) one evaluation makes: a scale or
-// mix makes its parts' together. Counted up to `cap` and then given as cap + 1, so that a
+// mix makes its parts' together, a channel its source's. Counted up to `cap` and then given as cap + 1, so that a
 // hostile chain of textures made twice of the one before (2^n lookups) is refused at once.
 std::uint64_t texture_lookups(const Texture& texture, std::uint64_t cap);
 // The most lookups a texture made of others may make (importers refuse more).
@@ -79,7 +85,7 @@ inline constexpr std::uint64_t kMaxTextureLookups = 64;
 
 // Its mean over one period of uv, [0, 1)^2 (what radiosity uses where it needs one colour).
 // A scale or mix takes the product or blend of its parts' means: exact where the parts do
-// not vary together.
+// not vary together. A channel's is its source's mean in that channel, exactly.
 Rgb texture_mean(const Texture& texture);
 
 }  // namespace radiant

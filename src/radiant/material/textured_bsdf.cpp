@@ -88,8 +88,7 @@ Bsdf bsdf_at(const Material& m, const std::vector<Texture>& textures, Vec2 uv, c
   }
   if (s.specular >= 0) set_specular(b, unit(look_up(s.specular)));
   if (s.roughness >= 0) {
-    const float r = channel_mean(look_up(s.roughness));
-    set_roughness(b, s.sqrt_roughness ? std::sqrt(std::max(r, 0.0f)) : r);
+    set_roughness(b, alpha_of(s.roughness_map, channel_mean(look_up(s.roughness))));
   }
   if (s.exponent >= 0) set_exponent(b, channel_mean(look_up(s.exponent)));
   return b;

@@ -78,7 +78,7 @@ TEST(PbrtTextures, RoughnessNormalMapDisplacementAndAlpha) {
   EXPECT_TRUE(p.report.empty()) << p.report.warnings()[0];
   const Material& metal = material_of(p.scene, 0);
   ASSERT_GE(metal.maps.roughness, 0);
-  EXPECT_TRUE(metal.maps.sqrt_roughness);
+  EXPECT_EQ(metal.maps.roughness_map, RoughnessMap::kSqrt);
   EXPECT_NEAR(std::get<Conductor>(metal.bsdf).roughness, 0.3f, 1e-6f);  // remapped: sqrt(0.09)
   ASSERT_GE(metal.maps.normal, 0);
   EXPECT_EQ(eval_texture(p.scene.textures[std::size_t(metal.maps.normal)], {0.5f, 0.5f}), Rgb(0.5f, 0.5f, 1));

@@ -1,8 +1,6 @@
 #include "radiant/import/mesh/mesh_file.h"
 
 #include <assimp/Importer.hpp>
-#include <assimp/ObjMaterial.h>
-#include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -17,6 +15,7 @@
 #include "radiant/math/transform.h"
 #include "radiant/import/common/excerpt.h"
 #include "radiant/import/common/scene_text.h"
+#include "radiant/import/mesh/assimp_material.h"
 #include "radiant/import/mesh/memory_files_io.h"
 #include "radiant/import/mesh/ply_header.h"
 #include "radiant/scene/scene_error.h"
@@ -49,47 +48,21 @@ std::vector<Vec3> file_normals(const aiMesh& in, const Transform& to_file) {
   return normals;
 }
 
-Rgb colour(const aiMaterial& m, const char* key, unsigned type, unsigned index, Rgb fallback) {
-  aiColor3D c;
-  if (m.Get(key, type, index, c) != AI_SUCCESS) return fallback;
-  return {c.r, c.g, c.b};
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
 }
 
 // PLY and STL have no materials: assimp makes one up for them (unnamed, or its default).
 bool format_has_materials(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lowercase_extension(path);
   return ext != ".ply" && ext != ".stl";
 }
 
-FileMaterial read_material(const aiMaterial& m, bool trusted) {
-  FileMaterial out;
-  aiString name;
-  if (m.Get(AI_MATKEY_NAME, name) == AI_SUCCESS) out.name = name.C_Str();
-  out.from_file = trusted && out.name != AI_DEFAULT_MATERIAL_NAME;
-  if (!out.from_file) return out;
-  out.diffuse = colour(m, AI_MATKEY_COLOR_DIFFUSE, Rgb(0.8f));
-  out.specular = colour(m, AI_MATKEY_COLOR_SPECULAR, Rgb(0));
-  out.emission = colour(m, AI_MATKEY_COLOR_EMISSIVE, Rgb(0));
-  float shininess = 0;
-  if (m.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS) out.shininess = shininess;
-  float dissolve = 1;
-  if (m.Get(AI_MATKEY_OPACITY, dissolve) == AI_SUCCESS && std::isfinite(dissolve)) out.dissolve = std::clamp(dissolve, 0.0f, 1.0f);
-  auto file_of = [&](aiTextureType type) {
-    aiString texture;
-    return m.GetTexture(type, 0, &texture) == AI_SUCCESS ? std::string(texture.C_Str()) : std::string();
-  };
-  out.maps.diffuse = file_of(aiTextureType_DIFFUSE);
-  out.maps.specular = file_of(aiTextureType_SPECULAR);
-  out.maps.shininess = file_of(aiTextureType_SHININESS);
-  out.maps.bump = file_of(aiTextureType_HEIGHT);
-  out.maps.normal = file_of(aiTextureType_NORMALS);
-  out.maps.opacity = file_of(aiTextureType_OPACITY);
-  out.maps.emission = file_of(aiTextureType_EMISSIVE);
-  float multiplier = 1;
-  if (m.Get(AI_MATKEY_OBJ_BUMPMULT_HEIGHT(0), multiplier) == AI_SUCCESS && std::isfinite(multiplier))
-    out.maps.bump_multiplier = multiplier;
-  return out;
+bool is_gltf(const std::string& path) {
+  const std::string ext = lowercase_extension(path);
+  return ext == ".gltf" || ext == ".glb";
 }
 
 // Vertex v of `in`, placed by the node transform; refuses non-finite coordinates.
@@ -293,8 +266,6 @@ PolygonMesh collect_cage(const aiScene& scene, const std::string& path) {
   return weld_polygons(cage);
 }
 
-
-
 void check_options(const std::string& path, const MeshFileOptions& options) {
   if (!(options.crease_angle_degrees >= 0 && options.crease_angle_degrees <= 180))
     throw SceneError(path, "", "crease angle must be in [0, 180] degrees");
@@ -360,7 +331,7 @@ LoadedMesh assemble(Assimp::Importer& importer, const aiScene* scene, const std:
   }
   result.mesh.name = std::filesystem::path(path).stem().string();
   for (unsigned i = 0; i < scene->mNumMaterials; ++i) {
-    FileMaterial m = read_material(*scene->mMaterials[i], format_has_materials(path));
+    FileMaterial m = read_file_material(*scene->mMaterials[i], format_has_materials(path), is_gltf(path));
     if (!m.emission.is_finite() || m.emission.min_component() < 0)
       throw SceneError(path, "", "material '" + m.name + "' has a negative or non-finite emission");
     result.materials.push_back(std::move(m));

@@ -11,6 +11,7 @@
 #include "radiant/image/texture_image.h"
 #include "radiant/material/textured_bsdf.h"
 #include "radiant/import/common/emitters.h"
+#include "radiant/import/mesh/gltf_materials.h"
 #include "radiant/scene/scene_error.h"
 
 namespace radiant {
@@ -122,9 +123,10 @@ class FileTextures {
                ImportReport& report)
       : source_(source), embedded_(embedded), scene_(scene), report_(report) {}
 
-  // The texture of `file` (an index into scene.textures), or -1; `what` names the slot. A
-  // name the file embeds ("*0") is its embedded image.
-  int get(const FileMaterial& fm, const std::string& file, bool raw, Rgb scale, const char* what) {
+  // The texture of `map` (an index into scene.textures), or -1, looked up with the map's
+  // wrap and filter; `what` names the slot. A name the file embeds ("*0") is its embedded image.
+  int get(const FileMaterial& fm, const FileMap& map, bool raw, Rgb scale, const char* what) {
+    const std::string& file = map.file;
     if (file.empty()) return -1;
     const auto inside = embedded_.find(file);
     std::filesystem::path path = file;
@@ -158,6 +160,8 @@ class FileTextures {
     ImageTexture t;
     t.image = image.pyramid;
     t.scale = scale;
+    t.wrap = map.wrap;
+    t.filter = map.filter;
     scene_.textures.push_back(t);
     return static_cast<int>(scene_.textures.size() - 1);
   }
@@ -178,6 +182,21 @@ bool is_gltf(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext == ".gltf" || ext == ".glb";
+}
+
+// glTF's metallicRoughnessTexture as the roughness slot: its green channel (linear) times
+// roughnessFactor is the perceptual roughness, squared into the GGX alpha per lookup.
+void attach_gltf_roughness(const FileMaterial& fm, Material& m, Scene& scene, FileTextures& files, ImportReport& report) {
+  if (fm.maps.metallic_roughness.empty()) return;
+  report.count("metallicRoughnessTexture: metalness (blue) (metallicFactor chooses the model)");
+  if (!has_roughness(m.bsdf)) return;
+  const int packed = files.get(fm, fm.maps.metallic_roughness, true, Rgb(fm.pbr->roughness), "metallicRoughnessTexture");
+  if (packed < 0) return;
+  scene.textures.push_back(ChannelTexture{texture_node(scene.textures[std::size_t(packed)]), 1});
+  m.maps.roughness = static_cast<int>(scene.textures.size() - 1);
+  m.maps.roughness_map = RoughnessMap::kSquare;
+  // Where one value is needed, the alpha of the texture's mean roughness stands in.
+  set_roughness(m.bsdf, alpha_of(RoughnessMap::kSquare, texture_mean(scene.textures.back()).g));
 }
 
 // Gives `m` the textures and maps of the file material (mtl_materials.h lists them).
@@ -213,8 +232,12 @@ Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportRepo
     std::uint32_t material = 0;
     if (fm.from_file) {
       material = static_cast<std::uint32_t>(scene.materials.size());
-      scene.materials.push_back(material_from_file(fm, source, report));
-      if (!whole.uvs.empty()) attach_file_maps(fm, scene.materials.back(), files);
+      scene.materials.push_back(fm.pbr ? material_from_gltf(fm, source, report) : material_from_file(fm, source, report));
+      for (const std::string& feature : fm.unsupported) report.count(feature);
+      if (!whole.uvs.empty()) {
+        attach_file_maps(fm, scene.materials.back(), files);
+        if (fm.pbr) attach_gltf_roughness(fm, scene.materials.back(), scene, files, report);
+      }
       if (fm.dissolve < 1 && scene.materials.back().maps.opacity < 0) {  // d without map_d
         scene.textures.push_back(ConstantTexture{Rgb(fm.dissolve)});
         scene.materials.back().maps.opacity = static_cast<int>(scene.textures.size() - 1);
@@ -283,6 +306,7 @@ Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportRepo
   }
   scene.settings.ambient = Rgb(has_emitters ? 0.0f : 0.05f);
   fit_lights_to_scene(scene.lights, bounds_of(scene.meshes));
+  report.summarize(source, "material features not supported (ignored or approximated)");
   return scene;
 }
 

@@ -14,11 +14,13 @@
 // Reflectances are clamped to [0, 1] and, where kd + ks > 1 in a channel, both are scaled by
 // 1 / (kd + ks) in that channel so the model conserves energy; each fix is a warning.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "radiant/color/rgb.h"
 #include "radiant/import/common/import_report.h"
+#include "radiant/import/mesh/file_map.h"
 #include "radiant/material/material.h"
 
 namespace radiant {
@@ -35,11 +37,21 @@ struct FileMaterial {
   float dissolve = 1;   // d: opacity
   // Image files, relative to the mesh file's folder; empty where the material has none.
   struct Maps {
-    std::string diffuse, specular, shininess;  // map_Kd, map_Ks, map_Ns
-    std::string bump, normal, opacity;         // bump or map_bump, norm, map_d
-    std::string emission;                      // map_Ke (glTF: the emissive texture)
-    float bump_multiplier = 1;                 // bump's -bm
+    FileMap diffuse, specular, shininess;  // map_Kd, map_Ks, map_Ns (glTF: baseColorTexture)
+    FileMap bump, normal, opacity;         // bump or map_bump, norm, map_d
+    FileMap emission;                      // map_Ke (glTF: the emissive texture)
+    FileMap metallic_roughness;            // glTF: roughness in G, metalness in B (linear)
+    float bump_multiplier = 1;             // bump's -bm
   } maps = {};
+  // glTF 2.0's metallic-roughness factors (pbrMetallicRoughness), for a glTF file's
+  // materials only (gltf_materials.h maps them).
+  struct MetallicRoughness {
+    float metallic = 1, roughness = 1;
+  };
+  std::optional<MetallicRoughness> pbr;
+  // What the file asks for that is not imported, for the importer's one warning line
+  // (ImportReport::count).
+  std::vector<std::string> unsupported;
 };
 
 // The Radiant material for a file's material; problems fixed on the way are warnings in

@@ -174,11 +174,11 @@ void PbrtTextures::apply(Material& m, const std::string& type) {
   }
   if (has_roughness(m.bsdf)) {
     m.maps.roughness = bound_.roughness;
-    m.maps.sqrt_roughness = remap_roughness_;
+    m.maps.roughness_map = remap_roughness_ ? RoughnessMap::kSqrt : RoughnessMap::kAlpha;
     if (m.maps.roughness >= 0) {
       const Rgb mean = clamped_mean(scene_.textures[std::size_t(m.maps.roughness)]);
       const float r = (mean.r + mean.g + mean.b) / 3;
-      set_roughness(m.bsdf, remap_roughness_ ? std::sqrt(r) : r);
+      set_roughness(m.bsdf, alpha_of(m.maps.roughness_map, r));
     }
   } else {
     lost(bound_.roughness, "roughness");

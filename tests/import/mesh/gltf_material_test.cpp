@@ -1,0 +1,176 @@
+// glTF 2.0 materials through assimp (gltf_materials.h, assimp_material.h, mesh_scene.cpp): the
+// metallic-roughness model, the packed metallicRoughnessTexture as the roughness slot (green,
+// perceptual, squared into the GGX alpha), samplers (wrap, filter), texCoord and occlusion in
+// the one warning line.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "radiant/color/srgb.h"
+#include "radiant/image/image_io.h"
+#include "radiant/import/scene_loader.h"
+#include "radiant/material/textured_bsdf.h"
+#include "support/scene_test_helpers.h"
+
+using namespace radiant;
+using radiant::test::TempDir;
+
+namespace {
+
+// A unit quad with uvs, its buffer in quad.bin, and `materials`, `textures`, `samplers` and
+// `images` as given (JSON arrays' contents); the quad uses material 0.
+std::string write_quad(const TempDir& dir, const std::string& materials, const std::string& textures,
+                       const std::string& samplers, const std::string& images) {
+  const float positions[12] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, uvs[8] = {0, 1, 1, 1, 1, 0, 0, 0};
+  const std::uint16_t indices[6] = {0, 1, 2, 0, 2, 3};
+  std::string buffer(sizeof positions + sizeof uvs + sizeof indices, '\0');
+  std::memcpy(buffer.data(), positions, sizeof positions);
+  std::memcpy(buffer.data() + sizeof positions, uvs, sizeof uvs);
+  std::memcpy(buffer.data() + sizeof positions + sizeof uvs, indices, sizeof indices);
+  dir.write("quad.bin", buffer);
+  return dir.write("quad.gltf", R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+    "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "indices": 2, "material": 0}]}],
+    "materials": [)" + materials + R"(], "textures": [)" + textures + R"(], "samplers": [)" + samplers +
+                                       R"(], "images": [)" + images + R"(],
+    "buffers": [{"byteLength": 92, "uri": "quad.bin"}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 32},
+                    {"buffer": 0, "byteOffset": 80, "byteLength": 12}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+                  {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC2"},
+                  {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}]})");
+}
+
+// A 2 x 1 PNG whose texels hold exactly the 8-bit values given (written through sRGB, which
+// turns each decoded value back into its byte).
+void write_png(const TempDir& dir, const std::string& name, const std::array<std::uint8_t, 3>& left,
+               const std::array<std::uint8_t, 3>& right) {
+  Film image(2, 1);
+  auto linear = [](const std::array<std::uint8_t, 3>& v) {
+    return Rgb(srgb_decode(float(v[0]) / 255), srgb_decode(float(v[1]) / 255), srgb_decode(float(v[2]) / 255));
+  };
+  image.at(0, 0) = linear(left);
+  image.at(1, 0) = linear(right);
+  write_image(image, (std::filesystem::path(dir.path()) / name).string());
+}
+
+const Material& quad_material(const Scene& s) { return s.materials.at(s.meshes.at(0).face_material.at(0)); }
+
+std::string warnings_of(const ImportReport& report) {
+  std::string all;
+  for (const std::string& w : report.warnings()) all += w + "\n";
+  return all;
+}
+
+}  // namespace
+
+// Roughness is the green channel times roughnessFactor, squared into the alpha; red and blue
+// (metalness) vary against it, so a mean of the channels or the wrong one would show. The
+// sampler is nearest, so each half of the quad sees its texel exactly.
+TEST(GltfMaterial, TheMetallicRoughnessTextureGivesTheRoughnessFromItsGreenChannel) {
+  const TempDir dir;
+  write_png(dir, "mr.png", {255, 51, 255}, {0, 204, 0});
+  const std::string gltf = write_quad(dir,
+      R"({"name": "rough", "pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.25, 0.125, 1], "metallicFactor": 0,
+          "roughnessFactor": 0.5, "metallicRoughnessTexture": {"index": 0}}})",
+      R"({"source": 0, "sampler": 0})", R"({"magFilter": 9728, "minFilter": 9728})", R"({"uri": "mr.png"})");
+  ImportReport report;
+  const Scene s = load_scene_file(gltf, &report);
+  const Material& m = quad_material(s);
+  ASSERT_TRUE(std::holds_alternative<Plastic>(m.bsdf)) << warnings_of(report);
+  EXPECT_EQ(std::get<Plastic>(m.bsdf).diffuse, Rgb(0.5f, 0.25f, 0.125f));
+  ASSERT_GE(m.maps.roughness, 0) << warnings_of(report);
+  EXPECT_EQ(m.maps.roughness_map, RoughnessMap::kSquare);
+  auto alpha_at = [&](Vec2 uv) { return std::get<Plastic>(bsdf_at(m, s.textures, uv, {})).roughness; };
+  EXPECT_NEAR(alpha_at({0.25f, 0.5f}), (0.5f * 0.2f) * (0.5f * 0.2f), 1e-6f);   // left texel: G = 51
+  EXPECT_NEAR(alpha_at({0.75f, 0.5f}), (0.5f * 0.8f) * (0.5f * 0.8f), 1e-6f);   // right texel: G = 204
+  // Where one value is needed: the alpha of the mean roughness, 0.5 x 0.5.
+  EXPECT_NEAR(std::get<Plastic>(m.bsdf).roughness, 0.0625f, 1e-6f);
+  // Metalness per texel is not imported yet: said once.
+  EXPECT_NE(warnings_of(report).find("metallicRoughnessTexture: metalness (blue)"), std::string::npos) << warnings_of(report);
+}
+
+// Without textures the factors choose the model: metal (metallicFactor 1, glTF's default) is
+// glossy in the base colour, and the alpha is roughnessFactor squared.
+TEST(GltfMaterial, AMetalIsGlossyInItsBaseColourWithTheSquaredRoughness) {
+  const TempDir dir;
+  const std::string gltf = write_quad(dir,
+      R"({"name": "gold", "pbrMetallicRoughness": {"baseColorFactor": [1, 0.75, 0.25, 1], "roughnessFactor": 0.3}})", "", "", "");
+  ImportReport report;
+  const Scene s = load_scene_file(gltf, &report);
+  const Material& m = quad_material(s);
+  ASSERT_TRUE(std::holds_alternative<Glossy>(m.bsdf)) << warnings_of(report);
+  EXPECT_EQ(std::get<Glossy>(m.bsdf).reflectance, Rgb(1, 0.75f, 0.25f));
+  EXPECT_NEAR(std::get<Glossy>(m.bsdf).roughness, 0.09f, 1e-6f);
+  EXPECT_EQ(m.maps.roughness, -1);
+  EXPECT_TRUE(report.warnings().empty()) << warnings_of(report);
+}
+
+// A sampler's wrap modes and filters reach the texture: mirrored repeat turns u = 1.25 back
+// onto the right texel (repeat would give the left one), clamp-to-edge holds the right one.
+TEST(GltfMaterial, TheSamplerGivesTheTexturesWrapAndFilter) {
+  const TempDir dir;
+  write_png(dir, "two.png", {255, 0, 0}, {0, 0, 255});
+  const std::string materials =
+      R"({"name": "a", "pbrMetallicRoughness": {"metallicFactor": 0, "baseColorTexture": {"index": 0}}},
+         {"name": "b", "pbrMetallicRoughness": {"metallicFactor": 0, "baseColorTexture": {"index": 1}}},
+         {"name": "c", "pbrMetallicRoughness": {"metallicFactor": 0, "baseColorTexture": {"index": 2}}})";
+  const std::string textures = R"({"source": 0, "sampler": 0}, {"source": 0, "sampler": 1}, {"source": 0})";
+  const std::string samplers = R"({"wrapS": 33648, "wrapT": 33648, "magFilter": 9728, "minFilter": 9728},
+                                  {"wrapS": 33071, "wrapT": 33071, "minFilter": 9729})";
+  for (int material = 0; material < 3; ++material) {
+    const TempDir quad_dir;
+    write_png(quad_dir, "two.png", {255, 0, 0}, {0, 0, 255});
+    std::string gltf = write_quad(quad_dir, materials, textures, samplers, R"({"uri": "two.png"})");
+    // The quad uses material `material`.
+    std::ifstream in(gltf);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text.replace(text.find("\"material\": 0"), 13, "\"material\": " + std::to_string(material));
+    gltf = quad_dir.write("quad.gltf", text);
+    ImportReport report;
+    const Scene s = load_scene_file(gltf, &report);
+    const Material& m = quad_material(s);
+    ASSERT_GE(m.maps.reflectance, 0) << warnings_of(report);
+    const auto& image = std::get<ImageTexture>(s.textures.at(std::size_t(m.maps.reflectance)));
+    const Rgb beyond = eval_texture(image, {1.25f, 0.5f});
+    if (material == 0) {
+      EXPECT_EQ(image.wrap, TextureWrap::kMirror);
+      EXPECT_EQ(image.filter, TextureFilter::kNearest);
+      EXPECT_EQ(beyond, Rgb(0, 0, 1));
+    } else if (material == 1) {
+      EXPECT_EQ(image.wrap, TextureWrap::kClamp);
+      EXPECT_EQ(image.filter, TextureFilter::kBilinear);
+      EXPECT_EQ(beyond, Rgb(0, 0, 1));
+    } else {  // no sampler: glTF's default, repeat and filtered
+      EXPECT_EQ(image.wrap, TextureWrap::kRepeat);
+      EXPECT_EQ(image.filter, TextureFilter::kTrilinear);
+      EXPECT_EQ(beyond, Rgb(1, 0, 0));
+    }
+    EXPECT_TRUE(report.warnings().empty()) << warnings_of(report);
+  }
+}
+
+// What is not imported is said in one line: a second uv set, an occlusion map, and wrap modes
+// that differ between s and t.
+TEST(GltfMaterial, TexCoordOcclusionAndUnequalWrapsAreListedInOneWarningLine) {
+  const TempDir dir;
+  write_png(dir, "two.png", {255, 0, 0}, {0, 0, 255});
+  const std::string gltf = write_quad(dir,
+      R"({"name": "m", "pbrMetallicRoughness": {"metallicFactor": 0, "baseColorTexture": {"index": 1, "texCoord": 1}},
+          "occlusionTexture": {"index": 0}})",
+      R"({"source": 0}, {"source": 0, "sampler": 0})", R"({"wrapS": 33071, "wrapT": 10497})", R"({"uri": "two.png"})");
+  ImportReport report;
+  const Scene s = load_scene_file(gltf, &report);
+  ASSERT_EQ(report.warnings().size(), 1u) << warnings_of(report);
+  const std::string& line = report.warnings()[0];
+  EXPECT_NE(line.find("quad.gltf: material features not supported"), std::string::npos) << line;
+  EXPECT_NE(line.find("baseColorTexture: texCoord 1 (TEXCOORD_0 used)"), std::string::npos) << line;
+  EXPECT_NE(line.find("occlusionTexture (ignored)"), std::string::npos) << line;
+  EXPECT_NE(line.find("baseColorTexture: different wrapS and wrapT (wrapS used)"), std::string::npos) << line;
+  const Material& m = quad_material(s);
+  ASSERT_GE(m.maps.reflectance, 0);  // still textured, by the first uv set, clamped as wrapS says
+  EXPECT_EQ(std::get<ImageTexture>(s.textures.at(std::size_t(m.maps.reflectance))).wrap, TextureWrap::kClamp);
+}
