@@ -23,6 +23,7 @@ find_package(CLI11 REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(pugixml REQUIRED)      # Mitsuba 3 XML scenes
 find_package(ZLIB REQUIRED)         # CRC-32 checksums of checkpoints and solutions
+find_package(TIFF REQUIRED)         # TIFF textures (libtiff)
 # OpenSubdiv (Catmull-Clark and Loop subdivision): Debian 12's OpenSubdivConfig.cmake names
 # static libraries the package does not ship, so find_package() fails; find the library directly.
 find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
@@ -45,7 +46,7 @@ target_compile_options(radiant_core PRIVATE ${RADIANT_WARNINGS})
 target_link_libraries(radiant_core
   PUBLIC TBB::tbb
   PRIVATE embree assimp::assimp nlohmann_json::nlohmann_json OpenEXR::OpenEXR PkgConfig::STB
-          pugixml::pugixml opensubdiv_cpu ZLIB::ZLIB)
+          pugixml::pugixml opensubdiv_cpu ZLIB::ZLIB TIFF::TIFF)
 target_compile_definitions(radiant_core PUBLIC RADIANT_VERSION="${PROJECT_VERSION}")
 if(RADIANT_NATIVE)
   target_compile_options(radiant_core PUBLIC -march=native)

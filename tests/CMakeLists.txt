@@ -30,3 +30,5 @@ foreach(rel ${RADIANT_TEST_DIRS})
   add_dependencies(test_${name} radiant)
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+# The image tests write TIFF files of their own to read back.
+target_link_libraries(test_image PRIVATE TIFF::TIFF)

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 
 #include "radiant/color/srgb.h"
 #include "radiant/image/image_io.h"
+#include "radiant/image/tiff_io.h"
 #include "radiant/util/regular_file.h"
 
 #pragma GCC diagnostic push
@@ -75,7 +77,7 @@ Film read_stb(const StbSource& source, bool raw) {
   int width = 0, height = 0, channels = 0;
   if (!source.info(width, height, channels)) {
     const char* reason = stbi_failure_reason();
-    fail(path, std::string("not an image Radiant reads (PNG, JPEG, BMP, TGA, HDR, EXR, PFM): ") + (reason ? reason : "unknown"));
+    fail(path, std::string("not an image Radiant reads (PNG, JPEG, BMP, TGA, HDR, EXR, PFM, TIFF): ") + (reason ? reason : "unknown"));
   }
   if (width < 1 || height < 1)
     fail(path, "the header gives it no pixels (" + std::to_string(width) + " x " + std::to_string(height) + ")");
@@ -108,6 +110,14 @@ Film read_stb(const StbSource& source, bool raw) {
   return film;
 }
 
+// TIFF by content too, whatever the file is called (stb_image does not read it).
+bool starts_like_tiff(const std::string& path) {
+  unsigned char head[4] = {};
+  std::ifstream in(path, std::ios::binary);
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  return has_tiff_signature(head, std::size_t(in.gcount()));
+}
+
 Film read_texture_image_unchecked(const std::string& path, bool raw) {
   try {
     require_regular_file(path);
@@ -116,6 +126,13 @@ Film read_texture_image_unchecked(const std::string& path, bool raw) {
   }
   const std::string ext = lowercase_extension(path);
   if (ext == ".exr" || ext == ".pfm") return read_image(path);  // linear; their readers check sizes
+  if (ext == ".tif" || ext == ".tiff" || starts_like_tiff(path)) {
+    try {
+      return read_tiff(path, raw);
+    } catch (const std::runtime_error& e) {
+      fail(path, e.what());
+    }
+  }
   return read_stb({path}, raw);
 }
 

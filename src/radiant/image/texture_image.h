@@ -1,8 +1,8 @@
 #pragma once
 // Reading an image file as a texture: its pixels as linear RGB. 8- and 16-bit formats (PNG,
-// JPEG, BMP, TGA) are decoded from sRGB unless `raw` (normal maps, roughness, masks store
-// values, not colours); HDR, EXR and PFM hold linear values already. stb_image (PNG, JPEG,
-// BMP, TGA, HDR) and OpenEXR read them; TIFF is not read (yet).
+// JPEG, BMP, TGA, TIFF) are decoded from sRGB unless `raw` (normal maps, roughness, masks
+// store values, not colours); HDR, EXR, PFM and floating-point TIFF hold linear values
+// already. stb_image (PNG, JPEG, BMP, TGA, HDR), OpenEXR and libtiff (tiff_io.h) read them.
 
 #include <cstdint>
 #include <string>
