@@ -17,8 +17,10 @@
 #include "radiant/import/common/scene_text.h"
 #include "radiant/import/mesh/assimp_material.h"
 #include "radiant/import/mesh/memory_files_io.h"
+#include "radiant/import/mesh/ply_face_colors.h"
 #include "radiant/import/mesh/ply_header.h"
 #include "radiant/scene/scene_error.h"
+#include "radiant/geometry/face_colors.h"
 #include "radiant/geometry/unit_direction.h"
 
 namespace radiant {
@@ -104,6 +106,8 @@ void for_each_placed_mesh(const aiScene& scene, const std::string& path, F&& f) 
 struct MeshAssembler {
   const std::string& path;
   const MeshFileOptions& options;
+  // With MeshFileOptions::face_colors: one colour per face of the (one) triangulated mesh.
+  const std::vector<Rgb>& face_colors;
   LoadedMesh result;
 
   [[noreturn]] void fail(const std::string& what) const { throw SceneError(path, "", what); }
@@ -133,7 +137,12 @@ struct MeshAssembler {
       has_all_uvs = false;
     // Vertex colours (PLY's red/green/blue, glTF's COLOR_0), clamped to reflectances; a
     // non-finite one makes the whole set unusable.
-    if (in.HasVertexColors(0)) {
+    if (!face_colors.empty()) {
+      // Carried through the removals and normals below in face_material (still unused here:
+      // the material index is set as the part joins the result) as the face's index.
+      for (unsigned f = 0; f < in.mNumFaces; ++f)
+        if (in.mFaces[f].mNumIndices == 3) part.face_material.push_back(f);
+    } else if (in.HasVertexColors(0)) {
       for (unsigned v = 0; v < in.mNumVertices && has_all_colors; ++v) {
         const aiColor4D& c = in.mColors[0][v];
         const Rgb colour{c.r, c.g, c.b};
@@ -151,6 +160,12 @@ struct MeshAssembler {
       apply_flat_normals(part);
     else if (part.normals.empty())
       apply_crease_normals(part, radians(options.crease_angle_degrees));
+    if (!face_colors.empty()) {
+      std::vector<Rgb> colours;
+      for (const std::uint32_t f : part.face_material) colours.push_back(face_colors.at(f));
+      part.face_material.clear();
+      apply_face_colors(part, colours);
+    }
 
     TriangleMesh& out = result.mesh;
     const auto base = static_cast<std::uint32_t>(out.positions.size());
@@ -280,42 +295,67 @@ bool is_ply(const std::string& path, std::string_view head) {
   return ext == ".ply" || ply_content;
 }
 
-void check_if_ply_file(const std::string& path) {
+// Checks a PLY file (and returns its face colours where `face_colors` asks for them).
+std::vector<Rgb> check_if_ply_file(const std::string& path, bool face_colors) {
   std::ifstream in(path, std::ios::binary);
   std::string head(kPlyHeaderLimit, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
-  if (!is_ply(path, head)) return;
+  if (!is_ply(path, head)) return {};
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   const PlyLayout layout = check_ply_header(head, size, path);
-  in.clear();
-  in.seekg(static_cast<std::streamoff>(layout.header_bytes));
-  check_ply_body(layout, size - layout.header_bytes, [&in](char* buffer, std::size_t capacity) {
-    in.read(buffer, static_cast<std::streamsize>(capacity));
-    return static_cast<std::size_t>(in.gcount());
-  }, path);
+  const auto from_body = [&] {
+    in.clear();
+    in.seekg(static_cast<std::streamoff>(layout.header_bytes));
+    return [&in](char* buffer, std::size_t capacity) {
+      in.read(buffer, static_cast<std::streamsize>(capacity));
+      return static_cast<std::size_t>(in.gcount());
+    };
+  };
+  check_ply_body(layout, size - layout.header_bytes, from_body(), path);
+  return face_colors ? read_ply_face_colors(layout, size - layout.header_bytes, from_body(), path) : std::vector<Rgb>{};
 }
 
-void check_if_ply_bytes(const std::string& path, std::string_view bytes) {
-  if (!is_ply(path, bytes.substr(0, kPlyHeaderLimit))) return;
+std::vector<Rgb> check_if_ply_bytes(const std::string& path, std::string_view bytes, bool face_colors) {
+  if (!is_ply(path, bytes.substr(0, kPlyHeaderLimit))) return {};
   const PlyLayout layout = check_ply_header(bytes.substr(0, kPlyHeaderLimit), bytes.size(), path);
-  std::string_view body = bytes.substr(layout.header_bytes);
-  check_ply_body(layout, body.size(), [&body](char* buffer, std::size_t capacity) {
-    const std::size_t n = std::min(capacity, body.size());
-    std::memcpy(buffer, body.data(), n);
-    body.remove_prefix(n);
-    return n;
-  }, path);
+  const auto from_body = [&] {
+    return [body = bytes.substr(layout.header_bytes)](char* buffer, std::size_t capacity) mutable {
+      const std::size_t n = std::min(capacity, body.size());
+      std::memcpy(buffer, body.data(), n);
+      body.remove_prefix(n);
+      return n;
+    };
+  };
+  const std::uint64_t body_bytes = bytes.size() - layout.header_bytes;
+  check_ply_body(layout, body_bytes, from_body(), path);
+  return face_colors ? read_ply_face_colors(layout, body_bytes, from_body(), path) : std::vector<Rgb>{};
+}
+
+// The colour of each face of the triangulated mesh from those of the file's faces: assimp's
+// triangulation puts a polygon of n corners in n - 2 triangles in its place (a point or line
+// stays one face). Empty where the file has no face colours.
+std::vector<Rgb> triangulated_face_colors(const aiScene& scene, const std::vector<Rgb>& colours, const std::string& path) {
+  if (colours.empty()) return {};
+  if (scene.mNumMeshes != 1 || scene.mMeshes[0]->mNumFaces != colours.size())
+    throw SceneError(path, "", "the file's " + std::to_string(colours.size()) + " face colours do not match the faces read");
+  std::vector<Rgb> out;
+  const aiMesh& mesh = *scene.mMeshes[0];
+  for (unsigned f = 0; f < mesh.mNumFaces; ++f)
+    out.insert(out.end(), mesh.mFaces[f].mNumIndices > 3 ? mesh.mFaces[f].mNumIndices - 2 : 1, colours[f]);
+  return out;
 }
 
 // What load_mesh_file and load_mesh_memory share once assimp has read the file at `path`.
 LoadedMesh assemble(Assimp::Importer& importer, const aiScene* scene, const std::string& path,
-                    const MeshFileOptions& options) {
+                    const MeshFileOptions& options, const std::vector<Rgb>& face_colors) {
   if (scene == nullptr || scene->mRootNode == nullptr)
     throw SceneError(path, "", std::string("cannot read mesh: ") + importer.GetErrorString());
+  if (!face_colors.empty() && (scene->mNumMeshes != 1 || scene->mMeshes[0]->mNumFaces != face_colors.size()))
+    throw SceneError(path, "", "the face colours do not match the triangulated faces");
 
-  MeshAssembler assembler{path, options, {}};
+  MeshAssembler assembler{path, options, face_colors, {}};
   for_each_placed_mesh(*scene, path, [&](const aiMesh& in, const Transform& to_file) { assembler.append(in, to_file); });
   LoadedMesh result = std::move(assembler.result);
   // uvs are kept only if every part of the file had them; a partial set would misalign.
@@ -347,14 +387,16 @@ LoadedMesh assemble(Assimp::Importer& importer, const aiScene* scene, const std:
 // Takes the file at `path` as assimp read it (no post-processing), checks the faces, keeps the
 // polygons as they are if asked (the cage), then triangulates and assembles.
 LoadedMesh process_and_assemble(Assimp::Importer& importer, const aiScene* scene, const std::string& path,
-                                const MeshFileOptions& options) {
+                                const MeshFileOptions& options, const std::vector<Rgb>& file_face_colors) {
   PolygonMesh cage;
+  std::vector<Rgb> face_colors;
   if (scene != nullptr) {
     check_faces(*scene, path);
     if (options.keep_polygons) cage = collect_cage(*scene, path);
+    face_colors = triangulated_face_colors(*scene, file_face_colors, path);
     scene = importer.ApplyPostProcessing(kImportSteps);
   }
-  LoadedMesh loaded = assemble(importer, scene, path, options);
+  LoadedMesh loaded = assemble(importer, scene, path, options, face_colors);
   loaded.cage = std::move(cage);
   return loaded;
 }
@@ -372,7 +414,7 @@ LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& option
   if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxMeshFileBytes)
     throw SceneError(path, "", "cannot open mesh file: " + too_large_for_mesh(size));
   check_options(path, options);
-  check_if_ply_file(path);
+  const std::vector<Rgb> face_colors = check_if_ply_file(path, options.face_colors);
   Assimp::Importer importer;
   auto* io = new CheckedDiskIO(report ? report->access() : FileAccess{});
   importer.SetIOHandler(io);  // the importer owns and deletes it
@@ -387,17 +429,17 @@ LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& option
       report->warn(path, "names file(s) that do not exist, read without them: " + names);
     }
   }
-  return process_and_assemble(importer, scene, path, options);
+  return process_and_assemble(importer, scene, path, options, face_colors);
 }
 
 LoadedMesh load_mesh_memory(std::span<const MemoryFile> files, const MeshFileOptions& options) {
   if (files.empty()) throw SceneError("(memory)", "", "no mesh file given");
   const std::string& path = files.front().name;
   check_options(path, options);
-  check_if_ply_bytes(path, files.front().bytes);
+  const std::vector<Rgb> face_colors = check_if_ply_bytes(path, files.front().bytes, options.face_colors);
   Assimp::Importer importer;
   importer.SetIOHandler(new MemoryFilesIO(files));  // the importer owns and deletes it
-  return process_and_assemble(importer, importer.ReadFile(path, 0), path, options);
+  return process_and_assemble(importer, importer.ReadFile(path, 0), path, options, face_colors);
 }
 
 }  // namespace radiant

@@ -26,6 +26,10 @@ struct MeshFileOptions {
   // Also keep the file's polygons as they are (quads stay quads) in LoadedMesh::cage: the
   // control cage of a subdivision surface.
   bool keep_polygons = false;
+  // PLY: the colours are the faces' (ply_face_colors.h), not the vertices': each face's
+  // corners take its colour, vertices shared by faces of different colours are split
+  // (apply_face_colors). A file without face colours then has no colours.
+  bool face_colors = false;
 };
 
 struct LoadedMesh {

@@ -5,70 +5,13 @@
 #include <charconv>
 #include <vector>
 
+#include "radiant/import/mesh/ply_body_bytes.h"
 #include "radiant/import/mesh/ply_header.h"
 #include "radiant/scene/scene_error.h"
 
 namespace radiant {
 
 namespace {
-
-// The body through a fixed buffer, counting what has been consumed.
-class BodyBytes {
- public:
-  BodyBytes(const PlyBodyReader& read, std::uint64_t size) : read_(read), size_(size), buffer_(1 << 16) {}
-
-  std::uint64_t remaining() const { return size_ - consumed_; }
-
-  // Copies the next n bytes into out; false at the end of the body.
-  bool take(char* out, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i)
-      if (!next(out[i])) return false;
-    return true;
-  }
-  bool skip(std::uint64_t n) {
-    while (n > 0) {
-      if (at_ == end_ && !refill()) return false;
-      const std::uint64_t step = std::min<std::uint64_t>(n, end_ - at_);
-      at_ += static_cast<std::size_t>(step);
-      consumed_ += step;
-      n -= step;
-    }
-    return true;
-  }
-  bool next(char& c) {
-    if (at_ == end_ && !refill()) return false;
-    c = buffer_[at_++];
-    ++consumed_;
-    return true;
-  }
-  // The next whitespace-separated word (at most 32 bytes kept, the rest skipped); false at the end.
-  bool word(std::string& out) {
-    out.clear();
-    char c = 0;
-    do {
-      if (!next(c)) return false;
-    } while (is_space(c));
-    do {
-      if (out.size() < 32) out.push_back(c);
-    } while (next(c) && !is_space(c));
-    return true;
-  }
-
- private:
-  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
-  bool refill() {
-    if (consumed_ >= size_) return false;
-    end_ = read_(buffer_.data(), buffer_.size());
-    at_ = 0;
-    return end_ > 0;
-  }
-
-  const PlyBodyReader& read_;
-  std::uint64_t size_;
-  std::uint64_t consumed_ = 0;
-  std::vector<char> buffer_;
-  std::size_t at_ = 0, end_ = 0;
-};
 
 // A binary list length of `bytes` bytes in the file's byte order; negative lengths as -1.
 std::int64_t binary_count(const std::array<char, 8>& raw, int bytes, bool big_endian, bool is_signed) {
@@ -87,7 +30,7 @@ void check_ply_body(const PlyLayout& layout, std::uint64_t body_bytes, const Ply
                     const std::string& path) {
   const bool ascii = layout.encoding == PlyLayout::Encoding::kAscii;
   const bool big_endian = layout.encoding == PlyLayout::Encoding::kBinaryBigEndian;
-  BodyBytes body(read, body_bytes);
+  PlyBodyBytes body(read, body_bytes);
   std::string word;
   for (const PlyLayout::Element& e : layout.elements) {
     std::uint64_t fixed_bytes = 0;  // of one instance, if it holds no list

@@ -96,9 +96,13 @@ PlyLayout check_ply_header(std::string_view head, std::uintmax_t file_size, cons
         fail("expected 'property <type> <name>' or 'property list <type> <type> <name>' with PLY types");
       if (list && !is_integer_type(w[2])) fail("a list's length must have an integer type, not " + std::string(w[2]));
       PlyLayout::Property property;
-      property.value_bytes = type_size(list ? w[3] : w[1]);
+      const std::string_view value_type = list ? w[3] : w[1];
+      property.name = std::string(list ? w[4] : w[2]);
+      property.value_bytes = type_size(value_type);
       property.count_bytes = list ? type_size(w[2]) : 0;
       property.count_signed = list && is_signed_type(w[2]);
+      property.value_float = !is_integer_type(value_type);
+      property.value_signed = is_signed_type(value_type);
       elements.back().properties.push_back(property);
     } else if (w[0] == "end_header") {
       if (w.size() != 1) fail("unexpected words after end_header");

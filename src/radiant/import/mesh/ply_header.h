@@ -16,9 +16,12 @@ namespace radiant {
 struct PlyLayout {
   enum class Encoding { kAscii, kBinaryLittleEndian, kBinaryBigEndian };
   struct Property {
+    std::string name;
     int value_bytes = 0;  // of the scalar, or of each list entry
     int count_bytes = 0;  // of a list's length; 0 for a scalar
     bool count_signed = false;
+    bool value_float = false;   // float or double (else an integer type)
+    bool value_signed = false;  // a signed integer type
   };
   struct Element {
     std::string name;

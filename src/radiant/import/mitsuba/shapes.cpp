@@ -30,11 +30,16 @@ TriangleMesh mesh_file(const MitsubaElement& shape, MitsubaContext& ctx) {
   if (!file) shape.fail("missing parameter \"filename\"");
   MeshFileOptions options;
   options.flat_normals = boolean_parameter(shape, "face_normals", false);
+  // Mitsuba reads a PLY's face colours as the "face_color" attribute; Radiant's meshes carry
+  // them as vertex colours, split where faces of different colours meet.
+  const bool face_colors = uses_mesh_attribute(shape, "face_color", ctx);
+  options.face_colors = face_colors && shape.type() == "ply";
   // Mitsuba turns the files' v over by default (OBJ's v runs up, its bitmaps' down).
   const bool flip = boolean_parameter(shape, "flip_tex_coords", true);
   const std::string path = ctx.resolve_path(name, *file);
   try {
     TriangleMesh mesh = load_mesh_reporting_removals(path, ctx.report, options);
+    if (face_colors && (!options.face_colors || mesh.colors.empty())) ctx.report.count(plugin_name(shape) + ": 'face_color' of a file without face colours");
     if (flip)
       for (Vec2& uv : mesh.uvs) uv.y = 1 - uv.y;
     return mesh;

@@ -74,6 +74,33 @@ Texture read_texture(const MitsubaElement& t, MitsubaContext& ctx) {
 
 }  // namespace
 
+namespace {
+
+bool uses_mesh_attribute_within(const MitsubaElement& object, std::string_view name, const MitsubaContext& ctx, int depth) {
+  if (depth > 32) return false;  // deeper than any scene; references that loop end here
+  if (object.tag == "texture" && object.type() == "mesh_attribute") {
+    const MitsubaElement* n = find_parameter(object, "name");
+    return n && n->attribute_or("value", "") == name;
+  }
+  for (const MitsubaElement& c : object.children) {
+    const MitsubaElement* target = &c;
+    if (c.tag == "ref") {
+      const auto found = ctx.ids.find(c.attribute_or("id", ""));
+      if (found == ctx.ids.end()) continue;  // reported where the reference is read
+      target = found->second;
+    }
+    if ((target->tag == "bsdf" || target->tag == "texture") && uses_mesh_attribute_within(*target, name, ctx, depth + 1))
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool uses_mesh_attribute(const MitsubaElement& object, std::string_view name, const MitsubaContext& ctx) {
+  return uses_mesh_attribute_within(object, name, ctx, 0);
+}
+
 const MitsubaElement* texture_element(const MitsubaElement& p, MitsubaContext& ctx) {
   const MitsubaElement* texture = &p;
   if (p.tag == "ref") {
@@ -113,9 +140,11 @@ Rgb colour_or_texture(const MitsubaElement& bsdf, std::string_view name, Rgb fal
   const MitsubaElement* p = find_parameter(bsdf, name);
   if (!p || (p->tag != "texture" && p->tag != "ref")) return color_parameter(bsdf, name, fallback, ColorKind::kReflectance, ctx.report);
   const MitsubaElement* texture = texture_element(*p, ctx);
-  if (texture && texture->type() == "mesh_attribute" && string_parameter(*texture, "name", "") == "vertex_color") {
-    // The mesh's vertex colours (Mitsuba reads a PLY's as "vertex_color"); the fallback
-    // stands in where one colour is needed.
+  const std::string attribute = texture && texture->type() == "mesh_attribute" ? string_parameter(*texture, "name", "") : "";
+  if (attribute == "vertex_color" || attribute == "face_color") {
+    // The mesh's vertex colours (Mitsuba reads a PLY's as "vertex_color"), or its face colours,
+    // which the mesh carries as vertex colours (the shape asked for them, uses_mesh_attribute);
+    // the fallback stands in where one colour is needed.
     p->used = texture->used = true;
     m.maps.vertex_colors = true;
     note_unused(*texture, ctx.report);

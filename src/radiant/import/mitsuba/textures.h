@@ -12,8 +12,15 @@ namespace radiant {
 // The colour parameter `name` of `bsdf`. Given as a texture Radiant reads, it becomes one of
 // ctx.scene.textures and `m` names it (Material::maps); the texture's mean,
 // clamped to [0, 1], is returned to stand in where one colour is needed. Other textures are
-// counted as unsupported and `fallback` is returned; plain colours are read as colours.
+// counted as unsupported and `fallback` is returned; plain colours are read as colours. A
+// <texture type="mesh_attribute"> named vertex_color or face_color makes the mesh's colours
+// the main colour (m.maps.vertex_colors; face colours are per-vertex by then, mesh_file.h).
 Rgb colour_or_texture(const MitsubaElement& bsdf, std::string_view name, Rgb fallback, MitsubaContext& ctx, Material& m);
+
+// Whether `object` (a shape, a bsdf, a texture), or a bsdf or texture nested in it or
+// referenced from it, reads the mesh attribute `name` (<texture type="mesh_attribute">): a
+// look ahead, before the shape's geometry is loaded, that reads nothing.
+bool uses_mesh_attribute(const MitsubaElement& object, std::string_view name, const MitsubaContext& ctx);
 
 // The <texture> a parameter element is or refers to (<ref id>), or null if it is no texture.
 const MitsubaElement* texture_element(const MitsubaElement& parameter, MitsubaContext& ctx);
