@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 namespace radiant {
 namespace {
 
@@ -61,6 +63,29 @@ TEST(MipMap, TrilinearTakesTheLevelOfTheFootprint) {
   const float w = std::exp2(1.5f) / 16;
   const Rgb expected = (m.bilinear(1, {0.4f, 0.4f}, TextureWrap::kRepeat) + m.bilinear(2, {0.4f, 0.4f}, TextureWrap::kRepeat)) * 0.5f;
   EXPECT_NEAR(m.trilinear({0.4f, 0.4f}, w, TextureWrap::kRepeat).r, expected.r, 1e-4f);
+}
+
+
+// Stochastic filtering: over uniform choices, one probe per lookup averages to the
+// deterministic mean of the probes and levels, whatever their number and blend.
+TEST(MipMap, StochasticProbesAverageToTheFilteredLookup) {
+  Film noise(64, 32);
+  std::uint64_t state = 12345;
+  for (Rgb& p : noise.pixels()) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    p = Rgb(float(state >> 40) * 0x1p-24f, 0.5f, 1);
+  }
+  const MipMap m(noise);
+  for (const int n : {1, 3, 8})
+    for (const float width : {0.005f, 0.03f, 0.07f}) {  // below a texel, and blends of levels 1-2 and 2-3
+      const Vec2 first{0.31f, 0.42f}, step{0.011f, -0.004f};
+      const Rgb exact = m.trilinear_probes(first, step, n, width, TextureWrap::kRepeat);
+      const int choices = 4096;
+      double sum = 0;
+      for (int k = 0; k < choices; ++k)
+        sum += m.trilinear_probes(first, step, n, width, TextureWrap::kRepeat, (float(k) + 0.5f) / choices).r;
+      EXPECT_NEAR(sum / choices, exact.r, 2e-4) << "n " << n << " width " << width;
+    }
 }
 
 }  // namespace

@@ -54,6 +54,12 @@ inline Rgb color_at(const TriangleMesh& mesh, std::uint32_t face, float u, float
 struct UvFootprint {
   Vec2 major{0, 0}, minor{0, 0};
   bool coarse = false;
+  // Stochastic filtering (Pharr et al. 2024, "Filtering after shading with stochastic texture
+  // filtering"): a number in [0, 1) that picks one of the filter's probes and one of its two
+  // MIP levels, each with the weight the filter gives it, so that the lookup's expectation is
+  // the filtered value at a fraction of its cost; the pixel's samples average the rest.
+  // Negative: filter deterministically.
+  float choice = -1;
   static UvFootprint isotropic(float width) { return {{width, 0}, {0, width}}; }
 };
 
@@ -82,7 +88,7 @@ inline UvFootprint coarse_uv_footprint_at(const TriangleMesh& mesh, std::uint32_
 // The footprint in uv of a ray cone `world_width` wide meeting the triangle along `direction`:
 // across the view it is the cone's width; along the view's projection on the surface it is
 // stretched by 1 / cos (capped at 1000). Both axes are mapped to uv by the triangle's own
-// uv-to-surface map (pbrt's default uvs where the mesh has none).
+// uv-to-surface map (pbrt's default uvs where the mesh has none). ng: the unit face normal.
 inline UvFootprint uv_footprint_at(const TriangleMesh& mesh, std::uint32_t face, float world_width, Vec3 direction, Vec3 ng) {
   if (!(world_width > 0)) return {};
   const auto& tri = mesh.triangles[face];
@@ -109,7 +115,7 @@ inline UvFootprint uv_footprint_at(const TriangleMesh& mesh, std::uint32_t face,
   Vec3 along = direction - ng * dot(direction, ng);
   if (length_squared(along) < 1e-12f) along = std::abs(ng.x) < 0.9f ? cross(ng, Vec3(1, 0, 0)) : cross(ng, Vec3(0, 1, 0));
   along = normalize(along);
-  const Vec3 across = normalize(cross(ng, along));
+  const Vec3 across = cross(ng, along);  // unit: ng and along are unit and perpendicular
   const float stretch = std::min(1000.0f, 1 / std::max(cosine, 1e-3f));
   return {to_uv(along * (world_width * stretch)), to_uv(across * world_width)};
 }

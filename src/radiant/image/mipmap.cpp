@@ -142,7 +142,7 @@ Rgb MipMap::bilinear(int level, Vec2 st, TextureWrap wrap) const {
 
 Rgb MipMap::trilinear(Vec2 st, float width, TextureWrap wrap) const { return trilinear_probes(st, {0, 0}, 1, width, wrap); }
 
-Rgb MipMap::trilinear_probes(Vec2 first, Vec2 step, int n, float width, TextureWrap wrap) const {
+Rgb MipMap::trilinear_probes(Vec2 first, Vec2 step, int n, float width, TextureWrap wrap, float choice) const {
   // Level l has texels 2^l times the finest's: the level whose texel matches the footprint.
   const float texels = width * float(std::max(sizes_[0].width, sizes_[0].height));
   int l0 = 0;
@@ -151,6 +151,14 @@ Rgb MipMap::trilinear_probes(Vec2 first, Vec2 step, int n, float width, TextureW
     const float l = std::min(std::log2(texels), float(levels() - 1));
     l0 = std::min(int(l), levels() - 1);
     t = l0 == levels() - 1 ? 0 : l - float(l0);
+  }
+  if (choice >= 0) {
+    // Probe i with probability 1 / n; within it the remainder, uniform too, picks the finer
+    // level with probability 1 - t.
+    const float scaled = std::min(choice, 0x1.fffffep-1f) * float(n);
+    const int i = std::min(int(scaled), n - 1);
+    const float rest = scaled - float(i);
+    return bilinear(t > 0 && rest < t ? l0 + 1 : l0, first + step * float(i), wrap);
   }
   Rgb sum(0);
   Vec2 st = first;

@@ -51,8 +51,10 @@ class MipMap {
   // footprint, in st units), blended linearly in log2 of the texel size.
   Rgb trilinear(Vec2 st, float width, TextureWrap wrap) const;
   // The mean of trilinear lookups at n points from first to first + (n - 1) step, all of
-  // footprint `width` (an anisotropic lookup's probes): the levels are chosen once.
-  Rgb trilinear_probes(Vec2 first, Vec2 step, int n, float width, TextureWrap wrap) const;
+  // footprint `width` (an anisotropic lookup's probes): the levels are chosen once. With
+  // `choice` in [0, 1): one bilinear lookup, of the probe and level that choice picks with
+  // the weights of the mean (its expectation over a uniform choice is the mean exactly).
+  Rgb trilinear_probes(Vec2 first, Vec2 step, int n, float width, TextureWrap wrap, float choice = -1) const;
   // The mean of the whole image (the 1 x 1 level, always in memory).
   Rgb mean() const { return resident_.back().at(0, 0); }
 

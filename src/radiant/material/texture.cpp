@@ -53,7 +53,8 @@ Rgb eval_image(const ImageTexture& t, Vec2 uv, const UvFootprint& f) {
       if (f.coarse) {  // one bilinear lookup in the level whose texels are nearest the footprint
         const float scale = std::sqrt(std::abs(t.to_uv.a * t.to_uv.e - t.to_uv.b * t.to_uv.d));
         const float texels = f.major.x * scale * float(std::max(t.image->width(0), t.image->height(0)));
-        const int level = texels > 1 ? std::min(int(std::log2(texels) + 0.5f), t.image->levels() - 1) : 0;
+        // round(log2 texels) = floor(log2(texels sqrt 2)): the exponent, with no logarithm.
+        const int level = texels > 1 ? std::min(std::ilogb(texels * 1.41421356f), t.image->levels() - 1) : 0;
         return t.image->bilinear(level, st, t.wrap) * t.scale;
       }
       // In st, v runs down: the axes' v components change sign.
@@ -66,10 +67,17 @@ Rgb eval_image(const ImageTexture& t, Vec2 uv, const UvFootprint& f) {
         std::swap(major, minor);
         std::swap(long_side, short_side);
       }
-      const int probes = short_side > 0 ? std::clamp(int(std::ceil(long_side / short_side)), 1, 8) : 1;
+      // Probes closer than a texel of the finest level add nothing to their bilinear lookups
+      // there: the minor axis counts as at least one texel (a magnified texture, whose
+      // footprint is inside one texel, is one bilinear lookup).
+      const float texel = 1 / float(std::max(t.image->width(0), t.image->height(0)));
+      const float minor_or_texel = std::max(short_side, texel);
+      const int probes = std::clamp(int(std::ceil(long_side / minor_or_texel)), 1, 8);
       const float width = std::max(short_side, long_side / float(probes));
       const float spacing = 1 / float(probes);
-      return t.image->trilinear_probes(st + major * (0.5f * spacing - 0.5f), major * spacing, probes, width, t.wrap) * t.scale;
+      return t.image->trilinear_probes(st + major * (0.5f * spacing - 0.5f), major * spacing, probes, width, t.wrap,
+                                       f.choice) *
+             t.scale;
     }
   }
 }

@@ -19,6 +19,9 @@ struct IntegratorSettings {
   struct Cone {
     float width = 0, spread = 0;
   } cone;
+  // Textures seen through the cone are filtered stochastically (one probe of the filter per
+  // lookup, geometry/surface_uv.h), which many samples per pixel average out.
+  bool stochastic_filtering = false;
 };
 
 }  // namespace radiant::trace

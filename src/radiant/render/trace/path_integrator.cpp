@@ -60,7 +60,7 @@ void PathIntegrator::path_step(PathState& s, const Hit* h) const {
   // al. 2019, with a fixed spread for every non-specular lobe), which keeps the lookups of
   // indirect light in coarse, cache-resident MIP levels.
   const float cone = settings_.cone.width + settings_.cone.spread * s.distance + (s.scattered ? kScatteredSpread * h->t : 0);
-  const SurfaceHit hit = surface_at(scene_, *h, cone, ray.direction, s.scattered);
+  const SurfaceHit hit = surface_at(scene_, *h, cone, ray.direction, s.scattered, settings_.stochastic_filtering);
   const Vec3 wo_world = -ray.direction;
   if (hit.area_light >= 0) {
     const auto& area = std::get<AreaLight>(lights[hit.area_light]);

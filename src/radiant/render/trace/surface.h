@@ -3,11 +3,14 @@
 // Inline: they run at every path vertex.
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
 #include "radiant/geometry/surface_uv.h"
 #include "radiant/material/surface_detail.h"
+#include "radiant/math/rng.h"
 #include "radiant/material/textured_bsdf.h"
 #include "radiant/render/trace/ray.h"
 #include "radiant/scene/scene.h"
@@ -28,8 +31,10 @@ struct SurfaceHit {
 // textures; 0 looks them up at the point. `coarse`: the ray carries light averaged over a
 // non-specular lobe, which blurs any texture detail, so lookups take a coarse isotropic
 // footprint (surface_uv.h) and the cheapest filter that covers it (a fraction of the cost).
+// `stochastic`: the other lookups pick one probe of their filter (surface_uv.h), by a hash
+// of the hit, so that a render is the same every time.
 inline SurfaceHit surface_at(const Scene& scene, const Hit& hit, float cone_width = 0, Vec3 direction = {0, 0, 0},
-                             bool coarse = false) {
+                             bool coarse = false, bool stochastic = false) {
   const TriangleMesh& mesh = scene.meshes[hit.mesh];
   const auto& tri = mesh.triangles[hit.face];
   const float w0 = 1 - hit.u - hit.v;
@@ -49,8 +54,13 @@ inline SurfaceHit surface_at(const Scene& scene, const Hit& hit, float cone_widt
     return s;
   }
   const Vec2 uv = s.uv = uv_at(mesh, hit.face, hit.u, hit.v);
-  const UvFootprint footprint = coarse ? coarse_uv_footprint_at(mesh, hit.face, cone_width, direction, s.geometric_normal)
-                                       : uv_footprint_at(mesh, hit.face, cone_width, direction, s.geometric_normal);
+  UvFootprint footprint = coarse ? coarse_uv_footprint_at(mesh, hit.face, cone_width, direction, s.geometric_normal)
+                                 : uv_footprint_at(mesh, hit.face, cone_width, direction, s.geometric_normal);
+  if (stochastic && !coarse) {
+    const std::uint64_t key = mix_bits(std::uint64_t(std::bit_cast<std::uint32_t>(hit.u)) << 32 |
+                                       std::bit_cast<std::uint32_t>(hit.v)) ^ hit.face;
+    footprint.choice = float(mix_bits(key) >> 40) * 0x1p-24f;
+  }
   Rgb colour;
   const bool coloured = m.maps.vertex_colors && !mesh.colors.empty();
   if (coloured) colour = color_at(mesh, hit.face, hit.u, hit.v);

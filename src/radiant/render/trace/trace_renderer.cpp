@@ -47,12 +47,17 @@ std::uint64_t fingerprint(const Scene& scene, const TraceOptions& o) {
 // sample over the whole pixel would blur the image by a second pixel width and cost
 // anisotropic probes that the sample count makes redundant (pbrt-v4 scales its ray
 // differentials the same way).
+constexpr int kStochasticFilteringSpp = 4;
+
 IntegratorSettings with_pixel_cone(IntegratorSettings s, const Camera& camera, int height, int spp) {
   const float share = spp > 0 ? std::max(0.125f, 1 / std::sqrt(float(spp))) : 0.125f;
   if (camera.orthographic())
     s.cone = {share * camera.ortho_height / float(height), 0};
   else
     s.cone = {0, share * 2 * std::tan(camera.vfov / 2) / float(height)};
+  // From 4 samples a pixel on, one probe per lookup (surface_uv.h): the samples average the
+  // filter as they average the pixel, and a lookup costs one bilinear probe, not up to 16.
+  s.stochastic_filtering = spp <= 0 || spp >= kStochasticFilteringSpp;
   return s;
 }
 

@@ -40,7 +40,8 @@ Rgb WhittedIntegrator::trace_ray(const Ray& ray, PixelSampler& sampler, int dept
     for (int i : infinite_lights_) sky += escaped_radiance(scene_.lights[i], ray.direction);
     return sky;
   }
-  const SurfaceHit hit = surface_at(scene_, *h, settings_.cone.width + settings_.cone.spread * h->t, ray.direction);
+  const SurfaceHit hit = surface_at(scene_, *h, settings_.cone.width + settings_.cone.spread * h->t, ray.direction, false,
+                                    settings_.stochastic_filtering);
   const Vec3 wo_world = -ray.direction;
   Rgb radiance(0);
   if (hit.area_light >= 0)
