@@ -99,5 +99,24 @@ TEST(MaterialProperties, NothingIsReflectedThroughAnOpaqueSurface) {
   }
 }
 
+// A near-mirror Phong lobe (exponent 1e9) gives finite values: a sampled mirror direction a
+// hair past cos = 1 must not overflow cos^n.
+TEST(MaterialProperties, PhongStaysFiniteAtHugeExponents) {
+  Rng rng(11);
+  for (const float n : {1e6f, 1e9f, 1e20f}) {
+    const Phong phong{Rgb(0.3f), Rgb(0.6f), n};
+    for (int i = 0; i < 2000; ++i) {
+      const Vec3 wo = normalize(Vec3{rng.next_float() - 0.5f, rng.next_float() - 0.5f, 0.05f + rng.next_float()});
+      const BsdfSample s = phong.sample(wo, rng.next_float(), {rng.next_float(), rng.next_float()});
+      if (s.pdf > 0) {
+        ASSERT_TRUE(s.value.is_finite()) << n;
+        ASSERT_TRUE(std::isfinite(s.pdf)) << n;
+        ASSERT_LE(s.value.max_component(), 1.0f + 1e-3f) << n;
+      }
+      ASSERT_TRUE(phong.eval(wo, mirror_about_normal(wo)).is_finite()) << n;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace radiant

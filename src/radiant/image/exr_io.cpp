@@ -4,8 +4,13 @@
 #include <cstdint>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <stdexcept>
+#include <system_error>
 #include <vector>
+
+#include "radiant/image/encoded_size.h"
+#include "radiant/image/texture_image.h"
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wconversion"
@@ -97,9 +102,25 @@ Film read_exr(const std::string& path) {
   try {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i window = file.header().dataWindow();
-    Film film(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1);
+    const std::int64_t width = std::int64_t(window.max.x) - window.min.x + 1, height = std::int64_t(window.max.y) - window.min.y + 1;
+    if (width < 1 || height < 1) throw std::runtime_error("the data window holds no pixels");
+    if (std::uint64_t(width) * std::uint64_t(height) > kMaxTexturePixels)
+      throw std::runtime_error(std::to_string(width) + " x " + std::to_string(height) + " pixels is more than an image may have (" +
+                               std::to_string(kMaxTexturePixels) + ")");
+    // Every pixel takes at least one half-float channel, deflated at most 1032 to 1: a file
+    // shorter than that is truncated, and is refused before its pixels are allocated.
+    std::error_code ec;
+    const std::uint64_t size = std::filesystem::file_size(path, ec);
+    const std::uint64_t fewest = std::uint64_t(width) * std::uint64_t(height) * 2 / kDeflateMaxRatio;
+    if (!ec && size < fewest)
+      throw std::runtime_error("truncated: its data window gives " + std::to_string(width) + " x " + std::to_string(height) +
+                               " pixels, which take at least " + std::to_string(fewest) + " bytes, and it has " +
+                               std::to_string(size));
     const Imf::ChannelList& channels = file.header().channels();
     const bool grey = !channels.findChannel("R") && channels.findChannel("Y");
+    if (!grey && !channels.findChannel("R") && !channels.findChannel("G") && !channels.findChannel("B"))
+      throw std::runtime_error("it has no R, G, B or Y channel");
+    Film film(static_cast<int>(width), static_cast<int>(height));
     Imf::FrameBuffer frame;
     if (grey) {
       frame.insert("Y", float_channel_slice(film, 0, window));

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "radiant/color/srgb.h"
+#include "radiant/image/encoded_size.h"
 #include "radiant/image/image_io.h"
 #include "radiant/image/tiff_io.h"
 #include "radiant/util/regular_file.h"
@@ -69,26 +70,64 @@ struct StbSource {
   stbi_us* load_16(int& w, int& h, int& c, int want) const {
     return bytes ? stbi_load_16_from_memory(bytes, size, &w, &h, &c, want) : stbi_load_16(name.c_str(), &w, &h, &c, want);
   }
+  // The first bytes (up to 64) and the whole size, for judging the header.
+  std::string head(std::uint64_t& total) const {
+    if (bytes) {
+      total = std::uint64_t(size);
+      return std::string(reinterpret_cast<const char*>(bytes), std::size_t(std::min(size, 64)));
+    }
+    std::error_code ec;
+    total = std::filesystem::file_size(name, ec);
+    if (ec) total = 0;
+    std::ifstream in(name, std::ios::binary);
+    std::string first(64, '\0');
+    in.read(first.data(), 64);
+    first.resize(std::size_t(std::max<std::streamsize>(0, in.gcount())));
+    return first;
+  }
 };
+
+// stb_image's terse reasons ("IDA", "outofdata", none at all) for a file that stops short or
+// is damaged, said so.
+std::string decode_failure() {
+  const char* reason = stbi_failure_reason();
+  return std::string("truncated or corrupt image data") + (reason && *reason ? std::string(" (") + reason + ")" : "");
+}
+
+void check_pixel_count(const std::string& path, std::uint64_t width, std::uint64_t height) {
+  if (width < 1 || height < 1)
+    fail(path, "the header gives it no pixels (" + std::to_string(width) + " x " + std::to_string(height) + ")");
+  if (width * height > kMaxTexturePixels)
+    fail(path, std::to_string(width) + " x " + std::to_string(height) + " pixels is more than a texture may have (" +
+                   std::to_string(kMaxTexturePixels) + ")");
+}
 
 // The formats stb_image reads, checked from the header before the pixels are allocated.
 Film read_stb(const StbSource& source, bool raw) {
   const std::string& path = source.name;
+  std::uint64_t total = 0;
+  const std::string head = source.head(total);
+  const auto* head_bytes = reinterpret_cast<const unsigned char*>(head.data());
+  // A PNG's own header first: stb_image calls one too large for it an "unknown image type".
+  try {
+    if (const auto png = png_header(head_bytes, head.size())) check_pixel_count(path, png->width, png->height);
+  } catch (const std::runtime_error& e) {
+    fail(path, e.what());
+  }
   int width = 0, height = 0, channels = 0;
   if (!source.info(width, height, channels)) {
     const char* reason = stbi_failure_reason();
     fail(path, std::string("not an image Radiant reads (PNG, JPEG, BMP, TGA, HDR, EXR, PFM, TIFF): ") + (reason ? reason : "unknown"));
   }
-  if (width < 1 || height < 1)
-    fail(path, "the header gives it no pixels (" + std::to_string(width) + " x " + std::to_string(height) + ")");
-  if (std::uint64_t(width) * std::uint64_t(height) > kMaxTexturePixels)
-    fail(path, std::to_string(width) + " x " + std::to_string(height) + " pixels is more than a texture may have (" +
-                   std::to_string(kMaxTexturePixels) + ")");
+  check_pixel_count(path, std::uint64_t(width), std::uint64_t(height));
+  if (const std::string short_by = truncation_of(head_bytes, head.size(), total, std::uint64_t(width), std::uint64_t(height));
+      !short_by.empty())
+    fail(path, short_by);
   constexpr int kChannels = 3;
   Film film(width, height);
   if (source.is_hdr()) {
     std::unique_ptr<float, void (*)(void*)> data(source.load_float(width, height, channels, kChannels), stbi_image_free);
-    if (!data) fail(path, stbi_failure_reason() ? stbi_failure_reason() : "unknown error");
+    if (!data) fail(path, decode_failure());
     const float* v = data.get();
     for (Rgb& p : film.pixels()) {
       p = {v[0], v[1], v[2]};
@@ -97,7 +136,7 @@ Film read_stb(const StbSource& source, bool raw) {
     return film;
   }
   std::unique_ptr<stbi_us, void (*)(void*)> data(source.load_16(width, height, channels, kChannels), stbi_image_free);
-  if (!data) fail(path, stbi_failure_reason() ? stbi_failure_reason() : "unknown error");
+  if (!data) fail(path, decode_failure());
   const stbi_us* v = data.get();
   auto decode = [raw](stbi_us value) {
     const float encoded = float(value) / 65535.0f;

@@ -7,6 +7,7 @@
 // kd + ks <= 1 per channel conserves energy (the scene loader enforces it). Reciprocal:
 // dot(mirror(wo), wi) = dot(wo, mirror(wi)).
 
+#include <algorithm>
 #include <cmath>
 
 #include "radiant/material/albedo_estimate.h"
@@ -22,7 +23,9 @@ struct Phong {
   float exponent = 32;
 
   float lobe(Vec3 wo, Vec3 wi) const {
-    const float c = dot(mirror_about_normal(wo), wi);
+    // At most 1: rounding can put a sampled mirror direction a hair past it, and 1.0000001
+    // to the power 1e9 overflows.
+    const float c = std::min(1.0f, dot(mirror_about_normal(wo), wi));
     return c > 0 ? (exponent + 2) * (0.5f * kInvPi) * std::pow(c, exponent) : 0;
   }
 

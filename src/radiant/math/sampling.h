@@ -39,7 +39,8 @@ inline Vec3 sample_power_cosine(Vec2 u, float n) {
   return {sin_theta * phi.cos, sin_theta * phi.sin, cos_theta};
 }
 inline float power_cosine_pdf(float cos_theta, float n) {
-  return cos_theta > 0 ? (n + 1) * (0.5f * kInvPi) * std::pow(cos_theta, n) : 0;
+  // cos_theta at most 1: a hair past it (rounding) to a huge power would overflow.
+  return cos_theta > 0 ? (n + 1) * (0.5f * kInvPi) * std::pow(std::min(cos_theta, 1.0f), n) : 0;
 }
 
 // Power heuristic (beta = 2) for multiple importance sampling (Veach 1997): the weight of a

@@ -46,5 +46,26 @@ TEST(MitsubaEmitters, AProjectorNeedsItsIrradiance) {
   EXPECT_THROW(load(R"(<emitter type="projector"><float name="fov" value="60"/></emitter>)"), std::runtime_error);
 }
 
+// Scaling the projector's frame, as Mitsuba maps receivers through the inverse of to_world:
+// x by 3 casts the image 3 times as wide; all axes by 2 leaves its frustum and doubles its
+// intensity (the normal Mitsuba divides by is to_world's unnormalised +z). A scale that
+// overflows is an error.
+TEST(MitsubaEmitters, AProjectorsToWorldScaleWidensAndBrightens) {
+  const Scene s = load(R"(
+      <emitter type="projector"><transform name="to_world"><scale value="3, 1, 1"/><lookat origin="0,0,5" target="0,0,0" up="0,1,0"/></transform>
+        <float name="fov" value="60"/><rgb name="irradiance" value="1"/></emitter>
+      <emitter type="projector"><transform name="to_world"><scale value="2"/><lookat origin="0,0,5" target="0,0,0" up="0,1,0"/></transform>
+        <float name="fov" value="60"/><rgb name="irradiance" value="1"/></emitter>)");
+  const auto& wide = std::get<SpotLight>(s.lights[0]);
+  EXPECT_NEAR(wide.pattern.tan_x, 3 * std::tan(radians(30)), 1e-5f);
+  EXPECT_NEAR(wide.pattern.tan_y, std::tan(radians(30)), 1e-5f);
+  EXPECT_NEAR(wide.intensity.g, kPi, 1e-5f);
+  const auto& bright = std::get<SpotLight>(s.lights[1]);
+  EXPECT_NEAR(bright.pattern.tan_x, std::tan(radians(30)), 1e-5f);
+  EXPECT_NEAR(bright.intensity.g, 2 * kPi, 1e-5f);
+  EXPECT_THROW(load(R"(<emitter type="projector"><float name="scale" value="3e38"/><rgb name="irradiance" value="1"/></emitter>)"),
+               std::runtime_error);
+}
+
 }  // namespace
 }  // namespace radiant

@@ -77,8 +77,17 @@ SpotLight projector(const MitsubaElement& e, MitsubaContext& ctx) {
   SpotLight light;
   const float scale = float_parameter(e, "scale", 1);
   if (!(scale >= 0 && std::isfinite(scale))) e.fail("scale must be >= 0");
-  light.intensity = Rgb(kPi * scale);
   const Transform place = ctx.placement(e);
+  // Mitsuba maps receivers through the inverse of to_world: scaling its axes by (sx, sy, sz)
+  // widens the image by sx / sz and sy / sz, and (its normal being to_world's unnormalised
+  // +z) makes it sz times as bright.
+  const Vec3 ax = place.vector({1, 0, 0}), ay = place.vector({0, 1, 0}), az = place.vector({0, 0, 1});
+  const float sx = length(ax), sy = length(ay), sz = length(az);
+  if (!(sx > 0 && sy > 0 && sz > 0 && std::isfinite(sx * sy * sz))) e.fail("to_world collapses the projector's frame");
+  if (std::abs(dot(ax, ay)) > 1e-4f * sx * sy || std::abs(dot(ax, az)) > 1e-4f * sx * sz || std::abs(dot(ay, az)) > 1e-4f * sy * sz)
+    ctx.report.count("emitter 'projector': a sheared to_world (its axes' lengths used)");
+  light.intensity = Rgb(kPi * scale * sz);
+  if (!light.intensity.is_finite()) find_parameter(e, "scale")->fail("the projector's intensity overflows single precision");
   light.position = place.point({0, 0, 0});
   light.direction = shine_direction(e, ctx, nullptr);
   light.cos_inner = -1;  // no falloff: the image bounds the light
@@ -89,10 +98,14 @@ SpotLight projector(const MitsubaElement& e, MitsubaContext& ctx) {
   float aspect = 1;  // Mitsuba's: the texture's resolution, 1 x 1 for all but bitmaps
   if (const auto* image = std::get_if<ImageTexture>(light.pattern.image.get()))
     aspect = float(image->image->width(0)) / float(image->image->height(0));
-  light.pattern.tan_y = std::tan(vertical_fov(e, aspect) / 2);
-  light.pattern.tan_x = light.pattern.tan_y * aspect;
-  light.pattern.x_axis = -normalize(place.vector({1, 0, 0}));
-  light.pattern.y_axis = -normalize(place.vector({0, 1, 0}));
+  const float tan_half = std::tan(vertical_fov(e, aspect) / 2);
+  light.pattern.tan_y = tan_half * sy / sz;
+  light.pattern.tan_x = tan_half * aspect * sx / sz;
+  if (!(std::isfinite(light.pattern.tan_x) && std::isfinite(light.pattern.tan_y) && light.pattern.tan_x > 0 &&
+        light.pattern.tan_y > 0))
+    e.fail("to_world stretches the projector's frustum beyond single precision");
+  light.pattern.x_axis = -ax * (1 / sx);
+  light.pattern.y_axis = -ay * (1 / sy);
   light.pattern.dark_outside = true;
   light.pattern.even_on_plane = true;
   return light;
