@@ -1,7 +1,9 @@
 #include "radiant/image/mipmap.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "radiant/image/texture_cache.h"
 #include "radiant/image/tiled_levels.h"
@@ -40,6 +42,17 @@ float reduced(float s, TextureWrap wrap) {
     return s - 2 * std::floor(s / 2);
   }
   return s;
+}
+
+// log2(x) for x > 1 to within 0.001, without libm: the exponent, plus a cubic in the mantissa
+// m in [1, 2), exact at both ends so that levels blend continuously (the blend needs no more,
+// and std::log2 was a tenth of an anisotropic lookup's instructions).
+float level_of(float x) {
+  if (!(x < 1e30f)) return 100;
+  const auto bits = std::bit_cast<std::uint32_t>(x);
+  const int exponent = int(bits >> 23) - 127;
+  const float f = std::bit_cast<float>((bits & 0x7FFFFFu) | 0x3F800000u) - 1;  // m - 1 in [0, 1)
+  return float(exponent) + f * (1.422f + f * (-0.58f + 0.158f * f));
 }
 
 // The next level: each texel the mean of the (up to) 2 x 2 texels it covers. An odd side
@@ -148,7 +161,7 @@ Rgb MipMap::trilinear_probes(Vec2 first, Vec2 step, int n, float width, TextureW
   int l0 = 0;
   float t = 0;
   if (texels > 1) {
-    const float l = std::min(std::log2(texels), float(levels() - 1));
+    const float l = std::min(level_of(texels), float(levels() - 1));
     l0 = std::min(int(l), levels() - 1);
     t = l0 == levels() - 1 ? 0 : l - float(l0);
   }
