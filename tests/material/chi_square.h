@@ -32,10 +32,11 @@ struct ChiSquareResult {
 inline constexpr int kThetaBins = 24, kPhiBins = 48;
 
 // Samples of `sampler` (anything with sample(wo, u_lobe, u)) against the pdf of `density`
-// (anything with pdf(wo, wi)); normally both are the same model.
+// (anything with pdf(wo, wi)); normally both are the same model. `sub`: the midpoint rule's
+// cells per bin and axis (sharper lobes need more).
 template <class Sampler, class Density>
 ChiSquareResult chi_square_test(const Sampler& sampler, const Density& density, Vec3 wo, int samples,
-                                std::uint64_t seed) {
+                                std::uint64_t seed, int sub = 12) {
   constexpr int bins = kThetaBins * kPhiBins;
   auto bin_of = [](Vec3 w) {
     const float u = std::clamp((w.z + 1) * 0.5f, 0.0f, 1.0f);
@@ -57,7 +58,6 @@ ChiSquareResult chi_square_test(const Sampler& sampler, const Density& density, 
   }
   // Expected counts: the pdf integrated over each bin by a midpoint rule in (cos theta, phi)
   // with `sub` x `sub` cells (area element d cos theta d phi is exact).
-  constexpr int sub = 12;
   ChiSquareResult r;
   const double du = 2.0 / kThetaBins / sub, dp = 2 * M_PI / kPhiBins / sub;
   for (int i = 0; i < kThetaBins * sub; ++i) {
