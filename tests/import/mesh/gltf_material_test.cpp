@@ -174,3 +174,78 @@ TEST(GltfMaterial, TexCoordOcclusionAndUnequalWrapsAreListedInOneWarningLine) {
   ASSERT_GE(m.maps.reflectance, 0);  // still textured, by the first uv set, clamped as wrapS says
   EXPECT_EQ(std::get<ImageTexture>(s.textures.at(std::size_t(m.maps.reflectance))).wrap, TextureWrap::kClamp);
 }
+
+namespace {
+
+// A unit quad without uvs whose COLOR_0 is `colour` at every corner, with `material`.
+std::string write_coloured_quad(const TempDir& dir, Rgb colour, const std::string& material) {
+  const float positions[12] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+  float colours[16];
+  for (int v = 0; v < 4; ++v) {
+    colours[4 * v] = colour.r;
+    colours[4 * v + 1] = colour.g;
+    colours[4 * v + 2] = colour.b;
+    colours[4 * v + 3] = 1;
+  }
+  const std::uint16_t indices[6] = {0, 1, 2, 0, 2, 3};
+  std::string buffer(sizeof positions + sizeof colours + sizeof indices, '\0');
+  std::memcpy(buffer.data(), positions, sizeof positions);
+  std::memcpy(buffer.data() + sizeof positions, colours, sizeof colours);
+  std::memcpy(buffer.data() + sizeof positions + sizeof colours, indices, sizeof indices);
+  dir.write("coloured.bin", buffer);
+  return dir.write("coloured.gltf", R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+    "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "COLOR_0": 1}, "indices": 2, "material": 0}]}],
+    "materials": [)" + material + R"(],
+    "buffers": [{"byteLength": 124, "uri": "coloured.bin"}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 64},
+                    {"buffer": 0, "byteOffset": 112, "byteLength": 12}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+                  {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC4"},
+                  {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}]})");
+}
+
+Rgb diffuse_of(const Bsdf& b) { return std::get<Plastic>(b).diffuse; }
+
+}  // namespace
+
+// glTF's base colour is baseColorFactor x baseColorTexture x COLOR_0 (the glTF 2.0 spec):
+// with vertex colours the factor must not be dropped, in the tracer's lookup (bsdf_at), the
+// rasterizer's and radiosity's (the reflectance slot times the vertex colour).
+TEST(GltfMaterial, VertexColoursMultiplyTheBaseColorFactor) {
+  const TempDir dir;
+  const std::string gltf = write_coloured_quad(dir, Rgb(1, 0.5f, 1),
+      R"({"name": "tinted", "pbrMetallicRoughness": {"baseColorFactor": [0.5, 1, 0.25, 1], "metallicFactor": 0}})");
+  ImportReport report;
+  const Scene s = load_scene_file(gltf, &report);
+  const Material& m = quad_material(s);
+  ASSERT_TRUE(m.maps.vertex_colors) << warnings_of(report);
+  ASSERT_EQ(s.meshes.at(0).colors.size(), s.meshes.at(0).positions.size());
+  const Rgb vertex = s.meshes.at(0).colors.at(0);
+  EXPECT_EQ(vertex, Rgb(1, 0.5f, 1));
+  EXPECT_EQ(diffuse_of(bsdf_at(m, s.textures, {0.5f, 0.5f}, {}, &vertex)), Rgb(0.5f, 0.5f, 0.25f));
+  ASSERT_GE(m.maps.reflectance, 0);
+  EXPECT_EQ(eval_texture(s.textures.at(std::size_t(m.maps.reflectance)), {0.5f, 0.5f}) * vertex, Rgb(0.5f, 0.5f, 0.25f));
+  // A white factor needs no texture: the vertex colour is the base colour.
+  const TempDir white_dir;
+  const Scene w = load_scene_file(write_coloured_quad(white_dir, Rgb(1, 0.5f, 1),
+      R"({"name": "white", "pbrMetallicRoughness": {"metallicFactor": 0}})"));
+  EXPECT_EQ(quad_material(w).maps.reflectance, -1);
+  EXPECT_EQ(diffuse_of(bsdf_at(quad_material(w), w.textures, {0.5f, 0.5f}, {}, &vertex)), vertex);
+}
+
+// And the base colour texture is times the factor too (docs/textures.md).
+TEST(GltfMaterial, TheBaseColourTextureIsTimesTheFactor) {
+  const TempDir dir;
+  write_png(dir, "two.png", {255, 255, 255}, {0, 0, 255});
+  const std::string gltf = write_quad(dir,
+      R"({"name": "m", "pbrMetallicRoughness": {"baseColorFactor": [0.5, 1, 0.25, 1], "metallicFactor": 0,
+          "baseColorTexture": {"index": 0}}})",
+      R"({"source": 0, "sampler": 0})", R"({"magFilter": 9728, "minFilter": 9728})", R"({"uri": "two.png"})");
+  ImportReport report;
+  const Scene s = load_scene_file(gltf, &report);
+  const Material& m = quad_material(s);
+  ASSERT_GE(m.maps.reflectance, 0) << warnings_of(report);
+  EXPECT_EQ(diffuse_of(bsdf_at(m, s.textures, {0.25f, 0.5f}, {})), Rgb(0.5f, 1, 0.25f));  // the white texel
+  EXPECT_EQ(diffuse_of(bsdf_at(m, s.textures, {0.75f, 0.5f}, {})), Rgb(0, 0, 0.25f));     // the blue one
+}

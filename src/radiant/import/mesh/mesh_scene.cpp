@@ -202,7 +202,10 @@ void attach_gltf_roughness(const FileMaterial& fm, Material& m, Scene& scene, Fi
 // Gives `m` the textures and maps of the file material (mtl_materials.h lists them).
 void attach_file_maps(const FileMaterial& fm, Material& m, FileTextures& files) {
   TextureSlots& maps = m.maps;
-  maps.reflectance = has_reflectance(m.bsdf) ? files.get(fm, fm.maps.diffuse, false, Rgb(1), "map_Kd") : -1;
+  // glTF's baseColorTexture is times baseColorFactor (the material's clamped base colour);
+  // MTL's map_Kd replaces Kd.
+  const Rgb main_scale = fm.pbr ? reflectance_of(m.bsdf) : Rgb(1);
+  maps.reflectance = has_reflectance(m.bsdf) ? files.get(fm, fm.maps.diffuse, false, main_scale, "map_Kd") : -1;
   if (has_specular(m.bsdf)) {
     maps.specular = files.get(fm, fm.maps.specular, false, fm.specular.is_black() ? Rgb(1) : fm.specular, "map_Ks");
     maps.exponent = files.get(fm, fm.maps.shininess, true, Rgb(fm.shininess), "map_Ns");
@@ -242,9 +245,17 @@ Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportRepo
         scene.textures.push_back(ConstantTexture{Rgb(fm.dissolve)});
         scene.materials.back().maps.opacity = static_cast<int>(scene.textures.size() - 1);
       }
-      // glTF's COLOR_0 multiplies the base colour; OBJ's rare vertex colours are ignored
-      // where an MTL gives the material, as Blender does.
-      scene.materials.back().maps.vertex_colors = !whole.colors.empty() && is_gltf(source);
+      // glTF's COLOR_0 multiplies the base colour (baseColorFactor, times baseColorTexture);
+      // vertex colours stand for the main colour, times its texture, so without a texture
+      // the factor becomes a constant one. OBJ's rare vertex colours are ignored where an
+      // MTL gives the material, as Blender does.
+      Material& made = scene.materials.back();
+      made.maps.vertex_colors = !whole.colors.empty() && is_gltf(source);
+      if (made.maps.vertex_colors && made.maps.reflectance < 0 && has_reflectance(made.bsdf) &&
+          reflectance_of(made.bsdf) != Rgb(1)) {
+        scene.textures.push_back(ConstantTexture{reflectance_of(made.bsdf)});
+        made.maps.reflectance = static_cast<int>(scene.textures.size() - 1);
+      }
     } else {
       if (!grey_added) {
         // Without materials (PLY, STL, a bare OBJ) the vertex colours, where the file has
