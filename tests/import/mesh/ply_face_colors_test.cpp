@@ -113,3 +113,101 @@ TEST(PlyFaceColors, ABadColourIsAnErrorNamingTheFace) {
     EXPECT_NE(what.find("face 1: colour 'x' is not a number"), std::string::npos) << what;
   }
 }
+
+namespace {
+
+// The error loading `text` (a PLY file written as bad.ply) with face colours, or "".
+std::string face_colour_error(const std::string& text) {
+  const TempDir dir;
+  MeshFileOptions options;
+  options.face_colors = true;
+  try {
+    load_mesh_file(dir.write("bad.ply", text), options);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// kTwoQuads with its text `from` replaced by `to`.
+std::string two_quads_with(const std::string& from, const std::string& to) {
+  std::string text = kTwoQuads;
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
+}  // namespace
+
+// An ASCII face is one line, as assimp reads it: a line short of a value must not take the
+// next face's first value (which left face 1 a list of no corners coloured (3, 2, 0)), and a
+// value left over is no face. Each error names the file, its line and the face. The header
+// is 12 lines, the vertices 6: face 0 is line 19, face 1 line 20.
+TEST(PlyFaceColors, AMalformedAsciiFaceLineIsAnErrorNamingTheLineAndTheFace) {
+  struct Case { std::string text, where, what; };
+  const Case cases[] = {
+      {two_quads_with("255 0 0\n", "255 0\n"), "bad.ply:19: face 0", "the line ends before its 'blue'"},
+      {two_quads_with("255 0 0\n", "255 0 0 7\n"), "bad.ply:19: face 0", "more values than its properties ('7'"},
+      {two_quads_with("4 1 2 5 4", "9 1 2 5 4"), "bad.ply:20: face 1", "the line ends inside its list 'vertex_indices' of 9 entries"},
+      {kTwoQuads + std::string("255\n"), "bad.ply:21", "values left over after the last element ('255')"},
+      {two_quads_with("0 128 255", "0 300 255"), "bad.ply:20: face 1", "colour 300 is outside the range of uchar (0 to 255)"},
+      {two_quads_with("0 128 255", "0 -5 255"), "bad.ply:20: face 1", "colour -5 is outside the range of uchar"},
+      {two_quads_with("0 128 255", "0 12.5 255"), "bad.ply:20: face 1", "colour '12.5' is not an integer (its type is uchar)"},
+      {two_quads_with("4 1 2 5 4", "2 1 2"), "bad.ply:20: face 1", "a face needs 3 or more corners, not 2"},
+      {two_quads_with("0 0 0\n1 0 0\n", "0 0 0 1\n0 0\n"), "bad.ply:13: element 'vertex' 0", "more values"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = face_colour_error(c.text);
+    EXPECT_NE(e.find(c.where), std::string::npos) << c.what << ": " << e;
+    EXPECT_NE(e.find(c.what), std::string::npos) << c.what << ": " << e;
+  }
+  // Float colours: negative or not finite is refused (above 1 is clamped, as before).
+  std::string floats = kTwoQuads;
+  for (const char* p : {"red", "green", "blue"})
+    floats.replace(floats.find(std::string("uchar ") + p), 5, "float");
+  EXPECT_EQ(face_colour_error(floats), "");  // 255 and 128 clamp to 1
+  EXPECT_NE(face_colour_error([&] {
+              std::string t = floats;
+              t.replace(t.find("0 128 255"), 9, "0 -0.5 1");
+              return t;
+            }()).find("bad.ply:20: face 1: its colour -0.5 is negative"),
+            std::string::npos);
+  EXPECT_NE(face_colour_error([&] {
+              std::string t = floats;
+              t.replace(t.find("0 128 255"), 9, "0 inf 1");
+              return t;
+            }()).find("face 1: its colour is not finite"),
+            std::string::npos);
+  // Lines as assimp reads them: one blank line between faces is skipped, CRLF line ends and a
+  // missing final newline are fine; a second blank line, or a line of spaces, is an element
+  // of no values (assimp would make a face of one corner of it).
+  EXPECT_EQ(face_colour_error(two_quads_with("4 1 2 5 4 0 128 255\n", "\n4 1 2 5 4 0 128 255")), "");
+  std::string crlf;
+  for (const char c : std::string(kTwoQuads)) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  EXPECT_EQ(face_colour_error(crlf), "");
+  for (const char* gap : {"\n\n", "\n  \n", "  \n"}) {
+    const std::string e = face_colour_error(two_quads_with("4 1 2 5 4 0 128 255\n", gap + std::string("4 1 2 5 4 0 128 255\n")));
+    EXPECT_NE(e.find("bad.ply:" + std::string(gap[0] == ' ' ? "20" : "21") + ": face 1: the line ends before its 'vertex_indices'"),
+              std::string::npos) << e;
+  }
+}
+
+// In a binary file too, a float colour must be finite and non-negative, and a face must have
+// 3 corners or more.
+TEST(PlyFaceColors, BinaryFacesAreCheckedToo) {
+  auto file = [](std::int32_t corners, float red) {
+    std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nproperty float r\n"
+                      "property float g\nproperty float b\nend_header\n";
+    const float vertices[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    ply.append(reinterpret_cast<const char*>(vertices), sizeof vertices);
+    ply.push_back(char(corners));
+    for (std::int32_t i = 0; i < corners; ++i) ply.append(reinterpret_cast<const char*>(&i), 4);
+    const float rgb[3] = {red, 0, 0};
+    ply.append(reinterpret_cast<const char*>(rgb), sizeof rgb);
+    return ply;
+  };
+  EXPECT_EQ(face_colour_error(file(3, 0.5f)), "");
+  EXPECT_NE(face_colour_error(file(3, -1)).find("bad.ply: face 0: its colour -1 is negative"), std::string::npos);
+  EXPECT_NE(face_colour_error(file(3, std::nanf(""))).find("face 0: its colour is not finite"), std::string::npos);
+  EXPECT_NE(face_colour_error(file(2, 0.5f)).find("face 0: a face needs 3 or more corners, not 2"), std::string::npos);
+}

@@ -296,7 +296,7 @@ bool is_ply(const std::string& path, std::string_view head) {
 }
 
 // Checks a PLY file (and returns its face colours where `face_colors` asks for them).
-std::vector<Rgb> check_if_ply_file(const std::string& path, bool face_colors) {
+PlyFaceColors check_if_ply_file(const std::string& path, bool face_colors) {
   std::ifstream in(path, std::ios::binary);
   std::string head(kPlyHeaderLimit, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
@@ -313,11 +313,13 @@ std::vector<Rgb> check_if_ply_file(const std::string& path, bool face_colors) {
       return static_cast<std::size_t>(in.gcount());
     };
   };
+  // The face colour reader first: it is the stricter, and names the line of an ASCII file.
+  PlyFaceColors colours = face_colors ? read_ply_face_colors(layout, size - layout.header_bytes, from_body(), path) : PlyFaceColors{};
   check_ply_body(layout, size - layout.header_bytes, from_body(), path);
-  return face_colors ? read_ply_face_colors(layout, size - layout.header_bytes, from_body(), path) : std::vector<Rgb>{};
+  return colours;
 }
 
-std::vector<Rgb> check_if_ply_bytes(const std::string& path, std::string_view bytes, bool face_colors) {
+PlyFaceColors check_if_ply_bytes(const std::string& path, std::string_view bytes, bool face_colors) {
   if (!is_ply(path, bytes.substr(0, kPlyHeaderLimit))) return {};
   const PlyLayout layout = check_ply_header(bytes.substr(0, kPlyHeaderLimit), bytes.size(), path);
   const auto from_body = [&] {
@@ -329,21 +331,33 @@ std::vector<Rgb> check_if_ply_bytes(const std::string& path, std::string_view by
     };
   };
   const std::uint64_t body_bytes = bytes.size() - layout.header_bytes;
+  PlyFaceColors colours = face_colors ? read_ply_face_colors(layout, body_bytes, from_body(), path) : PlyFaceColors{};
   check_ply_body(layout, body_bytes, from_body(), path);
-  return face_colors ? read_ply_face_colors(layout, body_bytes, from_body(), path) : std::vector<Rgb>{};
+  return colours;
 }
 
 // The colour of each face of the triangulated mesh from those of the file's faces: assimp's
-// triangulation puts a polygon of n corners in n - 2 triangles in its place (a point or line
-// stays one face). Empty where the file has no face colours.
-std::vector<Rgb> triangulated_face_colors(const aiScene& scene, const std::vector<Rgb>& colours, const std::string& path) {
+// triangulation puts a polygon of n corners in n - 2 triangles in its place. The faces assimp
+// read must be those the colour reader read, one for one (the same corners, in order), or a
+// colour would go to the wrong face. Empty where the file has no face colours.
+std::vector<Rgb> triangulated_face_colors(const aiScene& scene, const PlyFaceColors& file, const std::string& path) {
+  const std::vector<Rgb>& colours = file.colors;
   if (colours.empty()) return {};
   if (scene.mNumMeshes != 1 || scene.mMeshes[0]->mNumFaces != colours.size())
     throw SceneError(path, "", "the file's " + std::to_string(colours.size()) + " face colours do not match the faces read");
   std::vector<Rgb> out;
   const aiMesh& mesh = *scene.mMeshes[0];
-  for (unsigned f = 0; f < mesh.mNumFaces; ++f)
-    out.insert(out.end(), mesh.mFaces[f].mNumIndices > 3 ? mesh.mFaces[f].mNumIndices - 2 : 1, colours[f]);
+  for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+    const aiFace& face = mesh.mFaces[f];
+    PlyFaceHash hash;
+    for (unsigned c = 0; c < face.mNumIndices; ++c) hash.add(face.mIndices[c]);
+    if (face.mNumIndices != file.corners[f] || hash.value() != file.hashes[f])
+      throw SceneError(path, "", "face " + std::to_string(f) + ": the mesh reader read " + std::to_string(face.mNumIndices) +
+                                     " corners where the face colour reader read " + std::to_string(file.corners[f]) +
+                                     (face.mNumIndices == file.corners[f] ? " other ones" : "") +
+                                     " (is the face's line malformed?)");
+    out.insert(out.end(), face.mNumIndices - 2, colours[f]);
+  }
   return out;
 }
 
@@ -387,7 +401,7 @@ LoadedMesh assemble(Assimp::Importer& importer, const aiScene* scene, const std:
 // Takes the file at `path` as assimp read it (no post-processing), checks the faces, keeps the
 // polygons as they are if asked (the cage), then triangulates and assembles.
 LoadedMesh process_and_assemble(Assimp::Importer& importer, const aiScene* scene, const std::string& path,
-                                const MeshFileOptions& options, const std::vector<Rgb>& file_face_colors) {
+                                const MeshFileOptions& options, const PlyFaceColors& file_face_colors) {
   PolygonMesh cage;
   std::vector<Rgb> face_colors;
   if (scene != nullptr) {
@@ -414,7 +428,7 @@ LoadedMesh load_mesh_file(const std::string& path, const MeshFileOptions& option
   if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxMeshFileBytes)
     throw SceneError(path, "", "cannot open mesh file: " + too_large_for_mesh(size));
   check_options(path, options);
-  const std::vector<Rgb> face_colors = check_if_ply_file(path, options.face_colors);
+  const PlyFaceColors face_colors = check_if_ply_file(path, options.face_colors);
   Assimp::Importer importer;
   auto* io = new CheckedDiskIO(report ? report->access() : FileAccess{});
   importer.SetIOHandler(io);  // the importer owns and deletes it
@@ -436,7 +450,7 @@ LoadedMesh load_mesh_memory(std::span<const MemoryFile> files, const MeshFileOpt
   if (files.empty()) throw SceneError("(memory)", "", "no mesh file given");
   const std::string& path = files.front().name;
   check_options(path, options);
-  const std::vector<Rgb> face_colors = check_if_ply_bytes(path, files.front().bytes, options.face_colors);
+  const PlyFaceColors face_colors = check_if_ply_bytes(path, files.front().bytes, options.face_colors);
   Assimp::Importer importer;
   importer.SetIOHandler(new MemoryFilesIO(files));  // the importer owns and deletes it
   return process_and_assemble(importer, importer.ReadFile(path, 0), path, options, face_colors);

@@ -34,6 +34,12 @@ class PlyBodyBytes {
     }
     return true;
   }
+  // The next byte, left unconsumed; false at the end of the body.
+  bool peek(char& c) {
+    if (at_ == end_ && !refill()) return false;
+    c = buffer_[at_];
+    return true;
+  }
   bool next(char& c) {
     if (at_ == end_ && !refill()) return false;
     c = buffer_[at_++];

@@ -113,6 +113,7 @@ PlyLayout check_ply_header(std::string_view head, std::uintmax_t file_size, cons
   }
   if (!have_format) fail("no format line");
   layout.header_bytes = at;
+  layout.header_lines = static_cast<std::size_t>(line_number);
   const bool ascii = layout.encoding == PlyLayout::Encoding::kAscii;
   // Counts beyond what the body could hold would only make the reader allocate for them. The
   // last ASCII value may end the file without a separator, hence one byte of slack.

@@ -31,6 +31,7 @@ struct PlyLayout {
   Encoding encoding = Encoding::kAscii;
   std::vector<Element> elements;
   std::size_t header_bytes = 0;  // where the body starts
+  std::size_t header_lines = 0;  // the header's lines (end_header is the last)
 };
 
 // Checks `head` (the file's first bytes, at least the whole header) of a PLY file of
