@@ -115,6 +115,60 @@ TEST(PbrtTextures, BadTexturesAreErrorsNamingTheParameter) {
   EXPECT_NE(alpha.find("must be in [0, 1]"), std::string::npos) << alpha;
 }
 
+// As pbrt-v4: a texture parameter of a scale, mix (or any) texture naming no texture, or the
+// texture being defined, is an error naming the parameter's place, as a Material's is; so is a
+// second definition of a name, and a negative amount (as the JSON loader's parts). A bad filter
+// is listed. A texture of a class Radiant does not read stands in as its constant.
+TEST(PbrtTextures, TexturesNamingNoTextureAndRedefinitionsAreErrors) {
+  auto error = [](const std::string& body) {
+    try {
+      import_pbrt("Camera \"perspective\"\nWorldBegin\n" + body, "t.pbrt", "");
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  struct Case { std::string body, place, message; };
+  const Case cases[] = {
+      {"Texture \"t\" \"spectrum\" \"scale\" \"texture tex\" \"nope\" \"rgb scale\" [1 0 0]\n", "t.pbrt:3:",
+       "parameter \"texture tex\": no spectrum texture named \"nope\""},
+      {"Texture \"m\" \"spectrum\" \"mix\" \"rgb tex1\" [1 1 1]\n  \"texture tex2\" \"nope2\"\n", "t.pbrt:4:",
+       "parameter \"texture tex2\": no spectrum texture named \"nope2\""},
+      {"Texture \"m\" \"spectrum\" \"mix\" \"texture amount\" \"gone\"\n", "t.pbrt:3:",
+       "parameter \"texture amount\": no float texture named \"gone\""},
+      {"Texture \"s\" \"spectrum\" \"scale\" \"texture tex\" \"s\"\n", "t.pbrt:3:",
+       "no spectrum texture named \"s\" (a texture cannot be made of itself)"},
+      {"Texture \"c\" \"spectrum\" \"checkerboard\" \"texture tex1\" \"nope\"\n", "t.pbrt:3:", "no spectrum texture named"},
+      {"Texture \"a\" \"float\" \"constant\"\nTexture \"a\" \"float\" \"constant\" \"float value\" 2\n", "t.pbrt:4:",
+       "Texture \"a\": redefining a float texture"},
+      {"Texture \"m\" \"spectrum\" \"mix\" \"float amount\" -3\n", "t.pbrt:3:", "parameter \"float amount\": must be non-negative"},
+      {"Texture \"k\" \"spectrum\" \"scale\" \"float scale\" 1e39\n", "t.pbrt:3:", "not finite"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = error(c.body);
+    EXPECT_EQ(e.rfind(c.place, 0), 0u) << c.body << ": " << e;
+    EXPECT_NE(e.find(c.message), std::string::npos) << c.body << ": " << e;
+  }
+  // A float and a spectrum texture may share a name (pbrt keeps the two kinds apart).
+  EXPECT_EQ(error("Texture \"a\" \"float\" \"constant\"\nTexture \"a\" \"spectrum\" \"constant\"\n"), "");
+  test::TempDir dir;
+  write_image(Film(2, 2), (std::filesystem::path(dir.path()) / "two.exr").string());
+  const PbrtImport p = import_pbrt(
+      "Camera \"perspective\"\nWorldBegin\n"
+      "Texture \"pic\" \"spectrum\" \"imagemap\" \"string filename\" \"two.exr\" \"string filter\" \"bogus\"\n"
+      "Texture \"noise\" \"spectrum\" \"fbm\"\n"
+      "Texture \"dim\" \"spectrum\" \"scale\" \"texture tex\" \"noise\" \"rgb scale\" [0.5 0.5 0.5]\n"
+      "Material \"diffuse\" \"texture reflectance\" \"dim\"\n" + kQuad +
+      "Material \"diffuse\" \"texture reflectance\" \"noise\"\n" + kQuad,
+      "t.pbrt", dir.path());
+  ASSERT_EQ(p.report.warnings().size(), 1u);
+  const std::string& w = p.report.warnings()[0];
+  EXPECT_NE(w.find("Texture \"imagemap\" filter \"bogus\" (trilinear used)"), std::string::npos) << w;
+  EXPECT_NE(w.find("Texture \"fbm\""), std::string::npos) << w;
+  EXPECT_EQ(eval_texture(p.scene.textures.at(std::size_t(material_of(p.scene, 0).maps.reflectance)), {0.5f, 0.5f}), Rgb(0.5f));
+  EXPECT_EQ(material_of(p.scene, 1).maps.reflectance, -1);  // the fbm texture: the constant stands in
+}
+
 // A projection light casts its image (nearest texels) through a frustum of fov across the
 // image's shorter side, upright: its first row towards the light's +y, first column to -x.
 TEST(PbrtTextures, ProjectionLightCastsItsImage) {

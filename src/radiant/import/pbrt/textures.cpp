@@ -44,10 +44,13 @@ int PbrtTextures::find(bool spectrum, const std::string& name, const PbrtParam& 
   const auto& table = spectrum ? spectrum_ : float_;
   const auto it = table.find(name);
   if (it != table.end()) return it->second;
-  // Named but never defined as that kind: pbrt refuses the scene; a texture of a class Radiant
-  // does not read was counted where it was defined.
-  if ((spectrum ? float_ : spectrum_).count(name)) fail(where, "\"" + name + "\" is a " + (spectrum ? "float" : "spectrum") + " texture");
-  return -1;
+  // A texture of a class Radiant does not read was counted where it was defined.
+  if (unread_.count({spectrum, name})) return -1;
+  // Named but never defined as that kind: pbrt-v4 refuses the scene.
+  if ((spectrum ? float_ : spectrum_).count(name) || unread_.count({!spectrum, name}))
+    fail(where, "\"" + name + "\" is a " + (spectrum ? "float" : "spectrum") + " texture");
+  fail(where, "no " + std::string(spectrum ? "spectrum" : "float") + " texture named \"" + name + "\"" +
+                  (name == defining_ ? " (a texture cannot be made of itself)" : ""));
 }
 
 std::shared_ptr<const MipMap> PbrtTextures::image(const std::string& file, bool raw, const PbrtParam& where) {
@@ -78,7 +81,11 @@ Texture PbrtTextures::operand(const PbrtParams& params, const std::string& name,
     report_.count("Texture parameter \"spectrum " + name + "\" (" + "its default used)");
     return ConstantTexture{fallback};
   }
-  return ConstantTexture{params.rgb(name).value_or(fallback)};
+  // As the JSON loader's parts: a colour (or amount) below 0 would make no reflectance.
+  const Rgb value = params.rgb(name).value_or(fallback);
+  if (!value.is_finite()) fail(*p, "is not finite in single precision");
+  if (value.min_component() < 0) fail(*p, "must be non-negative");
+  return ConstantTexture{value};
 }
 
 void PbrtTextures::define(const std::string& name, const std::string& kind, const std::string& cls,
@@ -86,6 +93,10 @@ void PbrtTextures::define(const std::string& name, const std::string& kind, cons
   if (kind != "float" && kind != "spectrum")
     throw SceneError(at.str(), "", "Texture \"" + name + "\": the type must be \"float\" or \"spectrum\", not \"" + kind + "\"");
   const bool spectrum = kind == "spectrum";
+  // pbrt-v4 refuses a second definition of a name (of the same kind).
+  if ((spectrum ? spectrum_ : float_).count(name) || unread_.count({spectrum, name}))
+    throw SceneError(at.str(), "", "Texture \"" + name + "\": redefining a " + kind + " texture (pbrt-v4 refuses it)");
+  defining_ = name;
   Texture t;
   if (cls == "imagemap") {
     const PbrtParam* file = params.find("filename");
@@ -99,6 +110,8 @@ void PbrtTextures::define(const std::string& name, const std::string& kind, cons
     if (filter == "point") map.filter = TextureFilter::kNearest;
     else if (filter == "bilinear") map.filter = TextureFilter::kBilinear;
     else map.filter = TextureFilter::kTrilinear;  // trilinear, and ewa (anisotropic probes)
+    if (filter != "point" && filter != "bilinear" && filter != "trilinear" && filter != "ewa" && filter != "EWA")
+      report_.count("Texture \"imagemap\" filter \"" + filter + "\" (trilinear used)");
     const std::string wrap = params.string("wrap", "repeat");
     if (wrap == "clamp") map.wrap = TextureWrap::kClamp;
     else if (wrap != "repeat") report_.count("Texture \"imagemap\" wrap \"" + wrap + "\" (repeat used)");
@@ -127,6 +140,7 @@ void PbrtTextures::define(const std::string& name, const std::string& kind, cons
   } else {
     report_.count("Texture \"" + cls + "\"");
     for (const PbrtParam* p : params.unused()) p->used = true;
+    unread_.insert({spectrum, name});
     return;
   }
   count_unused(report_, "Texture \"" + cls + "\"", params);
@@ -145,7 +159,7 @@ void PbrtTextures::bind(const std::string& type, const PbrtParams& params) {
     if (p.type != "texture") return;
     if (p.strings.size() != 1) fail(p, "expected one texture name");
     const int i = find(spectrum, p.strings[0], p);
-    if (i < 0) fail(p, "no " + std::string(spectrum ? "spectrum" : "float") + " texture named \"" + p.strings[0] + "\"");
+    if (i < 0) return;  // a class Radiant does not read (listed where it was defined): the constant stands in
     bound_.*slot = i;
     p.bound = true;
   };
@@ -193,9 +207,7 @@ int PbrtTextures::shape_alpha(const PbrtParams& params) {
   const PbrtParam& p = *params.find("alpha");
   if (p.type == "texture") {
     if (p.strings.size() != 1) fail(p, "expected one texture name");
-    const int i = find(false, p.strings[0], p);
-    if (i < 0) fail(p, "no float texture named \"" + p.strings[0] + "\"");
-    return i;
+    return find(false, p.strings[0], p);  // -1 (opaque) for a class Radiant does not read
   }
   const double v = params.number("alpha", 1);
   if (!(v >= 0 && v <= 1)) fail(p, "must be in [0, 1]");

@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "radiant/image/mipmap.h"
@@ -20,7 +21,9 @@ class PbrtTextures {
       : scene_(scene), report_(report), base_dir_(std::move(base_dir)) {}
 
   // Texture "name" "float"|"spectrum" "class" params: imagemap, checkerboard, constant, scale
-  // and mix are added to scene.textures; other classes are counted and stay undefined.
+  // and mix are added to scene.textures; other classes are counted, and whatever names them
+  // takes its constant. A texture parameter naming no texture (or the one being defined), a
+  // negative or non-finite constant operand and a name defined twice are errors, as in pbrt-v4.
   void define(const std::string& name, const std::string& kind, const std::string& cls, const PbrtParams& params,
               const PbrtPlace& at);
 
@@ -45,6 +48,8 @@ class PbrtTextures {
   ImportReport& report_;
   std::string base_dir_;
   std::map<std::string, int> float_, spectrum_;  // pbrt keeps the two kinds apart
+  std::set<std::pair<bool, std::string>> unread_;  // (spectrum, name) of classes not read
+  std::string defining_;                            // the Texture being defined
   std::map<std::string, std::shared_ptr<const MipMap>> images_;
   TextureSlots bound_;
   bool remap_roughness_ = true;
