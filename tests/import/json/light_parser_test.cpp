@@ -197,3 +197,26 @@ TEST(LightParser, LightImageErrorsNameThePlace) {
                 .find("fov"),
             std::string::npos);
 }
+
+// A projector's frustum must be bounded and not degenerate, and the error names the key that
+// makes it so: the fov, whether or not "aspect" is given (it is optional), or the aspect where
+// it is given and the fov alone is fine.
+TEST(LightParser, ProjectorFrustumErrorsNameTheKeyAtFault) {
+  const std::string head = R"({"type": "projector", "position": [0, 0, 0], "direction": [0, 0, -1], "image": "checks", )";
+  struct Case { std::string rest, place, message; };
+  const Case cases[] = {
+      {R"("fov": 179.9999})", "/lights/0/fov: value 179.9999 is too close to 180", "unbounded"},
+      {R"("fov": 179.9999, "aspect": 1})", "/lights/0/fov: value 179.9999 is too close to 180", "unbounded"},
+      {R"("fov": 1e-5})", "/lights/0/fov: value 1e-05 is too small", "degenerate"},
+      {R"("fov": 179.99, "aspect": 9000})", "/lights/0/aspect: the image is too wide", "fov 179.99"},
+      {R"("fov": 1e-3, "aspect": 1e-3})", "/lights/0/aspect: value 0.001 is too small", "degenerate"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = patterned_error(head + c.rest);
+    EXPECT_NE(e.find(c.place), std::string::npos) << c.rest << ": " << e;
+    EXPECT_NE(e.find(c.message), std::string::npos) << c.rest << ": " << e;
+    EXPECT_EQ(e.find("missing required key"), std::string::npos) << e;
+  }
+  // Just inside the bounds: loads.
+  EXPECT_EQ(patterned_error(head + R"("fov": 179.999})"), "no error");
+}

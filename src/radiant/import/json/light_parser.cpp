@@ -98,9 +98,25 @@ SpotLight parse_projector(const JsonNode& node, const TextureIndex& textures, co
   if (const auto* image = std::get_if<ImageTexture>(light.pattern.image.get()))
     aspect = float(image->image->width(0)) / float(image->image->height(0));
   aspect = node.number_or("aspect", aspect, {0, 1e4f, true, false});
+  // The frustum's half extents at distance 1, each between 1e-6 and 1e6: beyond them it is
+  // unbounded or degenerate. What fails is blamed on what was written: the fov, else the
+  // aspect (or, where the image gives the aspect, the image).
+  constexpr float kLeast = 1e-6f, kMost = 1e6f;
+  auto written = [&](const char* key) { return node.at(key).json().dump(); };  // 179.9999, not 180
   light.pattern.tan_y = std::tan(radians(fov) / 2);
+  if (!(light.pattern.tan_y < kMost))
+    node.at("fov").fail("value " + written("fov") + " is too close to 180: the frustum is unbounded");
+  if (!(light.pattern.tan_y >= kLeast))
+    node.at("fov").fail("value " + written("fov") + " is too small: the frustum is degenerate");
   light.pattern.tan_x = light.pattern.tan_y * aspect;
-  if (!(light.pattern.tan_x < 1e6f)) node.at("aspect").fail("the image is too wide for this fov");
+  if (!(light.pattern.tan_x < kMost)) {
+    if (node.has("aspect")) node.at("aspect").fail("the image is too wide for this fov (fov " + (node.has("fov") ? written("fov") : std::string("30")) + ")");
+    node.at(node.has("fov") ? "fov" : "image").fail("the image (aspect " + format_number(aspect) + ") is too wide for this fov");
+  }
+  if (!(light.pattern.tan_x >= kLeast)) {
+    if (node.has("aspect")) node.at("aspect").fail("value " + written("aspect") + " is too small for this fov: the frustum is degenerate");
+    node.at(node.has("fov") ? "fov" : "image").fail("the image (aspect " + format_number(aspect) + ") is too narrow for this fov: the frustum is degenerate");
+  }
   light.pattern.dark_outside = true;
   orient(light.pattern, light.direction, node);
   return light;
