@@ -102,6 +102,28 @@ TEST(TextureJson, BadReferencesAreErrorsNamingThePlace) {
 
 namespace {
 
+// An emission texture or a light's image whose values overflow is called not finite, not
+// negative.
+TEST(TextureJson, EmissionAndLightImagesThatOverflowAreCalledNotFinite) {
+  const std::string huge = R"({"big": {"type": "constant", "value": 3e38}, "s": {"type": "scale", "a": "big", "b": 10}})";
+  auto scene_error = [&](const std::string& rest) {
+    try {
+      load_scene_json(R"({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]}, "textures": )" + huge +
+                          R"(, "materials": {"m": {"type": "lambert"}}, )" + rest + "}",
+                      "t.json", "");
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string emission = scene_error(R"("objects": [{"shape": "quad", "material": "m", "emission": "s"}])");
+  EXPECT_NE(emission.find("/objects/0/emission: an emission texture is not finite (its values overflow"), std::string::npos)
+      << emission;
+  const std::string light = scene_error(R"("lights": [{"type": "projector", "position": [0, 0, 4], "direction": [0, 0, -1],
+                                                        "image": "s"}], "objects": [])");
+  EXPECT_NE(light.find("/lights/0/image: a light's image is not finite (its values overflow"), std::string::npos) << light;
+}
+
 TEST(TextureJson, EmissionNamesATexture) {
   const Scene s = load_scene_json(R"({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]},
       "textures": {"glow": {"type": "checkerboard", "color0": 0, "color1": 3}},

@@ -43,7 +43,8 @@ std::shared_ptr<const Texture> light_image(const JsonNode& image, const TextureI
   if (t == textures.end()) image.fail("no texture named '" + image.string() + "' in \"textures\"");
   auto texture = std::make_shared<const Texture>(values[t->second]);
   const Rgb mean = texture_mean(*texture);
-  if (!(mean.min_component() >= 0 && mean.is_finite())) image.fail("a light's image must be non-negative");
+  if (!mean.is_finite()) image.fail("a light's image is not finite (its values overflow single precision)");
+  if (!(mean.min_component() >= 0)) image.fail("a light's image must be non-negative");
   return texture;
 }
 

@@ -83,7 +83,8 @@ void parse_object(const JsonNode& object, const MaterialIndex& materials, const 
     if (t == textures.end()) emission->fail("no texture named '" + emission->string() + "' in \"textures\"");
     texture = std::make_shared<const Texture>(scene.textures[t->second]);
     const Rgb mean = texture_mean(*texture);
-    if (!(mean.min_component() >= 0 && mean.is_finite())) emission->fail("an emission texture must be non-negative");
+    if (!mean.is_finite()) emission->fail("an emission texture is not finite (its values overflow single precision)");
+    if (!(mean.min_component() >= 0)) emission->fail("an emission texture must be non-negative");
   }
   const Rgb radiance = texture ? Rgb(1) : emission ? emission->rgb(kNonNegative) : Rgb(0);
   if (!radiance.is_black()) {
