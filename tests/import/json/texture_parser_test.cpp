@@ -102,6 +102,19 @@ TEST(TextureJson, BadReferencesAreErrorsNamingThePlace) {
 
 namespace {
 
+// A texture whose values overflow single precision (here a product of two large constants)
+// is refused with what is wrong, not as "number null", where its mean stands in for a
+// parameter that is not clamped (a Phong exponent).
+TEST(TextureJson, TexturesThatOverflowAreRefusedAsNotFinite) {
+  const std::string huge = R"({"big": {"type": "constant", "value": 3e38}, "s": {"type": "scale", "a": "big", "b": 10}})";
+  const std::string exponent = error_of(huge, R"({"type": "phong", "kd": 0.3, "ks": 0.3, "exponent": "s"})");
+  EXPECT_NE(exponent.find("t.json: /materials/m/exponent: texture 's' is not finite (its values overflow"), std::string::npos)
+      << exponent;
+  EXPECT_EQ(exponent.find("null"), std::string::npos) << exponent;
+  // Where the mean is clamped (a colour, clamped per lookup too) the texture still loads.
+  EXPECT_EQ(error_of(huge, R"({"type": "lambert", "albedo": "s"})"), "");
+}
+
 // An emission texture or a light's image whose values overflow is called not finite, not
 // negative.
 TEST(TextureJson, EmissionAndLightImagesThatOverflowAreCalledNotFinite) {

@@ -101,8 +101,11 @@ std::vector<JsonNode> JsonNode::elements(std::optional<std::size_t> size) const 
 float JsonNode::number(Bounds bounds) const {
   expect(value_->is_number(), "a number");
   // The check is made in float: 1e300 is a finite double but would become inf here.
-  const auto v = static_cast<float>(value_->get<double>());
-  if (!std::isfinite(v)) fail("number " + value_->dump() + " is not finite in single precision");
+  const double d = value_->get<double>();
+  const auto v = static_cast<float>(d);
+  // (A number built here rather than read, such as a texture's mean, may be inf or NaN
+  // itself, which JSON would print as null.)
+  if (!std::isfinite(v)) fail("number " + (std::isfinite(d) ? value_->dump() : format_number(d)) + " is not finite in single precision");
   if (!bounds.contains(v)) fail("value " + format_number(v) + " must be " + bounds.describe());
   return v;
 }

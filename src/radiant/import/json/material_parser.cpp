@@ -3,6 +3,7 @@
 // docs/materials.md; an unknown key or an out-of-range value fails naming the material.
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "radiant/material/conductor_ior.h"
@@ -200,9 +201,15 @@ MaterialIndex parse_materials(const JsonNode& node, std::vector<Material>& out, 
       material.maps.*k.slot = int(t);
       const Rgb mean = texture_mean(texture_values[t]);
       auto unit = [](float x) { return std::clamp(x, 0.0f, 1.0f); };
+      // A mean that overflows (huge texels, or a product of textures beyond the float range)
+      // cannot stand in where it is not clamped (the exponent), nor a NaN anywhere.
+      const float channels = (mean.r + mean.g + mean.b) / 3;
+      const bool clamped = k.colour || k.slot != &TextureSlots::exponent;
+      if (std::isnan(mean.r) || std::isnan(mean.g) || std::isnan(mean.b) || (!clamped && !std::isfinite(channels)))
+        m.at(k.key).fail("texture '" + m.at(k.key).string() + "' is not finite (its values overflow single precision)");
       if (k.colour) stand_in[k.key] = {unit(mean.r), unit(mean.g), unit(mean.b)};
-      else if (k.slot == &TextureSlots::exponent) stand_in[k.key] = std::max(0.0f, (mean.r + mean.g + mean.b) / 3);
-      else stand_in[k.key] = unit((mean.r + mean.g + mean.b) / 3);
+      else if (k.slot == &TextureSlots::exponent) stand_in[k.key] = std::max(0.0f, channels);
+      else stand_in[k.key] = unit(channels);
     }
     material.bsdf = parse_bsdf(JsonNode(stand_in, m.pointer(), m.file(), m.report()));
     parse_detail(m, material.maps, textures);
