@@ -158,6 +158,28 @@ TEST(MaterialJson, EveryPresetLoadsAsTheLibraryDefinesIt) {
   EXPECT_FALSE(material_preset("unobtainium"));
 }
 
+// A mistyped key names every key the model reads, its own and the surface detail keys that
+// every model takes (a user who mistypes "opacity" must not be told there is none).
+TEST(MaterialJson, AnUnknownKeyListsEveryKeyTheModelReads) {
+  for (const char* type : {"lambert", "phong", "blinn", "mirror", "glossy", "plastic", "conductor", "dielectric",
+                           "oren_nayar", "lunar", "preset"}) {
+    std::string json = std::string(R"({"type": ")") + type + R"(", "opactiy": "t")";
+    if (std::string(type) == "conductor") json += R"(, "preset": "gold")";
+    if (std::string(type) == "preset") json += R"(, "name": "gold")";
+    const std::string message = error_of(json + "}");
+    EXPECT_NE(message.find("/materials/m/opactiy: unknown key"), std::string::npos) << type << ": " << message;
+    for (const char* key : {"normal_map", "bump_map", "bump_scale", "opacity", "vertex_colors"})
+      EXPECT_NE(message.find(key), std::string::npos) << type << " lists no " << key << ": " << message;
+  }
+  // And those keys are read: a lambert with an opacity and vertex colours loads.
+  const Scene s = load_scene_json(R"({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]},
+      "textures": {"t": {"type": "constant", "value": 0.5}},
+      "materials": {"m": {"type": "lambert", "opacity": "t", "vertex_colors": true}},
+      "objects": [{"shape": "quad", "material": "m"}]})", "m.json", "");
+  EXPECT_GE(s.materials.at(0).maps.opacity, 0);
+  EXPECT_TRUE(s.materials.at(0).maps.vertex_colors);
+}
+
 struct BadMaterial {
   const char* json;
   const char* place;  // the JSON pointer the message must name

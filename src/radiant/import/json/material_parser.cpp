@@ -4,7 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <iterator>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "radiant/material/conductor_ior.h"
 #include "radiant/material/presets.h"
@@ -16,8 +20,19 @@ namespace {
 
 constexpr Bounds kSigmaDegrees{0, 90, false, false};
 
+// Surface detail, for every model: the values name textures (bump_scale is a number,
+// vertex_colors a boolean: the main colour comes from the mesh's vertex colours).
+constexpr const char* kDetailKeys[] = {"normal_map", "bump_map", "bump_scale", "opacity", "vertex_colors"};
+
+// A model's keys and the detail keys: an unknown key's error lists every key that is read.
+void allow_keys(const JsonNode& node, std::initializer_list<std::string_view> model_keys) {
+  std::vector<std::string_view> keys(model_keys);
+  keys.insert(keys.end(), std::begin(kDetailKeys), std::end(kDetailKeys));
+  node.allow_only(keys);
+}
+
 Lambert parse_lambert(const JsonNode& node) {
-  node.allow_only({"type", "albedo", "two_sided"});
+  allow_keys(node, {"type", "albedo", "two_sided"});
   return Lambert{node.rgb_or("albedo", Lambert{}.reflectance, kUnitInterval)};
 }
 
@@ -33,7 +48,7 @@ void check_energy(const JsonNode& node, Rgb kd, Rgb ks) {
 
 // "phong" with "lobe": "blinn" is the older spelling of "blinn".
 Bsdf parse_phong_or_blinn(const JsonNode& node, bool blinn) {
-  node.allow_only({"type", "kd", "ks", "exponent", "lobe", "two_sided"});
+  allow_keys(node, {"type", "kd", "ks", "exponent", "lobe", "two_sided"});
   if (const auto lobe = node.find("lobe")) blinn = lobe->choice({"phong", "blinn"}) == 1;
   const Rgb kd = node.rgb_or("kd", Rgb(0.5f), kUnitInterval);
   const Rgb ks = node.rgb_or("ks", Rgb(0.5f), kUnitInterval);
@@ -44,19 +59,19 @@ Bsdf parse_phong_or_blinn(const JsonNode& node, bool blinn) {
 }
 
 Mirror parse_mirror(const JsonNode& node) {
-  node.allow_only({"type", "reflectance", "two_sided"});
+  allow_keys(node, {"type", "reflectance", "two_sided"});
   return Mirror{node.rgb_or("reflectance", Mirror{}.reflectance, kUnitInterval)};
 }
 
 Glossy parse_glossy(const JsonNode& node) {
-  node.allow_only({"type", "reflectance", "roughness", "two_sided"});
+  allow_keys(node, {"type", "reflectance", "roughness", "two_sided"});
   const Glossy d;
   return Glossy{node.rgb_or("reflectance", d.reflectance, kUnitInterval),
                 node.number_or("roughness", d.roughness, kUnitInterval)};
 }
 
 Plastic parse_plastic(const JsonNode& node) {
-  node.allow_only({"type", "albedo", "roughness", "ior", "two_sided"});
+  allow_keys(node, {"type", "albedo", "roughness", "ior", "two_sided"});
   const Plastic d;
   return Plastic{node.rgb_or("albedo", d.diffuse, kUnitInterval),
                  node.number_or("roughness", d.roughness, kUnitInterval),
@@ -65,7 +80,7 @@ Plastic parse_plastic(const JsonNode& node) {
 
 // Either a named metal ("preset") or an explicit complex IOR ("eta" and "k"), not both.
 Conductor parse_conductor(const JsonNode& node) {
-  node.allow_only({"type", "preset", "eta", "k", "roughness", "two_sided"});
+  allow_keys(node, {"type", "preset", "eta", "k", "roughness", "two_sided"});
   Conductor c;
   if (const auto preset = node.find("preset")) {
     if (node.has("eta") || node.has("k")) node.fail("give either \"preset\" or \"eta\" and \"k\", not both");
@@ -82,19 +97,19 @@ Conductor parse_conductor(const JsonNode& node) {
 
 // Glass tells its two sides apart itself, so "two_sided" means nothing here and is refused.
 Dielectric parse_dielectric(const JsonNode& node) {
-  node.allow_only({"type", "ior"});
+  allow_keys(node, {"type", "ior"});
   return Dielectric{node.number_or("ior", Dielectric{}.eta, kPositive)};
 }
 
 OrenNayar parse_oren_nayar(const JsonNode& node) {
-  node.allow_only({"type", "albedo", "sigma", "two_sided"});
+  allow_keys(node, {"type", "albedo", "sigma", "two_sided"});
   const OrenNayar d;
   return OrenNayar{node.rgb_or("albedo", d.reflectance, kUnitInterval),
                    radians(node.number_or("sigma", 20, kSigmaDegrees))};
 }
 
 Lunar parse_lunar(const JsonNode& node) {
-  node.allow_only({"type", "albedo", "model", "opposition_amplitude", "opposition_width", "two_sided"});
+  allow_keys(node, {"type", "albedo", "model", "opposition_amplitude", "opposition_width", "two_sided"});
   Lunar l;
   l.single_scattering_albedo = node.rgb_or("albedo", l.single_scattering_albedo, kUnitInterval);
   if (const auto model = node.find("model")) l.hapke = model->choice({"lommel_seeliger", "hapke"}) == 1;
@@ -109,7 +124,7 @@ Lunar parse_lunar(const JsonNode& node) {
 }
 
 Bsdf parse_preset(const JsonNode& node) {
-  node.allow_only({"type", "name", "two_sided"});
+  allow_keys(node, {"type", "name", "two_sided"});
   const JsonNode name = node.at("name");
   if (const auto bsdf = material_preset(name.string())) return *bsdf;
   std::string list;
@@ -159,9 +174,6 @@ std::vector<TexturedKey> textured_keys(const std::string& type) {
   return keys;
 }
 
-// Surface detail, for every model: the values name textures (bump_scale is a number,
-// vertex_colors a boolean: the main colour comes from the mesh's vertex colours).
-constexpr const char* kDetailKeys[] = {"normal_map", "bump_map", "bump_scale", "opacity", "vertex_colors"};
 
 std::uint32_t texture_named(const JsonNode& ref, const TextureIndex& textures) {
   const auto t = textures.find(ref.string());
@@ -193,8 +205,7 @@ MaterialIndex parse_materials(const JsonNode& node, std::vector<Material>& out, 
     // to [0, 1]) standing in, and the texture gives the value at each point. The detail keys
     // are read here, not by the model's parser.
     const std::string type = m.has("type") && m.at("type").json().is_string() ? m.at("type").json().get<std::string>() : "";
-    nlohmann::json stand_in = m.json();
-    for (const char* key : kDetailKeys) stand_in.erase(key);
+    nlohmann::json stand_in = m.json();  // the detail keys stay: the models allow them
     for (const TexturedKey& k : textured_keys(type)) {
       if (!m.has(k.key) || !m.at(k.key).json().is_string()) continue;
       const std::uint32_t t = texture_named(m.at(k.key), textures);
