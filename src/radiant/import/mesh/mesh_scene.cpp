@@ -49,20 +49,62 @@ bool hits(Vec3 o, Vec3 d, Vec3 p0, Vec3 p1, Vec3 p2) {
   return dot(e2, r) * inv > 0;
 }
 
-// Sets the camera (and, without emitters, the key light) of the scene around its meshes.
-void frame_three_quarter(Scene& scene, const Box& box, bool add_light) {
+// The direction of the three-quarter view, from the centre towards the camera.
+const Vec3 kThreeQuarter = normalize(Vec3(0.4f, 0.35f, 1));
+
+// Sets the camera (and, without emitters, the key light) of the scene around its meshes,
+// looking at the centre from `towards_camera` (a unit vector).
+void frame_from(Scene& scene, const Box& box, Vec3 towards_camera, bool add_light) {
   const Vec3 centre = box.centre();
   const float radius = std::max(length(box.half()), 1e-6f);
   // Far enough for the bounding sphere to fit the vertical field of view with a margin.
   const float distance = 1.1f * radius / std::sin(scene.camera.vfov / 2);
-  scene.camera.position = centre + normalize(Vec3(0.4f, 0.35f, 1)) * distance;
+  scene.camera.position = centre + towards_camera * distance;
   scene.camera.look_at = centre;
+  // Looking (nearly) straight up or down, +y cannot be up: -z is, so +z is down the image.
+  if (std::abs(towards_camera.y) > 0.99f) scene.camera.up = Vec3(0, 0, -1);
   scene.camera.near = std::max(distance - 1.5f * radius, 1e-3f * distance);
   scene.camera.far = distance + 1.5f * radius;
   if (!add_light) return;
   // A key light up and to the left of the camera giving irradiance about 2 at the centre.
   const Vec3 key = scene.camera.position + Vec3(-0.5f, 0.6f, 0) * distance;
   scene.lights.emplace_back(PointLight{key, Rgb(2 * length_squared(key - centre)), std::nullopt, false});
+}
+
+// The unit normal of the plane every triangle lies in (within 1e-4 of the box's size), or
+// nullopt where the meshes are not flat. Its sign is the emitters' front where there are
+// emitters (an area light shines to the side its triangles wind towards), else towards the
+// three-quarter view.
+std::optional<Vec3> flat_normal(const std::vector<TriangleMesh>& meshes, const Box& box) {
+  Vec3 largest(0, 0, 0), on_plane(0, 0, 0);
+  for (const TriangleMesh& m : meshes)
+    for (std::size_t f = 0; f < m.triangle_count(); ++f) {
+      const Vec3 n = cross(m.vertex(f, 1) - m.vertex(f, 0), m.vertex(f, 2) - m.vertex(f, 0));
+      if (length_squared(n) > length_squared(largest)) {
+        largest = n;
+        on_plane = m.vertex(f, 0);
+      }
+    }
+  if (!(length_squared(largest) > 0)) return std::nullopt;
+  // The area-weighted normal, each triangle turned to the largest one's side.
+  Vec3 sum(0, 0, 0);
+  for (const TriangleMesh& m : meshes)
+    for (std::size_t f = 0; f < m.triangle_count(); ++f) {
+      const Vec3 n = cross(m.vertex(f, 1) - m.vertex(f, 0), m.vertex(f, 2) - m.vertex(f, 0));
+      sum = sum + (dot(n, largest) < 0 ? -n : n);
+    }
+  const Vec3 normal = normalize(sum);
+  const float tolerance = 1e-4f * std::max(length(box.hi - box.lo), 1e-30f);
+  for (const TriangleMesh& m : meshes)
+    for (const Vec3& p : m.positions)
+      if (!(std::abs(dot(p - on_plane, normal)) <= tolerance)) return std::nullopt;
+  Vec3 front(0, 0, 0);
+  for (const TriangleMesh& m : meshes)
+    if (m.area_light >= 0)
+      for (std::size_t f = 0; f < m.triangle_count(); ++f)
+        front = front + cross(m.vertex(f, 1) - m.vertex(f, 0), m.vertex(f, 2) - m.vertex(f, 0));
+  if (front == Vec3(0, 0, 0)) front = kThreeQuarter;
+  return dot(front, normal) < 0 ? -normal : normal;
 }
 
 // Looks in along -side: the opening (the box's cross-section across `side`) fills the frame.
@@ -310,10 +352,16 @@ Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportRepo
   if (!std::isfinite(length_squared(box.hi - box.lo)))
     throw SceneError(source, "", "the mesh is too large to frame in single precision (extent beyond 1e19)");
   scene.camera.vfov = radians(40);
-  if (const auto side = has_emitters ? open_side(scene.meshes) : std::nullopt) {
+  // A flat scene (a panel, a sign) is seen face on from its emitters' front, where a level or
+  // three-quarter view could meet it edge on and see nothing; without emitters the
+  // three-quarter view stays unless it is within about 10 degrees of the plane.
+  const std::optional<Vec3> flat = flat_normal(scene.meshes, box);
+  if (flat && (has_emitters || std::abs(dot(*flat, kThreeQuarter)) < 0.17f)) {
+    frame_from(scene, box, *flat, !has_emitters);
+  } else if (const auto side = has_emitters ? open_side(scene.meshes) : std::nullopt) {
     frame_open_side(scene, box, *side);
   } else {
-    frame_three_quarter(scene, box, !has_emitters);
+    frame_from(scene, box, kThreeQuarter, !has_emitters);
   }
   scene.settings.ambient = Rgb(has_emitters ? 0.0f : 0.05f);
   fit_lights_to_scene(scene.lights, bounds_of(scene.meshes));

@@ -21,6 +21,9 @@ namespace radiant {
 // point light up and to the left of it. With emitters (a closed room lit from inside, such as
 // a Cornell box), the camera looks in horizontally through the open side of the bounding box,
 // found by casting rays out from its centre; if no side is open, the three-quarter view is used.
+// A flat scene (all its triangles in one plane) with emitters is seen face on from the side
+// they shine to instead, as is one without emitters whose plane the three-quarter view nearly
+// lies in.
 // Throws SceneError naming `source` for a mesh too large to frame in single precision.
 Scene scene_around_mesh(LoadedMesh loaded, const std::string& source, ImportReport& report);
 
