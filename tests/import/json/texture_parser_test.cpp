@@ -102,6 +102,41 @@ TEST(TextureJson, BadReferencesAreErrorsNamingThePlace) {
 
 namespace {
 
+// A texture whose values overflow single precision (here a product of two large constants)
+// is refused with what is wrong, not as "number null", where its mean stands in for a
+// parameter that is not clamped (a Phong exponent).
+TEST(TextureJson, TexturesThatOverflowAreRefusedAsNotFinite) {
+  const std::string huge = R"({"big": {"type": "constant", "value": 3e38}, "s": {"type": "scale", "a": "big", "b": 10}})";
+  const std::string exponent = error_of(huge, R"({"type": "phong", "kd": 0.3, "ks": 0.3, "exponent": "s"})");
+  EXPECT_NE(exponent.find("t.json: /materials/m/exponent: texture 's' is not finite (its values overflow"), std::string::npos)
+      << exponent;
+  EXPECT_EQ(exponent.find("null"), std::string::npos) << exponent;
+  // Where the mean is clamped (a colour, clamped per lookup too) the texture still loads.
+  EXPECT_EQ(error_of(huge, R"({"type": "lambert", "albedo": "s"})"), "");
+}
+
+// An emission texture or a light's image whose values overflow is called not finite, not
+// negative.
+TEST(TextureJson, EmissionAndLightImagesThatOverflowAreCalledNotFinite) {
+  const std::string huge = R"({"big": {"type": "constant", "value": 3e38}, "s": {"type": "scale", "a": "big", "b": 10}})";
+  auto scene_error = [&](const std::string& rest) {
+    try {
+      load_scene_json(R"({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]}, "textures": )" + huge +
+                          R"(, "materials": {"m": {"type": "lambert"}}, )" + rest + "}",
+                      "t.json", "");
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string emission = scene_error(R"("objects": [{"shape": "quad", "material": "m", "emission": "s"}])");
+  EXPECT_NE(emission.find("/objects/0/emission: an emission texture is not finite (its values overflow"), std::string::npos)
+      << emission;
+  const std::string light = scene_error(R"("lights": [{"type": "projector", "position": [0, 0, 4], "direction": [0, 0, -1],
+                                                        "image": "s"}], "objects": [])");
+  EXPECT_NE(light.find("/lights/0/image: a light's image is not finite (its values overflow"), std::string::npos) << light;
+}
+
 TEST(TextureJson, EmissionNamesATexture) {
   const Scene s = load_scene_json(R"({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]},
       "textures": {"glow": {"type": "checkerboard", "color0": 0, "color1": 3}},
