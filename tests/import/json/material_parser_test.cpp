@@ -56,6 +56,10 @@ TEST(MaterialJson, EveryModelLoadsWithItsParameters) {
   const Material glass = load_material(R"({"type": "dielectric", "ior": 1.33})");
   EXPECT_FLOAT_EQ(std::get<Dielectric>(glass.bsdf).eta, 1.33f);
   EXPECT_TRUE(handles_both_sides(glass.bsdf));
+  const auto rough = std::get<RoughDielectric>(load_material(R"({"type": "dielectric", "ior": 1.4, "roughness": 0.25})").bsdf);
+  EXPECT_FLOAT_EQ(rough.eta, 1.4f);
+  EXPECT_FLOAT_EQ(rough.roughness, 0.25f);
+  EXPECT_TRUE(std::holds_alternative<Dielectric>(load_material(R"({"type": "dielectric", "roughness": 0})").bsdf));
   const auto on = std::get<OrenNayar>(load_material(R"({"type": "oren_nayar", "albedo": 0.7, "sigma": 20})").bsdf);
   EXPECT_NEAR(on.sigma, 0.349066f, 1e-6f);  // degrees in the file, radians inside
   const auto ls = std::get<Lunar>(load_material(R"({"type": "lunar", "albedo": 0.9})").bsdf);

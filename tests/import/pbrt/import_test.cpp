@@ -171,6 +171,14 @@ TEST(PbrtImport, Materials) {
     EXPECT_NEAR(c.roughness, 0.04f, 1e-7f);
   }
   {
+    // A rough dielectric (roughness 0.04 remaps to alpha 0.2); without roughness, smooth glass.
+    const auto s = import(kPlainCamera + "Material \"dielectric\" \"float eta\" 1.33 \"float roughness\" 0.04\n" + kUnitTriangle).scene;
+    const auto& g = std::get<RoughDielectric>(only_bsdf(s));
+    EXPECT_NEAR(g.roughness, 0.2f, 1e-6f);
+    EXPECT_FLOAT_EQ(g.eta, 1.33f);
+    EXPECT_TRUE(std::holds_alternative<Dielectric>(only_bsdf(import(kPlainCamera + "Material \"dielectric\"\n" + kUnitTriangle).scene)));
+  }
+  {
     // pbrt's default conductor is copper.
     const auto s = import(kPlainCamera + "Material \"conductor\"\n").scene;
     EXPECT_EQ(std::get<Conductor>(only_bsdf(s)).eta, find_conductor_ior("copper")->eta);

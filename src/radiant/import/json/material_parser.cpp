@@ -96,9 +96,13 @@ Conductor parse_conductor(const JsonNode& node) {
 }
 
 // Glass tells its two sides apart itself, so "two_sided" means nothing here and is refused.
-Dielectric parse_dielectric(const JsonNode& node) {
-  allow_keys(node, {"type", "ior"});
-  return Dielectric{node.number_or("ior", Dielectric{}.eta, kPositive)};
+// Smooth glass, or rough glass (GGX) when "roughness" is above 0.
+Bsdf parse_dielectric(const JsonNode& node) {
+  allow_keys(node, {"type", "ior", "roughness"});
+  const float eta = node.number_or("ior", Dielectric{}.eta, kPositive);
+  const float roughness = node.number_or("roughness", 0, kUnitInterval);
+  if (roughness > 0) return RoughDielectric{eta, roughness};
+  return Dielectric{eta};
 }
 
 OrenNayar parse_oren_nayar(const JsonNode& node) {

@@ -137,15 +137,19 @@ Material conductor(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
 
 Material dielectric(const MitsubaElement& e, MitsubaContext& ctx) {
   const std::string type = e.type();
-  if (type == "roughdielectric") {
-    for (const char* key : {"alpha", "alpha_u", "alpha_v", "distribution", "sample_visible"}) find_parameter(e, key);
-    ctx.report.count("bsdf 'roughdielectric' (rendered as a smooth dielectric)");
-  }
   if (type == "thindielectric") ctx.report.count("bsdf 'thindielectric' (rendered as a solid dielectric)");
   const float int_ior = ior_parameter(e, "int_ior", 1.5046f), ext_ior = ior_parameter(e, "ext_ior", 1.000277f);
+  Material m;
+  if (type == "roughdielectric") {
+    find_parameter(e, "sample_visible");  // Radiant always samples the visible normals
+    RoughDielectric g{int_ior / ext_ior, std::max(alpha_parameter(e, ctx, m), kMinAlpha)};
+    g.reflectance = color_parameter(e, "specular_reflectance", Rgb(1), ColorKind::kUnbounded, ctx.report);
+    g.transmittance = color_parameter(e, "specular_transmittance", Rgb(1), ColorKind::kUnbounded, ctx.report);
+    m.bsdf = g;
+    return m;
+  }
   note_if_not_white(e, "specular_reflectance", ctx);
   note_if_not_white(e, "specular_transmittance", ctx);
-  Material m;
   m.bsdf = Dielectric{int_ior / ext_ior};
   return m;
 }

@@ -48,9 +48,9 @@ Material pbrt_material(const std::string& name, const std::string& type, const P
   } else if (type == "conductor") {
     m.bsdf = conductor(params, report);
   } else if (type == "dielectric") {
-    m.bsdf = Dielectric{pbrt_ior(params, "eta", type, report)};
-    if (pbrt_alpha(params, type, 0, kV4, report) > 0)
-      report.count("Material \"dielectric\" roughness (rendered smooth)");
+    const float eta = pbrt_ior(params, "eta", type, report), alpha = pbrt_alpha(params, type, 0, kV4, report);
+    if (alpha > 0) m.bsdf = RoughDielectric{eta, std::max(alpha, kMinAlpha)};
+    else m.bsdf = Dielectric{eta};
   } else if (type == "interface") {
     // Shapes wearing it are left out by the importer; the material itself is never drawn.
     for (const PbrtParam* p : params.unused()) p->used = true;

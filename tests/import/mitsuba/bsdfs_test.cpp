@@ -1,0 +1,33 @@
+// Mitsuba BSDFs that map onto Radiant's rough models.
+
+#include <gtest/gtest.h>
+
+#include "radiant/import/mitsuba/loader.h"
+#include "support/scene_test_helpers.h"
+
+namespace radiant {
+namespace {
+
+Scene load(const std::string& body) {
+  return load_mitsuba_text("<scene version=\"3.0.0\"><sensor type=\"perspective\"/>" + body + "</scene>", "t.xml", "");
+}
+
+TEST(MitsubaBsdfs, RoughDielectricIsRoughGlass) {
+  ImportReport report;
+  const Scene s = load_mitsuba_text(R"(<scene version="3.0.0"><sensor type="perspective"/>
+      <shape type="sphere"><bsdf type="roughdielectric"><float name="alpha" value="0.2"/><float name="int_ior" value="1.33"/>
+        <float name="ext_ior" value="1"/><rgb name="specular_transmittance" value="0.9, 0.8, 0.7"/></bsdf></shape></scene>)",
+                                    "t.xml", "", &report);
+  EXPECT_TRUE(report.empty()) << report.warnings()[0];
+  const auto& g = std::get<RoughDielectric>(s.materials.at(s.meshes.at(0).face_material[0]).bsdf);
+  EXPECT_FLOAT_EQ(g.roughness, 0.2f);
+  EXPECT_FLOAT_EQ(g.eta, 1.33f);
+  EXPECT_EQ(g.transmittance, Rgb(0.9f, 0.8f, 0.7f));
+  EXPECT_EQ(g.reflectance, Rgb(1));
+  // Without alpha, Mitsuba's default 0.1.
+  const Scene d = load(R"(<shape type="sphere"><bsdf type="roughdielectric"/></shape>)");
+  EXPECT_FLOAT_EQ(std::get<RoughDielectric>(d.materials.at(d.meshes.at(0).face_material[0]).bsdf).roughness, 0.1f);
+}
+
+}  // namespace
+}  // namespace radiant
