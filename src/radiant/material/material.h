@@ -19,12 +19,13 @@
 #include "radiant/material/phong.h"
 #include "radiant/material/plastic.h"
 #include "radiant/material/rough_dielectric.h"
+#include "radiant/material/thin_dielectric.h"
 #include "radiant/util/visit.h"
 
 namespace radiant {
 
 using Bsdf = std::variant<Lambert, Phong, Blinn, Mirror, Glossy, Plastic, Conductor, Dielectric,
-                          OrenNayar, Lunar, RoughDielectric>;
+                          OrenNayar, Lunar, RoughDielectric, ThinDielectric>;
 
 // How a roughness texture's value t (clamped to [0, 1]) becomes the GGX alpha of the models.
 enum class RoughnessMap : std::uint8_t {

@@ -60,6 +60,7 @@ TEST(MaterialJson, EveryModelLoadsWithItsParameters) {
   EXPECT_FLOAT_EQ(rough.eta, 1.4f);
   EXPECT_FLOAT_EQ(rough.roughness, 0.25f);
   EXPECT_TRUE(std::holds_alternative<Dielectric>(load_material(R"({"type": "dielectric", "roughness": 0})").bsdf));
+  EXPECT_FLOAT_EQ(std::get<ThinDielectric>(load_material(R"({"type": "dielectric", "ior": 1.4, "thin": true})").bsdf).eta, 1.4f);
   const auto on = std::get<OrenNayar>(load_material(R"({"type": "oren_nayar", "albedo": 0.7, "sigma": 20})").bsdf);
   EXPECT_NEAR(on.sigma, 0.349066f, 1e-6f);  // degrees in the file, radians inside
   const auto ls = std::get<Lunar>(load_material(R"({"type": "lunar", "albedo": 0.9})").bsdf);
@@ -210,6 +211,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadMaterial{R"({"type": "glossy", "roughness": -0.1})", "/materials/m/roughness", "must be in [0, 1]"},
         BadMaterial{R"({"type": "conductor", "preset": "gold", "roughness": -1})", "/materials/m/roughness", "must be in [0, 1]"},
         BadMaterial{R"({"type": "dielectric", "ior": 0})", "/materials/m/ior", "must be > 0"},
+        BadMaterial{R"({"type": "dielectric", "thin": true, "roughness": 0.2})", "/materials/m/roughness", "a thin sheet is smooth"},
         BadMaterial{R"({"type": "plastic", "ior": -1.5})", "/materials/m/ior", "must be > 0"},
         BadMaterial{R"({"type": "conductor", "eta": [0, 1, 1], "k": 2})", "/materials/m/eta/0", "must be > 0"},
         BadMaterial{R"({"type": "conductor", "eta": 1, "k": -2})", "/materials/m/k", "must be >= 0"},

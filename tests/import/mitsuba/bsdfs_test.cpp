@@ -29,5 +29,14 @@ TEST(MitsubaBsdfs, RoughDielectricIsRoughGlass) {
   EXPECT_FLOAT_EQ(std::get<RoughDielectric>(d.materials.at(d.meshes.at(0).face_material[0]).bsdf).roughness, 0.1f);
 }
 
+TEST(MitsubaBsdfs, ThinDielectricIsAThinSheet) {
+  ImportReport report;
+  const Scene s = load_mitsuba_text(R"(<scene version="3.0.0"><sensor type="perspective"/>
+      <shape type="rectangle"><bsdf type="thindielectric"><float name="int_ior" value="1.5"/><float name="ext_ior" value="1"/></bsdf></shape></scene>)",
+                                    "t.xml", "", &report);
+  EXPECT_TRUE(report.empty()) << report.warnings()[0];
+  EXPECT_FLOAT_EQ(std::get<ThinDielectric>(s.materials.at(s.meshes.at(0).face_material[0]).bsdf).eta, 1.5f);
+}
+
 }  // namespace
 }  // namespace radiant

@@ -433,13 +433,13 @@ TEST(MitsubaObjects, UnsupportedFeaturesAreListedInOneWarning) {
       <shape type="cube"><bsdf type="diffuse"><texture type="mesh_attribute" name="reflectance"/></bsdf><float name="wobble" value="1"/></shape>
       <medium type="homogeneous" id="fog"/>
       <emitter type="area"><rgb name="radiance" value="1,1,1"/></emitter>
-      <bsdf type="thindielectric" id="g"/><shape type="disk"><ref id="g"/></shape>)");
+      <bsdf type="pplastic" id="g"/><shape type="disk"><ref id="g"/></shape>)");
   EXPECT_EQ(std::count(w.begin(), w.end(), '\n'), 1) << w;
   EXPECT_EQ(w.rfind("t.xml: Mitsuba features not supported", 0), 0u) << w;
   for (const char* what : {"bsdf 'principled' (a diffuse of its base_color stands in)", "bsdf 'hair' (a grey diffuse stands in)", "shape 'serialized' (skipped)",
                            "bsdf 'diffuse': textured 'reflectance'", "shape 'cube': parameter 'wobble'",
                            "top-level <medium type='homogeneous'> (ignored)", "emitter 'area' not attached to a shape",
-                           "bsdf 'thindielectric' (rendered as a solid dielectric)", "no sensor"})
+                           "bsdf 'pplastic' (a grey diffuse stands in)", "no sensor"})
     EXPECT_NE(w.find(what), std::string::npos) << what << "\nin: " << w;
   EXPECT_EQ(warnings_of(R"(<sensor type="perspective"/><shape type="cube"/>)"), "");
 }

@@ -96,11 +96,15 @@ Conductor parse_conductor(const JsonNode& node) {
 }
 
 // Glass tells its two sides apart itself, so "two_sided" means nothing here and is refused.
-// Smooth glass, or rough glass (GGX) when "roughness" is above 0.
+// Smooth glass, rough glass (GGX) when "roughness" is above 0, or a thin sheet ("thin").
 Bsdf parse_dielectric(const JsonNode& node) {
-  allow_keys(node, {"type", "ior", "roughness"});
+  allow_keys(node, {"type", "ior", "roughness", "thin"});
   const float eta = node.number_or("ior", Dielectric{}.eta, kPositive);
   const float roughness = node.number_or("roughness", 0, kUnitInterval);
+  if (node.boolean_or("thin", false)) {
+    if (roughness > 0) node.at("roughness").fail("a thin sheet is smooth: give roughness 0 or no thin");
+    return ThinDielectric{eta};
+  }
   if (roughness > 0) return RoughDielectric{eta, roughness};
   return Dielectric{eta};
 }

@@ -137,7 +137,6 @@ Material conductor(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
 
 Material dielectric(const MitsubaElement& e, MitsubaContext& ctx) {
   const std::string type = e.type();
-  if (type == "thindielectric") ctx.report.count("bsdf 'thindielectric' (rendered as a solid dielectric)");
   const float int_ior = ior_parameter(e, "int_ior", 1.5046f), ext_ior = ior_parameter(e, "ext_ior", 1.000277f);
   Material m;
   if (type == "roughdielectric") {
@@ -150,7 +149,8 @@ Material dielectric(const MitsubaElement& e, MitsubaContext& ctx) {
   }
   note_if_not_white(e, "specular_reflectance", ctx);
   note_if_not_white(e, "specular_transmittance", ctx);
-  m.bsdf = Dielectric{int_ior / ext_ior};
+  if (type == "thindielectric") m.bsdf = ThinDielectric{int_ior / ext_ior};
+  else m.bsdf = Dielectric{int_ior / ext_ior};
   return m;
 }
 

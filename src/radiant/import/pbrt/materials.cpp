@@ -51,6 +51,8 @@ Material pbrt_material(const std::string& name, const std::string& type, const P
     const float eta = pbrt_ior(params, "eta", type, report), alpha = pbrt_alpha(params, type, 0, kV4, report);
     if (alpha > 0) m.bsdf = RoughDielectric{eta, std::max(alpha, kMinAlpha)};
     else m.bsdf = Dielectric{eta};
+  } else if (type == "thindielectric") {
+    m.bsdf = ThinDielectric{pbrt_ior(params, "eta", type, report)};
   } else if (type == "interface") {
     // Shapes wearing it are left out by the importer; the material itself is never drawn.
     for (const PbrtParam* p : params.unused()) p->used = true;
