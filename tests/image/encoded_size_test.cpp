@@ -105,5 +105,14 @@ TEST(EncodedSize, AnExrWhoseWindowTheFileCannotHoldIsRefused) {
   }
 }
 
+// Formats whose compression can beat every bound used here (GIF's LZW, TGA's and PIC's runs)
+// are given none, so that a flat 4096 x 4096 GIF of a few kilobytes still reads.
+TEST(EncodedSize, FormatsWithoutABoundAreNotJudged) {
+  const std::string gif = "GIF89a\x00\x10\x00\x10";
+  EXPECT_EQ(fewest_encoded_bytes(reinterpret_cast<const unsigned char*>(gif.data()), gif.size(), 4096, 4096), 0u);
+  const std::string bmp = "BM and the rest of its header";
+  EXPECT_EQ(fewest_encoded_bytes(reinterpret_cast<const unsigned char*>(bmp.data()), bmp.size(), 4096, 4096), 65536u);
+}
+
 }  // namespace
 }  // namespace radiant

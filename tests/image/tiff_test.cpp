@@ -193,5 +193,37 @@ TEST(Tiff, AHugeHeaderIsRefusedBeforeAnyAllocation) {
   EXPECT_NE(e.find("100000 x 100000 pixels is more than a texture may have"), std::string::npos) << e;
 }
 
+// A header within the pixel limit whose file is far too short for its pixels (16 bytes for
+// 16384 x 16384) is refused as truncated, before the pixels are allocated.
+TEST(Tiff, AHeaderTheFileCannotHoldIsRefusedAsTruncated) {
+  const test::ScratchDir dir;
+  const std::string path = dir.file("short.tif");
+  write_tiff(path, {16384, 16384, 1, 8}, {}, true);
+  const std::string e = error_of(path, false);
+  EXPECT_NE(e.find("truncated: its header gives 16384 x 16384 pixels"), std::string::npos) << e;
+}
+
+// Grey and alpha in separate planes: the grey plane is read, the alpha one is not.
+TEST(Tiff, PlanarGreyAndAlphaKeepsTheGrey) {
+  const test::ScratchDir dir;
+  const std::string path = dir.file("planar.tif");
+  TIFF* tif = TIFFOpen(path.c_str(), "w");
+  ASSERT_NE(tif, nullptr);
+  TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, 2);
+  TIFFSetField(tif, TIFFTAG_IMAGELENGTH, 2);
+  TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, 2);
+  TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, 8);
+  TIFFSetField(tif, TIFFTAG_PLANARCONFIG, PLANARCONFIG_SEPARATE);
+  TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
+  const std::uint16_t extra[1] = {EXTRASAMPLE_UNASSALPHA};
+  TIFFSetField(tif, TIFFTAG_EXTRASAMPLES, 1, extra);
+  TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, 1);
+  unsigned char grey[2] = {64, 64}, alpha[2] = {255, 255};
+  for (std::uint32_t y = 0; y < 2; ++y) ASSERT_GE(TIFFWriteScanline(tif, grey, y, 0), 0);
+  for (std::uint32_t y = 0; y < 2; ++y) ASSERT_GE(TIFFWriteScanline(tif, alpha, y, 1), 0);
+  TIFFClose(tif);
+  EXPECT_FLOAT_EQ(read_texture_image(path, true).at(1, 1).g, 64.0f / 255);
+}
+
 }  // namespace
 }  // namespace radiant

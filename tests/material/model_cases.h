@@ -36,6 +36,8 @@ inline std::vector<ModelCase> non_delta_cases() {
       {"plastic_rough_ior2.5", Plastic{Rgb(1), 0.3f, 2.5f}},
       {"gold_0.15", Conductor{gold.eta, gold.k, 0.15f}},
       {"copper_0.5", Conductor{copper.eta, copper.k, 0.5f}},
+      {"gold_beckmann_0.1", Conductor{gold.eta, gold.k, 0.1f, true}},
+      {"copper_beckmann_0.5", Conductor{copper.eta, copper.k, 0.5f, true}},
       {"oren_nayar_20", OrenNayar{Rgb(1), radians(20)}},
       {"oren_nayar_60", OrenNayar{Rgb(1), radians(60)}},
       {"lommel_seeliger", Lunar{Rgb(1)}},

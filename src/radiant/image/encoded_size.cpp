@@ -43,7 +43,10 @@ std::optional<PngHeader> png_header(const unsigned char* bytes, std::size_t size
 std::uint64_t fewest_encoded_bytes(const unsigned char* head, std::size_t head_size, std::uint64_t width, std::uint64_t height) {
   if (const auto png = png_header(head, head_size)) return png->raw_bytes / kDeflateMaxRatio;
   if (is_jpeg(head, head_size)) return ((width + 7) / 8) * ((height + 7) / 8) / 8;
-  return width * height / 256;
+  const bool bmp = head_size >= 2 && head[0] == 'B' && head[1] == 'M';
+  const bool hdr = head_size >= 2 && head[0] == '#' && head[1] == '?';
+  if (bmp || hdr) return width * height / 256;
+  return 0;  // GIF's LZW, PIC's and TGA's runs can pack more: no bound
 }
 
 std::string truncation_of(const unsigned char* head, std::size_t head_size, std::uint64_t size, std::uint64_t width,

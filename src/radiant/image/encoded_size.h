@@ -23,8 +23,8 @@ std::optional<PngHeader> png_header(const unsigned char* bytes, std::size_t size
 
 // The fewest bytes a file of this format (by its first bytes) can hold width x height
 // pixels in: deflate (PNG, EXR's zip) packs at most 1032 bytes into one; a baseline or
-// progressive JPEG spends at least one bit on every 8 x 8 block; run-length formats (BMP,
-// TGA, HDR) at least one byte per 256 pixels.
+// progressive JPEG spends at least one bit on every 8 x 8 block; BMP's and Radiance HDR's
+// runs at least one byte per 256 pixels. Other formats (GIF, TGA, PIC, PNM) get no bound.
 std::uint64_t fewest_encoded_bytes(const unsigned char* head, std::size_t head_size, std::uint64_t width, std::uint64_t height);
 
 // Why a file of `size` bytes cannot hold what its header claims, or an empty string.

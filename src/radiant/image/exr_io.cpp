@@ -112,7 +112,12 @@ Film read_exr(const std::string& path) {
     std::error_code ec;
     const std::uint64_t size = std::filesystem::file_size(path, ec);
     const std::uint64_t fewest = std::uint64_t(width) * std::uint64_t(height) * 2 / kDeflateMaxRatio;
-    if (!ec && size < fewest)
+    // Deflate's bound holds for no, run-length and zip compression (and PXR24, which deflates);
+    // PIZ's Huffman runs, B44 and DWA's transforms can pack more.
+    const Imf::Compression c = file.header().compression();
+    const bool bounded = c == Imf::NO_COMPRESSION || c == Imf::RLE_COMPRESSION || c == Imf::ZIPS_COMPRESSION ||
+                         c == Imf::ZIP_COMPRESSION || c == Imf::PXR24_COMPRESSION;
+    if (!ec && bounded && size < fewest)
       throw std::runtime_error("truncated: its data window gives " + std::to_string(width) + " x " + std::to_string(height) +
                                " pixels, which take at least " + std::to_string(fewest) + " bytes, and it has " +
                                std::to_string(size));

@@ -4,11 +4,14 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <system_error>
 #include <vector>
 
 #include "radiant/color/srgb.h"
+#include "radiant/image/encoded_size.h"
 #include "radiant/image/texture_image.h"
 #include "radiant/util/short_message.h"
 
@@ -82,8 +85,10 @@ Layout layout_of(TIFF* tif, const Messages& messages) {
   if (l.tiled) {
     TIFFGetField(tif, TIFFTAG_TILEWIDTH, &l.tile_width);
     TIFFGetField(tif, TIFFTAG_TILELENGTH, &l.tile_height);
-    if (l.tile_width < 1 || l.tile_height < 1 || std::uint64_t(l.tile_width) * l.tile_height > kMaxTexturePixels)
-      fail("tiles of " + std::to_string(l.tile_width) + " x " + std::to_string(l.tile_height) + " pixels", messages);
+    // Tiles are multiples of 16 and need not be larger than the image rounded up to one.
+    if (l.tile_width < 1 || l.tile_height < 1 || l.tile_width > (width + 15) / 16 * 16 || l.tile_height > (height + 15) / 16 * 16)
+      fail("tiles of " + std::to_string(l.tile_width) + " x " + std::to_string(l.tile_height) + " pixels for a " +
+               std::to_string(width) + " x " + std::to_string(height) + " image", messages);
   }
   return l;
 }
@@ -124,7 +129,7 @@ void store(Film& film, int x, int y, int count, const unsigned char* data, int c
 
 void read_strips(TIFF* tif, Film& film, const Layout& l, const Messages& messages) {
   std::vector<unsigned char> row(std::size_t(TIFFScanlineSize64(tif)));
-  const int planes = l.planar ? std::min(l.samples, 3) : 1;
+  const int planes = l.planar ? (l.samples >= 3 ? 3 : 1) : 1;  // grey + alpha: only the grey plane
   const std::size_t needed = std::size_t(l.width) * std::size_t(l.planar ? 1 : l.samples) * std::size_t(l.bits / 8);
   if (row.size() < needed) fail("its rows are shorter than their pixels", messages);
   for (int plane = 0; plane < planes; ++plane)
@@ -139,7 +144,7 @@ void read_tiles(TIFF* tif, Film& film, const Layout& l, const Messages& messages
   std::vector<unsigned char> tile(std::size_t(TIFFTileSize64(tif)));
   const std::size_t pixel_bytes = std::size_t(l.planar ? 1 : l.samples) * std::size_t(l.bits / 8);
   if (tile.size() < std::size_t(l.tile_width) * l.tile_height * pixel_bytes) fail("its tiles are smaller than their pixels", messages);
-  const int planes = l.planar ? std::min(l.samples, 3) : 1;
+  const int planes = l.planar ? (l.samples >= 3 ? 3 : 1) : 1;  // grey + alpha: only the grey plane
   for (int plane = 0; plane < planes; ++plane)
     for (std::uint32_t ty = 0; ty < std::uint32_t(l.height); ty += l.tile_height)
       for (std::uint32_t tx = 0; tx < std::uint32_t(l.width); tx += l.tile_width) {
@@ -165,6 +170,15 @@ Film read_tiff(const std::string& path, bool raw) {
   std::unique_ptr<TIFF, void (*)(TIFF*)> tif(TIFFOpenExt(path.c_str(), "r", options.get()), TIFFClose);
   if (!tif) fail("not a TIFF file libtiff reads", messages);
   const Layout l = layout_of(tif.get(), messages);
+  // Before the pixels are allocated: no compression libtiff reads packs more than deflate's
+  // 1032 to 1, so a file shorter than that is truncated (or its header lies).
+  std::error_code ec;
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
+  const std::uint64_t raw_bytes = std::uint64_t(l.width) * std::uint64_t(l.height) * std::uint64_t(l.samples) * (l.bits / 8);
+  if (!ec && size < raw_bytes / kDeflateMaxRatio)
+    fail("truncated: its header gives " + std::to_string(l.width) + " x " + std::to_string(l.height) +
+             " pixels, which take at least " + std::to_string(raw_bytes / kDeflateMaxRatio) + " bytes, and it has " +
+             std::to_string(size), messages);
   Film film(l.width, l.height);
   if (l.tiled) read_tiles(tif.get(), film, l, messages);
   else read_strips(tif.get(), film, l, messages);

@@ -27,6 +27,14 @@ namespace radiant {
 using Bsdf = std::variant<Lambert, Phong, Blinn, Mirror, Glossy, Plastic, Conductor, Dielectric,
                           OrenNayar, Lunar, RoughDielectric, ThinDielectric>;
 
+// Glass of relative IOR eta and GGX roughness alpha: the smooth model for alpha 0, or for
+// eta 1 (an index-matched boundary, which passes light straight through whatever its
+// roughness), the rough one otherwise.
+inline Bsdf glass(float eta, float alpha) {
+  if (alpha > 0 && eta != 1) return RoughDielectric{eta, alpha};
+  return Dielectric{eta};
+}
+
 // How a roughness texture's value t (clamped to [0, 1]) becomes the GGX alpha of the models.
 enum class RoughnessMap : std::uint8_t {
   kAlpha,   // alpha = t (JSON, Mitsuba)

@@ -10,6 +10,8 @@
 // away from wo or wi give nothing. Sampling draws h from the normals visible from wo (Heitz
 // 2018), then reflects with probability F and refracts otherwise. R and T tint the two lobes
 // (Mitsuba's specular_reflectance and specular_transmittance); they are 1 for clear glass.
+// eta must not be 1: an index-matched boundary refracts wi = -wo, where the half vector
+// vanishes; glass() below gives the smooth model, which passes such light straight through.
 // Single scattering: light that bounces between microfacets is lost, a few percent at
 // alpha 0.5 (tested against that bound).
 
@@ -26,7 +28,7 @@ namespace radiant {
 struct RoughDielectric {
   float eta = 1.5f;
   float roughness = 0.1f;  // GGX alpha, at least kMinAlpha
-  Rgb reflectance{1}, transmittance{1};
+  Rgb specular_reflectance{1}, specular_transmittance{1};  // tints; not the model's main colour
 
   Ggx ggx() const { return {std::max(roughness, kMinAlpha)}; }
 
@@ -54,10 +56,10 @@ struct RoughDielectric {
     const Ggx g = ggx();
     const float f = fresnel_dielectric(dot(wo, h), eta);
     const float dg = g.D(h) * g.G(wo, wi);
-    if (wo.z * wi.z > 0) return reflectance * (f * dg / (4 * std::abs(wo.z * wi.z)));
+    if (wo.z * wi.z > 0) return specular_reflectance * (f * dg / (4 * std::abs(wo.z * wi.z)));
     const float wi_h = dot(wi, h), wo_h = dot(wo, h);
     const float denominator = wi_h + wo_h / e;
-    return transmittance *
+    return specular_transmittance *
            ((1 - f) * dg * std::abs(wi_h * wo_h) / (std::abs(wo.z * wi.z) * denominator * denominator) / (e * e));
   }
 

@@ -53,6 +53,8 @@ TEST(MaterialJson, EveryModelLoadsWithItsParameters) {
   const auto ck = std::get<Conductor>(load_material(R"({"type": "conductor", "eta": [0.2, 0.9, 1.1], "k": 3})").bsdf);
   EXPECT_EQ(ck.k, Rgb(3));
   EXPECT_TRUE(ck.smooth());
+  EXPECT_FALSE(ck.beckmann);
+  EXPECT_TRUE(std::get<Conductor>(load_material(R"({"type": "conductor", "preset": "gold", "roughness": 0.2, "distribution": "beckmann"})").bsdf).beckmann);
   const Material glass = load_material(R"({"type": "dielectric", "ior": 1.33})");
   EXPECT_FLOAT_EQ(std::get<Dielectric>(glass.bsdf).eta, 1.33f);
   EXPECT_TRUE(handles_both_sides(glass.bsdf));
@@ -60,6 +62,8 @@ TEST(MaterialJson, EveryModelLoadsWithItsParameters) {
   EXPECT_FLOAT_EQ(rough.eta, 1.4f);
   EXPECT_FLOAT_EQ(rough.roughness, 0.25f);
   EXPECT_TRUE(std::holds_alternative<Dielectric>(load_material(R"({"type": "dielectric", "roughness": 0})").bsdf));
+  // Index-matched: light passes straight through, which only the smooth model does.
+  EXPECT_TRUE(std::holds_alternative<Dielectric>(load_material(R"({"type": "dielectric", "ior": 1, "roughness": 0.3})").bsdf));
   EXPECT_FLOAT_EQ(std::get<ThinDielectric>(load_material(R"({"type": "dielectric", "ior": 1.4, "thin": true})").bsdf).eta, 1.4f);
   const auto on = std::get<OrenNayar>(load_material(R"({"type": "oren_nayar", "albedo": 0.7, "sigma": 20})").bsdf);
   EXPECT_NEAR(on.sigma, 0.349066f, 1e-6f);  // degrees in the file, radians inside

@@ -80,7 +80,7 @@ Plastic parse_plastic(const JsonNode& node) {
 
 // Either a named metal ("preset") or an explicit complex IOR ("eta" and "k"), not both.
 Conductor parse_conductor(const JsonNode& node) {
-  allow_keys(node, {"type", "preset", "eta", "k", "roughness", "two_sided"});
+  allow_keys(node, {"type", "preset", "eta", "k", "roughness", "distribution", "two_sided"});
   Conductor c;
   if (const auto preset = node.find("preset")) {
     if (node.has("eta") || node.has("k")) node.fail("give either \"preset\" or \"eta\" and \"k\", not both");
@@ -92,6 +92,7 @@ Conductor parse_conductor(const JsonNode& node) {
     c.k = node.at("k").rgb(kNonNegative);
   }
   c.roughness = node.number_or("roughness", c.roughness, kUnitInterval);
+  if (const auto d = node.find("distribution")) c.beckmann = d->choice({"ggx", "beckmann"}) == 1;
   return c;
 }
 
@@ -105,8 +106,7 @@ Bsdf parse_dielectric(const JsonNode& node) {
     if (roughness > 0) node.at("roughness").fail("a thin sheet is smooth: give roughness 0 or no thin");
     return ThinDielectric{eta};
   }
-  if (roughness > 0) return RoughDielectric{eta, roughness};
-  return Dielectric{eta};
+  return glass(eta, roughness);
 }
 
 OrenNayar parse_oren_nayar(const JsonNode& node) {

@@ -51,7 +51,7 @@ float ior_parameter(const MitsubaElement& bsdf, std::string_view name, float fal
 
 // Microfacet roughness: alpha, or the mean of alpha_u and alpha_v (anisotropy is noted). An
 // alpha given as a texture becomes m's roughness texture; its mean stands in.
-float alpha_parameter(const MitsubaElement& bsdf, MitsubaContext& ctx, Material& m) {
+float alpha_parameter(const MitsubaElement& bsdf, MitsubaContext& ctx, Material& m, bool* beckmann = nullptr) {
   if (const MitsubaElement* p = find_parameter(bsdf, "alpha"); p && (p->tag == "texture" || p->tag == "ref")) {
     m.maps.roughness = texture_slot(bsdf, "alpha", ctx);
     if (m.maps.roughness >= 0) {
@@ -66,8 +66,10 @@ float alpha_parameter(const MitsubaElement& bsdf, MitsubaContext& ctx, Material&
     if (u != v) ctx.report.count(plugin_name(bsdf) + ": anisotropic alpha_u/alpha_v (their mean is used)");
     alpha = 0.5f * (u + v);
   }
-  const std::string distribution = string_parameter(bsdf, "distribution", "ggx");
-  if (distribution != "ggx") ctx.report.count(plugin_name(bsdf) + ": distribution '" + distribution + "' (GGX is used)");
+  // Mitsuba's rough plugins default to Beckmann.
+  const std::string distribution = string_parameter(bsdf, "distribution", "beckmann");
+  if (beckmann && distribution == "beckmann") *beckmann = true;
+  else if (distribution != "ggx") ctx.report.count(plugin_name(bsdf) + ": distribution '" + distribution + "' (GGX is used)");
   if (!(alpha >= 0)) bsdf.fail("alpha must be >= 0");
   if (alpha > 1) ctx.report.count(plugin_name(bsdf) + ": alpha above 1 clamped");
   return std::min(alpha, 1.0f);
@@ -97,12 +99,16 @@ Material convert(const MitsubaElement& e, MitsubaContext& ctx, int depth);
 Material conductor(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
   Material m;
   m.two_sided = false;
-  const float alpha = rough ? alpha_parameter(e, ctx, m) : 0;
+  bool beckmann = false;
   const bool explicit_ior = find_parameter(e, "eta") || find_parameter(e, "k");
   const std::string material = string_parameter(e, "material", "none");
+  const float alpha = rough ? alpha_parameter(e, ctx, m, &beckmann) : 0;
   if (!explicit_ior && material == "none") {  // Mitsuba's ideal mirror (eta 0, k 1: R = 1)
     const Rgb r = color_parameter(e, "specular_reflectance", Rgb(1), ColorKind::kReflectance, ctx.report);
-    if (rough) {
+    if (rough && beckmann && r == Rgb(1)) {
+      m.bsdf = Conductor{Rgb(1e-4f), Rgb(1), std::max(alpha, kMinAlpha), true};  // eta ~0 + 1i reflects all
+    } else if (rough) {
+      if (beckmann) ctx.report.count(plugin_name(e) + ": distribution 'beckmann' with a specular_reflectance (GGX is used)");
       m.bsdf = Glossy{r, std::max(alpha, kMinAlpha)};
     } else {
       m.bsdf = Mirror{r};
@@ -112,6 +118,7 @@ Material conductor(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
   note_if_not_white(e, "specular_reflectance", ctx);
   Conductor c;
   c.roughness = alpha;
+  c.beckmann = beckmann;
   if (explicit_ior) {
     c.eta = color_parameter(e, "eta", Rgb(0), ColorKind::kUnbounded, ctx.report);
     c.k = color_parameter(e, "k", Rgb(0), ColorKind::kUnbounded, ctx.report);
@@ -139,14 +146,16 @@ Material dielectric(const MitsubaElement& e, MitsubaContext& ctx) {
   const std::string type = e.type();
   const float int_ior = ior_parameter(e, "int_ior", 1.5046f), ext_ior = ior_parameter(e, "ext_ior", 1.000277f);
   Material m;
-  if (type == "roughdielectric") {
+  if (type == "roughdielectric" && int_ior != ext_ior) {
     find_parameter(e, "sample_visible");  // Radiant always samples the visible normals
     RoughDielectric g{int_ior / ext_ior, std::max(alpha_parameter(e, ctx, m), kMinAlpha)};
-    g.reflectance = color_parameter(e, "specular_reflectance", Rgb(1), ColorKind::kUnbounded, ctx.report);
-    g.transmittance = color_parameter(e, "specular_transmittance", Rgb(1), ColorKind::kUnbounded, ctx.report);
+    g.specular_reflectance = color_parameter(e, "specular_reflectance", Rgb(1), ColorKind::kUnbounded, ctx.report);
+    g.specular_transmittance = color_parameter(e, "specular_transmittance", Rgb(1), ColorKind::kUnbounded, ctx.report);
     m.bsdf = g;
     return m;
   }
+  // An index-matched rough boundary passes light straight through, as the smooth one does.
+  if (type == "roughdielectric") alpha_parameter(e, ctx, m);
   note_if_not_white(e, "specular_reflectance", ctx);
   note_if_not_white(e, "specular_transmittance", ctx);
   if (type == "thindielectric") m.bsdf = ThinDielectric{int_ior / ext_ior};

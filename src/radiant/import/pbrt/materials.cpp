@@ -49,8 +49,7 @@ Material pbrt_material(const std::string& name, const std::string& type, const P
     m.bsdf = conductor(params, report);
   } else if (type == "dielectric") {
     const float eta = pbrt_ior(params, "eta", type, report), alpha = pbrt_alpha(params, type, 0, kV4, report);
-    if (alpha > 0) m.bsdf = RoughDielectric{eta, std::max(alpha, kMinAlpha)};
-    else m.bsdf = Dielectric{eta};
+    m.bsdf = glass(eta, alpha > 0 ? std::max(alpha, kMinAlpha) : 0);
   } else if (type == "thindielectric") {
     m.bsdf = ThinDielectric{pbrt_ior(params, "eta", type, report)};
   } else if (type == "interface") {
