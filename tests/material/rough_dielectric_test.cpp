@@ -27,17 +27,19 @@ Vec3 inside(Vec3 w) { return {w.x, w.y, -w.z}; }
 TEST(RoughDielectric, SamplesFollowThePdfFromBothSides) {
   const float alphas[] = {0.1f, 0.35f, 0.8f};
   const float angles[] = {35, 65, 85};
-  const int tests = int(std::size(alphas) * std::size(angles) * 2 * 2);
+  const int tests = int(std::size(alphas) * std::size(angles) * 2 * 2 * 2);
   const double threshold = 0.01 / tests;  // Bonferroni
   std::uint64_t seed = 100;
+  for (const bool beckmann : {false, true})
   for (const float eta : {1.5f, 1.1f})
     for (const float alpha : alphas)
       for (const float theta : angles)
         for (const bool from_inside : {false, true}) {
-          const RoughDielectric glass{eta, alpha};
+          RoughDielectric glass{eta, alpha};
+          glass.beckmann = beckmann;
           const Vec3 wo = from_inside ? inside(test::direction_at(theta, 20)) : test::direction_at(theta, 20);
           const auto r = test::chi_square_test(glass, glass, wo, 200000, seed++, 40);
-          const std::string where = "eta " + std::to_string(eta) + " alpha " + std::to_string(alpha) + " at " +
+          const std::string where = std::string(beckmann ? "beckmann " : "ggx ") + "eta " + std::to_string(eta) + " alpha " + std::to_string(alpha) + " at " +
                                     std::to_string(theta) + (from_inside ? " inside" : " outside");
           EXPECT_GT(r.p_value, threshold) << where << ": " << r.describe();
           EXPECT_FALSE(r.sample_where_pdf_is_zero) << where;
@@ -140,9 +142,11 @@ TEST(RoughDielectric, TheSmoothLimitIsFresnel) {
 // The albedo that sample() gives (value / n summed) equals the integral of eval |cos| over
 // the sphere computed by a fine midpoint rule, which never calls sample() or pdf().
 TEST(RoughDielectric, AlbedoAgreesWithBruteForceIntegration) {
+  for (const bool beckmann : {false, true})
   for (const float alpha : {0.3f, 0.7f})
     for (const bool from_inside : {false, true}) {
-      const RoughDielectric glass{1.33f, alpha};
+      RoughDielectric glass{1.33f, alpha};
+      glass.beckmann = beckmann;
       const Vec3 wo = from_inside ? inside(test::direction_at(40, 10)) : test::direction_at(40, 10);
       const int nt = 1200, np = 600;
       double integral = 0;
@@ -161,7 +165,8 @@ TEST(RoughDielectric, AlbedoAgreesWithBruteForceIntegration) {
       const int n = 400000;
       for (int k = 0; k < n; ++k) sampled += glass.sample(wo, rng.next_float(), rng.next_vec2()).value.g;
       sampled /= n;
-      EXPECT_NEAR(sampled, integral, 0.01 * integral) << "alpha " << alpha << (from_inside ? " inside" : "");
+      EXPECT_NEAR(sampled, integral, 0.01 * integral) << (beckmann ? "beckmann " : "ggx ") << "alpha " << alpha
+                                                       << (from_inside ? " inside" : "");
     }
 }
 

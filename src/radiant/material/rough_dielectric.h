@@ -12,13 +12,14 @@
 // (Mitsuba's specular_reflectance and specular_transmittance); they are 1 for clear glass.
 // eta must not be 1: an index-matched boundary refracts wi = -wo, where the half vector
 // vanishes; glass() below gives the smooth model, which passes such light straight through.
-// Single scattering: light that bounces between microfacets is lost, a few percent at
-// alpha 0.5 (tested against that bound).
+// Single scattering: light that bounces between microfacets is lost. The microfacets follow
+// GGX or, with `beckmann`, the Beckmann distribution (Mitsuba's default).
 
 #include <algorithm>
 #include <cmath>
 
 #include "radiant/material/albedo_estimate.h"
+#include "radiant/material/beckmann.h"
 #include "radiant/material/bsdf.h"
 #include "radiant/material/fresnel.h"
 #include "radiant/material/microfacet.h"
@@ -29,8 +30,19 @@ struct RoughDielectric {
   float eta = 1.5f;
   float roughness = 0.1f;  // GGX alpha, at least kMinAlpha
   Rgb specular_reflectance{1}, specular_transmittance{1};  // tints; not the model's main colour
+  bool beckmann = false;  // the microfacets' distribution: GGX, or Beckmann (sampled by D cos)
 
   Ggx ggx() const { return {std::max(roughness, kMinAlpha)}; }
+  Beckmann beckmann_distribution() const { return {std::max(roughness, kMinAlpha)}; }
+  float D(Vec3 h) const { return beckmann ? beckmann_distribution().D(h) : ggx().D(h); }
+  float G(Vec3 wo, Vec3 wi) const { return beckmann ? beckmann_distribution().G(wo, wi) : ggx().G(wo, wi); }
+  // The density of the microfacet normal h that sample() draws: GGX's visible normals
+  // seen from wo, G1(wo) |wo.h| D(h) / |wo.z|, or Beckmann's D(h) cos theta_h.
+  float normal_pdf(Vec3 wo, Vec3 h) const {
+    if (beckmann) return beckmann_distribution().D(h) * h.z;
+    const Ggx g = ggx();
+    return g.G1(wo) * std::abs(dot(wo, h)) * g.D(h) / std::abs(wo.z);
+  }
 
   // The microfacet normal (upper hemisphere) that takes wo to wi, and e = IOR of wi's side
   // over wo's; false where no microfacet does (or it faces away from either direction).
@@ -46,16 +58,12 @@ struct RoughDielectric {
     return dot(h, wi) * wi.z > 0 && dot(h, wo) * wo.z > 0;
   }
 
-  // Density of the visible normal h seen from wo on either side: G1(wo) |wo.h| D(h) / |wo.z|.
-  static float visible_pdf(const Ggx& g, Vec3 wo, Vec3 h) { return g.G1(wo) * std::abs(dot(wo, h)) * g.D(h) / std::abs(wo.z); }
-
   Rgb eval(Vec3 wo, Vec3 wi) const {
     Vec3 h;
     float e;
     if (!half_vector(wo, wi, h, e)) return Rgb(0);
-    const Ggx g = ggx();
     const float f = fresnel_dielectric(dot(wo, h), eta);
-    const float dg = g.D(h) * g.G(wo, wi);
+    const float dg = D(h) * G(wo, wi);
     if (wo.z * wi.z > 0) return specular_reflectance * (f * dg / (4 * std::abs(wo.z * wi.z)));
     const float wi_h = dot(wi, h), wo_h = dot(wo, h);
     const float denominator = wi_h + wo_h / e;
@@ -67,9 +75,8 @@ struct RoughDielectric {
     Vec3 h;
     float e;
     if (!half_vector(wo, wi, h, e)) return 0;
-    const Ggx g = ggx();
     const float f = fresnel_dielectric(dot(wo, h), eta);
-    const float visible = visible_pdf(g, wo, h);
+    const float visible = normal_pdf(wo, h);
     if (wo.z * wi.z > 0) return f * visible / (4 * std::abs(dot(wo, h)));
     const float wi_h = dot(wi, h), denominator = wi_h + dot(wo, h) / e;
     return (1 - f) * visible * std::abs(wi_h) / (denominator * denominator);
@@ -78,9 +85,9 @@ struct RoughDielectric {
   static constexpr bool kPicksLobe = true;
   BsdfSample sample(Vec3 wo, float u_lobe, Vec2 u) const {
     if (wo.z == 0) return {};
-    const Ggx g = ggx();
-    // The normals visible from wo's side, turned to the upper hemisphere.
-    const Vec3 h = g.sample_visible_normal(wo.z > 0 ? wo : -wo, u);
+    // The normals visible from wo's side, turned to the upper hemisphere (GGX), or all of
+    // them by D cos (Beckmann).
+    const Vec3 h = beckmann ? beckmann_distribution().sample_normal(u) : ggx().sample_visible_normal(wo.z > 0 ? wo : -wo, u);
     const float wo_h = dot(wo, h);
     if (wo_h * wo.z <= 0) return {};
     const float f = fresnel_dielectric(wo_h, eta);

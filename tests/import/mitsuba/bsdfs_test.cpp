@@ -26,14 +26,15 @@ TEST(MitsubaBsdfs, RoughDielectricIsRoughGlass) {
   EXPECT_EQ(g.specular_transmittance, Rgb(0.9f, 0.8f, 0.7f));
   EXPECT_EQ(g.specular_reflectance, Rgb(1));
   EXPECT_FALSE(has_reflectance(g));  // the tints are not a main colour that textures replace
-  // Without alpha, Mitsuba's default 0.1; without a distribution, Mitsuba's Beckmann, which
-  // rough glass approximates by GGX (listed).
+  EXPECT_FALSE(g.beckmann);
+  // Without alpha, Mitsuba's default 0.1; without a distribution, Mitsuba's Beckmann.
   ImportReport defaults;
   const Scene d = load_mitsuba_text(R"(<scene version="3.0.0"><sensor type="perspective"/>
       <shape type="sphere"><bsdf type="roughdielectric"/></shape></scene>)", "t.xml", "", &defaults);
-  EXPECT_FLOAT_EQ(std::get<RoughDielectric>(d.materials.at(d.meshes.at(0).face_material[0]).bsdf).roughness, 0.1f);
-  ASSERT_FALSE(defaults.empty());
-  EXPECT_NE(defaults.warnings()[0].find("distribution 'beckmann' (GGX is used)"), std::string::npos) << defaults.warnings()[0];
+  const auto& dg = std::get<RoughDielectric>(d.materials.at(d.meshes.at(0).face_material[0]).bsdf);
+  EXPECT_FLOAT_EQ(dg.roughness, 0.1f);
+  EXPECT_TRUE(dg.beckmann);
+  EXPECT_TRUE(defaults.empty()) << defaults.warnings()[0];
 }
 
 TEST(MitsubaBsdfs, RoughConductorTakesTheBeckmannDistribution) {

@@ -148,7 +148,9 @@ Material dielectric(const MitsubaElement& e, MitsubaContext& ctx) {
   Material m;
   if (type == "roughdielectric" && int_ior != ext_ior) {
     find_parameter(e, "sample_visible");  // Radiant always samples the visible normals
-    RoughDielectric g{int_ior / ext_ior, std::max(alpha_parameter(e, ctx, m), kMinAlpha)};
+    bool beckmann = false;
+    RoughDielectric g{int_ior / ext_ior, std::max(alpha_parameter(e, ctx, m, &beckmann), kMinAlpha)};
+    g.beckmann = beckmann;
     g.specular_reflectance = color_parameter(e, "specular_reflectance", Rgb(1), ColorKind::kUnbounded, ctx.report);
     g.specular_transmittance = color_parameter(e, "specular_transmittance", Rgb(1), ColorKind::kUnbounded, ctx.report);
     m.bsdf = g;
