@@ -83,5 +83,38 @@ TEST(EqualAreaMap, PbrtInfiniteLightMapFollowsItsTransform) {
   }
 }
 
+// pbrt-v3's "mapname": a latitude-longitude map with +z up in the light's frame (u = phi / 2 pi
+// from +x towards +y, v = theta / pi from +z). A map whose channels are 1 + z, 1 + x and 1 + y
+// of the light's frame, under "Rotate -90 1 0 0" (light +z is world +y, light +y world -z), times
+// L 1 and scale 2, gives 2 (1 + y), 2 (1 + x) and 2 (1 - z) in the world.
+TEST(EqualAreaMap, PbrtV3LatLongMapFollowsItsTransform) {
+  test::TempDir dir;
+  constexpr int w = 128, h = 64;
+  Film map(w, h);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const float theta = kPi * (float(j) + 0.5f) / h, phi = 2 * kPi * (float(i) + 0.5f) / w;
+      const Vec3 d{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
+      map.at(i, j) = Rgb(1 + d.z, 1 + d.x, 1 + d.y);
+    }
+  write_image(map, (std::filesystem::path(dir.path()) / "sky.exr").string(), {.exr_half = false});
+  const PbrtImport p = import_pbrt(
+      "Scale -1 1 1\nCamera \"perspective\"\nWorldBegin\nAttributeBegin\nRotate -90 1 0 0\n"
+      "LightSource \"infinite\" \"string mapname\" \"sky.exr\" \"rgb L\" [1 1 1] \"float scale\" 2\nAttributeEnd\n"
+      "Shape \"trianglemesh\" \"point3 P\" [1 0 0  0 1 0  0 0 1] \"integer indices\" [0 1 2]\n",
+      "t.pbrt", dir.path());
+  EXPECT_TRUE(p.report.empty()) << p.report.warnings()[0];
+  ASSERT_EQ(p.scene.lights.size(), 1u);
+  const auto& env = std::get<EnvironmentLight>(p.scene.lights[0]);
+  Rng rng(5);
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 d = random_direction(rng);
+    const Rgb le = env.le(d);
+    EXPECT_NEAR(le.r, 2 * (1 + d.y), 0.12f) << d.x << " " << d.y << " " << d.z;
+    EXPECT_NEAR(le.g, 2 * (1 + d.x), 0.12f) << d.x << " " << d.y << " " << d.z;
+    EXPECT_NEAR(le.b, 2 * (1 - d.z), 0.12f) << d.x << " " << d.y << " " << d.z;
+  }
+}
+
 }  // namespace
 }  // namespace radiant

@@ -354,12 +354,9 @@ TEST(PbrtImport, ConstantInfiniteLightIsUniform) {
   const auto& env = std::get<EnvironmentLight>(s.lights[0]);
   for (const Vec3 w : {Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(1, 0, 0), normalize(Vec3(-1, 2, -3))})
     EXPECT_EQ(env.le(w), Rgb(1, 2, 4));
-  // pbrt-v3's lat-long "mapname" cannot be used: the light is dropped (and listed), not made
-  // uniform white. A pbrt-v4 "filename" map is read (environment_map_test.cpp): a missing one
-  // is an error naming it.
-  const auto r = import(kPlainCamera + "LightSource \"infinite\" \"string mapname\" \"sky.exr\"\n");
-  EXPECT_TRUE(r.scene.lights.empty());
-  EXPECT_EQ(count_of(r, "LightSource \"infinite\" image map (light dropped)"), 1);
+  // Image maps (pbrt-v4's "filename", pbrt-v3's "mapname") are read (environment_map_test.cpp):
+  // a missing one is an error naming it.
+  EXPECT_THROW(import(kPlainCamera + "LightSource \"infinite\" \"string mapname\" \"sky.exr\"\n"), SceneError);
   EXPECT_THROW(import(kPlainCamera + "LightSource \"infinite\" \"string filename\" \"sky.exr\"\n"), SceneError);
 }
 

@@ -133,7 +133,8 @@ void Builder::finish(PbrtImport& out) {
     }
     for (const PbrtImageEnvironment& env : image_environments_) {
       const Transform light_from_world = cam.mirror ? env.to_world.inverse() * cam.mirror->inverse() : env.to_world.inverse();
-      s.lights.push_back(EnvironmentLight::from_image(lat_long_from_equal_area(env.square, light_from_world)));
+      s.lights.push_back(EnvironmentLight::from_image(env.v3_lat_long ? lat_long_from_pbrt_v3(env.square, light_from_world)
+                                                                      : lat_long_from_equal_area(env.square, light_from_world)));
     }
   } catch (const std::invalid_argument& e) {
     fail(camera_place_.file ? camera_place_ : PbrtPlace{&source_, 1, 1}, std::string("Camera: ") + e.what());

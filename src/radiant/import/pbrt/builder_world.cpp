@@ -105,7 +105,7 @@ void Builder::light_source(const PbrtToken& d) {
   require_world(d, true);
   const std::string type = read_string(d);
   const PbrtParams params = read_params();
-  if (type == "infinite" && params.has("filename")) {
+  if (type == "infinite" && (params.has("filename") || params.has("mapname"))) {
     image_environments_.push_back(*pbrt_image_environment(params, gs_.ctm, base_dir_, report_));
     return;
   }

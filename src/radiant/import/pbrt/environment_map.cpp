@@ -50,6 +50,49 @@ Rgb bilinear(const Film& f, Vec2 uv) {
 
 }  // namespace
 
+Vec2 pbrt_v3_lat_long_of(Vec3 d) {
+  float phi = std::atan2(d.y, d.x);
+  if (phi < 0) phi += 2 * kPi;
+  return {phi / (2 * kPi), std::acos(std::clamp(d.z, -1.0f, 1.0f)) / kPi};
+}
+
+namespace {
+
+// Bilinear in a latitude-longitude map: u wraps around, v clamps at the poles.
+Rgb wrapped_bilinear(const Film& f, Vec2 uv) {
+  const float x = uv.x * float(f.width()) - 0.5f, y = uv.y * float(f.height()) - 0.5f;
+  const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+  const float fx = x - float(x0), fy = y - float(y0);
+  auto at = [&](int i, int j) {
+    const int w = f.width();
+    return f.at(((i % w) + w) % w, std::clamp(j, 0, f.height() - 1));
+  };
+  return (at(x0, y0) * (1 - fx) + at(x0 + 1, y0) * fx) * (1 - fy) + (at(x0, y0 + 1) * (1 - fx) + at(x0 + 1, y0 + 1) * fx) * fy;
+}
+
+// Radiant's latitude-longitude map (environment_light.h), h rows, each pixel `look_up` of
+// its centre's direction in the light's frame.
+template <class LookUp>
+Film resampled(int h, const Transform& light_from_world, LookUp&& look_up) {
+  const int w = 2 * h;
+  Film out(w, h);
+  tbb::parallel_for(0, h, [&](int j) {
+    for (int i = 0; i < w; ++i) {
+      const float t = kPi * (float(j) + 0.5f) / float(h), p = 2 * kPi * ((float(i) + 0.5f) / float(w) - 0.5f);
+      const Vec3 world{std::sin(t) * std::sin(p), std::cos(t), -std::sin(t) * std::cos(p)};
+      out.at(i, j) = look_up(normalize(light_from_world.vector(world)));
+    }
+  });
+  return out;
+}
+
+}  // namespace
+
+Film lat_long_from_pbrt_v3(const Film& map, const Transform& light_from_world) {
+  return resampled(std::max(64, map.height()), light_from_world,
+                   [&](Vec3 local) { return wrapped_bilinear(map, pbrt_v3_lat_long_of(local)); });
+}
+
 Film lat_long_from_equal_area(const Film& square, const Transform& light_from_world) {
   const int h = std::max(1, square.height()), w = 2 * h;
   Film out(w, h);

@@ -19,4 +19,10 @@ Vec3 equal_area_direction_of(Vec2 uv);
 // directions to the map's frame. The result is 2n x n for an n x n square.
 Film lat_long_from_equal_area(const Film& square, const Transform& light_from_world);
 
+// pbrt-v3's maps ("mapname"): latitude-longitude with +z up in the light's frame, u = phi /
+// 2 pi (phi = atan2(y, x) in [0, 2 pi)), v = theta / pi from the top row. The coordinates of
+// unit direction d, and the map resampled as above (2 max(h, 64) x max(h, 64)).
+Vec2 pbrt_v3_lat_long_of(Vec3 d);
+Film lat_long_from_pbrt_v3(const Film& map, const Transform& light_from_world);
+
 }  // namespace radiant

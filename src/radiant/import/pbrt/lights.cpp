@@ -113,18 +113,11 @@ std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& param
     // to a surface facing it.
     light = DistantLight{direction(params.find("to"), to_world, from, to), irradiance};
   } else if (type == "infinite") {
-    if (params.has("mapname")) {
-      // pbrt-v3's maps ("mapname") are z-up lat-long images under the light's transform.
-      params.find("mapname");
-      params.find("L");
-      params.find("scale");
-      report.count(context + " image map (light dropped)");
-    } else {
-      // A constant environment: one lat-long pixel of radiance L over the whole sphere.
-      Film map(1, 1);
-      map.at(0, 0) = emitted(params, "L", context, report);
-      if (!map.at(0, 0).is_black()) light = EnvironmentLight::from_image(std::move(map));
-    }
+    // A constant environment (image maps are pbrt_image_environment's): one lat-long pixel
+    // of radiance L over the whole sphere.
+    Film map(1, 1);
+    map.at(0, 0) = emitted(params, "L", context, report);
+    if (!map.at(0, 0).is_black()) light = EnvironmentLight::from_image(std::move(map));
   } else {
     report.count(context);
     for (const PbrtParam* p : params.unused()) p->used = true;
@@ -135,26 +128,34 @@ std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& param
 
 std::optional<PbrtImageEnvironment> pbrt_image_environment(const PbrtParams& params, const Transform& to_world,
                                                            const std::string& base_dir, ImportReport& report) {
-  const PbrtParam* file = params.find("filename");
+  const bool v3 = params.has("mapname");
+  const PbrtParam* file = params.find(v3 ? "mapname" : "filename");
   if (!file) return std::nullopt;
   if (file->strings.size() != 1) fail(*file, "expected one file name");
-  if (params.has("L")) fail(*params.find("L"), "an infinite light takes \"L\" or \"filename\", not both");
+  if (v3 && params.has("filename")) fail(*params.find("filename"), "an infinite light takes \"mapname\" or \"filename\", not both");
+  if (!v3 && params.has("L")) fail(*params.find("L"), "an infinite light takes \"L\" or \"filename\", not both");
   std::filesystem::path path(file->strings[0]);
   if (path.is_relative() && !base_dir.empty()) path = std::filesystem::path(base_dir) / path;
-  PbrtImageEnvironment env{Film(1, 1), to_world};
+  PbrtImageEnvironment env{Film(1, 1), to_world, v3};
   try {
     report.read_file(path.string());
-    env.square = read_texture_image(path.string(), true);
+    // pbrt-v3 decodes 8-bit maps from sRGB; pbrt-v4's equal-area maps are read as stored.
+    env.square = read_texture_image(path.string(), !v3);
   } catch (const std::exception& e) {
     fail(*file, e.what());
   }
-  if (env.square.width() != env.square.height())
+  if (!v3 && env.square.width() != env.square.height())
     fail(*file, "pbrt-v4 environment maps are square (equal-area), this one is " + std::to_string(env.square.width()) + " x " +
                     std::to_string(env.square.height()));
-  const PbrtParam* s = params.find("scale");
-  const float scale = static_cast<float>(params.number("scale", 1));
-  if (s && !(scale >= 0)) fail(*s, "scale must be >= 0");
-  for (Rgb& p : env.square.pixels()) p = p * scale;
+  // pbrt-v3 multiplies its map by L and scale; pbrt-v4 by scale.
+  const Rgb factor = v3 ? emitted(params, "L", "LightSource \"infinite\"", report)
+                        : [&] {
+                            const PbrtParam* s = params.find("scale");
+                            const float scale = static_cast<float>(params.number("scale", 1));
+                            if (s && !(scale >= 0)) fail(*s, "scale must be >= 0");
+                            return Rgb(scale);
+                          }();
+  for (Rgb& p : env.square.pixels()) p = p * factor;
   if (params.has("illuminance")) {
     params.find("illuminance");
     report.count("LightSource \"infinite\" \"illuminance\" (the map's own scale used)");

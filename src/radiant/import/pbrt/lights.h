@@ -21,8 +21,9 @@ std::optional<Light> pbrt_light(const std::string& type, const PbrtParams& param
 // linear and times "scale", and the light's frame. The builder makes it an environment light
 // once the world's final orientation is known (environment_map.h).
 struct PbrtImageEnvironment {
-  Film square;
+  Film square;  // or, for pbrt-v3's "mapname", its latitude-longitude map
   Transform to_world;
+  bool v3_lat_long = false;
 };
 std::optional<PbrtImageEnvironment> pbrt_image_environment(const PbrtParams& params, const Transform& to_world,
                                                            const std::string& base_dir, ImportReport& report);
