@@ -53,8 +53,13 @@ std::string truncation_of(const unsigned char* head, std::size_t head_size, std:
                           std::uint64_t height) {
   const std::uint64_t fewest = fewest_encoded_bytes(head, head_size, width, height);
   if (size >= fewest) return {};
-  return "truncated: its header gives " + std::to_string(width) + " x " + std::to_string(height) +
-         " pixels, which take at least " + std::to_string(fewest) + " bytes encoded, and it has " + std::to_string(size);
+  return truncation_message("header", width, height, fewest, size);
+}
+
+std::string truncation_message(const std::string& source, std::uint64_t width, std::uint64_t height,
+                               std::uint64_t fewest, std::uint64_t size) {
+  return "truncated: its " + source + " gives " + std::to_string(width) + " x " + std::to_string(height) +
+         " pixels, which take at least " + std::to_string(fewest) + " bytes, and it has " + std::to_string(size);
 }
 
 }  // namespace radiant

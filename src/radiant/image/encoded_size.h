@@ -27,6 +27,11 @@ std::optional<PngHeader> png_header(const unsigned char* bytes, std::size_t size
 // runs at least one byte per 256 pixels. Other formats (GIF, TGA, PIC, PNM) get no bound.
 std::uint64_t fewest_encoded_bytes(const unsigned char* head, std::size_t head_size, std::uint64_t width, std::uint64_t height);
 
+// "truncated: its <source> gives W x H pixels, which take at least F bytes, and it has S": the
+// one wording of every reader's refusal (source: "header", "data window").
+std::string truncation_message(const std::string& source, std::uint64_t width, std::uint64_t height,
+                               std::uint64_t fewest, std::uint64_t size);
+
 // Why a file of `size` bytes cannot hold what its header claims, or an empty string.
 std::string truncation_of(const unsigned char* head, std::size_t head_size, std::uint64_t size, std::uint64_t width,
                           std::uint64_t height);

@@ -118,9 +118,7 @@ Film read_exr(const std::string& path) {
     const bool bounded = c == Imf::NO_COMPRESSION || c == Imf::RLE_COMPRESSION || c == Imf::ZIPS_COMPRESSION ||
                          c == Imf::ZIP_COMPRESSION || c == Imf::PXR24_COMPRESSION;
     if (!ec && bounded && size < fewest)
-      throw std::runtime_error("truncated: its data window gives " + std::to_string(width) + " x " + std::to_string(height) +
-                               " pixels, which take at least " + std::to_string(fewest) + " bytes, and it has " +
-                               std::to_string(size));
+      throw std::runtime_error(truncation_message("data window", std::uint64_t(width), std::uint64_t(height), fewest, size));
     const Imf::ChannelList& channels = file.header().channels();
     const bool grey = !channels.findChannel("R") && channels.findChannel("Y");
     if (!grey && !channels.findChannel("R") && !channels.findChannel("G") && !channels.findChannel("B"))

@@ -174,11 +174,9 @@ Film read_tiff(const std::string& path, bool raw) {
   // 1032 to 1, so a file shorter than that is truncated (or its header lies).
   std::error_code ec;
   const std::uint64_t size = std::filesystem::file_size(path, ec);
-  const std::uint64_t raw_bytes = std::uint64_t(l.width) * std::uint64_t(l.height) * std::uint64_t(l.samples) * (l.bits / 8);
-  if (!ec && size < raw_bytes / kDeflateMaxRatio)
-    fail("truncated: its header gives " + std::to_string(l.width) + " x " + std::to_string(l.height) +
-             " pixels, which take at least " + std::to_string(raw_bytes / kDeflateMaxRatio) + " bytes, and it has " +
-             std::to_string(size), messages);
+  const std::uint64_t fewest =
+      std::uint64_t(l.width) * std::uint64_t(l.height) * std::uint64_t(l.samples) * (l.bits / 8) / kDeflateMaxRatio;
+  if (!ec && size < fewest) fail(truncation_message("header", std::uint64_t(l.width), std::uint64_t(l.height), fewest, size), messages);
   Film film(l.width, l.height);
   if (l.tiled) read_tiles(tif.get(), film, l, messages);
   else read_strips(tif.get(), film, l, messages);

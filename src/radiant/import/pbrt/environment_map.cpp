@@ -78,6 +78,7 @@ Film resampled(int h, const Transform& light_from_world, LookUp&& look_up) {
   Film out(w, h);
   tbb::parallel_for(0, h, [&](int j) {
     for (int i = 0; i < w; ++i) {
+      // environment_light.h: t = pi v, p = 2 pi (u - 1/2), w = (sin t sin p, cos t, -sin t cos p).
       const float t = kPi * (float(j) + 0.5f) / float(h), p = 2 * kPi * ((float(i) + 0.5f) / float(w) - 0.5f);
       const Vec3 world{std::sin(t) * std::sin(p), std::cos(t), -std::sin(t) * std::cos(p)};
       out.at(i, j) = look_up(normalize(light_from_world.vector(world)));
@@ -94,18 +95,8 @@ Film lat_long_from_pbrt_v3(const Film& map, const Transform& light_from_world) {
 }
 
 Film lat_long_from_equal_area(const Film& square, const Transform& light_from_world) {
-  const int h = std::max(1, square.height()), w = 2 * h;
-  Film out(w, h);
-  tbb::parallel_for(0, h, [&](int j) {
-    for (int i = 0; i < w; ++i) {
-      // environment_light.h: t = pi v, p = 2 pi (u - 1/2), w = (sin t sin p, cos t, -sin t cos p).
-      const float t = kPi * (float(j) + 0.5f) / float(h), p = 2 * kPi * ((float(i) + 0.5f) / float(w) - 0.5f);
-      const Vec3 world{std::sin(t) * std::sin(p), std::cos(t), -std::sin(t) * std::cos(p)};
-      const Vec3 local = normalize(light_from_world.vector(world));
-      out.at(i, j) = bilinear(square, equal_area_square_of(local));
-    }
-  });
-  return out;
+  return resampled(std::max(1, square.height()), light_from_world,
+                   [&](Vec3 local) { return bilinear(square, equal_area_square_of(local)); });
 }
 
 }  // namespace radiant
