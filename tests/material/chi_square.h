@@ -101,9 +101,9 @@ struct BsdfModel {
   float pdf(Vec3 wo, Vec3 wi) const { return radiant::pdf(bsdf, wo, wi); }
 };
 
-inline ChiSquareResult chi_square_test(const Bsdf& bsdf, Vec3 wo, int samples, std::uint64_t seed) {
+inline ChiSquareResult chi_square_test(const Bsdf& bsdf, Vec3 wo, int samples, std::uint64_t seed, int sub = 12) {
   const BsdfModel m{bsdf};
-  return chi_square_test(m, m, wo, samples, seed);
+  return chi_square_test(m, m, wo, samples, seed, sub);
 }
 
 }  // namespace radiant::test

@@ -42,7 +42,7 @@ TEST(ChiSquare, SamplesFollowThePdfForEveryModel) {
   for (const auto& c : cases) {
     for (float theta : kIncidence) {
       const Vec3 wo = test::direction_at(theta, 20);
-      const auto r = test::chi_square_test(c.bsdf, wo, 100000, seed++);
+      const auto r = test::chi_square_test(c.bsdf, wo, 100000, seed++, c.chi_square_sub);
       EXPECT_GT(r.p_value, threshold) << c.name << " at " << theta << " degrees: " << r.describe();
       EXPECT_FALSE(r.sample_where_pdf_is_zero) << c.name << " at " << theta << " degrees";
       // The pdf integrates to the probability of a non-delta sample (1 where all lobes are

@@ -15,6 +15,7 @@ struct ModelCase {
   std::string name;
   Bsdf bsdf;
   bool energy_bounded = true;  // Hapke's opposition surge is not (see lunar.h)
+  int chi_square_sub = 12;     // the chi-square test's integration cells per bin and axis (sharp lobes need more)
 };
 
 inline std::vector<ModelCase> non_delta_cases() {
@@ -38,6 +39,8 @@ inline std::vector<ModelCase> non_delta_cases() {
       {"copper_0.5", Conductor{copper.eta, copper.k, 0.5f}},
       {"gold_beckmann_0.1", Conductor{gold.eta, gold.k, 0.1f, true}},
       {"copper_beckmann_0.5", Conductor{copper.eta, copper.k, 0.5f, true}},
+      {"gold_anisotropic_0.05x0.4", Conductor{gold.eta, gold.k, 0.05f, false, 0.4f}, true, 40},
+      {"copper_beckmann_anisotropic_0.4x0.08", Conductor{copper.eta, copper.k, 0.4f, true, 0.08f}},
       {"oren_nayar_20", OrenNayar{Rgb(1), radians(20)}},
       {"oren_nayar_60", OrenNayar{Rgb(1), radians(60)}},
       {"lommel_seeliger", Lunar{Rgb(1)}},

@@ -47,11 +47,11 @@ void AreaLight::measure(const TriangleMesh& m) {
       if (texture) {
         const auto& tri = m.triangles[f];
         // pbrt's default uvs for a mesh without its own (geometry/surface_uv.h).
-        const Vec2 a = m.uvs.empty() ? Vec2(0, 0) : m.uvs[tri[0]], b = m.uvs.empty() ? Vec2(1, 0) : m.uvs[tri[1]],
-                   c = m.uvs.empty() ? Vec2(1, 1) : m.uvs[tri[2]];
-        t.uv0 = a;
-        t.duv1 = b - a;
-        t.duv2 = c - a;
+        const Vec2 uv0 = m.uvs.empty() ? Vec2(0, 0) : m.uvs[tri[0]], uv1 = m.uvs.empty() ? Vec2(1, 0) : m.uvs[tri[1]],
+                   uv2 = m.uvs.empty() ? Vec2(1, 1) : m.uvs[tri[2]];
+        t.uv0 = uv0;
+        t.duv1 = uv1 - uv0;
+        t.duv2 = uv2 - uv0;
       }
       triangles.push_back(t);
       areas.push_back(fa);

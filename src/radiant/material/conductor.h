@@ -4,6 +4,8 @@
 //   roughness 0: a delta mirror lobe with weight F(cos theta_o);
 //   roughness > 0: a microfacet lobe f = F(wo.h) D G / (4 cos_o cos_i), alpha = roughness,
 //   GGX (sampling its visible normals) or Beckmann (sampling D cos, beckmann.h).
+// Anisotropic when roughness_v >= 0: alpha is `roughness` along the tangent (the shading
+// frame's x, dpdu: Mitsuba's alpha_u, pbrt's uroughness) and roughness_v along y.
 
 #include <algorithm>
 
@@ -20,11 +22,15 @@ struct Conductor {
   Rgb eta = kConductorIors[0].eta;  // gold
   Rgb k = kConductorIors[0].k;
   float roughness = 0;
-  bool beckmann = false;  // the microfacet distribution: GGX, or Beckmann
+  bool beckmann = false;   // the microfacet distribution: GGX, or Beckmann
+  float roughness_v = -1;  // negative: isotropic, the same as roughness
 
-  bool smooth() const { return roughness <= 0; }
-  Ggx distribution() const { return {std::max(roughness, kMinAlpha)}; }
-  Beckmann beckmann_distribution() const { return {std::max(roughness, kMinAlpha)}; }
+  bool smooth() const { return roughness <= 0 && roughness_v <= 0; }
+  bool anisotropic() const { return roughness_v >= 0; }
+  float alpha_x() const { return std::max(roughness, kMinAlpha); }
+  float alpha_y() const { return anisotropic() ? std::max(roughness_v, kMinAlpha) : alpha_x(); }
+  Ggx distribution() const { return {alpha_x(), alpha_y()}; }
+  Beckmann beckmann_distribution() const { return {alpha_x(), alpha_y()}; }
   Rgb fresnel(float cos_i) const { return fresnel_conductor(cos_i, eta, k); }
 
   Rgb eval(Vec3 wo, Vec3 wi) const {

@@ -110,6 +110,16 @@ inline bool is_delta(const Bsdf& bsdf) {
   const std::uint8_t f = flags(bsdf);
   return (f & kBsdfSpecular) != 0 && (f & (kBsdfDiffuse | kBsdfGlossy)) == 0;
 }
+// The model's roughness has a direction: it must be evaluated in a frame whose x axis is the
+// surface's tangent (dpdu), not in an arbitrary frame around the normal.
+inline bool is_anisotropic(const Bsdf& bsdf) {
+  return switch_visit(
+      [](const auto& m) {
+        if constexpr (requires { m.anisotropic(); }) return m.anisotropic();
+        else return false;
+      },
+      bsdf);
+}
 // Transmissive models tell the two sides apart themselves (wo.z < 0 is inside): integrators
 // must pass them the frame of the stored normal, never flipped.
 inline bool handles_both_sides(const Bsdf& bsdf) { return (flags(bsdf) & kBsdfTransmission) != 0; }

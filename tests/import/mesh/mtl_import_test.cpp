@@ -58,7 +58,7 @@ TEST(MtlImport, MaterialsAreReadAndFacesKeepTheirs) {
 
 TEST(MtlImport, KdAloneIsLambert) {
   ImportReport report;
-  const Material m = material_from_file({"paint", {0.2f, 0.4f, 0.6f}, Rgb(0), 10, Rgb(0), true}, "m.obj", report);
+  const Material m = material_from_file({"paint", {0.2f, 0.4f, 0.6f}, Rgb(0), 10, Rgb(0), true, 1, {}, {}, {}}, "m.obj", report);
   ASSERT_TRUE(std::holds_alternative<Lambert>(m.bsdf));
   expect_rgb(std::get<Lambert>(m.bsdf).reflectance, {0.2f, 0.4f, 0.6f});
   EXPECT_EQ(m.name, "paint");
@@ -67,7 +67,7 @@ TEST(MtlImport, KdAloneIsLambert) {
 
 TEST(MtlImport, KsAndNsMakePhong) {
   ImportReport report;
-  const Material m = material_from_file({"gloss", Rgb(0.5f), Rgb(0.25f), 80, Rgb(0), true}, "m.obj", report);
+  const Material m = material_from_file({"gloss", Rgb(0.5f), Rgb(0.25f), 80, Rgb(0), true, 1, {}, {}, {}}, "m.obj", report);
   ASSERT_TRUE(std::holds_alternative<Phong>(m.bsdf));
   const Phong& p = std::get<Phong>(m.bsdf);
   expect_rgb(p.kd, Rgb(0.5f));
@@ -78,7 +78,7 @@ TEST(MtlImport, KsAndNsMakePhong) {
 
 TEST(MtlImport, KdPlusKsAboveOneIsRescaledPerChannelWithAWarning) {
   ImportReport report;
-  const Material m = material_from_file({"hot", {0.6f, 0.5f, 0.2f}, {0.6f, 0.3f, 0.2f}, 50, Rgb(0), true}, "m.obj", report);
+  const Material m = material_from_file({"hot", {0.6f, 0.5f, 0.2f}, {0.6f, 0.3f, 0.2f}, 50, Rgb(0), true, 1, {}, {}, {}}, "m.obj", report);
   const Phong& p = std::get<Phong>(m.bsdf);
   expect_rgb(p.kd, {0.5f, 0.5f, 0.2f});  // red: 0.6 / 1.2; green and blue sum to <= 1, kept
   expect_rgb(p.ks, {0.5f, 0.3f, 0.2f});
@@ -89,7 +89,7 @@ TEST(MtlImport, KdPlusKsAboveOneIsRescaledPerChannelWithAWarning) {
 
 TEST(MtlImport, ReflectancesBeyondOneAreClamped) {
   ImportReport report;
-  const Material m = material_from_file({"glow", {2, 0.5f, -1}, Rgb(0), 0, Rgb(0), true}, "m.obj", report);
+  const Material m = material_from_file({"glow", {2, 0.5f, -1}, Rgb(0), 0, Rgb(0), true, 1, {}, {}, {}}, "m.obj", report);
   expect_rgb(std::get<Lambert>(m.bsdf).reflectance, {1, 0.5f, 0});
   EXPECT_EQ(report.warnings().size(), 1u);
 }

@@ -9,10 +9,6 @@
 namespace radiant {
 namespace {
 
-Scene load(const std::string& body) {
-  return load_mitsuba_text("<scene version=\"3.0.0\"><sensor type=\"perspective\"/>" + body + "</scene>", "t.xml", "");
-}
-
 TEST(MitsubaBsdfs, RoughDielectricIsRoughGlass) {
   ImportReport report;
   const Scene s = load_mitsuba_text(R"(<scene version="3.0.0"><sensor type="perspective"/>
@@ -56,6 +52,20 @@ TEST(MitsubaBsdfs, ThinDielectricIsAThinSheet) {
                                     "t.xml", "", &report);
   EXPECT_TRUE(report.empty()) << report.warnings()[0];
   EXPECT_FLOAT_EQ(std::get<ThinDielectric>(s.materials.at(s.meshes.at(0).face_material[0]).bsdf).eta, 1.5f);
+}
+
+TEST(MitsubaBsdfs, AnisotropicRoughConductorKeepsBothAlphas) {
+  ImportReport report;
+  const Scene s = load_mitsuba_text(R"(<scene version="3.0.0"><sensor type="perspective"/>
+      <shape type="sphere"><bsdf type="roughconductor"><string name="material" value="Cu"/><string name="distribution" value="ggx"/>
+        <float name="alpha_u" value="0.05"/><float name="alpha_v" value="0.3"/></bsdf></shape></scene>)",
+                                    "t.xml", "", &report);
+  EXPECT_TRUE(report.empty()) << report.warnings()[0];
+  const auto& c = std::get<Conductor>(s.materials.at(s.meshes.at(0).face_material[0]).bsdf);
+  EXPECT_FALSE(c.beckmann);
+  EXPECT_FLOAT_EQ(c.roughness, 0.05f);
+  EXPECT_FLOAT_EQ(c.roughness_v, 0.3f);
+  EXPECT_TRUE(c.anisotropic());
 }
 
 }  // namespace

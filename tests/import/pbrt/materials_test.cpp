@@ -20,5 +20,15 @@ TEST(PbrtMaterials, ThinDielectricIsAThinSheet) {
   EXPECT_FLOAT_EQ(std::get<ThinDielectric>(bsdf_of(p)).eta, 1.45f);
 }
 
+// uroughness along dpdu, vroughness along dpdv, each remapped (alpha = sqrt(roughness)).
+TEST(PbrtMaterials, ConductorKeepsAnisotropicRoughness) {
+  const PbrtImport p = import_pbrt("Camera \"perspective\"\nWorldBegin\nMaterial \"conductor\" \"float uroughness\" 0.01 "
+                                   "\"float vroughness\" 0.16\n" + kTriangle, "t.pbrt", "");
+  EXPECT_TRUE(p.report.empty()) << p.report.warnings()[0];
+  const auto& c = std::get<Conductor>(bsdf_of(p));
+  EXPECT_FLOAT_EQ(c.roughness, 0.1f);
+  EXPECT_FLOAT_EQ(c.roughness_v, 0.4f);
+}
+
 }  // namespace
 }  // namespace radiant

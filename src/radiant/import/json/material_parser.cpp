@@ -80,7 +80,7 @@ Plastic parse_plastic(const JsonNode& node) {
 
 // Either a named metal ("preset") or an explicit complex IOR ("eta" and "k"), not both.
 Conductor parse_conductor(const JsonNode& node) {
-  allow_keys(node, {"type", "preset", "eta", "k", "roughness", "distribution", "two_sided"});
+  allow_keys(node, {"type", "preset", "eta", "k", "roughness", "roughness_v", "distribution", "two_sided"});
   Conductor c;
   if (const auto preset = node.find("preset")) {
     if (node.has("eta") || node.has("k")) node.fail("give either \"preset\" or \"eta\" and \"k\", not both");
@@ -92,6 +92,8 @@ Conductor parse_conductor(const JsonNode& node) {
     c.k = node.at("k").rgb(kNonNegative);
   }
   c.roughness = node.number_or("roughness", c.roughness, kUnitInterval);
+  // Anisotropic: "roughness" is then the alpha along the surface's u direction (dpdu).
+  if (node.has("roughness_v")) c.roughness_v = node.number_or("roughness_v", 0, kUnitInterval);
   if (const auto d = node.find("distribution")) c.beckmann = d->choice({"ggx", "beckmann"}) == 1;
   return c;
 }

@@ -49,9 +49,12 @@ float ior_parameter(const MitsubaElement& bsdf, std::string_view name, float fal
   return ior;
 }
 
-// Microfacet roughness: alpha, or the mean of alpha_u and alpha_v (anisotropy is noted). An
-// alpha given as a texture becomes m's roughness texture; its mean stands in.
-float alpha_parameter(const MitsubaElement& bsdf, MitsubaContext& ctx, Material& m, bool* beckmann = nullptr) {
+// Microfacet roughness: alpha, or alpha_u and alpha_v. A model that takes anisotropy gets
+// alpha_u returned and alpha_v in *alpha_v (negative when isotropic); others get their mean
+// (noted). An alpha given as a texture becomes m's roughness texture; its mean stands in.
+float alpha_parameter(const MitsubaElement& bsdf, MitsubaContext& ctx, Material& m, bool* beckmann = nullptr,
+                      float* alpha_v = nullptr) {
+  if (alpha_v) *alpha_v = -1;
   if (const MitsubaElement* p = find_parameter(bsdf, "alpha"); p && (p->tag == "texture" || p->tag == "ref")) {
     m.maps.roughness = texture_slot(bsdf, "alpha", ctx);
     if (m.maps.roughness >= 0) {
@@ -63,8 +66,15 @@ float alpha_parameter(const MitsubaElement& bsdf, MitsubaContext& ctx, Material&
   float alpha = float_parameter(bsdf, "alpha", 0.1f);
   if (find_parameter(bsdf, "alpha_u") || find_parameter(bsdf, "alpha_v")) {
     const float u = float_parameter(bsdf, "alpha_u", alpha), v = float_parameter(bsdf, "alpha_v", alpha);
-    if (u != v) ctx.report.count(plugin_name(bsdf) + ": anisotropic alpha_u/alpha_v (their mean is used)");
-    alpha = 0.5f * (u + v);
+    if (!(u >= 0 && v >= 0)) bsdf.fail("alpha must be >= 0 (alpha_u, alpha_v)");
+    if (u != v && alpha_v) {
+      if (u > 1 || v > 1) ctx.report.count(plugin_name(bsdf) + ": alpha above 1 clamped");
+      *alpha_v = std::min(v, 1.0f);
+      alpha = u;
+    } else {
+      if (u != v) ctx.report.count(plugin_name(bsdf) + ": anisotropic alpha_u/alpha_v (their mean is used)");
+      alpha = 0.5f * (u + v);
+    }
   }
   // Mitsuba's rough plugins default to Beckmann.
   const std::string distribution = string_parameter(bsdf, "distribution", "beckmann");
@@ -102,11 +112,15 @@ Material conductor(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
   bool beckmann = false;
   const bool explicit_ior = find_parameter(e, "eta") || find_parameter(e, "k");
   const std::string material = string_parameter(e, "material", "none");
-  const float alpha = rough ? alpha_parameter(e, ctx, m, &beckmann) : 0;
+  float alpha_v = -1;
+  const float alpha = rough ? alpha_parameter(e, ctx, m, &beckmann, &alpha_v) : 0;
   if (!explicit_ior && material == "none") {  // Mitsuba's ideal mirror (eta 0, k 1: R = 1)
     const Rgb r = color_parameter(e, "specular_reflectance", Rgb(1), ColorKind::kReflectance, ctx.report);
-    if (rough && beckmann && r == Rgb(1)) {
-      m.bsdf = Conductor{Rgb(1e-4f), Rgb(1), std::max(alpha, kMinAlpha), true};  // eta ~0 + 1i reflects all
+    // Glossy is isotropic GGX; Beckmann and anisotropy need the conductor (white only).
+    if (rough && ((beckmann && r == Rgb(1)) || alpha_v >= 0)) {
+      if (r != Rgb(1)) ctx.report.count(plugin_name(e) + ": anisotropic with a specular_reflectance (white is used)");
+      // eta ~0 + 1i reflects all
+      m.bsdf = Conductor{Rgb(1e-4f), Rgb(1), std::max(alpha, kMinAlpha), beckmann, alpha_v};
     } else if (rough) {
       if (beckmann) ctx.report.count(plugin_name(e) + ": distribution 'beckmann' with a specular_reflectance (GGX is used)");
       m.bsdf = Glossy{r, std::max(alpha, kMinAlpha)};
@@ -118,6 +132,7 @@ Material conductor(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
   note_if_not_white(e, "specular_reflectance", ctx);
   Conductor c;
   c.roughness = alpha;
+  c.roughness_v = alpha_v;
   c.beckmann = beckmann;
   if (explicit_ior) {
     c.eta = color_parameter(e, "eta", Rgb(0), ColorKind::kUnbounded, ctx.report);

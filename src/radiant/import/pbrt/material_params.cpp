@@ -73,8 +73,8 @@ Rgb pbrt_reflectance(const PbrtParams& params, const std::string& name, Rgb fall
   return *c;
 }
 
-float pbrt_alpha(const PbrtParams& params, const std::string& material_type, double default_roughness,
-                 PbrtRoughnessRemap remap, ImportReport& report) {
+PbrtAlphas pbrt_alphas(const PbrtParams& params, const std::string& material_type, double default_roughness,
+                       PbrtRoughnessRemap remap, ImportReport& report) {
   for (const char* n : {"roughness", "uroughness", "vroughness"}) pbrt_is_texture(params, n, material_type, report);
   auto value = [&](const std::string& n, double fallback) {
     const PbrtParam* p = params.find(n);
@@ -84,13 +84,21 @@ float pbrt_alpha(const PbrtParams& params, const std::string& material_type, dou
     return v;
   };
   const double r = value("roughness", default_roughness);
-  const double u = value("uroughness", r), v = value("vroughness", r);
-  if (u != v) report.count("Material \"" + material_type + "\" anisotropic roughness (geometric mean used)");
-  const double rough = std::sqrt(u * v);
-  double a = rough;
-  // Zero stays zero (a smooth surface) under either remapping, as in pbrt.
-  if (params.boolean("remaproughness", true) && rough > 0) a = remap == PbrtRoughnessRemap::kV4 ? std::sqrt(rough) : v3_alpha(rough);
-  return static_cast<float>(std::clamp(a, 0.0, 1.0));
+  const bool remapped = params.boolean("remaproughness", true);
+  auto alpha = [&](double rough) {
+    double a = rough;
+    // Zero stays zero (a smooth surface) under either remapping, as in pbrt.
+    if (remapped && rough > 0) a = remap == PbrtRoughnessRemap::kV4 ? std::sqrt(rough) : v3_alpha(rough);
+    return static_cast<float>(std::clamp(a, 0.0, 1.0));
+  };
+  return {alpha(value("uroughness", r)), alpha(value("vroughness", r))};
+}
+
+float pbrt_alpha(const PbrtParams& params, const std::string& material_type, double default_roughness,
+                 PbrtRoughnessRemap remap, ImportReport& report) {
+  const PbrtAlphas a = pbrt_alphas(params, material_type, default_roughness, remap, report);
+  if (a.u != a.v) report.count("Material \"" + material_type + "\" anisotropic roughness (geometric mean used)");
+  return std::sqrt(a.u * a.v);
 }
 
 Rgb pbrt_conductor_term(const PbrtParams& params, const std::string& name, Rgb fallback, bool is_eta,

@@ -26,8 +26,14 @@ enum class PbrtRoughnessRemap {
   kV3,  // pbrt-v3: a quartic polynomial in ln(roughness)
 };
 
-// "roughness", or "uroughness"/"vroughness" (isotropic here: their geometric mean, counted when
-// they differ), remapped when "remaproughness" is true (the default); at most 1.
+// "roughness", or "uroughness"/"vroughness", each remapped when "remaproughness" is true (the
+// default); at most 1. pbrt_alphas gives both (alpha along dpdu, then dpdv); pbrt_alpha is
+// for isotropic models: their geometric mean, counted when they differ.
+struct PbrtAlphas {
+  float u = 0, v = 0;
+};
+PbrtAlphas pbrt_alphas(const PbrtParams& params, const std::string& material_type, double default_roughness,
+                       PbrtRoughnessRemap remap, ImportReport& report);
 float pbrt_alpha(const PbrtParams& params, const std::string& material_type, double default_roughness,
                  PbrtRoughnessRemap remap, ImportReport& report);
 

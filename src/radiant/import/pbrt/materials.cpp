@@ -13,7 +13,9 @@ namespace {
 
 Conductor conductor(const PbrtParams& params, ImportReport& report) {
   const ConductorIor copper = *find_conductor_ior("copper");  // pbrt's default metal
-  Conductor c{copper.eta, copper.k, pbrt_alpha(params, "conductor", 0, PbrtRoughnessRemap::kV4, report)};
+  const PbrtAlphas alpha = pbrt_alphas(params, "conductor", 0, PbrtRoughnessRemap::kV4, report);
+  Conductor c{copper.eta, copper.k, alpha.u};
+  if (alpha.u != alpha.v) c.roughness_v = alpha.v;  // along dpdv
   if (params.has("reflectance") && !pbrt_is_texture(params, "reflectance", "conductor", report)) {
     // pbrt-v4's artist-friendly form: eta = 1 and the k that gives normal-incidence
     // reflectance r, k = 2 sqrt(r) / sqrt(1 - r).

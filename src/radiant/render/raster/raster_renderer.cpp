@@ -90,11 +90,25 @@ class Renderer {
   // Textured materials are pre-shaded (flat and Gouraud) with a white main colour, and the
   // texture then modulates each pixel, as fixed-function pipelines do (GL_MODULATE): exact for
   // diffuse models, and a classic approximation for the specular part of the others.
-  Rgb shade_at(const Material& material, Vec3 p, Vec3 ns, Vec3 ng) const {
-    return shade_with(colour_set(material, Rgb(1)), material.two_sided, p, ns, ng);
+  Rgb shade_at(const Material& material, Vec3 p, Vec3 ns, Vec3 ng, Vec3 tangent = {0, 0, 0}) const {
+    return shade_with(colour_set(material, Rgb(1)), material.two_sided, p, ns, ng, tangent);
   }
-  Rgb shade_with(const Bsdf& bsdf, bool two_sided, Vec3 p, Vec3 ns, Vec3 ng) const {
-    return shade(bsdf, two_sided, {p, ns, ng}, toward_viewer(p), lights_, options_.ambient, shadows_.get());
+  Rgb shade_with(const Bsdf& bsdf, bool two_sided, Vec3 p, Vec3 ns, Vec3 ng, Vec3 tangent = {0, 0, 0}) const {
+    return shade(bsdf, two_sided, {p, ns, ng, tangent}, toward_viewer(p), lights_, options_.ambient, shadows_.get());
+  }
+  // The face's dpdu where its material is anisotropic (zero otherwise: any frame will do).
+  Vec3 tangent_of(const TriangleMesh& mesh, std::size_t face) const {
+    return is_anisotropic(material_of(mesh, face).bsdf) ? uv_tangents(mesh, std::uint32_t(face)).dpdu : Vec3(0, 0, 0);
+  }
+  // Per-vertex tangents for Gouraud shading: the sum of the adjacent faces' unit dpdu.
+  std::vector<Vec3> vertex_tangents(const TriangleMesh& mesh) const {
+    std::vector<Vec3> t(mesh.positions.size(), Vec3(0, 0, 0));
+    for (std::size_t f = 0; f < mesh.triangle_count(); ++f) {
+      const Vec3 d = tangent_of(mesh, f);
+      if (d == Vec3(0, 0, 0)) continue;
+      for (const std::uint32_t v : mesh.triangles[f]) t[v] += normalize(d);
+    }
+    return t;
   }
   // The material's BSDF, with `texel` as its main colour if a texture or the vertex colours
   // give that colour.
@@ -121,13 +135,15 @@ class Renderer {
         tbb::parallel_for(std::size_t(0), mesh.triangle_count(), [&](std::size_t f) {
           const Vec3 c = (mesh.vertex(f, 0) + mesh.vertex(f, 1) + mesh.vertex(f, 2)) / 3;
           const Vec3 n = normalize(mesh.face_normal(f));
-          out.colors[f] = shade_at(material_of(mesh, f), c, n, n);
+          out.colors[f] = shade_at(material_of(mesh, f), c, n, n, tangent_of(mesh, f));
         });
       } else if (has_uniform_material(mesh)) {
         out.colors.resize(mesh.positions.size());
         const Material& material = mesh.triangles.empty() ? scene_.materials.front() : material_of(mesh, 0);
+        const std::vector<Vec3> tangents = is_anisotropic(material.bsdf) ? vertex_tangents(mesh) : std::vector<Vec3>();
         tbb::parallel_for(std::size_t(0), mesh.positions.size(), [&](std::size_t v) {
-          out.colors[v] = shade_at(material, mesh.positions[v], mesh.normals[v], mesh.normals[v]);
+          out.colors[v] = shade_at(material, mesh.positions[v], mesh.normals[v], mesh.normals[v],
+                                   tangents.empty() ? Vec3(0, 0, 0) : tangents[v]);
         });
       } else {
         out.per_corner = true;
@@ -135,7 +151,7 @@ class Renderer {
         tbb::parallel_for(std::size_t(0), mesh.triangle_count(), [&](std::size_t f) {
           for (int c = 0; c < 3; ++c) {
             const std::uint32_t v = mesh.triangles[f][c];
-            out.colors[3 * f + c] = shade_at(material_of(mesh, f), mesh.positions[v], mesh.normals[v], mesh.normals[v]);
+            out.colors[3 * f + c] = shade_at(material_of(mesh, f), mesh.positions[v], mesh.normals[v], mesh.normals[v], tangent_of(mesh, f));
           }
         });
       }
@@ -211,7 +227,7 @@ class Renderer {
           ns = keep_reflection_above(ns, ng, toward_viewer(p));
         }
         const Bsdf bsdf = textured ? bsdf_at(material, scene_.textures, uv, footprint, coloured ? &colour : nullptr) : material.bsdf;
-        return radiance + shade_with(bsdf, material.two_sided, p, ns, ng);
+        return radiance + shade_with(bsdf, material.two_sided, p, ns, ng, tangent_of(mesh, face));
       }
     }
     return radiance;

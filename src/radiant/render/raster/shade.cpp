@@ -26,7 +26,7 @@ Rgb shade(const Bsdf& bsdf, bool two_sided, const SurfacePoint& sp, Vec3 to_eye,
     if (!two_sided) return Rgb(0);
     ns = -ns;
   }
-  const Frame frame = Frame::from_normal(ns);
+  const Frame frame = sp.tangent == Vec3(0, 0, 0) ? Frame::from_normal(ns) : Frame::from_normal_tangent(ns, sp.tangent);
   const Vec3 wo = frame.to_local(to_eye);
   // Uniform ambient radiance times the albedo at normal incidence (the only light that reaches
   // delta lobes here); skipped when black, as estimating some albedos costs a few hundred samples.

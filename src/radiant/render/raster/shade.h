@@ -11,6 +11,7 @@ struct SurfacePoint {
   Vec3 position;
   Vec3 shading_normal;    // unit
   Vec3 geometric_normal;  // unit, decides which face is seen and lit
+  Vec3 tangent{0, 0, 0};  // dpdu, for anisotropic BSDFs (zero: any frame)
 };
 
 class ShadowMaps;

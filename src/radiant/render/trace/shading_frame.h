@@ -24,7 +24,7 @@ inline ShadingFrame shading_frame(const SurfaceHit& hit, Vec3 wo_world) {
     ng = -ng;
     ns = -ns;
   }
-  f.frame = Frame::from_normal(ns);
+  f.frame = hit.tangent == Vec3(0, 0, 0) ? Frame::from_normal(ns) : Frame::from_normal_tangent(ns, hit.tangent);
   f.geometric_normal = ng;
   f.wo = f.frame.to_local(wo_world);
   return f;

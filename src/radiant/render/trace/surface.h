@@ -25,6 +25,7 @@ struct SurfaceHit {
   Bsdf bsdf;            // the material's, with its textures looked up here
   int area_light = -1;  // index into Scene::lights when the surface emits
   Vec2 uv{0, 0};        // set where textures, maps or a textured emitter need it
+  Vec3 tangent{0, 0, 0};  // dpdu, for anisotropic BSDFs only (zero: any frame will do)
 };
 
 // `cone_width`: the width of the ray's footprint at the hit (the pixel's cone), for filtering
@@ -51,6 +52,7 @@ inline SurfaceHit surface_at(const Scene& scene, const Hit& hit, float cone_widt
   if (mesh.area_light >= 0) s.uv = uv_at(mesh, hit.face, hit.u, hit.v);
   if (!is_textured(m) && !m.maps.any_detail()) {
     s.bsdf = m.bsdf;
+    if (is_anisotropic(s.bsdf)) s.tangent = uv_tangents(mesh, hit.face).dpdu;
     return s;
   }
   const Vec2 uv = s.uv = uv_at(mesh, hit.face, hit.u, hit.v);
@@ -65,6 +67,7 @@ inline SurfaceHit surface_at(const Scene& scene, const Hit& hit, float cone_widt
   const bool coloured = m.maps.vertex_colors && !mesh.colors.empty();
   if (coloured) colour = color_at(mesh, hit.face, hit.u, hit.v);
   s.bsdf = is_textured(m) ? bsdf_at(m, scene.textures, uv, footprint, coloured ? &colour : nullptr) : m.bsdf;
+  if (is_anisotropic(s.bsdf)) s.tangent = uv_tangents(mesh, hit.face).dpdu;
   if (m.maps.any_detail()) {
     const Vec3 ns = detail_normal(m, scene.textures, uv, footprint, s.shading_normal, uv_tangents(mesh, hit.face));
     // Made safe for the viewer (a zero direction: none known).
