@@ -35,6 +35,11 @@ inline std::vector<ModelCase> non_delta_cases() {
       {"plastic_rough_0.1", Plastic{Rgb(1), 0.1f, 1.5f}},
       {"plastic_rough_0.6", Plastic{{0.9f, 0.5f, 0.1f}, 0.6f, 1.5f}},
       {"plastic_rough_ior2.5", Plastic{Rgb(1), 0.3f, 2.5f}},
+      // Mitsuba's plastics: white bodies return more than they receive in its smooth model
+      // (its Fdr fit, coated_plastic_test.cpp), so 0.9 there.
+      {"mitsuba_plastic_smooth", mitsuba_plastic(Rgb(0.9f), 1.5f)},
+      {"mitsuba_roughplastic_ggx_0.2", mitsuba_rough_plastic(Rgb(1), 0.2f, 1.5f, false)},
+      {"mitsuba_roughplastic_beckmann_0.5_nonlinear", mitsuba_rough_plastic({0.9f, 0.5f, 0.1f}, 0.5f, 1.6f, true, true)},
       {"gold_0.15", Conductor{gold.eta, gold.k, 0.15f}},
       {"copper_0.5", Conductor{copper.eta, copper.k, 0.5f}},
       {"gold_beckmann_0.1", Conductor{gold.eta, gold.k, 0.1f, true}},

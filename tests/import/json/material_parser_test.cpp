@@ -113,6 +113,32 @@ double ggx_albedo_at_normal_incidence(double alpha) {
   return M_PI / 2 * sum * dt;
 }
 
+// "model": "mitsuba" is Mitsuba's plastic (coated_plastic.h) with its own keys; rough it
+// carries the transmittance table of its alpha, ior and distribution.
+TEST(MaterialJson, MitsubaPlasticAndAnisotropicConductor) {
+  const Material smooth = load_material(R"({"type": "plastic", "model": "mitsuba", "albedo": [0.2, 0.4, 0.6]})");
+  const auto& s = std::get<CoatedPlastic>(smooth.bsdf);
+  EXPECT_TRUE(s.smooth());
+  EXPECT_EQ(s.diffuse, Rgb(0.2f, 0.4f, 0.6f));
+  EXPECT_FLOAT_EQ(s.eta, CoatedPlastic{}.eta);
+  const Material rough = load_material(R"({"type": "plastic", "model": "mitsuba", "roughness": 0.3, "ior": 1.6,
+      "distribution": "beckmann", "nonlinear": true, "specular": 0.5})");
+  const auto& r = std::get<CoatedPlastic>(rough.bsdf);
+  ASSERT_FALSE(r.smooth());
+  EXPECT_FLOAT_EQ(r.rough->alpha, 0.3f);
+  EXPECT_FLOAT_EQ(r.rough->eta, 1.6f);
+  EXPECT_TRUE(r.rough->beckmann);
+  EXPECT_TRUE(r.nonlinear);
+  EXPECT_EQ(r.specular_reflectance, Rgb(0.5f));
+  EXPECT_TRUE(std::holds_alternative<Plastic>(load_material(R"({"type": "plastic", "model": "radiant"})").bsdf));
+  const Material metal = load_material(R"({"type": "conductor", "preset": "gold", "roughness": 0.1, "roughness_v": 0.3})");
+  const auto& c = std::get<Conductor>(metal.bsdf);
+  EXPECT_FLOAT_EQ(c.roughness, 0.1f);
+  EXPECT_FLOAT_EQ(c.roughness_v, 0.3f);
+  EXPECT_TRUE(c.anisotropic());
+  EXPECT_FALSE(std::get<Conductor>(load_material(R"({"type": "conductor", "preset": "gold"})").bsdf).anisotropic());
+}
+
 TEST(MaterialJson, EveryPresetLoadsAsTheLibraryDefinesIt) {
   // Each preset's albedo at normal incidence from what docs/materials.md says it is:
   struct Expected {
@@ -230,6 +256,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadMaterial{R"({"type": "preset", "name": "unobtainium"})", "/materials/m/name", "unknown preset \"unobtainium\""},
         BadMaterial{R"({"type": "preset"})", "/materials/m/name", "missing required key"},
         BadMaterial{R"({"type": "preset", "name": "gold", "roughness": 0.1})", "/materials/m/roughness", "unknown key"},
+        BadMaterial{R"({"type": "plastic", "nonlinear": true})", "/materials/m/nonlinear", "unknown key"},
+        BadMaterial{R"({"type": "plastic", "model": "mitsuba", "ior": 1})", "/materials/m/ior", "must differ from 1"},
+        BadMaterial{R"({"type": "plastic", "model": "cycles"})", "/materials/m/model", "unknown value \"cycles\""},
+        BadMaterial{R"({"type": "conductor", "preset": "gold", "roughness_v": 2})", "/materials/m/roughness_v", "must be in [0, 1]"},
         BadMaterial{R"({"type": "velvet"})", "/materials/m/type", "unknown value \"velvet\""}));
 
 }  // namespace

@@ -164,10 +164,12 @@ TEST(MitsubaObjects, BsdfsMapToRadiantModels) {
   EXPECT_EQ(rough.k, Rgb(3, 2, 1));
   EXPECT_EQ(std::get<Mirror>(s.materials[2].bsdf).reflectance, Rgb(1));
   EXPECT_FLOAT_EQ(std::get<Dielectric>(s.materials[3].bsdf).eta, 1.5046f / 1.333f);
-  const auto& plastic = std::get<Plastic>(s.materials[4].bsdf);
+  const auto& plastic = std::get<CoatedPlastic>(s.materials[4].bsdf);  // Mitsuba's own model
   EXPECT_EQ(plastic.diffuse, Rgb(0.1f, 0.2f, 0.3f));
-  EXPECT_FLOAT_EQ(plastic.roughness, 0.2f);
+  EXPECT_FLOAT_EQ(plastic.alpha(), 0.2f);
+  EXPECT_FALSE(plastic.rough->beckmann);
   EXPECT_FLOAT_EQ(plastic.eta, 1.49f / 1.000277f);
+  EXPECT_FALSE(plastic.nonlinear);
   EXPECT_EQ(std::get<Lambert>(s.materials[5].bsdf).reflectance, Rgb(0.25f));
   EXPECT_TRUE(s.materials[5].two_sided);
   EXPECT_FALSE(s.materials[0].two_sided);
@@ -370,7 +372,9 @@ TEST(MitsubaObjects, TexturesFollowMitsubasUvConventions) {
     const Vec3 p = sphere.positions[i];
     const Vec2 uv = sphere.uvs[i];
     ASSERT_NEAR(uv.y, std::acos(std::clamp(p.z, -1.0f, 1.0f)) / kPi, 1e-4f);
-    if (std::abs(uv.x - 0.25f) < 1e-6f && uv.y > 0.1f && uv.y < 0.9f) ASSERT_GT(p.y, 0);
+    if (std::abs(uv.x - 0.25f) < 1e-6f && uv.y > 0.1f && uv.y < 0.9f) {
+      ASSERT_GT(p.y, 0);
+    }
   }
 }
 

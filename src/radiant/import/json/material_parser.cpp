@@ -70,12 +70,28 @@ Glossy parse_glossy(const JsonNode& node) {
                 node.number_or("roughness", d.roughness, kUnitInterval)};
 }
 
-Plastic parse_plastic(const JsonNode& node) {
-  allow_keys(node, {"type", "albedo", "roughness", "ior", "two_sided"});
-  const Plastic d;
-  return Plastic{node.rgb_or("albedo", d.diffuse, kUnitInterval),
-                 node.number_or("roughness", d.roughness, kUnitInterval),
-                 node.number_or("ior", d.eta, kPositive)};
+// "model": "radiant" (the default, plastic.h) or "mitsuba" (Mitsuba 3's plastic and
+// roughplastic, coated_plastic.h: brighter when smooth, darker when rough, and with
+// "nonlinear", "distribution" and a "specular" tint).
+Bsdf parse_plastic(const JsonNode& node) {
+  const bool mitsuba = node.has("model") && node.at("model").choice({"radiant", "mitsuba"}) == 1;
+  if (!mitsuba) {
+    allow_keys(node, {"type", "model", "albedo", "roughness", "ior", "two_sided"});
+    const Plastic d;
+    return Plastic{node.rgb_or("albedo", d.diffuse, kUnitInterval), node.number_or("roughness", d.roughness, kUnitInterval),
+                   node.number_or("ior", d.eta, kPositive)};
+  }
+  allow_keys(node, {"type", "model", "albedo", "roughness", "ior", "nonlinear", "distribution", "specular", "two_sided"});
+  const CoatedPlastic d;
+  const Rgb diffuse = node.rgb_or("albedo", d.diffuse, kUnitInterval);
+  const float roughness = node.number_or("roughness", 0, kUnitInterval);
+  const float eta = node.number_or("ior", d.eta, kPositive);
+  if (eta == 1) node.at("ior").fail("the coating's ior must differ from 1");
+  const bool nonlinear = node.boolean_or("nonlinear", false);
+  const bool beckmann = node.has("distribution") && node.at("distribution").choice({"ggx", "beckmann"}) == 1;
+  const Rgb specular = node.rgb_or("specular", Rgb(1), kUnitInterval);
+  if (roughness <= 0) return mitsuba_plastic(diffuse, eta, nonlinear, specular);
+  return mitsuba_rough_plastic(diffuse, std::max(roughness, kMinAlpha), eta, beckmann, nonlinear, specular);
 }
 
 // Either a named metal ("preset") or an explicit complex IOR ("eta" and "k"), not both.
@@ -233,6 +249,8 @@ MaterialIndex parse_materials(const JsonNode& node, std::vector<Material>& out, 
       else stand_in[k.key] = unit(channels);
     }
     material.bsdf = parse_bsdf(JsonNode(stand_in, m.pointer(), m.file(), m.report()));
+    if (std::holds_alternative<CoatedPlastic>(material.bsdf) && material.maps.roughness >= 0)
+      m.at("roughness").fail("a Mitsuba plastic's roughness cannot be a texture (its tables are for one alpha)");
     parse_detail(m, material.maps, textures);
     material.two_sided = m.boolean_or("two_sided", true);
     index[name] = static_cast<std::uint32_t>(out.size());

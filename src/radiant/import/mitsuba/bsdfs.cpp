@@ -8,6 +8,7 @@
 #include <map>
 #include <string_view>
 
+#include "radiant/material/coated_plastic.h"
 #include "radiant/material/conductor_ior.h"
 #include "radiant/import/mitsuba/context.h"
 #include "radiant/import/mitsuba/textures.h"
@@ -180,14 +181,25 @@ Material dielectric(const MitsubaElement& e, MitsubaContext& ctx) {
   return m;
 }
 
+// Mitsuba's own plastic model (coated_plastic.h): its 1/eta^2, internal reflections, rough
+// transmittance table and lobe choice, so that the scene renders as bright as in Mitsuba.
 Material plastic(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
-  Plastic p;
   Material m;
-  p.diffuse = colour_or_texture(e, "diffuse_reflectance", Rgb(0.5f), ctx, m);
-  p.eta = ior_parameter(e, "int_ior", 1.49f) / ior_parameter(e, "ext_ior", 1.000277f);
-  p.roughness = rough ? std::max(alpha_parameter(e, ctx, m), kMinAlpha) : 0;
-  if (boolean_parameter(e, "nonlinear", false)) ctx.report.count(plugin_name(e) + ": nonlinear");
-  note_if_not_white(e, "specular_reflectance", ctx);
+  const Rgb diffuse = colour_or_texture(e, "diffuse_reflectance", Rgb(0.5f), ctx, m);
+  const float eta = ior_parameter(e, "int_ior", 1.49f) / ior_parameter(e, "ext_ior", 1.000277f);
+  if (eta == 1) e.fail("int_ior and ext_ior must differ");
+  const bool nonlinear = boolean_parameter(e, "nonlinear", false);
+  const Rgb specular = color_parameter(e, "specular_reflectance", Rgb(1), ColorKind::kReflectance, ctx.report);
+  bool beckmann = false;
+  const float alpha = rough ? alpha_parameter(e, ctx, m, &beckmann) : 0;
+  if (m.maps.roughness >= 0) {  // the table is for one alpha
+    ctx.report.count(plugin_name(e) + ": textured alpha (its mean is used)");
+    m.maps.roughness = -1;
+  }
+  CoatedPlastic p = rough ? mitsuba_rough_plastic(diffuse, std::max(alpha, kMinAlpha), eta, beckmann, nonlinear, specular)
+                          : mitsuba_plastic(diffuse, eta, nonlinear, specular);
+  // Mitsuba steers its samples by the whole texture's channel mean, which colour_or_texture
+  // gave (mitsuba_plastic took it from `diffuse` already).
   m.bsdf = p;
   m.two_sided = false;
   return m;
