@@ -40,6 +40,10 @@ inline std::vector<ModelCase> non_delta_cases() {
       {"mitsuba_plastic_smooth", mitsuba_plastic(Rgb(0.9f), 1.5f)},
       {"mitsuba_roughplastic_ggx_0.2", mitsuba_rough_plastic(Rgb(1), 0.2f, 1.5f, false)},
       {"mitsuba_roughplastic_beckmann_0.5_nonlinear", mitsuba_rough_plastic({0.9f, 0.5f, 0.1f}, 0.5f, 1.6f, true, true)},
+      // Principled's diffuse is not reduced by its specular: a white base exceeds 1 (principled_test.cpp).
+      {"principled_default", Principled{}, false},
+      {"principled_metal_anisotropic_coat", Principled{{0.9f, 0.6f, 0.3f}, 0.5f, 0.6f, 0.5f, 0, 1.5f, 0.3f, 0.5f, 0.5f, 0.5f, 0.5f, 0},
+       false, 40},
       {"gold_0.15", Conductor{gold.eta, gold.k, 0.15f}},
       {"copper_0.5", Conductor{copper.eta, copper.k, 0.5f}},
       {"gold_beckmann_0.1", Conductor{gold.eta, gold.k, 0.1f, true}},

@@ -54,21 +54,21 @@ std::vector<Case> cases() {
 
 // Sharp lobes need the pdf integrated finely: roughness 0.05 and 0.1 are GGX alphas 0.0025 and
 // 0.01, and gloss 1 a GTR1 alpha of 0.001, whose peaks are a few milliradians wide; `sub` = 200
-// resolves them to about a third of their width (40 does not: those cases fail with it). At 85
-// degrees a reflected lobe narrows by another 4 cos(85) and is not resolved even so; those cases
-// stop at 70. The pole is left out: a lobe centred on it falls in the first ring of cells,
+// resolves them to about a third of their width (40 does not: those cases fail with it). They
+// cost 25 times the others' integration, so they run at 45 degrees only (at 85 a reflected lobe
+// narrows by another 4 cos(85) and is not resolved even so). The pole is left out: a lobe centred on it falls in the first ring of cells,
 // which spans 7 degrees at sub = 40 (the refracted lobe at IOR 1.33 is a quarter of the
 // microfacets' spread), and no sub resolves it there.
 TEST(Principled, SamplesFollowThePdf) {
   const float angles[] = {20, 45, 70, 85};
   int tests = 0;
-  for (const auto& c : cases()) tests += int(std::size(angles) - (c.sub > 40 ? 1 : 0)) * (c.from_inside ? 2 : 1);
+  for (const auto& c : cases()) tests += (c.sub > 40 ? 1 : int(std::size(angles))) * (c.from_inside ? 2 : 1);
   const double threshold = 0.01 / tests;  // Bonferroni
   std::uint64_t seed = 1;
   for (const auto& c : cases())
     for (const float theta : angles)
       for (const bool below : {false, true}) {
-        if ((below && !c.from_inside) || (theta > 80 && c.sub > 40)) continue;
+        if ((below && !c.from_inside) || (c.sub > 40 && theta != 45)) continue;
         const Vec3 up = test::direction_at(theta, 30);
         const Vec3 wo = below ? inside(up) : up;
         const auto r = test::chi_square_test(c.model, c.model, wo, 300000, seed++, c.sub);

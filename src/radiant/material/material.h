@@ -19,6 +19,8 @@
 #include "radiant/material/oren_nayar.h"
 #include "radiant/material/phong.h"
 #include "radiant/material/plastic.h"
+#include "radiant/material/principled.h"
+#include "radiant/material/principled_thin.h"
 #include "radiant/material/rough_dielectric.h"
 #include "radiant/material/thin_dielectric.h"
 #include "radiant/util/visit.h"
@@ -26,7 +28,8 @@
 namespace radiant {
 
 using Bsdf = std::variant<Lambert, Phong, Blinn, Mirror, Glossy, Plastic, Conductor, Dielectric,
-                          OrenNayar, Lunar, RoughDielectric, ThinDielectric, CoatedPlastic>;
+                          OrenNayar, Lunar, RoughDielectric, ThinDielectric, CoatedPlastic,
+                          Principled, PrincipledThin>;
 
 // Glass of relative IOR eta and GGX roughness alpha: the smooth model for alpha 0, or for
 // eta 1 (an index-matched boundary, which passes light straight through whatever its
@@ -53,7 +56,8 @@ inline float alpha_of(RoughnessMap map, float t) {
 struct TextureSlots {
   int reflectance = -1;  // the BSDF's main colour (set_reflectance, textured_bsdf.h)
   int specular = -1;     // Phong's and Blinn's ks
-  int roughness = -1;    // the GGX alpha of Glossy, Plastic and Conductor
+  int roughness = -1;    // the GGX alpha of Glossy, Plastic and Conductor; Principled's roughness
+  int metallic = -1;     // Principled's metallic
   RoughnessMap roughness_map = RoughnessMap::kAlpha;  // what the roughness texture gives
   int exponent = -1;     // Phong's and Blinn's cosine exponent
   int normal = -1;       // tangent-space normal map: colour (x, y, z) / 2 + 1/2, read raw
@@ -68,7 +72,7 @@ struct TextureSlots {
   bool vertex_colors = false;
 
   bool any_parameter() const {
-    return reflectance >= 0 || specular >= 0 || roughness >= 0 || exponent >= 0 || vertex_colors;
+    return reflectance >= 0 || specular >= 0 || roughness >= 0 || metallic >= 0 || exponent >= 0 || vertex_colors;
   }
   bool any_detail() const { return normal >= 0 || bump >= 0; }
 };

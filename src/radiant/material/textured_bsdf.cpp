@@ -14,6 +14,7 @@ Rgb* reflectance_of(B& b) {
   else if constexpr (requires { b.kd; }) return &b.kd;
   else if constexpr (requires { b.diffuse; }) return &b.diffuse;
   else if constexpr (requires { b.single_scattering_albedo; }) return &b.single_scattering_albedo;
+  else if constexpr (requires { b.base_color; }) return &b.base_color;
   else return nullptr;
 }
 template <class B>
@@ -21,10 +22,15 @@ Rgb* specular_of(B& b) {
   if constexpr (requires { b.ks; }) return &b.ks;
   else return nullptr;
 }
-// Glossy, Plastic and Conductor: the GGX alpha.
+// Glossy, Plastic and Conductor: the GGX alpha; Principled's perceptual roughness.
 template <class B>
 float* roughness_of(B& b) {
   if constexpr (requires { b.roughness; }) return &b.roughness;
+  else return nullptr;
+}
+template <class B>
+float* metallic_of(B& b) {
+  if constexpr (requires { b.metallic; }) return &b.metallic;
   else return nullptr;
 }
 template <class B>
@@ -51,6 +57,7 @@ constexpr auto kReflectance = [](auto& b) { return reflectance_of(b); };
 constexpr auto kSpecular = [](auto& b) { return specular_of(b); };
 constexpr auto kRoughness = [](auto& b) { return roughness_of(b); };
 constexpr auto kExponent = [](auto& b) { return exponent_of(b); };
+constexpr auto kMetallic = [](auto& b) { return metallic_of(b); };
 
 float channel_mean(Rgb c) { return (c.r + c.g + c.b) / 3; }
 
@@ -60,6 +67,7 @@ bool has_reflectance(const Bsdf& bsdf) { return has(bsdf, kReflectance); }
 bool has_specular(const Bsdf& bsdf) { return has(bsdf, kSpecular); }
 bool has_roughness(const Bsdf& bsdf) { return has(bsdf, kRoughness); }
 bool has_exponent(const Bsdf& bsdf) { return has(bsdf, kExponent); }
+bool has_metallic(const Bsdf& bsdf) { return has(bsdf, kMetallic); }
 void set_reflectance(Bsdf& bsdf, Rgb value) { set(bsdf, kReflectance, value); }
 Rgb reflectance_of(const Bsdf& bsdf) {
   Bsdf copy = bsdf;
@@ -72,6 +80,7 @@ Rgb reflectance_of(const Bsdf& bsdf) {
 }
 void set_specular(Bsdf& bsdf, Rgb value) { set(bsdf, kSpecular, value); }
 void set_roughness(Bsdf& bsdf, float alpha) { set(bsdf, kRoughness, std::clamp(alpha, 0.0f, 1.0f)); }
+void set_metallic(Bsdf& bsdf, float metallic) { set(bsdf, kMetallic, std::clamp(metallic, 0.0f, 1.0f)); }
 void set_exponent(Bsdf& bsdf, float exponent) { set(bsdf, kExponent, std::max(exponent, 0.0f)); }
 
 Bsdf bsdf_at(const Material& m, const std::vector<Texture>& textures, Vec2 uv, const UvFootprint& footprint,
@@ -90,6 +99,7 @@ Bsdf bsdf_at(const Material& m, const std::vector<Texture>& textures, Vec2 uv, c
   if (s.roughness >= 0) {
     set_roughness(b, alpha_of(s.roughness_map, channel_mean(look_up(s.roughness))));
   }
+  if (s.metallic >= 0) set_metallic(b, channel_mean(look_up(s.metallic)));
   if (s.exponent >= 0) set_exponent(b, channel_mean(look_up(s.exponent)));
   return b;
 }

@@ -10,8 +10,8 @@
 namespace radiant {
 
 // Whether the model has a main colour that a texture can give: the reflectance of Lambert,
-// Oren-Nayar, Glossy and Mirror, the kd of Phong and Blinn, Plastic's diffuse and Lunar's
-// single-scattering albedo. Conductors and dielectrics take their colour from optics.
+// Oren-Nayar, Glossy and Mirror, the kd of Phong and Blinn, Plastic's diffuse, Lunar's
+// single-scattering albedo and Principled's base colour. Conductors and dielectrics take their colour from optics.
 bool has_reflectance(const Bsdf& bsdf);
 // Sets that colour (nothing for a model without one), or reads it (white for none).
 void set_reflectance(Bsdf& bsdf, Rgb value);
@@ -21,9 +21,11 @@ Rgb reflectance_of(const Bsdf& bsdf);
 bool has_specular(const Bsdf& bsdf);
 bool has_roughness(const Bsdf& bsdf);
 bool has_exponent(const Bsdf& bsdf);
+bool has_metallic(const Bsdf& bsdf);
 void set_specular(Bsdf& bsdf, Rgb value);
 void set_roughness(Bsdf& bsdf, float alpha);
 void set_exponent(Bsdf& bsdf, float exponent);
+void set_metallic(Bsdf& bsdf, float metallic);
 
 inline bool is_textured(const Material& m) { return m.maps.any_parameter(); }
 

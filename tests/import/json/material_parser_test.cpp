@@ -139,6 +139,24 @@ TEST(MaterialJson, MitsubaPlasticAndAnisotropicConductor) {
   EXPECT_FALSE(std::get<Conductor>(load_material(R"({"type": "conductor", "preset": "gold"})").bsdf).anisotropic());
 }
 
+TEST(MaterialJson, PrincipledAndItsThinSheet) {
+  const Material m = load_material(R"({"type": "principled", "base_color": [0.9, 0.5, 0.1], "roughness": 0.2,
+      "metallic": 1, "anisotropic": 0.5, "clearcoat": 0.3, "specular": 1})");
+  const auto& p = std::get<Principled>(m.bsdf);
+  EXPECT_EQ(p.base_color, Rgb(0.9f, 0.5f, 0.1f));
+  EXPECT_FLOAT_EQ(p.metallic, 1);
+  EXPECT_FLOAT_EQ(p.anisotropy, 0.5f);
+  EXPECT_FLOAT_EQ(p.clearcoat, 0.3f);
+  EXPECT_NEAR(p.eta, principled_eta_from_specular(1), 1e-6f);
+  EXPECT_TRUE(p.anisotropic());
+  const Material thin = load_material(R"({"type": "principled", "thin": true, "spec_trans": 1, "ior": 1, "diff_trans": 2})");
+  const auto& t = std::get<PrincipledThin>(thin.bsdf);
+  EXPECT_FLOAT_EQ(t.eta, 1.001f);  // an index-matched sheet cannot refract: Mitsuba's nudge
+  EXPECT_FLOAT_EQ(t.diff_trans, 2);
+  EXPECT_NE(error_of(R"({"type": "principled", "thin": true, "metallic": 1})").find("unknown key"), std::string::npos);
+  EXPECT_NE(error_of(R"({"type": "principled", "ior": 1.4, "specular": 0.5})").find("not both"), std::string::npos);
+}
+
 TEST(MaterialJson, EveryPresetLoadsAsTheLibraryDefinesIt) {
   // Each preset's albedo at normal incidence from what docs/materials.md says it is:
   struct Expected {

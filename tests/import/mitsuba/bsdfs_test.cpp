@@ -68,5 +68,35 @@ TEST(MitsubaBsdfs, AnisotropicRoughConductorKeepsBothAlphas) {
   EXPECT_TRUE(c.anisotropic());
 }
 
+TEST(MitsubaBsdfs, PrincipledKeepsEveryParameter) {
+  ImportReport report;
+  const Scene s = load_mitsuba_text(R"(<scene version="3.0.0"><sensor type="perspective"/>
+      <shape type="sphere"><bsdf type="principled"><rgb name="base_color" value="0.8, 0.4, 0.2"/><float name="roughness" value="0.3"/>
+        <float name="anisotropic" value="0.4"/><float name="metallic" value="0.7"/><float name="specular" value="0.5"/>
+        <float name="spec_tint" value="0.1"/><float name="sheen" value="0.2"/><float name="sheen_tint" value="0.3"/>
+        <float name="clearcoat" value="0.6"/><float name="clearcoat_gloss" value="0.9"/></bsdf></shape>
+      <shape type="sphere"><bsdf type="principledthin"><float name="spec_trans" value="0.5"/><float name="eta" value="1.33"/>
+        <float name="diff_trans" value="1.5"/></bsdf></shape></scene>)",
+                                    "t.xml", "", &report);
+  EXPECT_TRUE(report.empty()) << report.warnings()[0];
+  const auto& p = std::get<Principled>(s.materials.at(s.meshes.at(0).face_material[0]).bsdf);
+  EXPECT_EQ(p.base_color, Rgb(0.8f, 0.4f, 0.2f));
+  EXPECT_FLOAT_EQ(p.roughness, 0.3f);
+  EXPECT_FLOAT_EQ(p.anisotropy, 0.4f);
+  EXPECT_FLOAT_EQ(p.metallic, 0.7f);
+  EXPECT_NEAR(p.eta, 1.5f, 1e-3f);  // specular 0.5 is F0 0.04
+  EXPECT_FLOAT_EQ(p.spec_tint, 0.1f);
+  EXPECT_FLOAT_EQ(p.sheen, 0.2f);
+  EXPECT_FLOAT_EQ(p.sheen_tint, 0.3f);
+  EXPECT_FLOAT_EQ(p.clearcoat, 0.6f);
+  EXPECT_FLOAT_EQ(p.clearcoat_gloss, 0.9f);
+  EXPECT_FALSE(s.materials.at(s.meshes.at(0).face_material[0]).two_sided);
+  const auto& t = std::get<PrincipledThin>(s.materials.at(s.meshes.at(1).face_material[0]).bsdf);
+  EXPECT_FLOAT_EQ(t.spec_trans, 0.5f);
+  EXPECT_FLOAT_EQ(t.eta, 1.33f);
+  EXPECT_FLOAT_EQ(t.diff_trans, 1.5f);
+  EXPECT_EQ(t.base_color, Rgb(0.5f));
+}
+
 }  // namespace
 }  // namespace radiant

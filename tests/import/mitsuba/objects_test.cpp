@@ -429,7 +429,7 @@ TEST(MitsubaObjects, MirroredSensorMirrorsTheWorld) {
 
 TEST(MitsubaObjects, UnsupportedFeaturesAreListedInOneWarning) {
   const std::string w = warnings_of(R"(
-      <bsdf type="principled" id="p"><float name="roughness" value="0.5"/></bsdf>
+      <bsdf type="principled" id="p"><float name="roughness" value="0.5"/><float name="clearcoat_sampling_rate" value="2"/></bsdf>
       <shape type="serialized"><string name="filename" value="x.serialized"/></shape>
       <shape type="cube"><ref id="p"/></shape>
       <shape type="cube"><bsdf type="hair"/></shape>
@@ -440,7 +440,7 @@ TEST(MitsubaObjects, UnsupportedFeaturesAreListedInOneWarning) {
       <bsdf type="pplastic" id="g"/><shape type="disk"><ref id="g"/></shape>)");
   EXPECT_EQ(std::count(w.begin(), w.end(), '\n'), 1) << w;
   EXPECT_EQ(w.rfind("t.xml: Mitsuba features not supported", 0), 0u) << w;
-  for (const char* what : {"bsdf 'principled' (a diffuse of its base_color stands in)", "bsdf 'hair' (a grey diffuse stands in)", "shape 'serialized' (skipped)",
+  for (const char* what : {"bsdf 'principled': clearcoat_sampling_rate other than 1", "bsdf 'hair' (a grey diffuse stands in)", "shape 'serialized' (skipped)",
                            "bsdf 'diffuse': textured 'reflectance'", "shape 'cube': parameter 'wobble'",
                            "top-level <medium type='homogeneous'> (ignored)", "emitter 'area' not attached to a shape",
                            "bsdf 'pplastic' (a grey diffuse stands in)", "no sensor"})

@@ -25,8 +25,7 @@ constexpr Bounds kSigmaDegrees{0, 90, false, false};
 constexpr const char* kDetailKeys[] = {"normal_map", "bump_map", "bump_scale", "opacity", "vertex_colors"};
 
 // A model's keys and the detail keys: an unknown key's error lists every key that is read.
-void allow_keys(const JsonNode& node, std::initializer_list<std::string_view> model_keys) {
-  std::vector<std::string_view> keys(model_keys);
+void allow_keys(const JsonNode& node, std::vector<std::string_view> keys) {
   keys.insert(keys.end(), std::begin(kDetailKeys), std::end(kDetailKeys));
   node.allow_only(keys);
 }
@@ -127,6 +126,33 @@ Bsdf parse_dielectric(const JsonNode& node) {
   return glass(eta, roughness);
 }
 
+// Mitsuba 3's principled BSDF (Disney 2012/2015), or with "thin" its principledthin. The
+// IOR comes from "ior" or from "specular" (F0 = 0.08 specular), not both.
+Bsdf parse_principled(const JsonNode& node) {
+  const bool thin = node.boolean_or("thin", false);
+  std::vector<std::string_view> keys = {"type", "thin", "base_color", "roughness", "anisotropic", "spec_trans",
+                                        "ior", "spec_tint", "sheen", "sheen_tint", "flatness", "two_sided"};
+  if (thin) keys.push_back("diff_trans");
+  else keys.insert(keys.end(), {"metallic", "specular", "clearcoat", "clearcoat_gloss"});
+  allow_keys(node, keys);
+  auto unit = [&](const char* key, float fallback) { return node.number_or(key, fallback, kUnitInterval); };
+  if (node.has("ior") && node.has("specular")) node.fail("give either \"ior\" or \"specular\", not both");
+  float eta = node.number_or("ior", 1.5f, kPositive);
+  if (node.has("specular")) eta = principled_eta_from_specular(unit("specular", 0.5f));
+  const float spec_trans = unit("spec_trans", 0);
+  if (spec_trans > 0 && eta == 1) eta = 1.001f;  // as Mitsuba: an index-matched boundary cannot refract
+  const Rgb base = node.rgb_or("base_color", Rgb(0.5f), kUnitInterval);
+  const float roughness = unit("roughness", 0.5f), anisotropic = unit("anisotropic", 0);
+  const float spec_tint = unit("spec_tint", 0), sheen = unit("sheen", 0), sheen_tint = unit("sheen_tint", 0);
+  const float flatness = unit("flatness", 0);
+  if (thin) {
+    return PrincipledThin{base, roughness, anisotropic, spec_trans, eta, spec_tint, sheen, sheen_tint, flatness,
+                          node.number_or("diff_trans", 0, {0, 2, false, false})};
+  }
+  return Principled{base, roughness, anisotropic, unit("metallic", 0), spec_trans, eta, spec_tint, sheen, sheen_tint,
+                    unit("clearcoat", 0), unit("clearcoat_gloss", 0), flatness};
+}
+
 OrenNayar parse_oren_nayar(const JsonNode& node) {
   allow_keys(node, {"type", "albedo", "sigma", "two_sided"});
   const OrenNayar d;
@@ -160,7 +186,7 @@ Bsdf parse_preset(const JsonNode& node) {
 
 Bsdf parse_bsdf(const JsonNode& m) {
   switch (m.at("type").choice({"lambert", "phong", "blinn", "mirror", "glossy", "plastic", "conductor",
-                               "dielectric", "oren_nayar", "lunar", "preset"})) {
+                               "dielectric", "oren_nayar", "lunar", "principled", "preset"})) {
     case 0: return parse_lambert(m);
     case 1: return parse_phong_or_blinn(m, false);
     case 2: return parse_phong_or_blinn(m, true);
@@ -171,6 +197,7 @@ Bsdf parse_bsdf(const JsonNode& m) {
     case 7: return parse_dielectric(m);
     case 8: return parse_oren_nayar(m);
     case 9: return parse_lunar(m);
+    case 10: return parse_principled(m);
     default: return parse_preset(m);
   }
 }
@@ -195,8 +222,12 @@ std::vector<TexturedKey> textured_keys(const std::string& type) {
     keys.push_back({"exponent", &TextureSlots::exponent, false});
   }
   if (type == "mirror" || type == "glossy") keys.push_back({"reflectance", &TextureSlots::reflectance, true});
-  if (type == "glossy" || type == "plastic" || type == "conductor")
+  if (type == "glossy" || type == "plastic" || type == "conductor" || type == "principled")
     keys.push_back({"roughness", &TextureSlots::roughness, false});
+  if (type == "principled") {
+    keys.push_back({"base_color", &TextureSlots::reflectance, true});
+    keys.push_back({"metallic", &TextureSlots::metallic, false});
+  }
   return keys;
 }
 

@@ -11,6 +11,7 @@
 #include "radiant/material/coated_plastic.h"
 #include "radiant/material/conductor_ior.h"
 #include "radiant/import/mitsuba/context.h"
+#include "radiant/import/mitsuba/principled_bsdf.h"
 #include "radiant/import/mitsuba/textures.h"
 
 namespace radiant {
@@ -264,16 +265,6 @@ Material wrapper(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
   return m;
 }
 
-Material principled(const MitsubaElement& e, MitsubaContext& ctx, int) {
-  // Its base colour is the best one-lobe summary; sheen, clearcoat, metal and glass are lost.
-  ctx.report.count(plugin_name(e) + " (a diffuse of its base_color stands in)");
-  Material m;
-  m.bsdf = Lambert{color_parameter(e, "base_color", Rgb(0.5f), ColorKind::kReflectance, ctx.report)};
-  m.two_sided = true;
-  for (const MitsubaElement& c : e.children) c.used = true;
-  return m;
-}
-
 // Every bsdf plugin Radiant reads, by type; others become a grey diffuse, noted.
 using BsdfPlugin = Material (*)(const MitsubaElement& e, MitsubaContext& ctx, int depth);
 const std::map<std::string, BsdfPlugin, std::less<>>& bsdf_plugins() {
@@ -290,8 +281,8 @@ const std::map<std::string, BsdfPlugin, std::less<>>& bsdf_plugins() {
       {"mask", wrapper},
       {"bumpmap", wrapper},
       {"normalmap", wrapper},
-      {"principled", principled},
-      {"principledthin", principled},
+      {"principled", [](const MitsubaElement& e, MitsubaContext& ctx, int) { return principled_material(e, ctx, false); }},
+      {"principledthin", [](const MitsubaElement& e, MitsubaContext& ctx, int) { return principled_material(e, ctx, true); }},
   };
   return table;
 }
