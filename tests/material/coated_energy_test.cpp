@@ -77,9 +77,10 @@ TEST(CoatedEnergy, WhiteFurnaceNeverExceedsOne) {
 
 // A white Lambert base under a clear coat loses nothing: whatever the coat reflects back down
 // the base returns, until it leaves (max_depth 250, so truncation loses < 1e-6). Plastic drops
-// that light; at normal incidence it keeps only about 0.91. A rough coat loses what
-// single-scattering GGX loses at each meeting with it, which adds up over the internal
-// reflections (about 30% at alpha 0.3; see the photon walk below).
+// that light; at normal incidence it keeps only about 0.91. (A rough coat loses what
+// single-scattering GGX loses at each meeting with it, about 30% at alpha 0.3: the furnace
+// test bounds it, the photon walk below checks its value.) A white medium (thickness 2)
+// loses nothing either.
 TEST(CoatedEnergy, AClearCoatOverAWhiteBaseKeepsTheLightPlasticLoses) {
   for (const float theta : {0.0f, 75.0f}) {
     const Vec3 wo = test::direction_at(theta);
