@@ -9,6 +9,8 @@
 #include <variant>
 
 #include "radiant/material/blinn.h"
+#include "radiant/material/coated_conductor.h"
+#include "radiant/material/coated_diffuse.h"
 #include "radiant/material/coated_plastic.h"
 #include "radiant/material/conductor.h"
 #include "radiant/material/dielectric.h"
@@ -29,7 +31,7 @@ namespace radiant {
 
 using Bsdf = std::variant<Lambert, Phong, Blinn, Mirror, Glossy, Plastic, Conductor, Dielectric,
                           OrenNayar, Lunar, RoughDielectric, ThinDielectric, CoatedPlastic,
-                          Principled, PrincipledThin>;
+                          Principled, PrincipledThin, CoatedDiffuse, CoatedConductor>;
 
 // Glass of relative IOR eta and GGX roughness alpha: the smooth model for alpha 0, or for
 // eta 1 (an index-matched boundary, which passes light straight through whatever its

@@ -189,16 +189,6 @@ TEST(PbrtImport, Materials) {
     const auto f = import(kPlainCamera + "Material \"dielectric\" \"float eta\" 1.33\n").scene;
     EXPECT_NEAR(std::get<Dielectric>(only_bsdf(f)).eta, 1.33f, 1e-6f);
   }
-  {
-    const auto s = import(kPlainCamera +
-                          "Material \"coateddiffuse\" \"rgb reflectance\" [0.5 0.1 0.1] \"float roughness\" 0.09 "
-                          "\"float eta\" 1.4\n")
-                       .scene;
-    const auto& p = std::get<Plastic>(only_bsdf(s));
-    EXPECT_EQ(p.diffuse, Rgb(0.5f, 0.1f, 0.1f));
-    EXPECT_NEAR(p.roughness, 0.3f, 1e-6f);
-    EXPECT_NEAR(p.eta, 1.4f, 1e-6f);
-  }
 }
 
 TEST(PbrtImport, PbrtV3MaterialNames) {

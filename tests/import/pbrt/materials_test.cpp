@@ -5,6 +5,7 @@
 #include <string>
 
 #include "radiant/import/pbrt/importer.h"
+#include "radiant/material/conductor_ior.h"
 
 namespace radiant {
 namespace {
@@ -28,6 +29,40 @@ TEST(PbrtMaterials, ConductorKeepsAnisotropicRoughness) {
   const auto& c = std::get<Conductor>(bsdf_of(p));
   EXPECT_FLOAT_EQ(c.roughness, 0.1f);
   EXPECT_FLOAT_EQ(c.roughness_v, 0.4f);
+}
+
+// pbrt-v4's layered materials keep every parameter of their random walks.
+TEST(PbrtMaterials, CoatedDiffuseAndCoatedConductor) {
+  const std::string head = "Camera \"perspective\"\nWorldBegin\n";
+  const PbrtImport d = import_pbrt(head + "Material \"coateddiffuse\" \"rgb reflectance\" [0.5 0.1 0.1] \"float roughness\" 0.09 "
+                                   "\"float eta\" 1.4 \"float thickness\" 0.2 \"rgb albedo\" [0.3 0.4 0.5] \"float g\" 0.25 "
+                                   "\"integer maxdepth\" 20 \"integer nsamples\" 2\n" + kTriangle, "t.pbrt", "");
+  EXPECT_TRUE(d.report.empty()) << d.report.warnings()[0];
+  const auto& p = std::get<CoatedDiffuse>(bsdf_of(d));
+  EXPECT_EQ(p.reflectance, Rgb(0.5f, 0.1f, 0.1f));
+  EXPECT_NEAR(p.roughness, 0.3f, 1e-6f);
+  EXPECT_NEAR(p.eta, 1.4f, 1e-6f);
+  EXPECT_FLOAT_EQ(p.thickness, 0.2f);
+  EXPECT_EQ(p.medium_albedo, Rgb(0.3f, 0.4f, 0.5f));
+  EXPECT_FLOAT_EQ(p.g, 0.25f);
+  EXPECT_EQ(p.max_depth, 20);
+  EXPECT_EQ(p.samples, 2);
+  const PbrtImport c = import_pbrt(head + "Material \"coatedconductor\" \"float interface.roughness\" 0.04 "
+                                   "\"float interface.eta\" 1.6 \"spectrum conductor.eta\" \"metal-Au-eta\" "
+                                   "\"spectrum conductor.k\" \"metal-Au-k\" \"float conductor.uroughness\" 0.01 "
+                                   "\"float conductor.vroughness\" 0.09\n" + kTriangle, "t.pbrt", "");
+  EXPECT_TRUE(c.report.empty()) << c.report.warnings()[0];
+  const auto& m = std::get<CoatedConductor>(bsdf_of(c));
+  EXPECT_NEAR(m.interface_roughness, 0.2f, 1e-6f);
+  EXPECT_NEAR(m.interface_eta, 1.6f, 1e-6f);
+  EXPECT_EQ(m.conductor.eta, find_conductor_ior("gold")->eta);
+  EXPECT_NEAR(m.conductor.roughness, 0.1f, 1e-6f);
+  EXPECT_NEAR(m.conductor.roughness_v, 0.3f, 1e-6f);
+  const PbrtImport plain = import_pbrt(head + "Material \"coatedconductor\"\n" + kTriangle, "t.pbrt", "");
+  const auto& defaults = std::get<CoatedConductor>(bsdf_of(plain));
+  EXPECT_EQ(defaults.conductor.k, find_conductor_ior("copper")->k);
+  EXPECT_EQ(defaults.interface_roughness, 0);
+  EXPECT_FLOAT_EQ(defaults.thickness, 0.01f);
 }
 
 }  // namespace

@@ -74,8 +74,8 @@ Rgb pbrt_reflectance(const PbrtParams& params, const std::string& name, Rgb fall
 }
 
 PbrtAlphas pbrt_alphas(const PbrtParams& params, const std::string& material_type, double default_roughness,
-                       PbrtRoughnessRemap remap, ImportReport& report) {
-  for (const char* n : {"roughness", "uroughness", "vroughness"}) pbrt_is_texture(params, n, material_type, report);
+                       PbrtRoughnessRemap remap, ImportReport& report, const std::string& prefix) {
+  for (const char* n : {"roughness", "uroughness", "vroughness"}) pbrt_is_texture(params, prefix + n, material_type, report);
   auto value = [&](const std::string& n, double fallback) {
     const PbrtParam* p = params.find(n);
     if (!p || p->type == "texture") return fallback;
@@ -83,7 +83,7 @@ PbrtAlphas pbrt_alphas(const PbrtParams& params, const std::string& material_typ
     if (v < 0) fail(*p, "roughness must be >= 0");
     return v;
   };
-  const double r = value("roughness", default_roughness);
+  const double r = value(prefix + "roughness", default_roughness);
   const bool remapped = params.boolean("remaproughness", true);
   auto alpha = [&](double rough) {
     double a = rough;
@@ -91,7 +91,7 @@ PbrtAlphas pbrt_alphas(const PbrtParams& params, const std::string& material_typ
     if (remapped && rough > 0) a = remap == PbrtRoughnessRemap::kV4 ? std::sqrt(rough) : v3_alpha(rough);
     return static_cast<float>(std::clamp(a, 0.0, 1.0));
   };
-  return {alpha(value("uroughness", r)), alpha(value("vroughness", r))};
+  return {alpha(value(prefix + "uroughness", r)), alpha(value(prefix + "vroughness", r))};
 }
 
 float pbrt_alpha(const PbrtParams& params, const std::string& material_type, double default_roughness,

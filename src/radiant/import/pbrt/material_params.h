@@ -32,8 +32,9 @@ enum class PbrtRoughnessRemap {
 struct PbrtAlphas {
   float u = 0, v = 0;
 };
+// `prefix`: the names' prefix ("interface." and "conductor." in pbrt-v4's coatedconductor).
 PbrtAlphas pbrt_alphas(const PbrtParams& params, const std::string& material_type, double default_roughness,
-                       PbrtRoughnessRemap remap, ImportReport& report);
+                       PbrtRoughnessRemap remap, ImportReport& report, const std::string& prefix = "");
 float pbrt_alpha(const PbrtParams& params, const std::string& material_type, double default_roughness,
                  PbrtRoughnessRemap remap, ImportReport& report);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "radiant/material/conductor_ior.h"
+#include "radiant/import/pbrt/coated_materials.h"
 #include "radiant/import/pbrt/material_params.h"
 #include "radiant/import/pbrt/materials_v3.h"
 
@@ -42,11 +43,9 @@ Material pbrt_material(const std::string& name, const std::string& type, const P
   if (type == "diffuse") {
     m.bsdf = Lambert{pbrt_reflectance(params, "reflectance", Rgb(0.5f), type, report)};
   } else if (type == "coateddiffuse") {
-    const Rgb body = pbrt_reflectance(params, "reflectance", Rgb(0.5f), type, report);
-    m.bsdf = Plastic{body, pbrt_alpha(params, type, 0, kV4, report), pbrt_ior(params, "eta", type, report)};
-    // The stochastic layer evaluation's controls: Radiant's plastic is evaluated in closed form.
-    params.find("maxdepth");
-    params.find("nsamples");
+    m.bsdf = pbrt_coated_diffuse(params, report);
+  } else if (type == "coatedconductor") {
+    m.bsdf = pbrt_coated_conductor(params, report);
   } else if (type == "conductor") {
     m.bsdf = conductor(params, report);
   } else if (type == "dielectric") {
