@@ -79,6 +79,21 @@ struct TextureSlots {
   bool any_detail() const { return normal >= 0 || bump >= 0; }
 };
 
+// A composite material has no BSDF of its own: it stands for two others in Scene::materials.
+//   kBlend: `a` with weight 1 - w and `b` with weight w (Mitsuba's blendbsdf, pbrt-v4's mix),
+//           w = `weight` or the channel mean of texture `weight_texture`, clamped to [0, 1];
+//   kSides: `a` seen from the front, `b` from behind (Mitsuba's twosided with two BSDFs).
+// The ray tracer picks one part per hit with those probabilities (material_choice.h), as
+// pbrt-v4 does: the estimate's expectation is the blend. The rasterizer and radiosity weigh
+// the parts' results instead.
+struct MaterialParts {
+  enum class Kind : std::uint8_t { kNone, kBlend, kSides };
+  Kind kind = Kind::kNone;
+  int a = -1, b = -1;  // indices into Scene::materials
+  float weight = 0.5f;
+  int weight_texture = -1;
+};
+
 struct Material {
   std::string name;
   Bsdf bsdf = Lambert{};
@@ -88,6 +103,9 @@ struct Material {
   // Ignored for models that handle both sides themselves (see handles_both_sides).
   bool two_sided = true;
   TextureSlots maps = {};  // the parameters and surface detail that textures give
+  MaterialParts parts = {};  // a composite's parts (its bsdf is then unused)
+
+  bool composite() const { return parts.kind != MaterialParts::Kind::kNone; }
 };
 
 [[gnu::always_inline]] inline Rgb eval(const Bsdf& bsdf, Vec3 wo, Vec3 wi) {

@@ -157,6 +157,39 @@ TEST(MaterialJson, PrincipledAndItsThinSheet) {
   EXPECT_NE(error_of(R"({"type": "principled", "ior": 1.4, "specular": 0.5})").find("not both"), std::string::npos);
 }
 
+// "mix" and "two_sided" name other materials of the file, in any order; cycles are errors.
+TEST(MaterialJson, MixAndTwoSidedNameTheirParts) {
+  const std::string text = R"({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]},
+      "materials": {"blend": {"type": "mix", "materials": ["red", "gold"], "weight": 0.25},
+                    "red": {"type": "lambert", "albedo": [0.8, 0.1, 0.1]}, "gold": {"type": "preset", "name": "gold"},
+                    "card": {"type": "two_sided", "front": "red", "back": "blend"}},
+      "objects": [{"shape": "quad", "material": "blend"}, {"shape": "quad", "material": "card"}]})";
+  const Scene s = load_scene_json(text, "m.json", "");
+  const Material& blend = s.materials.at(s.meshes.at(0).face_material[0]);
+  ASSERT_EQ(blend.parts.kind, MaterialParts::Kind::kBlend);
+  EXPECT_EQ(s.materials.at(std::size_t(blend.parts.a)).name, "red");
+  EXPECT_EQ(s.materials.at(std::size_t(blend.parts.b)).name, "gold");
+  EXPECT_FLOAT_EQ(blend.parts.weight, 0.25f);
+  const Material& card = s.materials.at(s.meshes.at(1).face_material[0]);
+  ASSERT_EQ(card.parts.kind, MaterialParts::Kind::kSides);
+  EXPECT_EQ(s.materials.at(std::size_t(card.parts.b)).name, "blend");
+  auto error = [](const std::string& materials) {
+    try {
+      load_scene_json(R"({"camera": {"position": [0, 0, 5], "look_at": [0, 0, 0]}, "materials": )" + materials +
+                          R"(, "objects": [{"shape": "quad", "material": "a"}]})",
+                      "m.json", "");
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error(R"({"a": {"type": "mix", "materials": ["a", "b"]}, "b": {"type": "lambert"}})").find("contains itself"),
+            std::string::npos);
+  EXPECT_NE(error(R"({"a": {"type": "mix", "materials": ["b", "nope"]}, "b": {"type": "lambert"}})").find("no material named 'nope'"),
+            std::string::npos);
+  EXPECT_NE(error(R"({"a": {"type": "mix", "materials": ["a"]}})").find("m.json: /materials/a/materials"), std::string::npos);
+}
+
 TEST(MaterialJson, EveryPresetLoadsAsTheLibraryDefinesIt) {
   // Each preset's albedo at normal incidence from what docs/materials.md says it is:
   struct Expected {

@@ -98,5 +98,25 @@ TEST(MitsubaBsdfs, PrincipledKeepsEveryParameter) {
   EXPECT_EQ(t.base_color, Rgb(0.5f));
 }
 
+TEST(MitsubaBsdfs, BlendAndTwoSidedWithTwoBsdfsAreComposites) {
+  ImportReport report;
+  const Scene s = load_mitsuba_text(R"(<scene version="3.0.0"><sensor type="perspective"/>
+      <shape type="sphere"><bsdf type="blendbsdf"><float name="weight" value="0.3"/>
+        <bsdf type="diffuse"><rgb name="reflectance" value="0.1, 0.2, 0.3"/></bsdf><bsdf type="conductor"/></bsdf></shape>
+      <shape type="sphere"><bsdf type="twosided"><bsdf type="diffuse"/><bsdf type="roughconductor"/></bsdf></shape></scene>)",
+                                    "t.xml", "", &report);
+  EXPECT_TRUE(report.empty()) << report.warnings()[0];
+  const Material& blend = s.materials.at(s.meshes.at(0).face_material[0]);
+  ASSERT_EQ(blend.parts.kind, MaterialParts::Kind::kBlend);
+  EXPECT_FLOAT_EQ(blend.parts.weight, 0.3f);
+  EXPECT_EQ(std::get<Lambert>(s.materials.at(std::size_t(blend.parts.a)).bsdf).reflectance, Rgb(0.1f, 0.2f, 0.3f));
+  EXPECT_TRUE(std::holds_alternative<Mirror>(s.materials.at(std::size_t(blend.parts.b)).bsdf));
+  const Material& card = s.materials.at(s.meshes.at(1).face_material[0]);
+  ASSERT_EQ(card.parts.kind, MaterialParts::Kind::kSides);
+  EXPECT_TRUE(std::holds_alternative<Lambert>(s.materials.at(std::size_t(card.parts.a)).bsdf));
+  EXPECT_TRUE(std::holds_alternative<Conductor>(s.materials.at(std::size_t(card.parts.b)).bsdf));
+  EXPECT_TRUE(s.materials.at(std::size_t(card.parts.b)).two_sided);  // seen from its own side
+}
+
 }  // namespace
 }  // namespace radiant

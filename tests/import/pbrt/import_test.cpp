@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -421,20 +422,24 @@ TEST(PbrtImport, UnsupportedFeaturesAreListedWithCounts) {
   EXPECT_TRUE(r.scene.lights.empty());
 }
 
-TEST(PbrtImport, MixUsesTheMoreLikelyMaterial) {
+TEST(PbrtImport, MixIsABlendOfItsTwoMaterials) {
   const std::string defs = "MakeNamedMaterial \"a\" \"string type\" \"diffuse\" \"rgb reflectance\" [0.1 0.1 0.1]\n"
                            "MakeNamedMaterial \"b\" \"string type\" \"diffuse\" \"rgb reflectance\" [0.9 0.9 0.9]\n";
-  auto albedo_with = [&](const std::string& mix) {
+  // (albedo of the first part, of the second, the second's weight)
+  auto blend_with = [&](const std::string& mix) {
     const auto r = import(kPlainCamera + defs + mix + kUnitTriangle);
-    EXPECT_EQ(count_of(r, "Material \"mix\" (the more likely of its two materials used)"), 1);
-    return std::get<Lambert>(r.scene.materials.at(r.scene.meshes.at(0).face_material[0]).bsdf).reflectance.r;
+    EXPECT_TRUE(r.report.empty()) << r.report.warnings()[0];
+    const Material& m = r.scene.materials.at(r.scene.meshes.at(0).face_material[0]);
+    EXPECT_EQ(m.parts.kind, MaterialParts::Kind::kBlend);
+    auto albedo_of = [&](int i) { return std::get<Lambert>(r.scene.materials.at(std::size_t(i)).bsdf).reflectance.r; };
+    return std::array<float, 3>{albedo_of(m.parts.a), albedo_of(m.parts.b), m.parts.weight};
   };
   // "amount" is the chance of the second material.
-  EXPECT_FLOAT_EQ(albedo_with("Material \"mix\" \"string materials\" [\"a\" \"b\"] \"float amount\" 0.8\n"), 0.9f);
-  EXPECT_FLOAT_EQ(albedo_with("Material \"mix\" \"string materials\" [\"a\" \"b\"] \"float amount\" 0.2\n"), 0.1f);
-  EXPECT_FLOAT_EQ(albedo_with("MakeNamedMaterial \"m\" \"string type\" \"mix\" \"string materials\" [\"b\" \"a\"]\n"
-                              "NamedMaterial \"m\"\n"),
-                  0.9f);
+  EXPECT_EQ(blend_with("Material \"mix\" \"string materials\" [\"a\" \"b\"] \"float amount\" 0.8\n"),
+            (std::array<float, 3>{0.1f, 0.9f, 0.8f}));
+  EXPECT_EQ(blend_with("MakeNamedMaterial \"m\" \"string type\" \"mix\" \"string materials\" [\"b\" \"a\"]\n"
+                       "NamedMaterial \"m\"\n"),
+            (std::array<float, 3>{0.9f, 0.1f, 0.5f}));
   EXPECT_EQ(error_of("WorldBegin\nMaterial \"mix\" \"string materials\" [\"x\" \"y\"]"),
             "test.pbrt:2:16: Material \"mix\": no material named \"x\"");
 }

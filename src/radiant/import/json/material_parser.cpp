@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "radiant/material/conductor_ior.h"
+#include "radiant/material/material_choice.h"
 #include "radiant/material/presets.h"
 #include "radiant/import/json/scene_parsers.h"
 
@@ -186,7 +187,7 @@ Bsdf parse_preset(const JsonNode& node) {
 
 Bsdf parse_bsdf(const JsonNode& m) {
   switch (m.at("type").choice({"lambert", "phong", "blinn", "mirror", "glossy", "plastic", "conductor",
-                               "dielectric", "oren_nayar", "lunar", "principled", "preset"})) {
+                               "dielectric", "oren_nayar", "lunar", "principled", "preset", "mix", "two_sided"})) {
     case 0: return parse_lambert(m);
     case 1: return parse_phong_or_blinn(m, false);
     case 2: return parse_phong_or_blinn(m, true);
@@ -251,13 +252,57 @@ void parse_detail(const JsonNode& m, TextureSlots& maps, const TextureIndex& tex
 
 }  // namespace
 
+namespace {
+
+// "mix": {"materials": [a, b], "weight": w or a texture name} (b's weight, 0.5), and
+// "two_sided": {"front": a, "back": b}, naming materials of the same file in any order.
+// `first`: the index the file's first material gets.
+MaterialParts parse_parts(const JsonNode& m, const std::string& type, const JsonNode& all, std::size_t first,
+                          const TextureIndex& textures) {
+  auto index_of = [&](const JsonNode& ref) {
+    std::size_t i = first;
+    for (const auto& [other, unused] : all.members()) {
+      if (other == ref.string()) return int(i);
+      ++i;
+    }
+    ref.fail("no material named '" + ref.string() + "' in \"materials\"");
+  };
+  MaterialParts p;
+  if (type == "two_sided") {
+    allow_keys(m, {"type", "front", "back"});
+    p.kind = MaterialParts::Kind::kSides;
+    p.a = index_of(m.at("front"));
+    p.b = index_of(m.at("back"));
+    return p;
+  }
+  allow_keys(m, {"type", "materials", "weight"});
+  const std::vector<JsonNode> parts = m.at("materials").elements(2);
+  p.kind = MaterialParts::Kind::kBlend;
+  p.a = index_of(parts[0]);
+  p.b = index_of(parts[1]);
+  if (m.has("weight") && m.at("weight").json().is_string()) p.weight_texture = int(texture_named(m.at("weight"), textures));
+  else p.weight = m.number_or("weight", 0.5f, kUnitInterval);
+  return p;
+}
+
+}  // namespace
+
 MaterialIndex parse_materials(const JsonNode& node, std::vector<Material>& out, const TextureIndex& textures,
                               const std::vector<Texture>& texture_values) {
   MaterialIndex index;
+  const std::size_t first = out.size();
   for (const auto& [name, m] : node.members()) {
     m.expect_object();
     Material material;
     material.name = name;
+    const std::string kind = m.has("type") && m.at("type").json().is_string() ? m.at("type").json().get<std::string>() : "";
+    if (kind == "mix" || kind == "two_sided") {
+      material.parts = parse_parts(m, kind, node, first, textures);
+      material.two_sided = true;
+      index[name] = static_cast<std::uint32_t>(out.size());
+      out.push_back(std::move(material));
+      continue;
+    }
     // A parameter that names a texture: the BSDF is parsed with the texture's mean (clamped
     // to [0, 1]) standing in, and the texture gives the value at each point. The detail keys
     // are read here, not by the model's parser.
@@ -287,6 +332,7 @@ MaterialIndex parse_materials(const JsonNode& node, std::vector<Material>& out, 
     index[name] = static_cast<std::uint32_t>(out.size());
     out.push_back(std::move(material));
   }
+  if (const std::string problem = composite_problem(out); !problem.empty()) node.fail(problem);
   return index;
 }
 

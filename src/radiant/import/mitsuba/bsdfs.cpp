@@ -206,12 +206,49 @@ Material plastic(const MitsubaElement& e, bool rough, MitsubaContext& ctx) {
   return m;
 }
 
+// A composite's part, added to the scene's materials (two-sided: a part of twosided is seen
+// from its own side, and the front of a blend reflects as the blend does).
+int part_of(const MitsubaElement& bsdf, MitsubaContext& ctx, int depth, bool two_sided) {
+  Material part = convert(bsdf, ctx, depth + 1);
+  if (two_sided) part.two_sided = true;
+  const std::string id = bsdf.attribute_or("id", "");
+  part.name = (id.empty() ? bsdf.type() + "@" + std::to_string(bsdf.line) : id) + " (part)";
+  ctx.scene.materials.push_back(std::move(part));
+  return static_cast<int>(ctx.scene.materials.size() - 1);
+}
+
+// One nested bsdf on both sides; two: the first in front, the second behind.
 Material twosided(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
   const auto inner = nested_bsdfs(e, ctx);
   if (inner.empty()) e.fail("twosided needs a nested <bsdf>");
-  if (inner.size() > 1) ctx.report.count("bsdf 'twosided' with a separate back bsdf (the front one is used on both sides)");
-  Material m = convert(*inner.front(), ctx, depth + 1);
+  if (inner.size() > 2) e.fail("twosided takes one or two nested bsdfs");
+  if (inner.size() == 1) {
+    Material m = convert(*inner.front(), ctx, depth + 1);
+    m.two_sided = true;
+    return m;
+  }
+  Material m;
+  m.parts = {MaterialParts::Kind::kSides, part_of(*inner[0], ctx, depth, true), part_of(*inner[1], ctx, depth, true)};
   m.two_sided = true;
+  return m;
+}
+
+// blendbsdf: its two nested bsdfs, the second with `weight` (0.5; a value or a texture).
+Material blendbsdf(const MitsubaElement& e, MitsubaContext& ctx, int depth) {
+  const auto inner = nested_bsdfs(e, ctx);
+  if (inner.size() != 2) e.fail("blendbsdf takes two nested bsdfs");
+  Material m;
+  m.parts.kind = MaterialParts::Kind::kBlend;
+  if (const MitsubaElement* w = find_parameter(e, "weight"); w && (w->tag == "texture" || w->tag == "ref")) {
+    m.parts.weight_texture = texture_slot(e, "weight", ctx);
+  } else {
+    m.parts.weight = float_parameter(e, "weight", 0.5f);
+    if (!(m.parts.weight >= 0 && m.parts.weight <= 1)) e.fail("weight must be in [0, 1]");
+  }
+  m.parts.a = part_of(*inner[0], ctx, depth, false);
+  m.parts.b = part_of(*inner[1], ctx, depth, false);
+  // Each part keeps its own sidedness: the blend's is what the integrator sees first.
+  m.two_sided = ctx.scene.materials[std::size_t(m.parts.a)].two_sided && ctx.scene.materials[std::size_t(m.parts.b)].two_sided;
   return m;
 }
 
@@ -271,6 +308,7 @@ const std::map<std::string, BsdfPlugin, std::less<>>& bsdf_plugins() {
   static const std::map<std::string, BsdfPlugin, std::less<>> table = {
       {"diffuse", diffuse},
       {"twosided", twosided},
+      {"blendbsdf", blendbsdf},
       {"conductor", [](const MitsubaElement& e, MitsubaContext& ctx, int) { return conductor(e, false, ctx); }},
       {"roughconductor", [](const MitsubaElement& e, MitsubaContext& ctx, int) { return conductor(e, true, ctx); }},
       {"dielectric", [](const MitsubaElement& e, MitsubaContext& ctx, int) { return dielectric(e, ctx); }},

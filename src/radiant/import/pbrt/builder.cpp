@@ -169,20 +169,29 @@ int Builder::current_material() {
 int Builder::make_material(const std::string& name, const std::string& type, const PbrtParams& params,
                             const PbrtPlace& at) {
   if (type == "mix") {
-    // pbrt picks materials[1] with probability "amount" (0.5), per shading point; the more
-    // likely of the two stands in for the blend.
+    // pbrt picks materials[1] with probability "amount" (0.5) per shading point: a blend
+    // composite, which the ray tracer resolves the same way.
     const PbrtParam* list = params.find("materials");
     if (!list || list->strings.size() != 2) fail(at, "Material \"mix\" needs \"string materials\" with two names");
-    const PbrtParam* amount_param = params.find("amount");
-    const bool textured = amount_param && amount_param->type == "texture";
-    if (textured) report_.count("Material \"mix\" texture-valued \"amount\" (0.5 used)");
-    const double amount = textured ? 0.5 : params.number("amount", 0.5);
-    const std::string& pick = list->strings[amount > 0.5 ? 1 : 0];
-    const auto it = named_materials_.find(pick);
-    if (it == named_materials_.end()) fail(list->place, "Material \"mix\": no material named \"" + pick + "\"");
-    report_.count("Material \"mix\" (the more likely of its two materials used)");
+    Material m;
+    m.name = name;
+    m.parts.kind = MaterialParts::Kind::kBlend;
+    int* part[2] = {&m.parts.a, &m.parts.b};
+    for (int i = 0; i < 2; ++i) {
+      const auto it = named_materials_.find(list->strings[std::size_t(i)]);
+      if (it == named_materials_.end()) fail(list->place, "Material \"mix\": no material named \"" + list->strings[std::size_t(i)] + "\"");
+      *part[i] = it->second;
+    }
+    const PbrtParam* amount = params.find("amount");
+    if (amount && amount->type == "texture") {
+      m.parts.weight_texture = textures_.float_texture(*amount);
+    } else {
+      m.parts.weight = static_cast<float>(params.number("amount", 0.5));
+      if (!(m.parts.weight >= 0 && m.parts.weight <= 1) && amount) fail(amount->place, "Material \"mix\": amount must be in [0, 1]");
+    }
     count_unused(report_, "Material \"mix\"", params);
-    return it->second;
+    scene_.materials.push_back(std::move(m));
+    return static_cast<int>(scene_.materials.size() - 1);
   }
   const int index = static_cast<int>(scene_.materials.size());
   if (type == "interface") interface_materials_.insert(index);

@@ -202,6 +202,11 @@ void PbrtTextures::apply(Material& m, const std::string& type) {
   m.maps.bitangent_from_uv = false;  // pbrt's frame: y = n x dpdu
 }
 
+int PbrtTextures::float_texture(const PbrtParam& p) {
+  if (p.strings.size() != 1) fail(p, "expected one texture name");
+  return find(false, p.strings[0], p);
+}
+
 int PbrtTextures::shape_alpha(const PbrtParams& params) {
   if (!params.has("alpha")) return -1;
   const PbrtParam& p = *params.find("alpha");

@@ -37,6 +37,8 @@ class PbrtTextures {
   // A shape's "alpha": the index of the float texture it names, or of a constant texture of
   // its value; -1 where absent or 1 (opaque).
   int shape_alpha(const PbrtParams& params);
+  // The float texture a "texture" parameter names (-1 for a class Radiant does not read).
+  int float_texture(const PbrtParam& p);
 
  private:
   int find(bool spectrum, const std::string& name, const PbrtParam& where);

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "radiant/light/light.h"
+#include "radiant/material/material_choice.h"
 #include "radiant/material/textured_bsdf.h"
 
 namespace radiant::radiosity {
@@ -176,8 +177,7 @@ Rgb exitance_of(const Scene& scene, const TriangleMesh& mesh, std::size_t f) {
 // mean over the element (the whole texture's mean where the mesh has no uvs). An element with
 // an opacity mask reflects in proportion to its mean opacity: what its holes let through, the
 // hemicubes see through.
-Rgb element_reflectance(const Scene& source, const TriangleMesh& mesh, std::size_t f) {
-  const Material& material = source.materials[mesh.face_material[f]];
+Rgb part_reflectance(const Scene& source, const TriangleMesh& mesh, std::size_t f, const Material& material) {
   const TextureSlots& maps = material.maps;
   if (!is_textured(material) && maps.opacity < 0) return diffuse_reflectance(material);
   auto channel_mean = [](Rgb c) { return std::clamp((c.r + c.g + c.b) / 3, 0.0f, 1.0f); };
@@ -195,6 +195,17 @@ Rgb element_reflectance(const Scene& source, const TriangleMesh& mesh, std::size
   const float coverage =
       maps.opacity >= 0 ? channel_mean(eval_texture(source.textures[std::size_t(maps.opacity)], at.uv, at.footprint)) : 1;
   return albedo(bsdf_at(material, source.textures, at.uv, at.footprint, coloured ? &colour : nullptr), {0, 0, 1}) * coverage;
+}
+
+// A composite's parts weighted at the element's centre; elements are seen from the front.
+Rgb element_reflectance(const Scene& source, const TriangleMesh& mesh, std::size_t f) {
+  const Material& material = source.materials[mesh.face_material[f]];
+  if (!material.composite()) return part_reflectance(source, mesh, f, material);
+  Rgb sum(0);
+  const Vec2 uv = mesh.uvs.empty() ? Vec2(0.5f, 0.5f) : element_lookup(mesh, f).uv;
+  for_each_part(source.materials, source.textures, material, false, uv, UvFootprint{},
+                [&](const Material& part, float weight) { sum += part_reflectance(source, mesh, f, part) * weight; });
+  return sum;
 }
 
 // Centroid, unit normal (from the winding) and area of a triangle.

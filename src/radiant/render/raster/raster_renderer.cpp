@@ -1,5 +1,7 @@
 #include "radiant/render/raster/raster_renderer.h"
 
+#include "radiant/material/material_choice.h"
+
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -65,7 +67,12 @@ class Renderer {
       clip_meshes[m] = {clip, meshes[m].triangles, next_id, mask_of(masks, m)};
       next_id += static_cast<std::uint32_t>(meshes[m].triangle_count());
     }
-    if (options_.shading != ShadingMode::kPhong) pre_shade();
+    if (options_.shading != ShadingMode::kPhong) {
+      // Pre-shaded composites take their textured weights at the texture's mean.
+      if (std::any_of(scene_.materials.begin(), scene_.materials.end(), [](const Material& x) { return x.composite(); }))
+        for (const Texture& t : scene_.textures) mean_textures_.push_back(ConstantTexture{texture_mean(t)});
+      pre_shade();
+    }
 
     const VisibilityBuffer vis = rasterize(clip_meshes, options_.width, options_.height, view.options);
     Film film(options_.width, options_.height);
@@ -90,8 +97,15 @@ class Renderer {
   // Textured materials are pre-shaded (flat and Gouraud) with a white main colour, and the
   // texture then modulates each pixel, as fixed-function pipelines do (GL_MODULATE): exact for
   // diffuse models, and a classic approximation for the specular part of the others.
+  // A composite: its parts with the weights at their mean (textured weights), seen from the
+  // side the viewer is on.
   Rgb shade_at(const Material& material, Vec3 p, Vec3 ns, Vec3 ng, Vec3 tangent = {0, 0, 0}) const {
-    return shade_with(colour_set(material, Rgb(1)), material.two_sided, p, ns, ng, tangent);
+    if (!material.composite()) return shade_with(colour_set(material, Rgb(1)), material.two_sided, p, ns, ng, tangent);
+    Rgb sum(0);
+    const bool behind = dot(ng, toward_viewer(p)) < 0;
+    for_each_part(scene_.materials, mean_textures_, material, behind, {0.5f, 0.5f}, UvFootprint{},
+                  [&](const Material& part, float weight) { sum += shade_with(part.bsdf, part.two_sided, p, ns, ng, tangent) * weight; });
+    return sum;
   }
   Rgb shade_with(const Bsdf& bsdf, bool two_sided, Vec3 p, Vec3 ns, Vec3 ng, Vec3 tangent = {0, 0, 0}) const {
     return shade(bsdf, two_sided, {p, ns, ng, tangent}, toward_viewer(p), lights_, options_.ambient, shadows_.get());
@@ -188,6 +202,23 @@ class Renderer {
     if (mesh.area_light >= 0)
       radiance = std::get<AreaLight>(scene_.lights[mesh.area_light]).emitted(ng, toward_viewer(p), uv_at(mesh, std::uint32_t(face), w[1], w[2]));
     const Material& material = material_of(mesh, face);
+    if (!material.composite()) return radiance + shade_part(material, m, face, w, p, ng, ray, false);
+    // A composite: its parts' radiances, weighted (Flat and Gouraud pre-shaded the weighted
+    // sum already, which their parts' main-colour textures do not modulate).
+    if (options_.shading != ShadingMode::kPhong) return radiance + shade_part(material, m, face, w, p, ng, ray, true);
+    const bool behind = dot(ng, toward_viewer(p)) < 0;
+    for_each_part(scene_.materials, scene_.textures, material, behind, uv_at(mesh, std::uint32_t(face), w[1], w[2]), UvFootprint{},
+                  [&](const Material& part, float weight) { radiance += shade_part(part, m, face, w, p, ng, ray, true) * weight; });
+    return radiance;
+  }
+
+  // The light a (non-composite) material reflects at point p of mesh m's face, whose
+  // barycentrics are w. `in_composite`: the material is a part of the face's material.
+  Rgb shade_part(const Material& material, std::size_t m, std::size_t face, const float w[3], Vec3 p, Vec3 ng, const Ray& ray,
+                 bool in_composite) const {
+    const TriangleMesh& mesh = scene_.meshes[m];
+    const auto& tri = mesh.triangles[face];
+    const Rgb radiance(0);
     const bool textured = is_textured(material), detailed = material.maps.any_detail();
     Vec2 uv{0, 0};
     UvFootprint footprint;
@@ -202,6 +233,7 @@ class Renderer {
     const bool coloured = material.maps.vertex_colors && !mesh.colors.empty();
     if (coloured) colour = color_at(mesh, std::uint32_t(face), w[1], w[2]);
     auto texel = [&] {
+      if (in_composite) return Rgb(1);
       const Rgb t = material.maps.reflectance >= 0
                         ? eval_texture(scene_.textures[std::size_t(material.maps.reflectance)], uv, footprint)
                         : Rgb(1);
@@ -252,6 +284,7 @@ class Renderer {
   std::vector<std::vector<Vec4>> clip_vertices_;
   std::vector<std::uint32_t> first_ids_;
   std::vector<PreShaded> pre_shaded_;
+  std::vector<Texture> mean_textures_;  // each texture's mean, for pre-shaded composites
 };
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "radiant/geometry/surface_uv.h"
+#include "radiant/material/material_choice.h"
 #include "radiant/material/surface_detail.h"
 #include "radiant/math/rng.h"
 #include "radiant/material/textured_bsdf.h"
@@ -47,10 +48,24 @@ inline SurfaceHit surface_at(const Scene& scene, const Hit& hit, float cone_widt
   const float len = length(n);
   s.shading_normal = len > 0 ? n * (1 / len) : s.geometric_normal;
   s.material = &scene.materials[mesh.face_material[hit.face]];
+  const Material& face_material = *s.material;
+  if (s.material->composite()) {
+    // One part per hit, by a hash of the hit (so a render is the same every time), salted
+    // apart from the texture filter's choice below.
+    const std::uint64_t key = mix_bits((std::uint64_t(std::bit_cast<std::uint32_t>(hit.u)) << 32 |
+                                        std::bit_cast<std::uint32_t>(hit.v)) ^ 0x9e3779b97f4a7c15ull) ^ hit.face;
+    const float u = float(mix_bits(key) >> 40) * 0x1p-24f;
+    const bool behind = dot(s.geometric_normal, direction) > 0;
+    s.material = &choose_material(scene.materials, scene.textures, *s.material, behind, uv_at(mesh, hit.face, hit.u, hit.v),
+                                  UvFootprint{}, u);
+  }
   s.area_light = mesh.area_light;
   const Material& m = *s.material;
+  // A composite's own normal or bump map (a Mitsuba normalmap around a blendbsdf) bends
+  // whichever part shows; else the part's.
+  const Material& detail = face_material.maps.any_detail() ? face_material : m;
   if (mesh.area_light >= 0) s.uv = uv_at(mesh, hit.face, hit.u, hit.v);
-  if (!is_textured(m) && !m.maps.any_detail()) {
+  if (!is_textured(m) && !detail.maps.any_detail()) {
     s.bsdf = m.bsdf;
     if (is_anisotropic(s.bsdf)) s.tangent = uv_tangents(mesh, hit.face).dpdu;
     return s;
@@ -68,8 +83,8 @@ inline SurfaceHit surface_at(const Scene& scene, const Hit& hit, float cone_widt
   if (coloured) colour = color_at(mesh, hit.face, hit.u, hit.v);
   s.bsdf = is_textured(m) ? bsdf_at(m, scene.textures, uv, footprint, coloured ? &colour : nullptr) : m.bsdf;
   if (is_anisotropic(s.bsdf)) s.tangent = uv_tangents(mesh, hit.face).dpdu;
-  if (m.maps.any_detail()) {
-    const Vec3 ns = detail_normal(m, scene.textures, uv, footprint, s.shading_normal, uv_tangents(mesh, hit.face));
+  if (detail.maps.any_detail()) {
+    const Vec3 ns = detail_normal(detail, scene.textures, uv, footprint, s.shading_normal, uv_tangents(mesh, hit.face));
     // Made safe for the viewer (a zero direction: none known).
     s.shading_normal = direction == Vec3(0, 0, 0) ? ns : keep_reflection_above(ns, s.geometric_normal, -direction);
   }
