@@ -32,6 +32,7 @@ std::string write_quad(const TempDir& dir, const std::string& materials, const s
   std::memcpy(buffer.data() + sizeof positions + sizeof uvs, indices, sizeof indices);
   dir.write("quad.bin", buffer);
   return dir.write("quad.gltf", R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+    "extensionsUsed": ["KHR_materials_transmission", "KHR_materials_ior"],
     "nodes": [{"mesh": 0}],
     "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "indices": 2, "material": 0}]}],
     "materials": [)" + materials + R"(], "textures": [)" + textures + R"(], "samplers": [)" + samplers +
@@ -67,46 +68,64 @@ std::string warnings_of(const ImportReport& report) {
 
 }  // namespace
 
-// Roughness is the green channel times roughnessFactor, squared into the alpha; red and blue
-// (metalness) vary against it, so a mean of the channels or the wrong one would show. The
-// sampler is nearest, so each half of the quad sees its texel exactly.
-TEST(GltfMaterial, TheMetallicRoughnessTextureGivesTheRoughnessFromItsGreenChannel) {
+// Roughness is the green channel times roughnessFactor (perceptual: the principled model
+// squares it), metalness the blue one times metallicFactor; red varies against both, so a
+// mean of the channels or the wrong one would show. The sampler is nearest, so each half of
+// the quad sees its texel exactly.
+TEST(GltfMaterial, TheMetallicRoughnessTextureGivesRoughnessAndMetalnessPerTexel) {
   const TempDir dir;
-  write_png(dir, "mr.png", {255, 51, 255}, {0, 204, 0});
+  write_png(dir, "mr.png", {0, 51, 255}, {255, 204, 0});
   const std::string gltf = write_quad(dir,
-      R"({"name": "rough", "pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.25, 0.125, 1], "metallicFactor": 0,
+      R"({"name": "rough", "pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.25, 0.125, 1], "metallicFactor": 0.5,
           "roughnessFactor": 0.5, "metallicRoughnessTexture": {"index": 0}}})",
       R"({"source": 0, "sampler": 0})", R"({"magFilter": 9728, "minFilter": 9728})", R"({"uri": "mr.png"})");
   ImportReport report;
   const Scene s = load_scene_file(gltf, &report);
   const Material& m = quad_material(s);
-  ASSERT_TRUE(std::holds_alternative<Plastic>(m.bsdf)) << warnings_of(report);
-  EXPECT_EQ(std::get<Plastic>(m.bsdf).diffuse, Rgb(0.5f, 0.25f, 0.125f));
+  ASSERT_TRUE(std::holds_alternative<Principled>(m.bsdf)) << warnings_of(report);
+  EXPECT_EQ(std::get<Principled>(m.bsdf).base_color, Rgb(0.5f, 0.25f, 0.125f));
   ASSERT_GE(m.maps.roughness, 0) << warnings_of(report);
-  EXPECT_EQ(m.maps.roughness_map, RoughnessMap::kSquare);
-  auto alpha_at = [&](Vec2 uv) { return std::get<Plastic>(bsdf_at(m, s.textures, uv, {})).roughness; };
-  EXPECT_NEAR(alpha_at({0.25f, 0.5f}), (0.5f * 0.2f) * (0.5f * 0.2f), 1e-6f);   // left texel: G = 51
-  EXPECT_NEAR(alpha_at({0.75f, 0.5f}), (0.5f * 0.8f) * (0.5f * 0.8f), 1e-6f);   // right texel: G = 204
-  // Where one value is needed: the alpha of the mean roughness, 0.5 x 0.5.
-  EXPECT_NEAR(std::get<Plastic>(m.bsdf).roughness, 0.0625f, 1e-6f);
-  // Metalness per texel is not imported yet: said once.
-  EXPECT_NE(warnings_of(report).find("metallicRoughnessTexture: metalness (blue)"), std::string::npos) << warnings_of(report);
+  ASSERT_GE(m.maps.metallic, 0) << warnings_of(report);
+  EXPECT_EQ(m.maps.roughness_map, RoughnessMap::kAlpha);
+  auto at = [&](Vec2 uv) { return std::get<Principled>(bsdf_at(m, s.textures, uv, {})); };
+  EXPECT_NEAR(at({0.25f, 0.5f}).roughness, 0.5f * 0.2f, 1e-6f);  // left texel: G = 51
+  EXPECT_NEAR(at({0.75f, 0.5f}).roughness, 0.5f * 0.8f, 1e-6f);  // right texel: G = 204
+  EXPECT_NEAR(at({0.25f, 0.5f}).metallic, 0.5f, 1e-6f);          // B = 255
+  EXPECT_NEAR(at({0.75f, 0.5f}).metallic, 0, 1e-6f);             // B = 0
+  // Where one value is needed: the means, 0.5 x 0.5 and 0.5 x 0.5.
+  EXPECT_NEAR(std::get<Principled>(m.bsdf).roughness, 0.25f, 1e-6f);
+  EXPECT_NEAR(std::get<Principled>(m.bsdf).metallic, 0.25f, 1e-6f);
+  EXPECT_TRUE(report.warnings().empty()) << warnings_of(report);
 }
 
-// Without textures the factors choose the model: metal (metallicFactor 1, glTF's default) is
-// glossy in the base colour, and the alpha is roughnessFactor squared.
-TEST(GltfMaterial, AMetalIsGlossyInItsBaseColourWithTheSquaredRoughness) {
+// Without textures: the factors (metallicFactor 1, glTF's default), and the transmission and
+// IOR extensions.
+TEST(GltfMaterial, FactorsAndTheTransmissionAndIorExtensionsArePrincipled) {
   const TempDir dir;
   const std::string gltf = write_quad(dir,
-      R"({"name": "gold", "pbrMetallicRoughness": {"baseColorFactor": [1, 0.75, 0.25, 1], "roughnessFactor": 0.3}})", "", "", "");
+      R"({"name": "gold", "pbrMetallicRoughness": {"baseColorFactor": [1, 0.75, 0.25, 1], "roughnessFactor": 0.3}})",
+      "", "", "");
   ImportReport report;
   const Scene s = load_scene_file(gltf, &report);
   const Material& m = quad_material(s);
-  ASSERT_TRUE(std::holds_alternative<Glossy>(m.bsdf)) << warnings_of(report);
-  EXPECT_EQ(std::get<Glossy>(m.bsdf).reflectance, Rgb(1, 0.75f, 0.25f));
-  EXPECT_NEAR(std::get<Glossy>(m.bsdf).roughness, 0.09f, 1e-6f);
+  ASSERT_TRUE(std::holds_alternative<Principled>(m.bsdf)) << warnings_of(report);
+  const auto& gold = std::get<Principled>(m.bsdf);
+  EXPECT_EQ(gold.base_color, Rgb(1, 0.75f, 0.25f));
+  EXPECT_FLOAT_EQ(gold.roughness, 0.3f);
+  EXPECT_FLOAT_EQ(gold.metallic, 1);
+  EXPECT_FLOAT_EQ(gold.eta, 1.5f);
+  EXPECT_EQ(gold.spec_trans, 0);
   EXPECT_EQ(m.maps.roughness, -1);
   EXPECT_TRUE(report.warnings().empty()) << warnings_of(report);
+  const TempDir glass_dir;
+  const Scene g = load_scene_file(write_quad(glass_dir,
+      R"({"name": "glass", "pbrMetallicRoughness": {"metallicFactor": 0, "roughnessFactor": 0.1},
+          "extensions": {"KHR_materials_transmission": {"transmissionFactor": 0.9}, "KHR_materials_ior": {"ior": 1.33}}})",
+      "", "", ""));
+  const auto& glass = std::get<Principled>(quad_material(g).bsdf);
+  EXPECT_FLOAT_EQ(glass.spec_trans, 0.9f);
+  EXPECT_FLOAT_EQ(glass.eta, 1.33f);
+  EXPECT_FLOAT_EQ(glass.metallic, 0);
 }
 
 // A sampler's wrap modes and filters reach the texture: mirrored repeat turns u = 1.25 back
@@ -205,7 +224,7 @@ std::string write_coloured_quad(const TempDir& dir, Rgb colour, const std::strin
                   {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}]})");
 }
 
-Rgb diffuse_of(const Bsdf& b) { return std::get<Plastic>(b).diffuse; }
+Rgb diffuse_of(const Bsdf& b) { return std::get<Principled>(b).base_color; }
 
 }  // namespace
 

@@ -236,3 +236,24 @@ TEST(MtlImport, EveryMapFillsItsSlot) {
   EXPECT_FLOAT_EQ(value(faint.maps.opacity), 0.3f);
   EXPECT_TRUE(report.warnings().empty());
 }
+
+// MTL's PBR extension (Pr, Pm, Ps, Pc, Pcr, aniso, Ni) makes a principled material.
+TEST(MtlImport, PbrExtensionIsPrincipled) {
+  const radiant::test::TempDir dir;
+  dir.write("p.mtl", "newmtl brushed\nKd 0.5 0.4 0.3\nPr 0.3\nPm 0.8\nPs 0.2\nPc 0.5\nPcr 0.1\nNi 1.45\n");
+  const std::string obj = dir.write("p.obj", "mtllib p.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl brushed\nf 1 2 3\n");
+  ImportReport report;
+  const Scene s = load_scene_file(obj, &report);
+  const auto& p = std::get<Principled>(s.materials.at(s.meshes.at(0).face_material[0]).bsdf);
+  EXPECT_EQ(p.base_color, Rgb(0.5f, 0.4f, 0.3f));
+  EXPECT_FLOAT_EQ(p.roughness, 0.3f);
+  EXPECT_FLOAT_EQ(p.metallic, 0.8f);
+  EXPECT_FLOAT_EQ(p.sheen, 0.2f);
+  EXPECT_FLOAT_EQ(p.clearcoat, 0.5f);
+  EXPECT_FLOAT_EQ(p.clearcoat_gloss, 0.9f);
+  EXPECT_FLOAT_EQ(p.eta, 1.45f);
+  // Without Pr or Pm the classic model stays.
+  dir.write("k.mtl", "newmtl plain\nKd 0.5 0.4 0.3\nNi 1.45\n");
+  const std::string plain = dir.write("k.obj", "mtllib k.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl plain\nf 1 2 3\n");
+  EXPECT_TRUE(std::holds_alternative<Lambert>(load_scene_file(plain).materials.at(0).bsdf));
+}

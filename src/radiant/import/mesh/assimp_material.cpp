@@ -89,11 +89,29 @@ FileMaterial read_file_material(const aiMaterial& m, bool trusted, bool gltf) {
   float multiplier = 1;
   if (m.Get(AI_MATKEY_OBJ_BUMPMULT_HEIGHT(0), multiplier) == AI_SUCCESS && std::isfinite(multiplier))
     out.maps.bump_multiplier = multiplier;
+  auto factor = [&](const char* key, unsigned type, unsigned index, float& into) {
+    float v = 0;
+    if (m.Get(key, type, index, v) != AI_SUCCESS || !std::isfinite(v)) return false;
+    into = std::clamp(v, 0.0f, 1.0f);
+    return true;
+  };
   if (!gltf) {
     out.maps.specular = read_map(m, aiTextureType_SPECULAR, "map_Ks", notes);
     out.maps.shininess = read_map(m, aiTextureType_SHININESS, "map_Ns", notes);
     out.maps.bump = read_map(m, aiTextureType_HEIGHT, "bump", notes);
     out.maps.opacity = read_map(m, aiTextureType_OPACITY, "map_d", notes);
+    // MTL's PBR extension (assimp reads Pr and Pm as glTF's factors): a principled material.
+    FileMaterial::MetallicRoughness pbr{0, 0.5f};
+    const bool has_r = factor(AI_MATKEY_ROUGHNESS_FACTOR, pbr.roughness), has_m = factor(AI_MATKEY_METALLIC_FACTOR, pbr.metallic);
+    if (has_r || has_m) {
+      aiColor3D sheen(0, 0, 0);
+      if (m.Get(AI_MATKEY_SHEEN_COLOR_FACTOR, sheen) == AI_SUCCESS && std::isfinite(sheen.r)) pbr.sheen = std::clamp(sheen.r, 0.0f, 1.0f);
+      factor(AI_MATKEY_CLEARCOAT_FACTOR, pbr.clearcoat);
+      factor(AI_MATKEY_CLEARCOAT_ROUGHNESS_FACTOR, pbr.clearcoat_roughness);
+      factor(AI_MATKEY_ANISOTROPY_FACTOR, pbr.anisotropy);
+      if (float ior = 0; m.Get(AI_MATKEY_REFRACTI, ior) == AI_SUCCESS && std::isfinite(ior) && ior > 1) pbr.ior = ior;
+      out.pbr = pbr;
+    }
     return out;
   }
   // glTF: the metallic-roughness model. assimp gives the factors (defaults 1, as glTF's) and
@@ -104,6 +122,9 @@ FileMaterial read_file_material(const aiMaterial& m, bool trusted, bool gltf) {
   float f = 1;
   if (m.Get(AI_MATKEY_METALLIC_FACTOR, f) == AI_SUCCESS && std::isfinite(f)) pbr.metallic = std::clamp(f, 0.0f, 1.0f);
   if (m.Get(AI_MATKEY_ROUGHNESS_FACTOR, f) == AI_SUCCESS && std::isfinite(f)) pbr.roughness = std::clamp(f, 0.0f, 1.0f);
+  factor(AI_MATKEY_TRANSMISSION_FACTOR, pbr.transmission);
+  if (float ior = 0; m.Get(AI_MATKEY_REFRACTI, ior) == AI_SUCCESS && std::isfinite(ior) && ior >= 1) pbr.ior = ior;
+  if (aiString file; m.GetTexture(aiTextureType_TRANSMISSION, 0, &file) == AI_SUCCESS) notes.push_back("transmissionTexture (its factor is used)");
   out.pbr = pbr;
   out.maps.metallic_roughness = read_map(m, aiTextureType_UNKNOWN, "metallicRoughnessTexture", notes);
   if (aiString file; m.GetTexture(aiTextureType_LIGHTMAP, 0, &file) == AI_SUCCESS) notes.push_back("occlusionTexture (ignored)");

@@ -16,15 +16,19 @@ Material material_from_gltf(const FileMaterial& m, const std::string& source, Im
     return w;
   };
   const Rgb base{unit(m.diffuse.r), unit(m.diffuse.g), unit(m.diffuse.b)};
-  if (clamped) report.warn(source, "material '" + m.name + "': baseColorFactor outside [0, 1] clamped");
-  const float alpha = alpha_of(RoughnessMap::kSquare, pbr.roughness);
-  if (pbr.metallic > 0 && pbr.metallic < 1)
-    report.count("metallicFactor between 0 and 1 (the nearer of dielectric and metal is used)");
-  if (pbr.metallic >= 0.5f) {
-    out.bsdf = Glossy{base, alpha};
-  } else {
-    out.bsdf = Plastic{base, alpha, 1.5f};
-  }
+  if (clamped) report.warn(source, "material '" + m.name + "': base colour outside [0, 1] clamped");
+  Principled p;
+  p.base_color = base;
+  p.roughness = pbr.roughness;  // perceptual, as glTF's: alpha = roughness^2
+  p.metallic = pbr.metallic;
+  p.spec_trans = pbr.transmission;
+  // An index-matched boundary cannot refract (Mitsuba's nudge); glTF's 1.0 means "no Fresnel".
+  p.eta = pbr.transmission > 0 && pbr.ior <= 1 ? 1.001f : std::max(pbr.ior, 1.0f);
+  p.sheen = pbr.sheen;
+  p.clearcoat = pbr.clearcoat;
+  p.clearcoat_gloss = 1 - pbr.clearcoat_roughness;
+  p.anisotropy = pbr.anisotropy;
+  out.bsdf = p;
   return out;
 }
 

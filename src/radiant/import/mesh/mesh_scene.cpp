@@ -226,19 +226,21 @@ bool is_gltf(const std::string& path) {
   return ext == ".gltf" || ext == ".glb";
 }
 
-// glTF's metallicRoughnessTexture as the roughness slot: its green channel (linear) times
-// roughnessFactor is the perceptual roughness, squared into the GGX alpha per lookup.
-void attach_gltf_roughness(const FileMaterial& fm, Material& m, Scene& scene, FileTextures& files, ImportReport& report) {
+// glTF's metallicRoughnessTexture as the roughness and metallic slots: its green channel
+// (linear) times roughnessFactor is the perceptual roughness the principled model takes, its
+// blue channel times metallicFactor the metalness.
+void attach_gltf_roughness(const FileMaterial& fm, Material& m, Scene& scene, FileTextures& files, ImportReport&) {
   if (fm.maps.metallic_roughness.empty()) return;
-  report.count("metallicRoughnessTexture: metalness (blue) (metallicFactor chooses the model)");
-  if (!has_roughness(m.bsdf)) return;
-  const int packed = files.get(fm, fm.maps.metallic_roughness, true, Rgb(fm.pbr->roughness), "metallicRoughnessTexture");
-  if (packed < 0) return;
-  scene.textures.push_back(ChannelTexture{texture_node(scene.textures[std::size_t(packed)]), 1});
+  const int rough = files.get(fm, fm.maps.metallic_roughness, true, Rgb(fm.pbr->roughness), "metallicRoughnessTexture");
+  if (rough < 0) return;
+  scene.textures.push_back(ChannelTexture{texture_node(scene.textures[std::size_t(rough)]), 1});
   m.maps.roughness = static_cast<int>(scene.textures.size() - 1);
-  m.maps.roughness_map = RoughnessMap::kSquare;
-  // Where one value is needed, the alpha of the texture's mean roughness stands in.
-  set_roughness(m.bsdf, alpha_of(RoughnessMap::kSquare, texture_mean(scene.textures.back()).g));
+  m.maps.roughness_map = RoughnessMap::kAlpha;  // the model squares it
+  set_roughness(m.bsdf, texture_mean(scene.textures.back()).g);  // where one value is needed
+  const int metal = files.get(fm, fm.maps.metallic_roughness, true, Rgb(fm.pbr->metallic), "metallicRoughnessTexture");
+  scene.textures.push_back(ChannelTexture{texture_node(scene.textures[std::size_t(metal)]), 2});
+  m.maps.metallic = static_cast<int>(scene.textures.size() - 1);
+  set_metallic(m.bsdf, texture_mean(scene.textures.back()).b);
 }
 
 // Gives `m` the textures and maps of the file material (mtl_materials.h lists them).

@@ -43,10 +43,14 @@ struct FileMaterial {
     FileMap metallic_roughness;            // glTF: roughness in G, metalness in B (linear)
     float bump_multiplier = 1;             // bump's -bm
   } maps = {};
-  // glTF 2.0's metallic-roughness factors (pbrMetallicRoughness), for a glTF file's
-  // materials only (gltf_materials.h maps them).
+  // glTF 2.0's metallic-roughness factors (pbrMetallicRoughness) with its transmission and
+  // IOR extensions, or MTL's PBR extension (Pr, Pm, Ps, Pc, Pcr, aniso, Ni) where a file
+  // gives Pr or Pm: the principled material gltf_materials.h makes of them.
   struct MetallicRoughness {
     float metallic = 1, roughness = 1;
+    float transmission = 0;  // KHR_materials_transmission
+    float ior = 1.5f;        // KHR_materials_ior, MTL Ni
+    float sheen = 0, clearcoat = 0, clearcoat_roughness = 0, anisotropy = 0;  // MTL Ps, Pc, Pcr, aniso
   };
   std::optional<MetallicRoughness> pbr;
   // What the file asks for that is not imported, for the importer's one warning line
