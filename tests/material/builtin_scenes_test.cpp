@@ -39,7 +39,7 @@ TEST(MoonScene, LunarSphereIsFlatAndLambertianOneDarkensToTheLimb) {
 TEST(MaterialsScene, HasOneSphereOfEachMaterialAndAllAreVisible) {
   const auto scene = builtin_scene("materials");
   ASSERT_TRUE(scene);
-  ASSERT_EQ(scene->meshes.size(), 10u);  // nine spheres and the floor
+  ASSERT_EQ(scene->meshes.size(), 19u);  // two rows of nine spheres and the floor
   raster::RasterOptions o = raster::options_from(scene->settings);
   o.supersample = 1;
   const Film film = raster::render(*scene, o);

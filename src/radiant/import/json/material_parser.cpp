@@ -6,6 +6,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <iterator>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -73,8 +74,32 @@ Glossy parse_glossy(const JsonNode& node) {
 // "model": "radiant" (the default, plastic.h) or "mitsuba" (Mitsuba 3's plastic and
 // roughplastic, coated_plastic.h: brighter when smooth, darker when rough, and with
 // "nonlinear", "distribution" and a "specular" tint).
+// pbrt-v4's layer between coat and base (layered.h): "thickness" (0.01 mean free paths),
+// "medium_albedo" (0: absorbing), "g" (0), "max_depth" (10) and "samples" (1) of the walks.
+template <class Coated>
+void parse_layer(const JsonNode& node, Coated& c) {
+  c.thickness = node.number_or("thickness", c.thickness, {0, std::numeric_limits<float>::infinity(), true, false});
+  c.medium_albedo = node.rgb_or("medium_albedo", c.medium_albedo, kUnitInterval);
+  c.g = node.number_or("g", c.g, {-1, 1, false, false});
+  if (node.has("max_depth")) c.max_depth = static_cast<std::uint8_t>(node.at("max_depth").integer(1, 255));
+  if (node.has("samples")) c.samples = static_cast<std::uint8_t>(node.at("samples").integer(1, 255));
+}
+constexpr std::string_view kLayerKeys[] = {"thickness", "medium_albedo", "g", "max_depth", "samples"};
+
 Bsdf parse_plastic(const JsonNode& node) {
-  const bool mitsuba = node.has("model") && node.at("model").choice({"radiant", "mitsuba"}) == 1;
+  const std::size_t model = node.has("model") ? node.at("model").choice({"radiant", "mitsuba", "pbrt"}) : 0;
+  const bool mitsuba = model == 1;
+  if (model == 2) {  // pbrt-v4's coateddiffuse: every bounce between coat and body kept
+    std::vector<std::string_view> keys = {"type", "model", "albedo", "roughness", "ior", "two_sided"};
+    keys.insert(keys.end(), std::begin(kLayerKeys), std::end(kLayerKeys));
+    allow_keys(node, keys);
+    CoatedDiffuse c;
+    c.reflectance = node.rgb_or("albedo", c.reflectance, kUnitInterval);
+    c.roughness = node.number_or("roughness", 0, kUnitInterval);
+    c.eta = node.number_or("ior", c.eta, kPositive);
+    parse_layer(node, c);
+    return c;
+  }
   if (!mitsuba) {
     allow_keys(node, {"type", "model", "albedo", "roughness", "ior", "two_sided"});
     const Plastic d;
@@ -96,7 +121,7 @@ Bsdf parse_plastic(const JsonNode& node) {
 
 // Either a named metal ("preset") or an explicit complex IOR ("eta" and "k"), not both.
 Conductor parse_conductor(const JsonNode& node) {
-  allow_keys(node, {"type", "preset", "eta", "k", "roughness", "roughness_v", "distribution", "two_sided"});
+  allow_keys(node, {"type", "preset", "eta", "k", "roughness", "roughness_v", "distribution", "coating", "two_sided"});
   Conductor c;
   if (const auto preset = node.find("preset")) {
     if (node.has("eta") || node.has("k")) node.fail("give either \"preset\" or \"eta\" and \"k\", not both");
@@ -194,7 +219,22 @@ Bsdf parse_bsdf(const JsonNode& m) {
     case 3: return parse_mirror(m);
     case 4: return parse_glossy(m);
     case 5: return parse_plastic(m);
-    case 6: return parse_conductor(m);
+    case 6: {
+      const Conductor metal = parse_conductor(m);
+      const auto coat = m.find("coating");
+      if (!coat) return metal;
+      // pbrt-v4's coatedconductor: a dielectric coat over the metal, with a layer between.
+      coat->expect_object();
+      std::vector<std::string_view> keys = {"ior", "roughness"};
+      keys.insert(keys.end(), std::begin(kLayerKeys), std::end(kLayerKeys));
+      coat->allow_only(keys);
+      CoatedConductor c;
+      c.conductor = metal;
+      c.interface_eta = coat->number_or("ior", c.interface_eta, kPositive);
+      c.interface_roughness = coat->number_or("roughness", 0, kUnitInterval);
+      parse_layer(*coat, c);
+      return c;
+    }
     case 7: return parse_dielectric(m);
     case 8: return parse_oren_nayar(m);
     case 9: return parse_lunar(m);
