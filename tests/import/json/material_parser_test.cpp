@@ -190,6 +190,31 @@ TEST(MaterialJson, MixAndTwoSidedNameTheirParts) {
   EXPECT_NE(error(R"({"a": {"type": "mix", "materials": ["a"]}})").find("m.json: /materials/a/materials"), std::string::npos);
 }
 
+// pbrt-v4's layered models: plastic "model": "pbrt", and a conductor's "coating".
+TEST(MaterialJson, LayeredModels) {
+  const Material d = load_material(R"({"type": "plastic", "model": "pbrt", "albedo": [0.1, 0.5, 0.2], "roughness": 0.1,
+      "ior": 1.4, "thickness": 0.3, "medium_albedo": 0.5, "g": -0.2, "max_depth": 20, "samples": 3})");
+  const auto& c = std::get<CoatedDiffuse>(d.bsdf);
+  EXPECT_EQ(c.reflectance, Rgb(0.1f, 0.5f, 0.2f));
+  EXPECT_FLOAT_EQ(c.roughness, 0.1f);
+  EXPECT_FLOAT_EQ(c.eta, 1.4f);
+  EXPECT_FLOAT_EQ(c.thickness, 0.3f);
+  EXPECT_EQ(c.medium_albedo, Rgb(0.5f));
+  EXPECT_FLOAT_EQ(c.g, -0.2f);
+  EXPECT_EQ(c.max_depth, 20);
+  EXPECT_EQ(c.samples, 3);
+  const Material m = load_material(R"({"type": "conductor", "preset": "copper", "roughness": 0.2,
+      "coating": {"ior": 1.6, "roughness": 0.05}})");
+  const auto& k = std::get<CoatedConductor>(m.bsdf);
+  EXPECT_EQ(k.conductor.k, kConductorIors[1].k);
+  EXPECT_FLOAT_EQ(k.conductor.roughness, 0.2f);
+  EXPECT_FLOAT_EQ(k.interface_eta, 1.6f);
+  EXPECT_FLOAT_EQ(k.interface_roughness, 0.05f);
+  EXPECT_FLOAT_EQ(k.thickness, 0.01f);
+  EXPECT_NE(error_of(R"({"type": "plastic", "model": "pbrt", "thickness": 0})").find("must be > 0"), std::string::npos);
+  EXPECT_NE(error_of(R"({"type": "conductor", "preset": "gold", "coating": {"eta": 1.5}})").find("unknown key"), std::string::npos);
+}
+
 TEST(MaterialJson, EveryPresetLoadsAsTheLibraryDefinesIt) {
   // Each preset's albedo at normal incidence from what docs/materials.md says it is:
   struct Expected {

@@ -29,6 +29,18 @@ struct SurfaceHit {
   Vec3 tangent{0, 0, 0};  // dpdu, for anisotropic BSDFs only (zero: any frame will do)
 };
 
+// The part a composite material shows at the hit: one per hit, by a hash of the hit (so a
+// render is the same every time), salted apart from the texture filter's choice. Out of line:
+// composites are rare, and surface_at stays small enough to inline.
+[[gnu::noinline]] inline const Material& composite_part(const Scene& scene, const TriangleMesh& mesh, const Hit& hit,
+                                                        const Material& composite, Vec3 ng, Vec3 direction) {
+  const std::uint64_t key = mix_bits((std::uint64_t(std::bit_cast<std::uint32_t>(hit.u)) << 32 |
+                                      std::bit_cast<std::uint32_t>(hit.v)) ^ 0x9e3779b97f4a7c15ull) ^ hit.face;
+  const float u = float(mix_bits(key) >> 40) * 0x1p-24f;
+  return choose_material(scene.materials, scene.textures, composite, dot(ng, direction) > 0,
+                         uv_at(mesh, hit.face, hit.u, hit.v), UvFootprint{}, u);
+}
+
 // `cone_width`: the width of the ray's footprint at the hit (the pixel's cone), for filtering
 // textures; 0 looks them up at the point. `coarse`: the ray carries light averaged over a
 // non-specular lobe, which blurs any texture detail, so lookups take a coarse isotropic
@@ -49,16 +61,8 @@ inline SurfaceHit surface_at(const Scene& scene, const Hit& hit, float cone_widt
   s.shading_normal = len > 0 ? n * (1 / len) : s.geometric_normal;
   s.material = &scene.materials[mesh.face_material[hit.face]];
   const Material& face_material = *s.material;
-  if (s.material->composite()) {
-    // One part per hit, by a hash of the hit (so a render is the same every time), salted
-    // apart from the texture filter's choice below.
-    const std::uint64_t key = mix_bits((std::uint64_t(std::bit_cast<std::uint32_t>(hit.u)) << 32 |
-                                        std::bit_cast<std::uint32_t>(hit.v)) ^ 0x9e3779b97f4a7c15ull) ^ hit.face;
-    const float u = float(mix_bits(key) >> 40) * 0x1p-24f;
-    const bool behind = dot(s.geometric_normal, direction) > 0;
-    s.material = &choose_material(scene.materials, scene.textures, *s.material, behind, uv_at(mesh, hit.face, hit.u, hit.v),
-                                  UvFootprint{}, u);
-  }
+  if (s.material->composite()) [[unlikely]]
+    s.material = &composite_part(scene, mesh, hit, *s.material, s.geometric_normal, direction);
   s.area_light = mesh.area_light;
   const Material& m = *s.material;
   // A composite's own normal or bump map (a Mitsuba normalmap around a blendbsdf) bends
