@@ -170,5 +170,25 @@ TEST(RoughDielectric, AlbedoAgreesWithBruteForceIntegration) {
     }
 }
 
+// Anisotropic rough glass (alpha 0.1 along x, 0.4 along y, the light's azimuth between them):
+// chi-square from both sides, both distributions.
+TEST(RoughDielectric, AnisotropicSamplesFollowThePdf) {
+  std::uint64_t seed = 900;
+  for (const bool beckmann : {false, true})
+    for (const float theta : {40.0f, 70.0f})
+      for (const bool from_inside : {false, true}) {
+        RoughDielectric glass{1.5f, 0.1f};
+        glass.roughness_v = 0.4f;
+        glass.beckmann = beckmann;
+        ASSERT_TRUE(glass.anisotropic());
+        const Vec3 wo = from_inside ? inside(test::direction_at(theta, 35)) : test::direction_at(theta, 35);
+        const auto r = test::chi_square_test(glass, glass, wo, 200000, seed++, 40);
+        const std::string where = std::string(beckmann ? "beckmann" : "ggx") + " at " + std::to_string(theta) +
+                                  (from_inside ? " inside" : " outside");
+        EXPECT_GT(r.p_value, 0.01 / 8) << where << ": " << r.describe();
+        EXPECT_NEAR(r.pdf_integral, r.non_delta_fraction, 0.01) << where;
+      }
+}
+
 }  // namespace
 }  // namespace radiant

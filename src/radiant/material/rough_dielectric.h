@@ -13,7 +13,8 @@
 // eta must not be 1: an index-matched boundary refracts wi = -wo, where the half vector
 // vanishes; glass() below gives the smooth model, which passes such light straight through.
 // Single scattering: light that bounces between microfacets is lost. The microfacets follow
-// GGX or, with `beckmann`, the Beckmann distribution (Mitsuba's default).
+// GGX or, with `beckmann`, the Beckmann distribution (Mitsuba's default); anisotropic when
+// roughness_v >= 0 (roughness along dpdu, roughness_v along y), as Conductor.
 
 #include <algorithm>
 #include <cmath>
@@ -31,9 +32,13 @@ struct RoughDielectric {
   float roughness = 0.1f;  // GGX alpha, at least kMinAlpha
   Rgb specular_reflectance{1}, specular_transmittance{1};  // tints; not the model's main colour
   bool beckmann = false;  // the microfacets' distribution: GGX, or Beckmann (sampled by D cos)
+  float roughness_v = -1;  // negative: isotropic
 
-  Ggx ggx() const { return {std::max(roughness, kMinAlpha)}; }
-  Beckmann beckmann_distribution() const { return {std::max(roughness, kMinAlpha)}; }
+  bool anisotropic() const { return roughness_v >= 0; }
+  float alpha_x() const { return std::max(roughness, kMinAlpha); }
+  float alpha_y() const { return anisotropic() ? std::max(roughness_v, kMinAlpha) : alpha_x(); }
+  Ggx ggx() const { return {alpha_x(), alpha_y()}; }
+  Beckmann beckmann_distribution() const { return {alpha_x(), alpha_y()}; }
   float D(Vec3 h) const { return beckmann ? beckmann_distribution().D(h) : ggx().D(h); }
   float G(Vec3 wo, Vec3 wi) const { return beckmann ? beckmann_distribution().G(wo, wi) : ggx().G(wo, wi); }
   // The density of the microfacet normal h that sample() draws: GGX's visible normals

@@ -118,5 +118,18 @@ TEST(MitsubaBsdfs, BlendAndTwoSidedWithTwoBsdfsAreComposites) {
   EXPECT_TRUE(s.materials.at(std::size_t(card.parts.b)).two_sided);  // seen from its own side
 }
 
+TEST(MitsubaBsdfs, AnisotropicRoughDielectric) {
+  ImportReport report;
+  const Scene s = load_mitsuba_text(R"(<scene version="3.0.0"><sensor type="perspective"/>
+      <shape type="sphere"><bsdf type="roughdielectric"><float name="alpha_u" value="0.05"/><float name="alpha_v" value="0.2"/>
+        </bsdf></shape></scene>)",
+                                    "t.xml", "", &report);
+  EXPECT_TRUE(report.empty()) << report.warnings()[0];
+  const auto& g = std::get<RoughDielectric>(s.materials.at(s.meshes.at(0).face_material[0]).bsdf);
+  EXPECT_FLOAT_EQ(g.roughness, 0.05f);
+  EXPECT_FLOAT_EQ(g.roughness_v, 0.2f);
+  EXPECT_TRUE(g.beckmann);
+}
+
 }  // namespace
 }  // namespace radiant

@@ -65,5 +65,14 @@ TEST(PbrtMaterials, CoatedDiffuseAndCoatedConductor) {
   EXPECT_FLOAT_EQ(defaults.thickness, 0.01f);
 }
 
+TEST(PbrtMaterials, DielectricKeepsAnisotropicRoughness) {
+  const PbrtImport p = import_pbrt("Camera \"perspective\"\nWorldBegin\nMaterial \"dielectric\" \"float uroughness\" 0.04 "
+                                   "\"float vroughness\" 0.25\n" + kTriangle, "t.pbrt", "");
+  EXPECT_TRUE(p.report.empty()) << p.report.warnings()[0];
+  const auto& g = std::get<RoughDielectric>(bsdf_of(p));
+  EXPECT_NEAR(g.roughness, 0.2f, 1e-6f);
+  EXPECT_NEAR(g.roughness_v, 0.5f, 1e-6f);
+}
+
 }  // namespace
 }  // namespace radiant

@@ -142,14 +142,18 @@ Conductor parse_conductor(const JsonNode& node) {
 // Glass tells its two sides apart itself, so "two_sided" means nothing here and is refused.
 // Smooth glass, rough glass (GGX) when "roughness" is above 0, or a thin sheet ("thin").
 Bsdf parse_dielectric(const JsonNode& node) {
-  allow_keys(node, {"type", "ior", "roughness", "thin"});
+  allow_keys(node, {"type", "ior", "roughness", "roughness_v", "thin"});
   const float eta = node.number_or("ior", Dielectric{}.eta, kPositive);
   const float roughness = node.number_or("roughness", 0, kUnitInterval);
   if (node.boolean_or("thin", false)) {
     if (roughness > 0) node.at("roughness").fail("a thin sheet is smooth: give roughness 0 or no thin");
     return ThinDielectric{eta};
   }
-  return glass(eta, roughness);
+  Bsdf b = glass(eta, roughness);
+  // Anisotropic, as a conductor's: "roughness" along the surface's u, "roughness_v" along v.
+  if (auto* rough = std::get_if<RoughDielectric>(&b); rough && node.has("roughness_v"))
+    rough->roughness_v = std::max(node.number_or("roughness_v", 0, kUnitInterval), kMinAlpha);
+  return b;
 }
 
 // Mitsuba 3's principled BSDF (Disney 2012/2015), or with "thin" its principledthin. The

@@ -166,8 +166,10 @@ Material dielectric(const MitsubaElement& e, MitsubaContext& ctx) {
   if (type == "roughdielectric" && int_ior != ext_ior) {
     find_parameter(e, "sample_visible");  // Radiant always samples the visible normals
     bool beckmann = false;
-    RoughDielectric g{int_ior / ext_ior, std::max(alpha_parameter(e, ctx, m, &beckmann), kMinAlpha)};
+    float alpha_v = -1;
+    RoughDielectric g{int_ior / ext_ior, std::max(alpha_parameter(e, ctx, m, &beckmann, &alpha_v), kMinAlpha)};
     g.beckmann = beckmann;
+    g.roughness_v = alpha_v;
     g.specular_reflectance = color_parameter(e, "specular_reflectance", Rgb(1), ColorKind::kUnbounded, ctx.report);
     g.specular_transmittance = color_parameter(e, "specular_transmittance", Rgb(1), ColorKind::kUnbounded, ctx.report);
     m.bsdf = g;

@@ -49,8 +49,11 @@ Material pbrt_material(const std::string& name, const std::string& type, const P
   } else if (type == "conductor") {
     m.bsdf = conductor(params, report);
   } else if (type == "dielectric") {
-    const float eta = pbrt_ior(params, "eta", type, report), alpha = pbrt_alpha(params, type, 0, kV4, report);
-    m.bsdf = glass(eta, alpha > 0 ? std::max(alpha, kMinAlpha) : 0);
+    const float eta = pbrt_ior(params, "eta", type, report);
+    const PbrtAlphas a = pbrt_alphas(params, type, 0, kV4, report);
+    const float alpha = std::max(a.u, a.v);  // rough if either is
+    m.bsdf = glass(eta, alpha > 0 ? std::max(a.u, kMinAlpha) : 0);
+    if (auto* rough = std::get_if<RoughDielectric>(&m.bsdf); rough && a.u != a.v) rough->roughness_v = std::max(a.v, kMinAlpha);
   } else if (type == "thindielectric") {
     m.bsdf = ThinDielectric{pbrt_ior(params, "eta", type, report)};
   } else if (type == "interface") {
