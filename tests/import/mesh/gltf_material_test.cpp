@@ -13,6 +13,7 @@
 #include "radiant/image/image_io.h"
 #include "radiant/import/scene_loader.h"
 #include "radiant/material/textured_bsdf.h"
+#include "radiant/scene/scene_error.h"
 #include "support/scene_test_helpers.h"
 
 using namespace radiant;
@@ -32,7 +33,7 @@ std::string write_quad(const TempDir& dir, const std::string& materials, const s
   std::memcpy(buffer.data() + sizeof positions + sizeof uvs, indices, sizeof indices);
   dir.write("quad.bin", buffer);
   return dir.write("quad.gltf", R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
-    "extensionsUsed": ["KHR_materials_transmission", "KHR_materials_ior"],
+    "extensionsUsed": ["KHR_materials_transmission", "KHR_materials_ior", "KHR_materials_emissive_strength"],
     "nodes": [{"mesh": 0}],
     "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "indices": 2, "material": 0}]}],
     "materials": [)" + materials + R"(], "textures": [)" + textures + R"(], "samplers": [)" + samplers +
@@ -267,4 +268,18 @@ TEST(GltfMaterial, TheBaseColourTextureIsTimesTheFactor) {
   ASSERT_GE(m.maps.reflectance, 0) << warnings_of(report);
   EXPECT_EQ(diffuse_of(bsdf_at(m, s.textures, {0.25f, 0.5f}, {})), Rgb(0.5f, 1, 0.25f));  // the white texel
   EXPECT_EQ(diffuse_of(bsdf_at(m, s.textures, {0.75f, 0.5f}, {})), Rgb(0, 0, 0.25f));     // the blue one
+}
+
+// KHR_materials_emissive_strength (which assimp 5.2 drops) multiplies emissiveFactor.
+TEST(GltfMaterial, EmissiveStrengthMultipliesTheEmissiveFactor) {
+  const TempDir dir;
+  const Scene s = load_scene_file(write_quad(dir,
+      R"({"name": "lamp", "emissiveFactor": [1, 0.5, 0.25], "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}}})",
+      "", "", ""));
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(std::get<AreaLight>(s.lights[0]).radiance, Rgb(4, 2, 1));
+  const TempDir bad_dir;
+  EXPECT_THROW(load_scene_file(write_quad(bad_dir,
+      R"({"name": "lamp", "emissiveFactor": [1, 1, 1], "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": -2}}})",
+      "", "", "")), SceneError);
 }

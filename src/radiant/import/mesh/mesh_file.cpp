@@ -16,6 +16,7 @@
 #include "radiant/import/common/excerpt.h"
 #include "radiant/import/common/scene_text.h"
 #include "radiant/import/mesh/assimp_material.h"
+#include "radiant/import/mesh/gltf_extensions.h"
 #include "radiant/import/mesh/memory_files_io.h"
 #include "radiant/import/mesh/ply_face_colors.h"
 #include "radiant/import/mesh/ply_header.h"
@@ -384,8 +385,13 @@ LoadedMesh assemble(Assimp::Importer& importer, const aiScene* scene, const std:
     result.embedded_images["*" + std::to_string(i)] = std::move(encoded);
   }
   result.mesh.name = std::filesystem::path(path).stem().string();
+  const std::vector<float> strengths = is_gltf(path) ? gltf_emissive_strengths(path) : std::vector<float>();
   for (unsigned i = 0; i < scene->mNumMaterials; ++i) {
     FileMaterial m = read_file_material(*scene->mMaterials[i], format_has_materials(path), is_gltf(path));
+    if (i < strengths.size()) {
+      if (strengths[i] < 0) throw SceneError(path, "", "material '" + m.name + "': emissiveStrength must be a finite number >= 0");
+      m.emission = m.emission * strengths[i];
+    }
     if (!m.emission.is_finite() || m.emission.min_component() < 0)
       throw SceneError(path, "", "material '" + m.name + "' has a negative or non-finite emission");
     result.materials.push_back(std::move(m));
