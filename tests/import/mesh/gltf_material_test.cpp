@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "radiant/color/srgb.h"
 #include "radiant/image/image_io.h"
@@ -278,6 +279,24 @@ TEST(GltfMaterial, EmissiveStrengthMultipliesTheEmissiveFactor) {
       "", "", ""));
   ASSERT_EQ(s.lights.size(), 1u);
   EXPECT_EQ(std::get<AreaLight>(s.lights[0]).radiance, Rgb(4, 2, 1));
+  // The same file as a .glb: after the 12-byte header its JSON chunk (padded to 4 bytes), and
+  // the buffer as its binary chunk (92 bytes, no uri).
+  auto read = [&](const char* name) {
+    std::ifstream in(std::filesystem::path(dir.path()) / name, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  std::string json = read("quad.gltf");
+  const std::string bin = read("quad.bin");
+  const std::string uri = R"(, "uri": "quad.bin")";
+  ASSERT_NE(json.find(uri), std::string::npos);
+  json.erase(json.find(uri), uri.size());
+  json.resize((json.size() + 3) / 4 * 4, ' ');
+  auto le32 = [](std::size_t v) { return std::string{char(v), char(v >> 8), char(v >> 16), char(v >> 24)}; };
+  const Scene b = load_scene_file(dir.write("quad.glb", "glTF" + le32(2) + le32(28 + json.size() + bin.size()) +
+                                                        le32(json.size()) + "JSON" + json + le32(bin.size()) +
+                                                        std::string("BIN\0", 4) + bin));
+  ASSERT_EQ(b.lights.size(), 1u);
+  EXPECT_EQ(std::get<AreaLight>(b.lights[0]).radiance, Rgb(4, 2, 1));
   const TempDir bad_dir;
   EXPECT_THROW(load_scene_file(write_quad(bad_dir,
       R"({"name": "lamp", "emissiveFactor": [1, 1, 1], "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": -2}}})",

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <fstream>
 #include <iterator>
 
@@ -18,12 +17,25 @@ std::uint32_t le32(const std::string& s, std::size_t at) {
   return v;
 }
 
-// A .glb's JSON chunk: after the 12-byte header, the first chunk (length, type "JSON").
-std::string glb_json(const std::string& bytes) {
-  if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0 || bytes.compare(16, 4, "JSON") != 0) return "";
-  const std::uint32_t length = le32(bytes, 12);
-  if (length > bytes.size() - 20) return "";
-  return bytes.substr(20, length);
+// The file's JSON: a .gltf whole, or a .glb's first chunk (after the 12-byte header: length,
+// type "JSON"), read alone so that the binary chunk, which assimp has read already, is not.
+std::string gltf_json(std::ifstream& in) {
+  std::string header(20, '\0');
+  in.read(header.data(), 20);
+  header.resize(std::size_t(in.gcount()));
+  if (header.compare(0, 4, "glTF") != 0) {
+    in.clear();
+    in.seekg(0);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
+  if (header.size() < 20 || header.compare(16, 4, "JSON") != 0) return "";
+  const std::uint32_t length = le32(header, 12);
+  in.seekg(0, std::ios::end);
+  if (std::streamoff(length) > std::streamoff(in.tellg()) - 20) return "";  // a chunk beyond the file's end
+  in.seekg(20);
+  std::string json(length, '\0');
+  in.read(json.data(), std::streamsize(json.size()));
+  return in.gcount() == std::streamsize(json.size()) ? json : "";
 }
 
 }  // namespace
@@ -31,8 +43,7 @@ std::string glb_json(const std::string& bytes) {
 std::vector<float> gltf_emissive_strengths(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return {};
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string text = bytes.compare(0, 4, "glTF") == 0 ? glb_json(bytes) : bytes;
+  const std::string text = gltf_json(in);
   const nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
   if (doc.is_discarded() || !doc.is_object()) return {};
   const auto materials = doc.find("materials");
