@@ -11,13 +11,12 @@
 #include <cstdint>
 #include <limits>
 
-#include "radiant/material/albedo_estimate.h"
 #include "radiant/material/lambert.h"
 #include "radiant/material/layered.h"
 
 namespace radiant {
 
-struct CoatedDiffuse {
+struct CoatedDiffuse : LayeredModel<CoatedDiffuse> {
   Rgb reflectance{0.5f};
   float roughness = 0;       // the coat's GGX alpha (anisotropy: alpha_u, alpha_v here)
   float thickness = 0.01f;   // in mean free paths of the medium
@@ -31,13 +30,6 @@ struct CoatedDiffuse {
     return {{eta, roughness}, Lambert{reflectance}, std::max(thickness, std::numeric_limits<float>::min()),
             medium_albedo, g, max_depth, std::max<int>(1, samples)};
   }
-
-  Rgb eval(Vec3 wo, Vec3 wi) const { return layers().eval(wo, wi); }
-  float pdf(Vec3 wo, Vec3 wi) const { return layers().pdf(wo, wi); }
-  static constexpr bool kPicksLobe = true;
-  BsdfSample sample(Vec3 wo, float u_lobe, Vec2 u) const { return layers().sample(wo, u_lobe, u); }
-  Rgb albedo(Vec3 wo) const { return wo.z > 0 ? estimate_albedo(*this, wo) : Rgb(0); }
-  std::uint8_t flags() const { return layers().flags(); }
 };
 
 }  // namespace radiant

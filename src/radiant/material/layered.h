@@ -35,6 +35,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "radiant/material/albedo_estimate.h"
 #include "radiant/material/bsdf.h"
 #include "radiant/material/coat_interface.h"
 #include "radiant/material/henyey_greenstein.h"
@@ -357,6 +358,21 @@ struct Layered {
     for (int d = depth + 2; d < max_depth; d += 2, p = p * trip) sum += p;
     return sum * exit;
   }
+};
+
+// The BSDF interface of a layered model, forwarded to the Layered<...> that Model::layers()
+// builds from its parameters (CRTP: no virtual calls, and no bytes added to the model).
+template <class Model>
+struct LayeredModel {
+  Rgb eval(Vec3 wo, Vec3 wi) const { return self().layers().eval(wo, wi); }
+  float pdf(Vec3 wo, Vec3 wi) const { return self().layers().pdf(wo, wi); }
+  static constexpr bool kPicksLobe = true;
+  BsdfSample sample(Vec3 wo, float u_lobe, Vec2 u) const { return self().layers().sample(wo, u_lobe, u); }
+  Rgb albedo(Vec3 wo) const { return wo.z > 0 ? estimate_albedo(self(), wo) : Rgb(0); }
+  std::uint8_t flags() const { return self().layers().flags(); }
+
+ private:
+  const Model& self() const { return static_cast<const Model&>(*this); }
 };
 
 }  // namespace radiant
