@@ -10,30 +10,17 @@
 #include "radiant/material/beckmann.h"
 #include "radiant/material/microfacet.h"
 #include "radiant/math/frame.h"
+#include "sphere_integration.h"
 
 namespace radiant {
 namespace {
 
-// The integral of g(h) over the upper hemisphere of microfacet normals, midpoint rule in
-// (cos theta, phi), fine enough for alpha 0.1 along one axis.
+// Over the microfacet normals, fine enough for alpha 0.1 along one axis.
 template <class G>
 double over_normals(G&& g) {
-  const int nt = 6000, np = 720;
-  double sum = 0;
-  for (int i = 0; i < nt; ++i) {
-    const double z = (i + 0.5) / nt, r = std::sqrt(std::max(0.0, 1 - z * z));
-    for (int j = 0; j < np; ++j) {
-      const double phi = (j + 0.5) * 2 * kPi / np;
-      sum += g(Vec3{float(r * std::cos(phi)), float(r * std::sin(phi)), float(z)});
-    }
-  }
-  return sum * (1.0 / nt) * (2 * kPi / np);
+  return test::integrate_over_normals(g, 6000, 720);
 }
 
-Vec3 direction(float theta_degrees, float phi_degrees) {
-  const float t = radians(theta_degrees), p = radians(phi_degrees);
-  return {std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)};
-}
 
 struct Alphas {
   float x, y;
@@ -48,7 +35,7 @@ void expect_normalised_and_smith(const char* name) {
     EXPECT_NEAR(over_normals([&](Vec3 h) { return double(d.D(h)) * h.z; }), 1, 3e-3);
     for (const float theta : {30.0f, 70.0f})
       for (const float phi : {0.0f, 35.0f, 90.0f, 200.0f}) {
-        const Vec3 wo = direction(theta, phi);
+        const Vec3 wo = test::direction_at(theta, phi);
         const double visible = d.G1(wo) * over_normals([&](Vec3 h) { return double(d.D(h)) * std::max(0.0f, dot(wo, h)); });
         EXPECT_NEAR(visible, wo.z, 4e-3) << "theta " << theta << " phi " << phi;
       }
@@ -67,7 +54,7 @@ TEST(AnisotropicMicrofacets, MaskLikeTheIsotropicAlphaOfTheirAzimuth) {
   for (const float phi : {0.0f, 30.0f, 90.0f, 135.0f}) {
     const float c = std::cos(radians(phi)), s = std::sin(radians(phi));
     const float alpha_phi = std::sqrt(a.x * a.x * c * c + a.y * a.y * s * s);
-    const Vec3 w = direction(75, phi);
+    const Vec3 w = test::direction_at(75, phi);
     EXPECT_NEAR(Ggx(a.x, a.y).lambda(w), Ggx(alpha_phi).lambda(w), 1e-5f) << phi;
     EXPECT_NEAR(Beckmann(a.x, a.y).lambda(w), Beckmann(alpha_phi).lambda(w), 1e-5f) << phi;
   }
@@ -77,7 +64,7 @@ TEST(AnisotropicGgx, VisibleNormalsIntegrateToOne) {
   for (const Alphas a : kAlphas) {
     const Ggx g{a.x, a.y};
     for (const float phi : {0.0f, 60.0f}) {
-      const Vec3 wo = direction(60, phi);
+      const Vec3 wo = test::direction_at(60, phi);
       EXPECT_NEAR(over_normals([&](Vec3 h) { return double(g.visible_pdf(wo, h)); }), 1, 4e-3) << phi;
     }
   }

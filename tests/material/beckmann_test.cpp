@@ -13,20 +13,10 @@
 namespace radiant {
 namespace {
 
-// The integral of g(h) over the upper hemisphere of microfacet normals, by a midpoint rule in
-// (cos theta, phi) fine enough for alpha 0.2.
+// Over the microfacet normals, fine enough for alpha 0.2.
 template <class G>
 double over_normals(G&& g) {
-  const int nt = 4000, np = 256;
-  double sum = 0;
-  for (int i = 0; i < nt; ++i) {
-    const double z = (i + 0.5) / nt, r = std::sqrt(std::max(0.0, 1 - z * z));
-    for (int j = 0; j < np; ++j) {
-      const double phi = (j + 0.5) * 2 * kPi / np;
-      sum += g(Vec3{float(r * std::cos(phi)), float(r * std::sin(phi)), float(z)});
-    }
-  }
-  return sum * (1.0 / nt) * (2 * kPi / np);
+  return test::integrate_over_normals(g, 4000, 256);
 }
 
 TEST(Beckmann, ProjectedNormalsIntegrateToOne) {

@@ -12,6 +12,7 @@
 
 #include "radiant/material/rough_dielectric.h"
 #include "radiant/math/rng.h"
+#include "mitsuba_reference.h"
 #include "sphere_integration.h"
 
 namespace radiant {
@@ -107,13 +108,7 @@ TEST(Principled, MatchesMitsubasReferenceValues) {
                               0.04399249702692032,  0.04111534729599953,  0.03812596574425697,  0.03500543162226677,
                               0.031735487282276154, 0.02829158864915371,  0.024633212015032768, 0.02069348469376564,
                               0.01637275144457817,  0.011544802226126194, 0.006091561634093523, 4.703659982886835e-18};
-  const Vec3 wo{1, 0, 1};
-  for (int k = 0; k < 20; ++k) {
-    const double theta = k / 19.0 * (M_PI / 2);
-    const Vec3 wi{float(std::sin(theta)), 0, float(std::cos(theta))};
-    EXPECT_NEAR(p.pdf(wo, wi), pdf_true[k], 1e-8 + 1e-5 * pdf_true[k]) << k;
-    EXPECT_NEAR(p.eval(wo, wi).r * wi.z, eval_true[k], 1e-8 + 1e-5 * eval_true[k]) << k;
-  }
+  test::expect_mitsuba_reference_values(p, pdf_true, eval_true);
 }
 
 // Everywhere outside, for opaque parameter sets, eval() is the transcription above.

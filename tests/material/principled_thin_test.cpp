@@ -12,6 +12,7 @@
 
 #include "chi_square.h"
 #include "radiant/math/rng.h"
+#include "mitsuba_reference.h"
 #include "sphere_integration.h"
 
 namespace radiant {
@@ -42,13 +43,7 @@ TEST(PrincipledThin, MatchesMitsubasReferenceValues) {
                               0.03870923072099686,  0.036474503576755524, 0.03403010591864586,  0.0313769206404686,
                               0.028513599187135696, 0.025431113317608833, 0.02210502326488495,  0.01848825439810753,
                               0.014510626904666424, 0.01009628176689148,  0.005216196645051241, 3.899415020768372e-18};
-  const Vec3 wo{1, 0, 1};
-  for (int k = 0; k < 20; ++k) {
-    const double theta = k / 19.0 * (M_PI / 2);
-    const Vec3 wi{float(std::sin(theta)), 0, float(std::cos(theta))};
-    EXPECT_NEAR(p.pdf(wo, wi), pdf_true[k], 1e-8 + 1e-5 * pdf_true[k]) << k;
-    EXPECT_NEAR(p.eval(wo, wi).r * wi.z, eval_true[k], 1e-8 + 1e-5 * eval_true[k]) << k;
-  }
+  test::expect_mitsuba_reference_values(p, pdf_true, eval_true);
 }
 
 TEST(PrincipledThin, SamplesFollowThePdfFromBothSides) {

@@ -3,6 +3,7 @@
 // spherical coordinates about a chosen axis (put the axis on a lobe's peak and a coarse grid
 // resolves it), and random directions.
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -30,6 +31,22 @@ double integrate_about(Vec3 axis, Fn fn, int n_theta = 1024, int n_phi = 256, do
     sum += ring * st;
   }
   return sum * dt * dp;
+}
+
+// Integral of g(h) over the upper hemisphere of microfacet normals, by a midpoint rule in
+// (cos theta, phi) with n_cos x n_phi cells: uniform in the projected area, where a microfacet
+// distribution is smooth.
+template <class G>
+double integrate_over_normals(G&& g, int n_cos, int n_phi) {
+  double sum = 0;
+  for (int i = 0; i < n_cos; ++i) {
+    const double z = (i + 0.5) / n_cos, r = std::sqrt(std::max(0.0, 1 - z * z));
+    for (int j = 0; j < n_phi; ++j) {
+      const double phi = (j + 0.5) * 2 * M_PI / n_phi;
+      sum += g(Vec3{float(r * std::cos(phi)), float(r * std::sin(phi)), float(z)});
+    }
+  }
+  return sum * (1.0 / n_cos) * (2 * M_PI / n_phi);
 }
 
 inline Vec3 direction_at(float theta_degrees, float phi_degrees = 0) {

@@ -10,16 +10,15 @@
 #include "radiant/material/conductor_ior.h"
 #include "radiant/render/raster/raster_renderer.h"
 #include "radiant/render/trace/trace_renderer.h"
+#include "render_test_options.h"
 #include "trace_test_scenes.h"
 
 namespace radiant {
 namespace {
 
-double mean_red(const Film& f) {
-  double sum = 0;
-  for (const Rgb& p : f.pixels()) sum += p.r;
-  return sum / double(f.pixels().size());
-}
+using test::direct_box_options;
+using test::mean_red;
+using test::raster_options;
 
 // A 2 x 2 quad facing +z, seen straight down by an orthographic camera (every pixel sees it
 // from wo = +z), lit by a distant light of irradiance 1 from `to_light`. `swap_uv`: u runs
@@ -38,24 +37,6 @@ Scene lit_metal_quad(const Conductor& metal, Vec3 to_light, bool swap_uv) {
   s.camera.projection = Projection::kOrthographic;
   s.camera.ortho_height = 1;
   return s;
-}
-
-trace::TraceOptions direct(int size) {
-  trace::TraceOptions o;
-  o.width = o.height = size;
-  o.spp = 1;
-  o.filter = trace::FilterKind::kBox;
-  o.integrator.kind = trace::IntegratorKind::kDirect;
-  o.progress = false;
-  return o;
-}
-
-raster::RasterOptions phong(int size) {
-  raster::RasterOptions r;
-  r.width = r.height = size;
-  r.shading = ShadingMode::kPhong;
-  r.progress = false;
-  return r;
 }
 
 // The radiance is f(wo, wi) cos theta_i in the frame x = dpdu. With the light tilted 40
@@ -77,8 +58,8 @@ TEST(AnisotropicConductorRender, TheHighlightFollowsDpdu) {
       const Scene scene = lit_metal_quad(metal, to_light, swap);
       const double expected = swap ? along_v : along_u;
       SCOPED_TRACE((beckmann ? "beckmann" : "ggx") + std::string(swap ? ", u along y" : ", u along x"));
-      EXPECT_NEAR(mean_red(trace::render(scene, direct(16))), expected, 1e-3 * expected);
-      EXPECT_NEAR(mean_red(raster::render(scene, phong(16))), expected, 1e-3 * expected);
+      EXPECT_NEAR(mean_red(trace::render(scene, direct_box_options(16, 1))), expected, 1e-3 * expected);
+      EXPECT_NEAR(mean_red(raster::render(scene, raster_options(16))), expected, 1e-3 * expected);
     }
   }
 }
@@ -90,8 +71,7 @@ TEST(AnisotropicConductorRender, SwappingTheAlphasEqualsSwappingTheUvs) {
   const Vec3 to_light = normalize(Vec3(0.5f, 0.2f, 1));
   const Conductor a{copper.eta, copper.k, 0.1f, false, 0.3f}, b{copper.eta, copper.k, 0.3f, false, 0.1f};
   for (const ShadingMode mode : {ShadingMode::kPhong, ShadingMode::kGouraud, ShadingMode::kFlat}) {
-    raster::RasterOptions o = phong(8);
-    o.shading = mode;
+    const raster::RasterOptions o = raster_options(8, mode);
     const double swapped_uv = mean_red(raster::render(lit_metal_quad(a, to_light, true), o));
     const double swapped_alpha = mean_red(raster::render(lit_metal_quad(b, to_light, false), o));
     const double neither = mean_red(raster::render(lit_metal_quad(a, to_light, false), o));

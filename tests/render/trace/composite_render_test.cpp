@@ -10,16 +10,15 @@
 #include "radiant/geometry/shapes.h"
 #include "radiant/render/raster/raster_renderer.h"
 #include "radiant/render/trace/trace_renderer.h"
+#include "render_test_options.h"
 #include "trace_test_scenes.h"
 
 namespace radiant {
 namespace {
 
-double mean_red(const Film& f) {
-  double sum = 0;
-  for (const Rgb& p : f.pixels()) sum += p.r;
-  return sum / double(f.pixels().size());
-}
+using test::direct_box_options;
+using test::mean_red;
+using test::raster_options;
 
 // A quad facing +z, lit head-on by a distant light of irradiance pi from +z, seen from
 // `eye_z` (3: the front, -3: the back) orthographically. Materials: 0 red 0.2, 1 red 0.8,
@@ -43,24 +42,6 @@ Scene quad_with(MaterialParts composite, float eye_z = 3, Vec3 light_from = {0, 
   return s;
 }
 
-trace::TraceOptions direct(int size, int spp) {
-  trace::TraceOptions o;
-  o.width = o.height = size;
-  o.spp = spp;
-  o.filter = trace::FilterKind::kBox;
-  o.integrator.kind = trace::IntegratorKind::kDirect;
-  o.progress = false;
-  return o;
-}
-
-raster::RasterOptions raster(ShadingMode mode) {
-  raster::RasterOptions r;
-  r.width = r.height = 16;
-  r.shading = mode;
-  r.progress = false;
-  return r;
-}
-
 TEST(CompositeRender, ABlendShadesAsTheWeightedSumOfItsParts) {
   using Kind = MaterialParts::Kind;
   for (const float w : {0.0f, 0.3f, 1.0f}) {
@@ -70,9 +51,9 @@ TEST(CompositeRender, ABlendShadesAsTheWeightedSumOfItsParts) {
     // One part per hit: 32 x 32 pixels x 16 samples, each hit 0.2 or 0.8, so the mean's
     // standard error is 0.3 sqrt(w (1 - w) / 16384) < 0.0012; 0.006 is 5 of them, and far
     // below the 0.18 that a weight read as 1 - w would give at 0.3.
-    EXPECT_NEAR(mean_red(trace::render(s, direct(32, 16))), expected, w == 0 || w == 1 ? 1e-5 : 0.006);
+    EXPECT_NEAR(mean_red(trace::render(s, direct_box_options(32, 16))), expected, w == 0 || w == 1 ? 1e-5 : 0.006);
     for (const ShadingMode mode : {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong})
-      EXPECT_NEAR(mean_red(raster::render(s, raster(mode))), expected, 1e-5);
+      EXPECT_NEAR(mean_red(raster::render(s, raster_options(16, mode))), expected, 1e-5);
   }
 }
 
@@ -81,11 +62,11 @@ TEST(CompositeRender, SidesShowTheBackMaterialFromBehind) {
   using Kind = MaterialParts::Kind;
   const Scene front = quad_with({Kind::kSides, 0, 1});
   const Scene back = quad_with({Kind::kSides, 0, 1}, -3, {0, 0, -1});
-  EXPECT_NEAR(mean_red(trace::render(front, direct(8, 1))), 0.2, 1e-5);
-  EXPECT_NEAR(mean_red(trace::render(back, direct(8, 1))), 0.8, 1e-5);
-  EXPECT_NEAR(mean_red(raster::render(front, raster(ShadingMode::kPhong))), 0.2, 1e-5);
-  EXPECT_NEAR(mean_red(raster::render(back, raster(ShadingMode::kPhong))), 0.8, 1e-5);
-  EXPECT_NEAR(mean_red(raster::render(back, raster(ShadingMode::kGouraud))), 0.8, 1e-5);
+  EXPECT_NEAR(mean_red(trace::render(front, direct_box_options(8, 1))), 0.2, 1e-5);
+  EXPECT_NEAR(mean_red(trace::render(back, direct_box_options(8, 1))), 0.8, 1e-5);
+  EXPECT_NEAR(mean_red(raster::render(front, raster_options(16, ShadingMode::kPhong))), 0.2, 1e-5);
+  EXPECT_NEAR(mean_red(raster::render(back, raster_options(16, ShadingMode::kPhong))), 0.8, 1e-5);
+  EXPECT_NEAR(mean_red(raster::render(back, raster_options(16, ShadingMode::kGouraud))), 0.8, 1e-5);
 }
 
 }  // namespace

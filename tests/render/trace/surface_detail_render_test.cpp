@@ -13,6 +13,7 @@
 #include "radiant/render/radiosity/solver.h"
 #include "radiant/render/raster/raster_renderer.h"
 #include "radiant/render/trace/trace_renderer.h"
+#include "render_test_options.h"
 #include "trace_test_scenes.h"
 
 namespace radiant {
@@ -20,32 +21,11 @@ namespace {
 
 using test::add_material;
 using test::add_mesh;
+using test::direct_box_options;
+using test::mean_green;
+using test::raster_options;
 
 constexpr float kAlbedo = 0.5f;
-
-trace::TraceOptions direct_options(int size, int spp) {
-  trace::TraceOptions o;
-  o.width = o.height = size;
-  o.spp = spp;
-  o.filter = trace::FilterKind::kBox;
-  o.integrator.kind = trace::IntegratorKind::kDirect;
-  o.progress = false;
-  return o;
-}
-
-raster::RasterOptions phong_options(int size) {
-  raster::RasterOptions r;
-  r.width = r.height = size;
-  r.shading = ShadingMode::kPhong;
-  r.progress = false;
-  return r;
-}
-
-double mean_green(const Film& f) {
-  double sum = 0;
-  for (const Rgb& p : f.pixels()) sum += p.g;
-  return sum / double(f.pixels().size());
-}
 
 // A 2 x 2 Lambertian quad facing +z (uvs (0,0) to (1,1) along x and y) filling an orthographic
 // view, lit by a distant light of irradiance pi arriving from `to_light`: its radiance is
@@ -90,10 +70,10 @@ TEST(NormalMapRender, AConstantTiltShadesLikeTheTiltedPlane) {
     mapped.materials[0].maps.normal = 0;
     const Scene turned = lit_quad(lambert(), to_light, k.axis, tilt);
     const double expected = kAlbedo * dot(k.normal, to_light);
-    EXPECT_NEAR(mean_green(trace::render(mapped, direct_options(16, 1))), expected, 1e-4);
-    EXPECT_NEAR(mean_green(trace::render(turned, direct_options(16, 1))), expected, 1e-4);
-    EXPECT_NEAR(mean_green(raster::render(mapped, phong_options(16))), expected, 1e-4);
-    EXPECT_NEAR(mean_green(raster::render(turned, phong_options(16))), expected, 1e-4);
+    EXPECT_NEAR(mean_green(trace::render(mapped, direct_box_options(16, 1))), expected, 1e-4);
+    EXPECT_NEAR(mean_green(trace::render(turned, direct_box_options(16, 1))), expected, 1e-4);
+    EXPECT_NEAR(mean_green(raster::render(mapped, raster_options(16))), expected, 1e-4);
+    EXPECT_NEAR(mean_green(raster::render(turned, raster_options(16))), expected, 1e-4);
   }
 }
 
@@ -113,8 +93,8 @@ TEST(BumpMapRender, ALinearRampShadesLikeTheTiltedPlane) {
   bumped.materials[0].maps.bump_scale = k;
   const Vec3 n{-std::sin(radians(25)), 0, std::cos(radians(25))};
   const double expected = kAlbedo * dot(n, to_light);
-  EXPECT_NEAR(mean_green(trace::render(bumped, direct_options(16, 1))), expected, 1e-3);
-  EXPECT_NEAR(mean_green(raster::render(bumped, phong_options(16))), expected, 1e-3);
+  EXPECT_NEAR(mean_green(trace::render(bumped, direct_box_options(16, 1))), expected, 1e-3);
+  EXPECT_NEAR(mean_green(raster::render(bumped, raster_options(16))), expected, 1e-3);
 }
 
 // A white furnace (an enclosure emitting 1 all round) around a white Lambertian sphere whose
@@ -192,8 +172,8 @@ TEST(OpacityMask, AHalfOpaqueScreenPassesHalfTheLight) {
     s.camera.projection = Projection::kOrthographic;
     s.camera.ortho_height = 8;
     const double expected = kAlbedo * 0.5;
-    EXPECT_NEAR(mean_green(trace::render(s, direct_options(64, 4))), expected, 0.01) << "checker " << checker;
-    raster::RasterOptions r = phong_options(64);
+    EXPECT_NEAR(mean_green(trace::render(s, direct_box_options(64, 4))), expected, 0.01) << "checker " << checker;
+    raster::RasterOptions r = raster_options(64);
     r.shadows = true;
     r.shadow_map_resolution = 2048;
     EXPECT_NEAR(mean_green(raster::render(s, r)), expected, 0.02) << "checker " << checker;
@@ -203,7 +183,7 @@ TEST(OpacityMask, AHalfOpaqueScreenPassesHalfTheLight) {
     // (0.25 x the lit floor).
     s.camera.position = {0, 0, 3};
     const double through = kAlbedo * (checker ? 0.5 : 0.25);
-    EXPECT_NEAR(mean_green(trace::render(s, direct_options(64, 4))), through, 0.01) << "checker " << checker;
+    EXPECT_NEAR(mean_green(trace::render(s, direct_box_options(64, 4))), through, 0.01) << "checker " << checker;
     EXPECT_NEAR(mean_green(raster::render(s, r)), through, 0.02) << "checker " << checker;
   }
 }
@@ -238,10 +218,10 @@ TEST(TexturedEmission, AFineCheckerEmitterLightsLikeItsMean) {
     return s;
   };
   const Scene uniform = scene(false), textured = scene(true);
-  const double lit = mean_green(trace::render(uniform, direct_options(16, 256)));
+  const double lit = mean_green(trace::render(uniform, direct_box_options(16, 256)));
   ASSERT_GT(lit, 0.05);
-  EXPECT_NEAR(mean_green(trace::render(textured, direct_options(16, 256))), lit, 0.015 * lit);  // ~4 sigma
-  raster::RasterOptions r = phong_options(16);
+  EXPECT_NEAR(mean_green(trace::render(textured, direct_box_options(16, 256))), lit, 0.015 * lit);  // ~4 sigma
+  raster::RasterOptions r = raster_options(16);
   EXPECT_NEAR(mean_green(raster::render(textured, r)), mean_green(raster::render(uniform, r)), 0.01 * lit);
   // Radiosity: each emitting element's exitance is the texture's mean over it.
   auto radiosity_floor = [](const Scene& s) {
@@ -262,7 +242,7 @@ TEST(TexturedEmission, AFineCheckerEmitterLightsLikeItsMean) {
   looking_up.camera = test::camera_at({0, 0, 1}, {0, 0, 2}, 40);
   looking_up.camera.projection = Projection::kOrthographic;
   looking_up.camera.ortho_height = 2;
-  trace::TraceOptions point = direct_options(64, 1);
+  trace::TraceOptions point = direct_box_options(64, 1);
   point.filter = trace::FilterKind::kBox;
   point.filter_textures = false;
   const Film seen = trace::render(looking_up, point);

@@ -9,10 +9,14 @@
 #include "radiant/image/metrics.h"
 #include "radiant/render/raster/raster_renderer.h"
 #include "radiant/render/trace/trace_renderer.h"
+#include "render_test_options.h"
 #include "trace_test_scenes.h"
 
 namespace radiant {
 namespace {
+
+using test::direct_box_options;
+using test::mean_green;
 
 using test::add_material;
 using test::add_mesh;
@@ -34,37 +38,20 @@ Scene checker_plane(TriangleMesh quad, float checks_per_unit, Vec3 light_directi
   return s;
 }
 
-trace::TraceOptions trace_options(int width, int height, int spp) {
-  trace::TraceOptions o;
-  o.width = width;
-  o.height = height;
-  o.spp = spp;
-  o.filter = trace::FilterKind::kBox;
-  o.integrator.kind = trace::IntegratorKind::kDirect;
-  o.progress = false;
-  return o;
-}
-
-double mean_green(const Film& f) {
-  double sum = 0;
-  for (const Rgb& p : f.pixels()) sum += p.g;
-  return sum / double(f.pixels().size());
-}
-
 // Seen whole, the checkerboard's mean is its colours' mean, 0.5, in both renderers.
 TEST(TexturedRender, ACheckerboardPlaneAveragesToItsAnalyticMean) {
   Scene s = checker_plane(make_quad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}), 16, {0, 0, -1});
   s.camera = test::camera_at({0, 0, 3}, {0, 0, 0}, 40);
   s.camera.projection = Projection::kOrthographic;
   s.camera.ortho_height = 2;  // the view is the quad
-  EXPECT_NEAR(mean_green(trace::render(s, trace_options(64, 64, 4))), 0.5, 1e-3);
+  EXPECT_NEAR(mean_green(trace::render(s, direct_box_options(64, 64, 4))), 0.5, 1e-3);
   raster::RasterOptions r;
   r.width = r.height = 64;
   r.progress = false;
   EXPECT_NEAR(mean_green(raster::render(s, r)), 0.5, 1e-3);
   // Untextured, the stand-in colour is the material's own.
   s.materials[0].maps.reflectance = -1;
-  EXPECT_NEAR(mean_green(trace::render(s, trace_options(16, 16, 1))), 0.5, 1e-3);
+  EXPECT_NEAR(mean_green(trace::render(s, direct_box_options(16, 16, 1))), 0.5, 1e-3);
 }
 
 // A fine checkerboard receding to the horizon: one lookup at each pixel's centre, filtered
@@ -74,12 +61,12 @@ TEST(TexturedRender, FilteringOverTheRayConeConvergesAtOneSamplePerPixel) {
   Scene s = checker_plane(make_quad({-50, 0, 50}, {50, 0, 50}, {50, 0, -50}, {-50, 0, -50}), 40, normalize(Vec3(0, -1, 0)));
   s.camera = test::camera_at({0, 1, 3}, {0, 0.6f, 0}, 50);
   const Film reference = [&] {
-    trace::TraceOptions o = trace_options(64, 48, 1024);
+    trace::TraceOptions o = direct_box_options(64, 48, 1024);
     o.filter_textures = false;
     return trace::render(s, o);
   }();
   // One sample at each pixel's centre: the texture filter does all the anti-aliasing.
-  trace::TraceOptions filtered = trace_options(64, 48, 1);
+  trace::TraceOptions filtered = direct_box_options(64, 48, 1);
   filtered.filter = trace::FilterKind::kPoint;
   trace::TraceOptions point = filtered;
   point.filter_textures = false;
