@@ -138,7 +138,8 @@ def hapke_albedo(w, b0, h):
 
 def approximate(name, m, materials):
     """A Radiant JSON material -> ("principled", params, note) or ("mix", fac, a, b, note) or
-    ("thin", fac, params, base, note). params are Principled inputs by name."""
+    ("thin", fac, params, base, note) or ("coat", ior, roughness, body, note). params are Principled
+    inputs by name."""
     t = m.get("type", "lambert")
     if t == "preset":
         return approximate(name, PRESETS[m["name"]], materials)
@@ -188,18 +189,23 @@ def approximate(name, m, materials):
             note = "conductor -> metallic 1, base = F0 from (eta, k) (Schlick instead of the exact complex Fresnel)"
         else:
             # pbrt's coatedconductor: the metal's F0 under the coat's medium (IOR ci), dimmed by
-            # the coat's transmission in and out at normal incidence and the absorbing layer
-            # (exp(-2 thickness)); the coat's own reflection as Principled's clear coat, whose
-            # GTR1 lobe weighs 0.25 * Schlick(0.04): about a quarter of a real IOR 1.5 coat.
+            # the coat's transmission on the way out at normal incidence and the absorbing layer
+            # (exp(-2 thickness)), under a real coat: a Mix Shader whose factor is a Fresnel node
+            # of the coat's IOR, between the metal (weight 1 - F: the way in) and a GGX Glossy
+            # BSDF of the coat's alpha (weight F), as Blender users layer a coat. Principled's
+            # clear coat would reflect only 0.25 * Schlick(0.04) through a long-tailed GTR1 lobe,
+            # a quarter of a real coat, and hide the coat's sharp reflections of the two delta
+            # lights, which are most of Radiant's noise on this sphere.
             ci = float(coat.get("ior", 1.5))
             if coat.get("medium_albedo") is not None:
                 raise SystemExit(f"cycles_materials.py: {name}: a scattering coat medium is not mapped")
-            t_coat = (1 - ((ci - 1) / (ci + 1)) ** 2) ** 2 * math.exp(-2 * float(coat.get("thickness", 0.01)))
-            f0 = tuple(c * t_coat for c in conductor_f0(eta, k, ci))
-            p = {"Base Color": f0, "Metallic": 1.0, "Clearcoat": 1.0,
-                 "Clearcoat Roughness": math.sqrt(max(float(coat.get("roughness", 0)), 1e-6))}
-            note = ("coated conductor -> metallic 1, base = F0 under the coat x coat transmission x layer "
-                    "(%.3f, %.3f, %.3f), clearcoat 1 with roughness sqrt(coat alpha)" % f0)
+            t_out = (1 - ((ci - 1) / (ci + 1)) ** 2) * math.exp(-2 * float(coat.get("thickness", 0.01)))
+            f0 = tuple(c * t_out for c in conductor_f0(eta, k, ci))
+            coat_r = math.sqrt(max(float(coat.get("roughness", 0)), 1e-6))
+            p = {"Base Color": f0, "Metallic": 1.0}
+            note = ("coated conductor -> Mix Shader (fac Fresnel(IOR %g)) of a metallic-1 Principled, base = "
+                    "F0 under the coat x coat transmission x layer (%.3f, %.3f, %.3f), and a GGX Glossy "
+                    "BSDF of roughness %.3f (sqrt(coat alpha))" % (ci, *f0, coat_r))
         if "roughness_v" in m:
             # Anisotropic GGX: Cycles has alpha_x = r^2/aspect along the tangent and r^2 aspect
             # across, aspect = sqrt(1 - 0.9 anisotropic). Radiant's alpha_u runs along dpdu (round
@@ -216,6 +222,8 @@ def approximate(name, m, materials):
         else:
             p["Roughness"] = math.sqrt(au)
             note += f", roughness sqrt({au:g})"
+        if coat is not None:
+            return ("coat", ci, coat_r, ("principled", p, ""), note)
         return ("principled", p, note)
     if t == "dielectric":
         if m.get("thin"):
@@ -328,6 +336,19 @@ def build_shader(nt, desc):
         translucent = nt.nodes.new("ShaderNodeBsdfTranslucent")
         translucent.inputs["Color"].default_value = (*base, 1.0)
         nt.links.new(translucent.outputs["BSDF"], mix.inputs[2])
+        return mix.outputs["Shader"]
+    if kind == "coat":
+        _, ior, roughness, body, _ = desc
+        mix = nt.nodes.new("ShaderNodeMixShader")
+        fresnel = nt.nodes.new("ShaderNodeFresnel")
+        fresnel.inputs["IOR"].default_value = ior
+        nt.links.new(fresnel.outputs["Fac"], mix.inputs["Fac"])
+        nt.links.new(build_shader(nt, body), mix.inputs[1])
+        glossy = nt.nodes.new("ShaderNodeBsdfGlossy")
+        glossy.distribution = "GGX"
+        glossy.inputs["Color"].default_value = (1.0, 1.0, 1.0, 1.0)
+        glossy.inputs["Roughness"].default_value = roughness
+        nt.links.new(glossy.outputs["BSDF"], mix.inputs[2])
         return mix.outputs["Shader"]
     if kind == "mix":
         _, fac, a, b, _ = desc
