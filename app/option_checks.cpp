@@ -106,12 +106,16 @@ void check_option_pairs(const RenderArgs& args, const std::function<bool(const s
   if (args.renderer == "raster" && args.raster.shadows == "off")
     warn_if_given(given, {"--shadow-map-res"}, "with --shadows off");
   if (args.renderer != "radiosity") return;
-  if (args.radiosity.form_factors == "hemicube") warn_if_given(given, {"--visibility-rays"}, "with --form-factors hemicube");
+  if (args.radiosity.solver == "hierarchical")
+    warn_if_given(given, {"--form-factors", "--hemicube-res"}, "with --solver hierarchical (its links are ray cast)");
+  else if (args.radiosity.form_factors == "hemicube") warn_if_given(given, {"--visibility-rays"}, "with --form-factors hemicube");
   else warn_if_given(given, {"--hemicube-res"}, "with --form-factors ray");
+  if (args.radiosity.solver != "hierarchical") warn_if_given(given, {"--link-tolerance"}, "without --solver hierarchical");
   if (args.radiosity.refine_passes == 0) warn_if_given(given, {"--refine-threshold", "--refine-levels"}, "without --refine N");
 }
 
-void check_radiosity_options(const std::string& display, bool loading, const std::function<bool(const std::string&)>& given) {
+void check_radiosity_options(const std::string& display, const std::string& solver, bool loading,
+                             const std::function<bool(const std::string&)>& given) {
   auto warn_if_given = [&](std::initializer_list<const char*> options, const std::string& because) {
     app::warn_if_given(given, options, because);
   };
@@ -119,10 +123,12 @@ void check_radiosity_options(const std::string& display, bool loading, const std
     warn_if_given({"--supersample"}, "with --display gather (it takes --spp samples per pixel)");
   else
     warn_if_given({"--spp", "--seed", "--max-depth", "--gather-rays"}, "with --display " + display + " (only gather traces rays)");
-  if (loading)
-    warn_if_given({"--form-factors", "--solver", "--converge", "--hemicube-res", "--visibility-rays", "--refine",
-                   "--refine-threshold", "--refine-levels"},
-                  "with --load-solution (the solution is not solved again)");
+  if (!loading) return;
+  warn_if_given({"--form-factors", "--converge", "--hemicube-res", "--visibility-rays", "--refine", "--refine-threshold",
+                 "--refine-levels", "--link-tolerance"},
+                "with --load-solution (the solution is not solved again)");
+  // --solver hierarchical still counts: it meshes 2^k x 2^k, as the saved solution was.
+  if (solver != "hierarchical") warn_if_given({"--solver"}, "with --load-solution (the solution is not solved again)");
 }
 
 }  // namespace radiant::app

@@ -27,6 +27,7 @@ void check_option_pairs(const RenderArgs& args, const std::function<bool(const s
 
 // For `radiant render --renderer radiosity`: a warning for each option that does nothing with
 // this display mode, or (`loading`) with a solution loaded rather than solved.
-void check_radiosity_options(const std::string& display, bool loading, const std::function<bool(const std::string&)>& given);
+void check_radiosity_options(const std::string& display, const std::string& solver, bool loading,
+                             const std::function<bool(const std::string&)>& given);
 
 }  // namespace radiant::app

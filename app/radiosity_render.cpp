@@ -26,8 +26,13 @@ void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
       ->check(CLI::Range(std::size_t(1), std::size_t(1) << 26))->capture_default_str()->group(group);
   r->add_option("--form-factors", a.form_factors, "hemicube (rasterized) or ray (contour formula, Embree visibility)")
       ->check(CLI::IsMember({"hemicube", "ray"}))->capture_default_str()->group(group);
-  r->add_option("--solver", a.solver, "progressive (shooting) or gauss-seidel (gathering, stores n^2 form factors)")
-      ->check(CLI::IsMember({"progressive", "gauss-seidel"}))->capture_default_str()->group(group);
+  r->add_option("--solver", a.solver,
+                "progressive (shooting), gauss-seidel (gathering, stores n^2 form factors) or hierarchical (links "
+                "between quadtree levels, ray-cast form factors; splits each triangle 2^k x 2^k)")
+      ->check(CLI::IsMember({"progressive", "gauss-seidel", "hierarchical"}))->capture_default_str()->group(group);
+  r->add_option("--link-tolerance", a.link_tolerance,
+                "Hierarchical: split a link whose estimated error exceeds this fraction of the receiver's irradiance")
+      ->check(finite_number())->check(CLI::Range(1e-6, 1.0))->capture_default_str()->group(group);
   r->add_option("--converge", a.convergence, "Stop when the unshot power is below this fraction of the emitted")
       ->check(finite_number())->check(CLI::Range(1e-9, 1.0))->capture_default_str()->group(group);
   r->add_option("--hemicube-res", a.hemicube_resolution, "Hemicube top face resolution (even)")
@@ -63,8 +68,11 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
   const RadiosityArgs& args = all_args.radiosity;
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  radiosity::Elements elements =
-      radiosity::make_elements(scene, {.element_size = args.element_size, .max_elements = args.max_elements});
+  const bool hierarchical = args.solver == "hierarchical";
+  if (hierarchical && args.refine_passes > 0)
+    throw std::invalid_argument("--refine is for the progressive and gauss-seidel solvers: the hierarchical solver refines its links");
+  radiosity::Elements elements = radiosity::make_elements(
+      scene, {.element_size = args.element_size, .max_elements = args.max_elements, .power_of_two = hierarchical});
   for (const auto& m : elements.non_diffuse_materials)
     std::cerr << "radiant: warning: radiosity treats material '" << m
               << "' as diffuse with its albedo at normal incidence (the gather display still traces mirrors and glass)\n";
@@ -76,7 +84,10 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
 
   radiosity::SolveOptions options;
   options.form_factors = args.form_factors == "ray" ? radiosity::FormFactorMethod::kRayCast : radiosity::FormFactorMethod::kHemicube;
-  options.solver = args.solver == "gauss-seidel" ? radiosity::SolverKind::kGaussSeidel : radiosity::SolverKind::kProgressive;
+  options.solver = hierarchical                   ? radiosity::SolverKind::kHierarchical
+                   : args.solver == "gauss-seidel" ? radiosity::SolverKind::kGaussSeidel
+                                                   : radiosity::SolverKind::kProgressive;
+  options.link_tolerance = args.link_tolerance;
   if (args.hemicube_resolution % 2 != 0) throw std::invalid_argument("--hemicube-res must be even");
   options.hemicube_resolution = args.hemicube_resolution;
   options.visibility_rays = args.visibility_rays;
@@ -123,8 +134,10 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
   std::snprintf(buf, sizeof buf,
                 "radiosity (%s form factors, %s, %zu patches of size %.3g, %zu elements, %zu %s, unshot %.2g%s; solve %.2f s) "
                 "shown %s%s in %.2f s",
-                args.form_factors.c_str(), args.solver.c_str(), elements.patches.size(), double(elements.element_size), elements.size(),
-                solution.steps, options.solver == radiosity::SolverKind::kProgressive ? "shots" : "sweeps",
+                hierarchical ? "ray-cast" : args.form_factors.c_str(), args.solver.c_str(), elements.patches.size(), double(elements.element_size), elements.size(),
+                solution.steps, options.solver == radiosity::SolverKind::kProgressive ? "shots"
+                                : hierarchical ? ("sweeps over " + std::to_string(solution.links) + " links").c_str()
+                                               : "sweeps",
                 solution.unshot_fraction, solution.interrupted ? ", interrupted" : "",
                 std::chrono::duration<double>(t1 - t0).count(), args.display.c_str(),
                 mode == radiosity::DisplayMode::kGather ? (", " + std::to_string(settings.spp) + " spp x " +

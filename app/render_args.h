@@ -31,6 +31,7 @@ struct RadiosityArgs {
   std::string form_factors = "hemicube";
   std::string solver = "progressive";
   double convergence = 1e-3;
+  double link_tolerance = 0.01;   // hierarchical: link error / the receiver's irradiance
   int hemicube_resolution = 128;
   int visibility_rays = 8;
   int gather_rays = 16;

@@ -137,7 +137,7 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
   install_interrupt_handlers();
   check_renderer_options(args.renderer, given);
   check_option_pairs(args, given);
-  if (args.renderer == "radiosity") check_radiosity_options(args.radiosity.display, !args.radiosity.load_solution.empty(), given);
+  if (args.renderer == "radiosity") check_radiosity_options(args.radiosity.display, args.radiosity.solver, !args.radiosity.load_solution.empty(), given);
   if (args.spp && *args.spp == 0 && !(args.trace.time_limit > 0))
     throw std::invalid_argument("--spp 0 means no limit on samples, and needs --time SECONDS to end");
   if (args.output && args.output->empty()) throw std::invalid_argument("-o: an empty file name");

@@ -137,6 +137,22 @@ TEST_F(Cli, AnOptionThatAnotherMakesUselessIsAWarning) {
   EXPECT_NE(h.output.find("--refine-levels does nothing without --refine N"), std::string::npos) << h.output;
 }
 
+// The hierarchical solver: its own meshing and links, and the options it has no use for.
+TEST_F(Cli, TheHierarchicalSolverRunsAndSaysWhatItIgnores) {
+  const Result r = run("render cornell --renderer radiosity --solver hierarchical --element-size 150 --size 8x8 "
+                       "--form-factors hemicube -o " + path("h.png"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("--form-factors does nothing with --solver hierarchical"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ray-cast form factors, hierarchical"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" links"), std::string::npos) << r.output;
+  const Result refine = run("render cornell --renderer radiosity --solver hierarchical --refine 2 --size 8x8 -q -o " + path("r.png"));
+  EXPECT_NE(refine.exit_code, 0);
+  EXPECT_NE(refine.output.find("--refine is for the progressive and gauss-seidel solvers"), std::string::npos) << refine.output;
+  EXPECT_FALSE(std::filesystem::exists(path("r.png")));
+  const Result tolerance = run("render cornell --renderer radiosity --converge 0.5 --element-size 150 --link-tolerance 0.1 --size 8x8 -q -o " + path("t.png"));
+  EXPECT_NE(tolerance.output.find("--link-tolerance does nothing without --solver hierarchical"), std::string::npos) << tolerance.output;
+}
+
 // More threads than cores: one line of Radiant's, not oneTBB's own warnings.
 TEST_F(Cli, MoreThreadsThanCoresIsOneWarning) {
   const Result r = run("render cornell --renderer path --spp 1 --size 8x8 -q --threads 4096 -o " + path("t.png"));

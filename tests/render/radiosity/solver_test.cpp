@@ -31,12 +31,22 @@ SolveOptions options_for(Config c) {
   o.hemicube_resolution = 64;
   o.visibility_rays = 4;
   o.convergence = 1e-5;
+  // Hierarchical: tighter than the default 0.01, under which single elements of the furnace
+  // are off by up to 1.3% (a leaf takes its links' factors from coarser nodes).
+  o.link_tolerance = 0.002;
   return o;
+}
+
+// The hierarchical solver's quadtrees need power-of-two splits.
+MeshingOptions meshing_for(Config c, float element_size) {
+  return {.element_size = element_size, .power_of_two = c.solver == SolverKind::kHierarchical};
 }
 
 std::string name_of(const testing::TestParamInfo<Config>& info) {
   return std::string(info.param.ff == FormFactorMethod::kHemicube ? "Hemicube" : "RayCast") +
-         (info.param.solver == SolverKind::kProgressive ? "Progressive" : "GaussSeidel");
+         (info.param.solver == SolverKind::kProgressive   ? "Progressive"
+          : info.param.solver == SolverKind::kGaussSeidel ? "GaussSeidel"
+                                                          : "Hierarchical");
 }
 
 // An inward-facing cube of reflectance rho whose every face emits E.
@@ -150,7 +160,7 @@ TEST(Meshing, VertexAverageIsAreaWeighted) {
 
 TEST_P(Solvers, FurnaceGivesEOverOneMinusRho) {
   for (float rho : {0.5f, 0.8f}) {
-    const Elements el = make_elements(furnace(Rgb(rho, 0.5f, 0), Rgb(1, 2, 3)), {.element_size = 0.3f});
+    const Elements el = make_elements(furnace(Rgb(rho, 0.5f, 0), Rgb(1, 2, 3)), meshing_for(GetParam(), 0.3f));
     SolveOptions o = options_for(GetParam());
     const Solution s = solve(el, o);
     const std::vector<Rgb> b = s.displayed(el);
@@ -174,7 +184,7 @@ TEST_P(Solvers, FurnaceGivesEOverOneMinusRho) {
 }
 
 TEST_P(Solvers, SphereWithAnEmittingCap) {
-  const Elements el = make_elements(sphere_with_cap(0.5f, Rgb(1)), {.element_size = 1});
+  const Elements el = make_elements(sphere_with_cap(0.5f, Rgb(1)), meshing_for(GetParam(), 1));
   ASSERT_EQ(el.splits[0], 1);
   double cap_area = 0;
   for (const auto& e : el.elements)
@@ -208,7 +218,7 @@ TEST_P(Solvers, AbsorbedEqualsEmittedInAClosedScene) {
   s.materials.push_back({"red", Lambert{Rgb(0.6f, 0.1f, 0.05f)}, true});
   assign_material(s.meshes[1], 1);
   make_emitter(s, 2, Rgb(1, 1, 1));
-  const Elements el = make_elements(s, {.element_size = 0.3f});
+  const Elements el = make_elements(s, meshing_for(GetParam(), 0.3f));
   const Solution sol = solve(el, options_for(GetParam()));
   const Rgb emitted = emitted_power(el), absorbed = absorbed_power(el, sol);
   Rgb unshot(0);
@@ -221,7 +231,8 @@ INSTANTIATE_TEST_SUITE_P(Radiosity, Solvers,
                          testing::Values(Config{FormFactorMethod::kHemicube, SolverKind::kProgressive},
                                          Config{FormFactorMethod::kHemicube, SolverKind::kGaussSeidel},
                                          Config{FormFactorMethod::kRayCast, SolverKind::kProgressive},
-                                         Config{FormFactorMethod::kRayCast, SolverKind::kGaussSeidel}),
+                                         Config{FormFactorMethod::kRayCast, SolverKind::kGaussSeidel},
+                                         Config{FormFactorMethod::kRayCast, SolverKind::kHierarchical}),
                          name_of);
 
 TEST(Progressive, StopsAtTheRequestedUnshotFractionWithAnAmbientTerm) {
@@ -244,4 +255,32 @@ TEST(Progressive, StopsAtTheRequestedUnshotFractionWithAnAmbientTerm) {
     sa += a[i].g * el.elements[i].area, sb += b[i].g * el.elements[i].area, s0 += coarse.radiosity[i].g * el.elements[i].area;
   EXPECT_NEAR(sa / sb, 1, 0.02);
   EXPECT_LT(s0 / sb, 0.99);
+}
+
+// Hierarchical radiosity moves the light between two unit squares, an emitter and a white
+// receiver (nothing else reflects), as their area-to-area form factor says: the receiver's mean
+// radiosity is F E, for squares sharing an edge at right angles and for squares facing each
+// other at distance 1 (PHYSICS.md), at a coarse and a fine tolerance.
+TEST(Hierarchical, TransportBetweenUnitSquaresIsTheirFormFactor) {
+  for (const bool parallel : {false, true}) {
+    Scene s;
+    const auto black = add_material(s, Rgb(0)), white = add_material(s, Rgb(1));
+    add_mesh(s, make_quad(Vec3(0.5f, 0.5f, 0), Vec2(1, 1), Vec3(0, 0, 1)), black);
+    if (parallel) add_mesh(s, make_quad(Vec3(0.5f, 0.5f, 1), Vec2(1, 1), Vec3(0, 0, -1)), white);
+    else add_mesh(s, make_quad(Vec3(0, 0.5f, 0.5f), Vec2(1, 1), Vec3(1, 0, 0)), white);
+    make_emitter(s, 0, Rgb(1));
+    const Elements el = make_elements(s, {.element_size = 0.05f, .power_of_two = true});
+    for (const double tolerance : {0.1, 0.01}) {
+      SolveOptions o;
+      o.solver = SolverKind::kHierarchical;
+      o.link_tolerance = tolerance;
+      o.convergence = 1e-6;
+      const Solution sol = solve(el, o);
+      double sum = 0, area = 0;
+      for (std::size_t i = 0; i < el.size(); ++i)
+        if (el.elements[i].mesh == 1) sum += sol.radiosity[i].g * el.elements[i].area, area += el.elements[i].area;
+      EXPECT_NEAR(sum / area, parallel ? 0.199825 : 0.200044, 2e-4) << (parallel ? "parallel" : "perpendicular") << " tolerance " << tolerance;
+      EXPECT_LT(sol.links, el.size() * el.size() / 16) << "links between every pair of elements is not hierarchical";
+    }
+  }
 }

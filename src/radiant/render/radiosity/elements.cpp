@@ -21,12 +21,16 @@ float longest_edge(const TriangleMesh& m) {
 
 constexpr int kMaxSplits = 4096;
 
-int splits_for(const TriangleMesh& m, float size) {
+int splits_for(const TriangleMesh& m, float size, bool power_of_two) {
   const float n = std::ceil(longest_edge(m) / size);
   // Clamped as a float: 556 / 1e-9 does not fit an int (converting it was undefined, and made
   // a tiny element size mean no subdivision at all).
   if (!(n >= 1)) return 1;
-  return n >= float(kMaxSplits) ? kMaxSplits : int(n);
+  const int splits = n >= float(kMaxSplits) ? kMaxSplits : int(n);
+  if (!power_of_two) return splits;
+  int p = 1;  // kMaxSplits is a power of two
+  while (p < splits) p *= 2;
+  return p;
 }
 
 // Builds the n x n subdivision of every triangle of `src`, sharing the vertices of shared edges.
@@ -260,7 +264,7 @@ Elements make_elements(const Scene& scene, const MeshingOptions& options) {
     std::size_t total = 0;
     bool all_whole = true;
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
-      splits[m] = splits_for(scene.meshes[m], size);
+      splits[m] = splits_for(scene.meshes[m], size, options.power_of_two);
       total += scene.meshes[m].triangle_count() * std::size_t(splits[m]) * std::size_t(splits[m]);
       all_whole = all_whole && splits[m] == 1;
     }

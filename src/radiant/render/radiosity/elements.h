@@ -51,6 +51,9 @@ struct MeshingOptions {
   float element_size = 0;
   // Largest number of elements; the element size grows until the mesh fits. 0: no limit.
   std::size_t max_elements = 200000;
+  // Split each triangle 2^k x 2^k (the least power of two at or above what the size asks):
+  // the element mesh hierarchical radiosity's quadtrees need (hierarchy.h).
+  bool power_of_two = false;
 };
 
 struct Elements {

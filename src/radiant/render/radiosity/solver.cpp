@@ -15,6 +15,7 @@
 
 #include "radiant/math/rng.h"
 #include "radiant/render/radiosity/form_factors.h"
+#include "radiant/render/radiosity/hierarchical.h"
 #include "radiant/util/interrupt.h"
 #include "radiant/util/progress_bar.h"
 
@@ -217,6 +218,7 @@ std::vector<Rgb> Solution::displayed(const Elements& elements) const {
 }
 
 Solution solve(const Elements& elements, const SolveOptions& options) {
+  if (options.solver == SolverKind::kHierarchical) return solve_hierarchical(elements, options);
   const auto start = std::chrono::steady_clock::now();
   Solution s;
   const std::size_t n = elements.size();

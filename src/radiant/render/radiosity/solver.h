@@ -7,6 +7,9 @@
 //    power is below `convergence` times the emitted power. Displayed values add the ambient
 //    term rho_j * R * sum_k A_k dB_k / A, R = 1 / (1 - mean rho), which stands for what is
 //    still unshot. Receivers are processed in parallel (oneTBB).
+//  * hierarchical radiosity (hierarchical.h): links between the nodes of quadtrees over the
+//    elements, gathered and pushed down until the change in a sweep is below `convergence`
+//    times the emitted power. Needs an element mesh of power-of-two splits.
 //  * Gauss-Seidel gathering: all form factors first (an n x n matrix, rows in parallel), then
 //    sweeps B_i = E_i + rho_i sum_j F_ij B_j until the change in a sweep is below
 //    `convergence` times the emitted power.
@@ -25,7 +28,7 @@
 namespace radiant::radiosity {
 
 enum class FormFactorMethod { kHemicube, kRayCast };
-enum class SolverKind { kProgressive, kGaussSeidel };
+enum class SolverKind { kProgressive, kGaussSeidel, kHierarchical };
 
 struct SolveOptions : WorkOptions {
   FormFactorMethod form_factors = FormFactorMethod::kHemicube;
@@ -36,6 +39,10 @@ struct SolveOptions : WorkOptions {
   std::size_t max_shots = 0;      // progressive; 0: 50 x patches
   int max_sweeps = 200;           // Gauss-Seidel
   std::size_t max_matrix_elements = 8192;  // Gauss-Seidel stores n^2 floats
+  // Hierarchical (hierarchical.h): link where the estimated error of a link's irradiance is
+  // below this fraction of the receiver's irradiance; at most max_links links.
+  double link_tolerance = 0.01;
+  std::size_t max_links = std::size_t(1) << 26;
 };
 
 struct Solution {
@@ -44,6 +51,7 @@ struct Solution {
   std::vector<Rgb> unshot;      // progressive: what each element has not shot yet
   Rgb ambient{0};               // progressive: the ambient radiosity for display
   std::size_t steps = 0;        // shots or sweeps
+  std::size_t links = 0;        // hierarchical: the links of the last linking
   double unshot_fraction = 0;   // progressive: unshot / emitted power; GS: last sweep's change
   double emitted_power = 0;     // sum of A E over the channels
   double seconds = 0;
