@@ -1,6 +1,8 @@
 // `radiant render --renderer radiosity`: its options and its run (mesh, solve, display).
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -18,8 +20,9 @@ void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
   auto* group = "Radiosity";
   r->add_option("--display", a.display,
                 "How to show the solution: gouraud (rasterized vertex radiosities), flat (each element "
-                "constant: the mesh), gather (ray traced: exact direct light + one-bounce final gather)")
-      ->check(CLI::IsMember({"gouraud", "flat", "gather"}))->capture_default_str()->group(group);
+                "constant: the mesh), gather (ray traced: exact direct light + one-bounce final gather), links "
+                "(hierarchical: each element in false colour by the links its light arrives by)")
+      ->check(CLI::IsMember({"gouraud", "flat", "gather", "links"}))->capture_default_str()->group(group);
   r->add_option("--element-size", a.element_size, "Longest element edge in scene units (0: the bounding sphere's diameter / 15)")
       ->check(finite_number())->check(CLI::NonNegativeNumber)->capture_default_str()->group(group);
   r->add_option("--max-elements", a.max_elements, "Element budget; the element size grows to keep it")
@@ -55,6 +58,34 @@ void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
       ->check(CLI::ExistingFile)->group(group);
 }
 
+namespace {
+
+// False colour for the links each element's light arrives by, on a log scale from the fewest
+// (dark blue) through green and yellow to the most (red), as radiance pi x colour for the flat
+// display (which shows B / pi).
+std::vector<Rgb> link_colours(const std::vector<float>& links) {
+  float lo = 0, hi = 0;
+  bool first = true;
+  for (const float v : links)
+    if (v > 0) {
+      lo = first ? v : std::min(lo, v);
+      hi = first ? v : std::max(hi, v);
+      first = false;
+    }
+  const Rgb ramp[] = {{0.05f, 0.05f, 0.35f}, {0.1f, 0.35f, 0.9f}, {0.1f, 0.75f, 0.3f}, {0.95f, 0.85f, 0.1f}, {0.9f, 0.1f, 0.05f}};
+  std::vector<Rgb> out(links.size());
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const float t = links[i] > 0 && hi > lo ? std::log(links[i] / lo) / std::log(hi / lo) : 0;
+    const float x = std::clamp(t, 0.0f, 1.0f) * 4;
+    const int k = std::min(3, int(x));
+    const Rgb c = ramp[k] * (1 - (x - float(k))) + ramp[k + 1] * (x - float(k));
+    out[i] = c * kPi;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::uint64_t radiosity_memory(const Scene&, const RenderSettings& settings, const RenderArgs& args) {
   const std::uint64_t pixels = std::uint64_t(settings.width) * std::uint64_t(settings.height);
   const std::uint64_t ss = std::uint64_t(args.raster.supersample);
@@ -69,6 +100,8 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const bool hierarchical = args.solver == "hierarchical";
+  if (args.display == "links" && (!hierarchical || !args.load_solution.empty()))
+    throw std::invalid_argument("--display links shows the links of a hierarchical solve: give --solver hierarchical (without --load-solution)");
   if (hierarchical && args.refine_passes > 0)
     throw std::invalid_argument("--refine is for the progressive and gauss-seidel solvers: the hierarchical solver refines its links");
   radiosity::Elements elements = radiosity::make_elements(
@@ -127,7 +160,9 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
   const radiosity::DisplayMode mode = args.display == "gather" ? radiosity::DisplayMode::kGather
                                       : args.display == "flat" ? radiosity::DisplayMode::kFlat
                                                                : radiosity::DisplayMode::kGouraud;
-  Film film = radiosity::render(elements, solution, mode, display);
+  Film film = args.display == "links"
+                  ? radiosity::render_elements(elements, link_colours(solution.links_through), radiosity::DisplayMode::kFlat, display)
+                  : radiosity::render(elements, solution, mode, display);
   const auto t2 = Clock::now();
 
   char buf[320];

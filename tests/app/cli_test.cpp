@@ -151,6 +151,12 @@ TEST_F(Cli, TheHierarchicalSolverRunsAndSaysWhatItIgnores) {
   EXPECT_FALSE(std::filesystem::exists(path("r.png")));
   const Result tolerance = run("render cornell --renderer radiosity --converge 0.5 --element-size 150 --link-tolerance 0.1 --size 8x8 -q -o " + path("t.png"));
   EXPECT_NE(tolerance.output.find("--link-tolerance does nothing without --solver hierarchical"), std::string::npos) << tolerance.output;
+  EXPECT_EQ(run("render cornell --renderer radiosity --solver hierarchical --element-size 150 --display links --size 8x8 -q -o " +
+                path("l.png")).exit_code, 0);
+  EXPECT_TRUE(std::filesystem::exists(path("l.png")));
+  const Result links = run("render cornell --renderer radiosity --display links --size 8x8 -q -o " + path("m.png"));
+  EXPECT_NE(links.exit_code, 0);
+  EXPECT_NE(links.output.find("--display links shows the links of a hierarchical solve"), std::string::npos) << links.output;
 }
 
 // More threads than cores: one line of Radiant's, not oneTBB's own warnings.

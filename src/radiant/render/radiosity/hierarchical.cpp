@@ -368,6 +368,7 @@ Solution solve_hierarchical(const Elements& elements, const SolveOptions& option
     // The first linking, from the guess, is 10 times coarser: it need only get B roughly
     // right for the oracle. Then link again from each solution until the links settle.
     std::size_t previous = 0;
+    std::vector<float> own(h.nodes.size(), 0.0f);  // links per receiver node, of the last linking
     for (int pass = 0; pass < kMaxPasses && !s.interrupted; ++pass) {
       // Receivers darker than a thousandth of the mean irradiance are held to that much.
       double mean = 0;
@@ -375,16 +376,23 @@ Solution solve_hierarchical(const Elements& elements, const SolveOptions& option
       const double tolerance = options.link_tolerance * (pass == 0 ? 10 : 1);
       const Links links = link_all(h, accel, elements.scene, b, irradiance, tolerance, 1e-3 * mean / area, options);
       s.links = links.links.size();
+      for (std::size_t i = 0; i < h.nodes.size(); ++i) own[i] = float(links.begin[i + 1] - links.begin[i]);
       s.steps += iterate(h, exposed, links, s.emitted_power, options, b, irradiance, bar, s);
       const double change = std::abs(double(s.links) - double(previous)) / double(std::max<std::size_t>(1, s.links));
       if (pass > 1 && change < 0.02) break;
       previous = s.links;
     }
     bar.finish();
+    // Each node's count plus its ancestors': children come after their parent.
+    for (std::size_t i = 0; i < h.nodes.size(); ++i)
+      if (!h.nodes[i].leaf())
+        for (std::uint32_t c = h.nodes[i].first_child; c < h.nodes[i].first_child + 4; ++c) own[c] += own[i];
+    s.links_through.assign(n, 0.0f);
     for (std::size_t i = 0; i < h.nodes.size(); ++i)
       if (h.nodes[i].leaf()) {
         s.radiosity[h.nodes[i].element] = b[i];
         s.irradiance[h.nodes[i].element] = irradiance[i];
+        s.links_through[h.nodes[i].element] = own[i];
       }
   });
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -52,6 +52,8 @@ struct Solution {
   Rgb ambient{0};               // progressive: the ambient radiosity for display
   std::size_t steps = 0;        // shots or sweeps
   std::size_t links = 0;        // hierarchical: the links of the last linking
+  // Hierarchical: per element, the links its light arrives by (its own and its ancestors').
+  std::vector<float> links_through;
   double unshot_fraction = 0;   // progressive: unshot / emitted power; GS: last sweep's change
   double emitted_power = 0;     // sum of A E over the channels
   double seconds = 0;
