@@ -1,7 +1,9 @@
 // `radiant compare A B`: how far two renders are apart, the tool for checking convergence and
 // comparing renderers. Prints RMSE, mean relative error and PSNR; optionally writes a
-// false-colour image of the per-pixel difference.
+// false-colour image of the per-pixel difference, and with --surfaces SCENE compares the mean
+// of each surface the scene's camera sees (how radiosity is judged against a path tracer).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -12,13 +14,49 @@
 #include "radiant/image/image_format.h"
 #include "radiant/image/image_io.h"
 #include "radiant/image/metrics.h"
+#include "radiant/import/builtin_scenes.h"
+#include "radiant/import/scene_loader.h"
+#include "radiant/render/trace/embree_scene.h"
+#include "radiant/scene/camera_rays.h"
 
 namespace radiant::app {
 namespace {
 
 struct CompareArgs {
-  std::string test, reference, difference;
+  std::string test, reference, difference, surfaces;
 };
+
+// Per mesh of `scene`, the mean of each image over the pixels whose whole footprint (centre and
+// four corners) the scene's camera sees on that mesh; one line per mesh with 20 pixels or more.
+void compare_surfaces(const std::string& scene_name, const Film& a, const Film& b) {
+  auto builtin = builtin_scene(scene_name);
+  const Scene scene = builtin ? std::move(*builtin) : load_scene_file(scene_name);
+  const trace::EmbreeScene accel(scene);
+  const CameraRays rays(scene.camera, a.width(), a.height());
+  std::vector<Rgb> sum_a(scene.meshes.size()), sum_b(scene.meshes.size());
+  std::vector<int> count(scene.meshes.size(), 0);
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      int mesh = -1;
+      bool same = true;
+      for (const Vec2 o : {Vec2(0.5f, 0.5f), Vec2(0.01f, 0.01f), Vec2(0.99f, 0.01f), Vec2(0.01f, 0.99f), Vec2(0.99f, 0.99f)}) {
+        const auto h = accel.intersect(rays.ray(float(x) + o.x, float(y) + o.y));
+        if (!h || (mesh >= 0 && mesh != int(h->mesh))) same = false;
+        if (h && mesh < 0) mesh = int(h->mesh);
+      }
+      if (!same || mesh < 0) continue;
+      sum_a[std::size_t(mesh)] += a.at(x, y);
+      sum_b[std::size_t(mesh)] += b.at(x, y);
+      ++count[std::size_t(mesh)];
+    }
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+    if (count[m] < 20) continue;
+    const float la = (sum_a[m] / float(count[m])).luminance(), lb = (sum_b[m] / float(count[m])).luminance();
+    char ratio[32] = "-";  // no ratio to a black reference
+    if (lb > 0) std::snprintf(ratio, sizeof ratio, "%.5f", double(la / lb));
+    std::printf("surface \"%s\" pixels %d luminance %.6g %.6g ratio %s\n", scene.meshes[m].name.c_str(), count[m], la, lb, ratio);
+  }
+}
 
 // Blue (no error) through green and yellow to red (|a - b| >= max): a simple ramp that reads
 // at a glance. The scale is the largest luminance difference in the image.
@@ -44,6 +82,8 @@ Command add_compare_command(CLI::App& app) {
   cmd->add_option("test", args->test, "Image to judge (.exr, .pfm or .png)")->required();
   cmd->add_option("reference", args->reference, "Reference image")->required();
   cmd->add_option("-d,--difference", args->difference, "Write a false-colour difference image here");
+  cmd->add_option("--surfaces", args->surfaces,
+                  "Also compare each surface's mean, as the camera of this scene (file or built-in name) sees it");
   return [cmd, args]() -> int {
     if (!*cmd) return -1;
     if (cmd->count("--difference") > 0 && args->difference.empty())
@@ -68,6 +108,7 @@ Command add_compare_command(CLI::App& app) {
                                   std::to_string(b.height()));
     std::printf("rmse %.6g\nmean_relative_error %.6g\npsnr %.3f dB\nmean_luminance %.6g %.6g\n", rmse(a, b),
                 mean_relative_error(a, b), psnr(a, b), mean_luminance(a), mean_luminance(b));
+    if (!args->surfaces.empty()) compare_surfaces(args->surfaces, a, b);
     if (!args->difference.empty()) write_image(false_colour_difference(a, b), args->difference);
     return 0;
   };

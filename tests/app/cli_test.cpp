@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <vector>
 #include <limits>
 #include <string>
 
@@ -248,4 +249,41 @@ TEST_F(Cli, CompareRefusesImagesHoldingNaN) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("bad.pfm: 1 pixel is not finite"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("rmse"), std::string::npos) << r.output;
+}
+
+// `compare --surfaces`: each surface's mean in both images. An image against itself is 1
+// everywhere; against a copy with the left half doubled, the red wall (on the left) doubles
+// and the green wall (on the right) does not.
+TEST_F(Cli, CompareSurfacesGivesEachSurfacesMean) {
+  const std::string a = path("a.pfm"), b = path("b.pfm");
+  ASSERT_EQ(run("render cornell --size 32x32 -q -o " + a).exit_code, 0);
+  const Result same = run("compare " + a + " " + a + " --surfaces cornell");
+  EXPECT_EQ(same.exit_code, 0) << same.output;
+  EXPECT_NE(same.output.find("surface \"back wall\" pixels"), std::string::npos) << same.output;
+  EXPECT_NE(same.output.find("ratio 1.00000"), std::string::npos) << same.output;
+  EXPECT_EQ(same.output.find("ratio 0."), std::string::npos) << same.output;
+  EXPECT_NE(same.output.find("surface \"ceiling\" pixels 108 luminance 0 0 ratio -"), std::string::npos)
+      << "the rasterizer's ceiling is black: no ratio" << same.output;
+  {
+    std::ifstream in(a, std::ios::binary);
+    std::string header[3];
+    for (auto& h : header) std::getline(in, h);
+    std::vector<float> px(32 * 32 * 3);
+    in.read(reinterpret_cast<char*>(px.data()), std::streamsize(px.size() * sizeof(float)));
+    for (int y = 0; y < 32; ++y)
+      for (int x = 0; x < 16; ++x)
+        for (int c = 0; c < 3; ++c) px[std::size_t((y * 32 + x) * 3 + c)] *= 2;
+    std::ofstream out(b, std::ios::binary);
+    out << header[0] << "\n" << header[1] << "\n" << header[2] << "\n";
+    out.write(reinterpret_cast<const char*>(px.data()), std::streamsize(px.size() * sizeof(float)));
+  }
+  const Result half = run("compare " + b + " " + a + " --surfaces cornell");
+  EXPECT_NE(half.output.find("surface \"red wall\" pixels"), std::string::npos) << half.output;
+  const auto ratio_of = [&](const std::string& name) {
+    const auto at = half.output.find("\"" + name + "\"");
+    const auto r = half.output.find("ratio ", at);
+    return std::stod(half.output.substr(r + 6));
+  };
+  EXPECT_NEAR(ratio_of("red wall"), 2, 1e-4);
+  EXPECT_NEAR(ratio_of("green wall"), 1, 1e-4);
 }
