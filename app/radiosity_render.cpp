@@ -30,8 +30,8 @@ void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
   r->add_option("--form-factors", a.form_factors, "hemicube (rasterized) or ray (contour formula, Embree visibility)")
       ->check(CLI::IsMember({"hemicube", "ray"}))->capture_default_str()->group(group);
   r->add_option("--solver", a.solver,
-                "progressive (shooting), gauss-seidel (gathering, stores n^2 form factors) or hierarchical (links "
-                "between quadtree levels, ray-cast form factors; splits each triangle 2^k x 2^k)")
+                "hierarchical (links between quadtree levels, ray-cast form factors; splits each triangle 2^k x 2^k), "
+                "progressive (shooting) or gauss-seidel (gathering, stores n^2 form factors)")
       ->check(CLI::IsMember({"progressive", "gauss-seidel", "hierarchical"}))->capture_default_str()->group(group);
   r->add_option("--link-tolerance", a.link_tolerance,
                 "Hierarchical: split a link whose estimated error exceeds this fraction of the receiver's irradiance")

@@ -29,7 +29,7 @@ struct RadiosityArgs {
   float element_size = 0;
   std::size_t max_elements = 200000;
   std::string form_factors = "hemicube";
-  std::string solver = "progressive";
+  std::string solver = "hierarchical";
   double convergence = 1e-3;
   double link_tolerance = 0.01;   // hierarchical: link error / the receiver's irradiance
   int hemicube_resolution = 128;

@@ -132,7 +132,7 @@ TEST_F(Cli, AnOptionThatAnotherMakesUselessIsAWarning) {
   EXPECT_EQ(r.output, "radiant: warning: --shadow-map-res does nothing with --shadows off (ignored)\n");
   const Result t = run("render cornell --renderer path --spp 1 --size 8x8 -q --checkpoint-interval 5 -o " + path("t.png"));
   EXPECT_EQ(t.output, "radiant: warning: --checkpoint-interval does nothing without --checkpoint (ignored)\n");
-  const Result h = run("render cornell --renderer radiosity --converge 0.5 --element-size 150 --size 8x8 -q --visibility-rays 4 "
+  const Result h = run("render cornell --renderer radiosity --solver progressive --converge 0.5 --element-size 150 --size 8x8 -q --visibility-rays 4 "
                        "--refine-levels 2 -o " + path("h.png"));
   EXPECT_NE(h.output.find("--visibility-rays does nothing with --form-factors hemicube"), std::string::npos) << h.output;
   EXPECT_NE(h.output.find("--refine-levels does nothing without --refine N"), std::string::npos) << h.output;
@@ -150,12 +150,12 @@ TEST_F(Cli, TheHierarchicalSolverRunsAndSaysWhatItIgnores) {
   EXPECT_NE(refine.exit_code, 0);
   EXPECT_NE(refine.output.find("--refine is for the progressive and gauss-seidel solvers"), std::string::npos) << refine.output;
   EXPECT_FALSE(std::filesystem::exists(path("r.png")));
-  const Result tolerance = run("render cornell --renderer radiosity --converge 0.5 --element-size 150 --link-tolerance 0.1 --size 8x8 -q -o " + path("t.png"));
+  const Result tolerance = run("render cornell --renderer radiosity --solver progressive --converge 0.5 --element-size 150 --link-tolerance 0.1 --size 8x8 -q -o " + path("t.png"));
   EXPECT_NE(tolerance.output.find("--link-tolerance does nothing without --solver hierarchical"), std::string::npos) << tolerance.output;
   EXPECT_EQ(run("render cornell --renderer radiosity --solver hierarchical --element-size 150 --display links --size 8x8 -q -o " +
                 path("l.png")).exit_code, 0);
   EXPECT_TRUE(std::filesystem::exists(path("l.png")));
-  const Result links = run("render cornell --renderer radiosity --display links --size 8x8 -q -o " + path("m.png"));
+  const Result links = run("render cornell --renderer radiosity --solver gauss-seidel --display links --size 8x8 -q -o " + path("m.png"));
   EXPECT_NE(links.exit_code, 0);
   EXPECT_NE(links.output.find("--display links shows the links of a hierarchical solve"), std::string::npos) << links.output;
 }
@@ -175,7 +175,7 @@ TEST_F(Cli, ARadiosityOptionTheDisplayDoesNotUseIsAWarning) {
   EXPECT_EQ(gouraud.exit_code, 0) << gouraud.output;
   EXPECT_EQ(gouraud.output, "radiant: warning: --spp does nothing with --display gouraud (only gather traces rays) (ignored)\n");
   const std::string solution = path("s.sol");
-  ASSERT_EQ(run("render cornell --renderer radiosity --converge 0.5 --element-size 150 --size 8x8 -q --save-solution " + solution + " -o " + path("a.png")).exit_code, 0);
+  ASSERT_EQ(run("render cornell --renderer radiosity --solver progressive --converge 0.5 --element-size 150 --size 8x8 -q --save-solution " + solution + " -o " + path("a.png")).exit_code, 0);
   const Result loaded = run("render cornell --renderer radiosity --display gather --supersample 2 --element-size 150 --solver gauss-seidel --load-solution " +
                             solution + " --size 8x8 -q -o " + path("b.png"));
   EXPECT_EQ(loaded.exit_code, 0) << loaded.output;
