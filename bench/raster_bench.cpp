@@ -6,7 +6,8 @@
 //   sphere   a uv sphere of 1000 segments x 501 rings = exactly 1,000,000 triangles, Phong
 //            material, lit by one point and one distant light, at 1920x1080: geometry-bound
 //            (half the triangles face away; about 11% cover no pixel centre).
-// Each runs in every shading mode (flat, gouraud, phong) with 1 and 2 threads.
+// Each runs in every shading mode (flat, gouraud, phong) with 1 and 2 threads, each frame from
+// scratch and in a steady state (one RasterContext drawing frame after frame: "_steady").
 //
 // Reported: wall-clock time per frame (UseRealTime, ms) and triangles submitted per second
 // ("tri/s", a rate over the scene's triangle count, culled ones included).
@@ -21,6 +22,7 @@
 #include <string>
 #include <utility>
 
+#include "radiant/render/raster/raster_context.h"
 #include "radiant/render/raster/raster_renderer.h"
 #include "radiant/import/builtin_scenes.h"
 #include "radiant/geometry/shapes.h"
@@ -80,7 +82,10 @@ const Scene& sphere_scene() {
 
 enum SceneId : int { kCornell = 0, kSphere = 1 };
 
-void BM_Raster(benchmark::State& state, SceneId id, ShadingMode mode, int threads) {
+// steady: frames drawn by one RasterContext, after a first frame outside the timing (what a
+// viewer or a frame loop gets: no fresh memory); otherwise each frame from scratch, as one
+// `radiant render` does.
+void BM_Raster(benchmark::State& state, SceneId id, ShadingMode mode, int threads, bool steady) {
   const Scene& scene = id == kCornell ? cornell_scene() : sphere_scene();
   raster::RasterOptions options;
   options.width = id == kCornell ? 1024 : 1920;
@@ -89,9 +94,16 @@ void BM_Raster(benchmark::State& state, SceneId id, ShadingMode mode, int thread
   options.threads = threads;
   const double triangles = double(scene.triangle_count());
 
+  raster::RasterContext context;
+  if (steady) context.render(scene, options);
   for (auto _ : state) {
-    Film film = raster::render(scene, options);
-    benchmark::DoNotOptimize(film.pixels().data());
+    if (steady) {
+      const Film& film = context.render(scene, options);
+      benchmark::DoNotOptimize(film.pixels().data());
+    } else {
+      Film film = raster::render(scene, options);
+      benchmark::DoNotOptimize(film.pixels().data());
+    }
     benchmark::ClobberMemory();
   }
   state.counters["triangles"] = triangles;
@@ -102,13 +114,15 @@ void BM_Raster(benchmark::State& state, SceneId id, ShadingMode mode, int thread
 [[maybe_unused]] const bool registered = [] {
   for (int scene : {kCornell, kSphere})
     for (ShadingMode mode : {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong})
-      for (int threads : {1, 2}) {
-        const std::string name = std::string(scene == kCornell ? "cornell_1024x1024" : "sphere1M_1920x1080") +
-                                 "/" + shading_mode_name(mode) + "/threads:" + std::to_string(threads);
-        benchmark::RegisterBenchmark(name.c_str(), BM_Raster, static_cast<SceneId>(scene), mode, threads)
-            ->UseRealTime()
-            ->Unit(benchmark::kMillisecond);
-      }
+      for (int threads : {1, 2})
+        for (bool steady : {false, true}) {
+          const std::string name = std::string(scene == kCornell ? "cornell_1024x1024" : "sphere1M_1920x1080") +
+                                   (steady ? "_steady" : "") + "/" + shading_mode_name(mode) + "/threads:" +
+                                   std::to_string(threads);
+          benchmark::RegisterBenchmark(name.c_str(), BM_Raster, static_cast<SceneId>(scene), mode, threads, steady)
+              ->UseRealTime()
+              ->Unit(benchmark::kMillisecond);
+        }
   return true;
 }();
 

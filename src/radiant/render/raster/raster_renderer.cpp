@@ -1,4 +1,5 @@
 #include "radiant/render/raster/raster_renderer.h"
+#include "radiant/render/raster/raster_context.h"
 
 #include "radiant/material/material_choice.h"
 
@@ -35,10 +36,22 @@ struct PreShaded {
   bool per_corner = false;
 };
 
+}  // namespace
+
+// What a frame allocates, kept for the next one (raster_context.h).
+struct RasterContext::Storage {
+  std::vector<std::vector<Vec4>> clip_vertices;
+  std::vector<PreShaded> pre_shaded;
+  RasterizeScratch scratch;
+  Film film, fine;  // fine: the supersampled frame before its downsampling
+};
+
+namespace {
+
 class Renderer {
  public:
-  Renderer(const Scene& scene, const RasterOptions& options)
-      : scene_(scene), options_(options), lights_(delta_lights_of(scene.lights, options.light_samples)), eye_(scene.camera.position),
+  Renderer(const Scene& scene, const RasterOptions& options, RasterContext::Storage& storage)
+      : scene_(scene), options_(options), storage_(storage), clip_vertices_(storage.clip_vertices), pre_shaded_(storage.pre_shaded), lights_(delta_lights_of(scene.lights, options.light_samples)), eye_(scene.camera.position),
         backward_(normalize(scene.camera.position - scene.camera.look_at)) {
     for (const Light& l : scene.lights)
       if (is_infinite_light(l)) infinite_lights_.push_back(&l);
@@ -46,7 +59,8 @@ class Renderer {
       shadows_ = std::make_unique<ShadowMaps>(scene, lights_, options.shadow_map_resolution);
   }
 
-  Film run() {
+  // Draws the frame into `film` (resized to the options' size).
+  void run(Film& film) {
     const auto& meshes = scene_.meshes;
     const RasterView view = raster_view(scene_.camera, meshes, options_.width, options_.height);
     const Mat4& view_projection = view.view_projection;
@@ -74,8 +88,8 @@ class Renderer {
       pre_shade();
     }
 
-    const VisibilityBuffer vis = rasterize(clip_meshes, options_.width, options_.height, view.options);
-    Film film(options_.width, options_.height);
+    const VisibilityBuffer& vis = rasterize(clip_meshes, options_.width, options_.height, view.options, storage_.scratch);
+    if (film.width() != options_.width || film.height() != options_.height) film = Film(options_.width, options_.height);
     const CameraRays rays(scene_.camera, options_.width, options_.height);
     tbb::parallel_for(0, options_.height, [&](int y) {
       for (int x = 0; x < options_.width; ++x) {
@@ -84,9 +98,10 @@ class Renderer {
           film.at(x, y) = resolve(vis.primitive[i], vis.weights[i], rays.ray(float(x) + 0.5f, float(y) + 0.5f));
         else if (!infinite_lights_.empty())
           film.at(x, y) = background(rays.ray(float(x) + 0.5f, float(y) + 0.5f).direction);
+        else
+          film.at(x, y) = Rgb(0);
       }
     });
-    return film;
   }
 
  private:
@@ -144,6 +159,7 @@ class Renderer {
     for (std::size_t m = 0; m < scene_.meshes.size(); ++m) {
       const TriangleMesh& mesh = scene_.meshes[m];
       PreShaded& out = pre_shaded_[m];
+      out.per_corner = false;
       if (options_.shading == ShadingMode::kFlat) {
         out.colors.resize(mesh.triangle_count());
         tbb::parallel_for(std::size_t(0), mesh.triangle_count(), [&](std::size_t f) {
@@ -274,6 +290,9 @@ class Renderer {
 
   const Scene& scene_;
   RasterOptions options_;
+  RasterContext::Storage& storage_;
+  std::vector<std::vector<Vec4>>& clip_vertices_;
+  std::vector<PreShaded>& pre_shaded_;
   DeltaLights lights_;
   std::unique_ptr<ShadowMaps> shadows_;
   std::vector<const Light*> infinite_lights_;
@@ -281,9 +300,7 @@ class Renderer {
   Vec3 backward_;  // toward the viewer everywhere in an orthographic view
 
   Vec3 toward_viewer(Vec3 p) const { return scene_.camera.orthographic() ? backward_ : normalize(eye_ - p); }
-  std::vector<std::vector<Vec4>> clip_vertices_;
   std::vector<std::uint32_t> first_ids_;
-  std::vector<PreShaded> pre_shaded_;
   std::vector<Texture> mean_textures_;  // each texture's mean, for pre-shaded composites
 };
 
@@ -298,16 +315,32 @@ RasterOptions options_from(const RenderSettings& s) {
   return o;
 }
 
-Film render(const Scene& scene, const RasterOptions& options) {
+RasterContext::RasterContext() : storage_(std::make_unique<Storage>()) {}
+RasterContext::~RasterContext() = default;
+
+const Film& RasterContext::render(const Scene& scene, const RasterOptions& options) {
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-  return arena.execute([&] {
+  arena.execute([&] {
     const int s = std::max(1, options.supersample);
-    if (s == 1) return Renderer(scene, options).run();
+    if (s == 1) {
+      Renderer(scene, options, *storage_).run(storage_->film);
+      return;
+    }
     RasterOptions fine = options;
     fine.width *= s;
     fine.height *= s;
-    return box_downsample(Renderer(scene, fine).run(), s);
+    Renderer(scene, fine, *storage_).run(storage_->fine);
+    storage_->film = box_downsample(storage_->fine, s);
   });
+  return storage_->film;
+}
+
+Film RasterContext::take() { return std::move(storage_->film); }
+
+Film render(const Scene& scene, const RasterOptions& options) {
+  RasterContext context;
+  context.render(scene, options);
+  return context.take();
 }
 
 }  // namespace radiant::raster

@@ -146,20 +146,53 @@ void draw(const SetupTriangle& t, const std::array<Vec3, 3>* weights, int x0, in
 
 }  // namespace
 
+struct RasterizeScratch::Storage {
+  VisibilityBuffer vis;
+  std::vector<Chunk> chunks;
+};
+
+RasterizeScratch::RasterizeScratch() : storage_(std::make_unique<Storage>()) {}
+RasterizeScratch::~RasterizeScratch() = default;
+
 VisibilityBuffer rasterize(std::span<const ClipSpaceMesh> meshes, int width, int height,
                            const RasterizeOptions& options) {
-  VisibilityBuffer vis(width, height);
+  RasterizeScratch scratch;
+  rasterize(meshes, width, height, options, scratch);
+  return std::move(scratch.storage().vis);
+}
+
+const VisibilityBuffer& rasterize(std::span<const ClipSpaceMesh> meshes, int width, int height,
+                                  const RasterizeOptions& options, RasterizeScratch& scratch) {
+  RasterizeScratch::Storage& storage = scratch.storage();
+  VisibilityBuffer& vis = storage.vis;
+  const std::size_t pixels = std::size_t(width) * std::size_t(height);
+  vis.width = width;
+  vis.height = height;
+  vis.inv_w.resize(pixels);
+  vis.primitive.resize(pixels);
+  vis.weights.resize(pixels);
+  // Cleared in parallel, in rows: the memory is touched already from the last frame.
+  tbb::parallel_for(0, height, [&](int y) {
+    const std::size_t row = std::size_t(y) * std::size_t(width);
+    std::fill_n(vis.inv_w.begin() + std::ptrdiff_t(row), width, 0.0f);
+    std::fill_n(vis.primitive.begin() + std::ptrdiff_t(row), width, kNoPrimitive);
+  });
   const TileGrid grid{(width + kTileSize - 1) / kTileSize, (height + kTileSize - 1) / kTileSize};
 
-  std::vector<Chunk> chunks;
+  // The chunks keep their vectors' capacity from the last frame.
+  std::vector<Chunk>& chunks = storage.chunks;
+  std::size_t count = 0;
   for (std::size_t m = 0; m < meshes.size(); ++m)
     for (std::size_t b = 0; b < meshes[m].triangles.size(); b += kChunkSize) {
-      Chunk c;
+      if (count == chunks.size()) chunks.emplace_back();
+      Chunk& c = chunks[count++];
       c.mesh = m;
       c.begin = b;
       c.end = std::min(b + kChunkSize, meshes[m].triangles.size());
-      chunks.push_back(std::move(c));
+      c.setups.clear();
+      c.weights.clear();
     }
+  chunks.resize(count);
 
   tbb::parallel_for(std::size_t(0), chunks.size(), [&](std::size_t i) {
     set_up_chunk(chunks[i], meshes[chunks[i].mesh], width, height, options.clip_far, options.linear_depth, grid);

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 
 #include "radiant/render/raster/visibility_buffer.h"
@@ -30,5 +31,25 @@ struct RasterizeOptions {
 
 VisibilityBuffer rasterize(std::span<const ClipSpaceMesh> meshes, int width, int height,
                            const RasterizeOptions& options = {});
+
+// What rasterize() allocates, kept for the next frame: the visibility buffer, the triangle
+// setups and the tile bins. Reusing them spares the page faults of fresh memory, which were a
+// third of a 1M-triangle frame.
+class RasterizeScratch {
+ public:
+  RasterizeScratch();
+  ~RasterizeScratch();
+  RasterizeScratch(const RasterizeScratch&) = delete;
+  RasterizeScratch& operator=(const RasterizeScratch&) = delete;
+  struct Storage;
+  Storage& storage() { return *storage_; }
+
+ private:
+  std::unique_ptr<Storage> storage_;
+};
+
+// The same, into `scratch`; the buffer it returns lives there until the next call.
+const VisibilityBuffer& rasterize(std::span<const ClipSpaceMesh> meshes, int width, int height,
+                                  const RasterizeOptions& options, RasterizeScratch& scratch);
 
 }  // namespace radiant::raster

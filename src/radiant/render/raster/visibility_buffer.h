@@ -23,6 +23,7 @@ struct VisibilityBuffer {
   // (vertex 0 has 1 - x - y), relative to the source triangle even when it was clipped.
   std::vector<Vec2, HugePageAllocator<Vec2>> weights;
 
+  VisibilityBuffer() = default;
   VisibilityBuffer(int w, int h)
       : width(w), height(h), inv_w(std::size_t(w) * h, 0.0f),
         primitive(std::size_t(w) * h, kNoPrimitive), weights(std::size_t(w) * h) {}

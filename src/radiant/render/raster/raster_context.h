@@ -1,0 +1,34 @@
+#pragma once
+// A rasterizer that draws frame after frame (a viewer, a camera path, a benchmark's steady
+// state) keeps its buffers between frames in a RasterContext: the visibility buffer, the
+// triangle setups and tile bins, the clip-space vertices, the pre-shaded colours and the film.
+// Fresh memory costs a page fault per 4 KiB on first touch, which was a third of a frame of a
+// 1M-triangle mesh at 1080p; reused memory costs nothing. raster::render() is a context used
+// once.
+
+#include <memory>
+
+#include "radiant/image/film.h"
+#include "radiant/render/raster/raster_renderer.h"
+
+namespace radiant::raster {
+
+class RasterContext {
+ public:
+  RasterContext();
+  ~RasterContext();
+  RasterContext(const RasterContext&) = delete;
+  RasterContext& operator=(const RasterContext&) = delete;
+
+  // One frame of `scene` as its camera sees it; the film stays valid until the next call.
+  const Film& render(const Scene& scene, const RasterOptions& options);
+  // The last frame's film, moved out (the next frame allocates a new one).
+  Film take();
+
+  struct Storage;
+
+ private:
+  std::unique_ptr<Storage> storage_;
+};
+
+}  // namespace radiant::raster
