@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <utility>
 
 #include "commands.h"
@@ -28,9 +29,7 @@ struct CompareArgs {
 
 // Per mesh of `scene`, the mean of each image over the pixels whose whole footprint (centre and
 // four corners) the scene's camera sees on that mesh; one line per mesh with 20 pixels or more.
-void compare_surfaces(const std::string& scene_name, const Film& a, const Film& b) {
-  auto builtin = builtin_scene(scene_name);
-  const Scene scene = builtin ? std::move(*builtin) : load_scene_file(scene_name);
+void compare_surfaces(const Scene& scene, const Film& a, const Film& b) {
   const trace::EmbreeScene accel(scene);
   const CameraRays rays(scene.camera, a.width(), a.height());
   std::vector<Rgb> sum_a(scene.meshes.size()), sum_b(scene.meshes.size());
@@ -54,7 +53,8 @@ void compare_surfaces(const std::string& scene_name, const Film& a, const Film& 
     const float la = (sum_a[m] / float(count[m])).luminance(), lb = (sum_b[m] / float(count[m])).luminance();
     char ratio[32] = "-";  // no ratio to a black reference
     if (lb > 0) std::snprintf(ratio, sizeof ratio, "%.5f", double(la / lb));
-    std::printf("surface \"%s\" pixels %d luminance %.6g %.6g ratio %s\n", scene.meshes[m].name.c_str(), count[m], la, lb, ratio);
+    std::printf("surface %zu \"%s\" pixels %d luminance %.6g %.6g ratio %s\n", m, scene.meshes[m].name.c_str(), count[m], la, lb,
+                ratio);
   }
 }
 
@@ -93,6 +93,12 @@ Command add_compare_command(CLI::App& app) {
       check_output_paths({{args->difference, "--difference"}},
                          {{args->test, "the test image"}, {args->reference, "the reference image"}});
     }
+    // The scene first: a bad one fails before anything is printed.
+    std::optional<Scene> scene;
+    if (!args->surfaces.empty()) {
+      scene = builtin_scene(args->surfaces);
+      if (!scene) scene = load_scene_file(args->surfaces);
+    }
     const Film a = read_image(args->test), b = read_image(args->reference);
     // One NaN makes every metric NaN: say which image holds them instead of printing "rmse nan".
     for (const auto& [film, name] : {std::pair{&a, &args->test}, std::pair{&b, &args->reference}}) {
@@ -108,7 +114,7 @@ Command add_compare_command(CLI::App& app) {
                                   std::to_string(b.height()));
     std::printf("rmse %.6g\nmean_relative_error %.6g\npsnr %.3f dB\nmean_luminance %.6g %.6g\n", rmse(a, b),
                 mean_relative_error(a, b), psnr(a, b), mean_luminance(a), mean_luminance(b));
-    if (!args->surfaces.empty()) compare_surfaces(args->surfaces, a, b);
+    if (scene) compare_surfaces(*scene, a, b);
     if (!args->difference.empty()) write_image(false_colour_difference(a, b), args->difference);
     return 0;
   };

@@ -80,7 +80,7 @@ void check_renderer_options(const std::string& renderer, const std::function<boo
       {"--converge", radiosity, false},      {"--hemicube-res", radiosity, false},
       {"--visibility-rays", radiosity, false}, {"--gather-rays", radiosity, false},
       {"--refine", radiosity, false},        {"--refine-threshold", radiosity, false},
-      {"--refine-levels", radiosity, false},
+      {"--refine-levels", radiosity, false}, {"--link-tolerance", radiosity, false},
   };
   for (const OptionUse& use : uses) {
     if (!given(use.option) || among(renderer, use.renderers)) continue;
@@ -122,7 +122,10 @@ void check_radiosity_options(const std::string& display, const std::string& solv
   if (display == "gather")
     warn_if_given({"--supersample"}, "with --display gather (it takes --spp samples per pixel)");
   else
-    warn_if_given({"--spp", "--seed", "--max-depth", "--gather-rays"}, "with --display " + display + " (only gather traces rays)");
+    // The hierarchical solve casts visibility rays too: --seed counts there.
+    warn_if_given(solver == "hierarchical" && !loading ? std::initializer_list<const char*>{"--spp", "--max-depth", "--gather-rays"}
+                                                       : std::initializer_list<const char*>{"--spp", "--seed", "--max-depth", "--gather-rays"},
+                  "with --display " + display + " (only gather traces rays)");
   if (!loading) return;
   warn_if_given({"--form-factors", "--converge", "--hemicube-res", "--visibility-rays", "--refine", "--refine-threshold",
                  "--refine-levels", "--link-tolerance"},

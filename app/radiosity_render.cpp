@@ -35,7 +35,7 @@ void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
       ->check(CLI::IsMember({"progressive", "gauss-seidel", "hierarchical"}))->capture_default_str()->group(group);
   r->add_option("--link-tolerance", a.link_tolerance,
                 "Hierarchical: split a link whose estimated error exceeds this fraction of the receiver's irradiance")
-      ->check(finite_number())->check(CLI::Range(1e-6, 1.0))->capture_default_str()->group(group);
+      ->check(finite_number())->check(CLI::Range(1e-4, 1.0))->capture_default_str()->group(group);
   r->add_option("--converge", a.convergence, "Stop when the unshot power is below this fraction of the emitted")
       ->check(finite_number())->check(CLI::Range(1e-9, 1.0))->capture_default_str()->group(group);
   r->add_option("--hemicube-res", a.hemicube_resolution, "Hemicube top face resolution (even)")
@@ -91,7 +91,10 @@ std::uint64_t radiosity_memory(const Scene&, const RenderSettings& settings, con
   const std::uint64_t ss = std::uint64_t(args.raster.supersample);
   // Elements (geometry, radiosities, links into the adaptive mesh: a few hundred bytes each),
   // at most the budget; the display like the rasterizer's.
-  return std::uint64_t(args.radiosity.max_elements) * 512 + pixels * ss * ss * (16 + sizeof(Rgb)) + 3 * pixels * sizeof(Rgb);
+  // Hierarchical: its links (measured 19 to 99 per element, 12 bytes, held twice while sorted)
+  // and the quadtree, about 4 kB per element at most.
+  const std::uint64_t per_element = args.radiosity.solver == "hierarchical" ? 4096 : 512;
+  return std::uint64_t(args.radiosity.max_elements) * per_element + pixels * ss * ss * (16 + sizeof(Rgb)) + 3 * pixels * sizeof(Rgb);
 }
 
 Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, const RenderArgs& all_args,

@@ -155,6 +155,11 @@ TEST_F(Cli, TheHierarchicalSolverRunsAndSaysWhatItIgnores) {
   EXPECT_EQ(run("render cornell --renderer radiosity --solver hierarchical --element-size 150 --display links --size 8x8 -q -o " +
                 path("l.png")).exit_code, 0);
   EXPECT_TRUE(std::filesystem::exists(path("l.png")));
+  // A scene no area light lights: nothing to link, and the links display still draws.
+  const std::string dark = write("dark.json", R"({"camera": {"position": [0, 1, 3], "look_at": [0, 0, 0]},
+      "materials": {"m": {"type": "lambert"}}, "objects": [{"shape": "quad", "size": 2, "normal": [0, 1, 0], "material": "m"}]})");
+  const Result unlit = run("render " + dark + " --renderer radiosity --display links --size 8x8 -q -o " + path("d.png"));
+  EXPECT_EQ(unlit.exit_code, 0) << unlit.output;
   const Result links = run("render cornell --renderer radiosity --solver gauss-seidel --display links --size 8x8 -q -o " + path("m.png"));
   EXPECT_NE(links.exit_code, 0);
   EXPECT_NE(links.output.find("--display links shows the links of a hierarchical solve"), std::string::npos) << links.output;
@@ -259,10 +264,10 @@ TEST_F(Cli, CompareSurfacesGivesEachSurfacesMean) {
   ASSERT_EQ(run("render cornell --size 32x32 -q -o " + a).exit_code, 0);
   const Result same = run("compare " + a + " " + a + " --surfaces cornell");
   EXPECT_EQ(same.exit_code, 0) << same.output;
-  EXPECT_NE(same.output.find("surface \"back wall\" pixels"), std::string::npos) << same.output;
+  EXPECT_NE(same.output.find("surface 2 \"back wall\" pixels"), std::string::npos) << same.output;
   EXPECT_NE(same.output.find("ratio 1.00000"), std::string::npos) << same.output;
   EXPECT_EQ(same.output.find("ratio 0."), std::string::npos) << same.output;
-  EXPECT_NE(same.output.find("surface \"ceiling\" pixels 108 luminance 0 0 ratio -"), std::string::npos)
+  EXPECT_NE(same.output.find("surface 1 \"ceiling\" pixels 108 luminance 0 0 ratio -"), std::string::npos)
       << "the rasterizer's ceiling is black: no ratio" << same.output;
   {
     std::ifstream in(a, std::ios::binary);
@@ -278,7 +283,7 @@ TEST_F(Cli, CompareSurfacesGivesEachSurfacesMean) {
     out.write(reinterpret_cast<const char*>(px.data()), std::streamsize(px.size() * sizeof(float)));
   }
   const Result half = run("compare " + b + " " + a + " --surfaces cornell");
-  EXPECT_NE(half.output.find("surface \"red wall\" pixels"), std::string::npos) << half.output;
+  EXPECT_NE(half.output.find("surface 4 \"red wall\" pixels"), std::string::npos) << half.output;
   const auto ratio_of = [&](const std::string& name) {
     const auto at = half.output.find("\"" + name + "\"");
     const auto r = half.output.find("ratio ", at);

@@ -284,3 +284,38 @@ TEST(Hierarchical, TransportBetweenUnitSquaresIsTheirFormFactor) {
     }
   }
 }
+
+// An open one-sided panel over a floor, lit from above: the back of the panel is its
+// underside, not the inside of an object, so the floor under it is in shadow, not hidden.
+// Hierarchical radiosity must agree with progressive shooting (ray-cast factors) on the floor,
+// and leave the floor under the panel dark (one-sided elements: nothing lights it); treating
+// every back face as an inside made the floor 3.5% too bright.
+TEST(Hierarchical, AnOpenPanelCastsAShadowItDoesNotHide) {
+  Scene s;
+  const auto grey = add_material(s, Rgb(0.5f)), black = add_material(s, Rgb(0));
+  add_mesh(s, make_quad(Vec3(0, 0, 0), Vec2(4, 4), Vec3(0, 1, 0)), grey);
+  add_mesh(s, make_quad(Vec3(0, 0.6f, 0), Vec2(1.2f, 1.2f), Vec3(0, 1, 0)), grey);
+  add_mesh(s, make_quad(Vec3(0, 2.5f, 0), Vec2(1, 1), Vec3(0, -1, 0)), black);
+  make_emitter(s, 2, Rgb(10 * kPi));
+  auto floor_means = [&](SolverKind solver) {
+    const Elements el = make_elements(s, {.element_size = 0.15f, .power_of_two = solver == SolverKind::kHierarchical});
+    SolveOptions o;
+    o.solver = solver;
+    o.form_factors = FormFactorMethod::kRayCast;
+    o.convergence = 1e-4;
+    const Solution sol = solve(el, o);
+    double all = 0, area = 0, under = 0, under_area = 0;
+    for (std::size_t i = 0; i < el.size(); ++i) {
+      const Element& e = el.elements[i];
+      if (e.mesh != 0) continue;
+      all += sol.radiosity[i].g * e.area, area += e.area;
+      if (std::abs(e.centroid.x) < 0.4f && std::abs(e.centroid.z) < 0.4f) under += sol.radiosity[i].g * e.area, under_area += e.area;
+    }
+    return std::pair{all / area, under / under_area};
+  };
+  const auto [h_all, h_under] = floor_means(SolverKind::kHierarchical);
+  const auto [p_all, p_under] = floor_means(SolverKind::kProgressive);
+  EXPECT_NEAR(h_all / p_all, 1, 0.015);
+  EXPECT_LT(p_under, 0.01 * p_all);
+  EXPECT_LT(h_under, 0.02 * h_all) << "the shadow under the panel";
+}

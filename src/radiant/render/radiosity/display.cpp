@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "radiant/image/downsample.h"
 #include "radiant/math/rng.h"
@@ -152,6 +154,9 @@ class Gatherer {
 
 Film render_elements(const Elements& elements, const std::vector<Rgb>& radiosity, DisplayMode mode,
                      const DisplayOptions& options) {
+  if (radiosity.size() != elements.size())
+    throw std::invalid_argument("radiosity display: " + std::to_string(radiosity.size()) + " values for " +
+                                std::to_string(elements.size()) + " elements");
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   return arena.execute([&] {
     const int s = std::max(1, options.supersample);

@@ -9,7 +9,9 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <map>
 #include <string>
+#include <tuple>
 
 #include "radiant/math/rng.h"
 #include "radiant/render/radiosity/form_factors.h"
@@ -44,10 +46,11 @@ double factor_at(Vec3 p, Vec3 n, const HierarchyNode& s) {
 class Linker {
  public:
   // radiosity and irradiance: per node, from the last solve (or the first guess).
-  Linker(const Hierarchy& h, const trace::EmbreeScene& accel, const Scene& scene, const std::vector<Rgb>& radiosity,
+  Linker(const Hierarchy& h, const trace::EmbreeScene& accel, const Scene& scene, const std::vector<bool>& closed,
+         const std::vector<Rgb>& radiosity,
          const std::vector<Rgb>& irradiance, double tolerance, double darkest, const SolveOptions& options,
-         std::atomic<std::size_t>& budget)
-      : h_(h), accel_(accel), scene_(scene), b_(radiosity), h_irr_(irradiance), tolerance_(tolerance), darkest_(darkest),
+         std::atomic<std::int64_t>& budget)
+      : h_(h), accel_(accel), scene_(scene), closed_(closed), b_(radiosity), h_irr_(irradiance), tolerance_(tolerance), darkest_(darkest),
         options_(options), budget_(budget) {}
 
   void refine(std::uint32_t r, std::uint32_t s, std::vector<Link>& out) const {
@@ -58,7 +61,7 @@ class Linker {
     // A node that reaches behind the other's plane sees it from part of itself only, which
     // a few points of it cannot tell: split it until the part is a leaf or the straddling ends.
     const bool r_straddles = behind(rn, sn), s_straddles = behind(sn, rn);
-    if ((r_straddles && !rn.leaf()) || (s_straddles && !sn.leaf())) {
+    if (((r_straddles && !rn.leaf()) || (s_straddles && !sn.leaf())) && budget_.load(std::memory_order_relaxed) > 0) {
       split(r, s, r_straddles && !rn.leaf(), out);
       return;
     }
@@ -103,6 +106,7 @@ class Linker {
     // part of a source reaches the receivers facing that part most (the floor's pool of light
     // under the lamp, seen by the ceiling above it): with the mean alone, a dim surface
     // receiving from a bright one came out a few percent dark.
+    const std::size_t before = out.size();
     if (sn.leaf()) {
       out.push_back({r, s, float(f_mean) * v});
     } else {
@@ -112,7 +116,7 @@ class Linker {
         if (f > 0) out.push_back({r, c, float(f) * v});
       }
     }
-    if (budget_.load(std::memory_order_relaxed) > 0) budget_.fetch_sub(1, std::memory_order_relaxed);
+    budget_.fetch_sub(std::int64_t(out.size() - before), std::memory_order_relaxed);
   }
 
  private:
@@ -188,7 +192,7 @@ class Linker {
   // it in both would take it off twice.
   bool inside_closed_object(const Ray& ray) const {
     const auto hit = accel_.intersect(ray);
-    if (!hit) return false;
+    if (!hit || !closed_[hit->mesh]) return false;
     const TriangleMesh& mesh = scene_.meshes[hit->mesh];
     const Vec3 a = mesh.vertex(hit->face, 0);
     return dot(cross(mesh.vertex(hit->face, 1) - a, mesh.vertex(hit->face, 2) - a), ray.direction) > 0;
@@ -197,11 +201,12 @@ class Linker {
   const Hierarchy& h_;
   const trace::EmbreeScene& accel_;
   const Scene& scene_;
+  const std::vector<bool>& closed_;
   const std::vector<Rgb>& b_;
   const std::vector<Rgb>& h_irr_;
   double tolerance_, darkest_;
   const SolveOptions& options_;
-  std::atomic<std::size_t>& budget_;
+  std::atomic<std::int64_t>& budget_;  // links still allowed; at or below 0: no more refining
 };
 
 // Links from every root to every other, sorted by receiver; link_begin[r] .. link_begin[r+1]
@@ -211,15 +216,19 @@ struct Links {
   std::vector<std::uint32_t> begin;
 };
 
-Links link_all(const Hierarchy& h, const trace::EmbreeScene& accel, const Scene& scene, const std::vector<Rgb>& radiosity,
-               const std::vector<Rgb>& irradiance, double tolerance, double darkest, const SolveOptions& options) {
-  std::atomic<std::size_t> budget{options.max_links};
-  const Linker linker(h, accel, scene, radiosity, irradiance, tolerance, darkest, options, budget);
+Links link_all(const Hierarchy& h, const trace::EmbreeScene& accel, const Scene& scene, const std::vector<bool>& closed,
+               const std::vector<Rgb>& radiosity, const std::vector<Rgb>& irradiance, double tolerance, double darkest,
+               const SolveOptions& options, bool& interrupted) {
+  std::atomic<std::int64_t> budget{std::int64_t(std::min<std::size_t>(options.max_links, std::size_t(1) << 62))};
+  const Linker linker(h, accel, scene, closed, radiosity, irradiance, tolerance, darkest, options, budget);
   std::vector<std::vector<Link>> per_root(h.root_count);
+  std::atomic<bool> stop{false};
   tbb::parallel_for(std::size_t(0), h.root_count, [&](std::size_t r) {
+    if (stop.load(std::memory_order_relaxed) || (interrupt_requested() && (stop = true))) return;
     for (std::size_t s = 0; s < h.root_count; ++s)
       if (s != r) linker.refine(std::uint32_t(r), std::uint32_t(s), per_root[r]);
   });
+  interrupted = stop.load();
   Links out;
   std::size_t total = 0;
   for (const auto& v : per_root) total += v.size();
@@ -258,7 +267,7 @@ Rgb push_pull(const Hierarchy& h, const std::vector<float>& exposed, std::uint32
 // its area times the fraction of points on it (a stratified few) whose normal ray first meets
 // the back of a face; for a parent, its children's sum.
 std::vector<float> exposed_areas(const Hierarchy& h, const trace::EmbreeScene& accel, const Scene& scene,
-                                 std::uint64_t seed) {
+                                 const std::vector<bool>& closed, std::uint64_t seed) {
   constexpr int kPoints = 8;
   std::vector<float> exposed(h.nodes.size(), 0.0f);
   tbb::parallel_for(std::size_t(0), h.nodes.size(), [&](std::size_t i) {
@@ -270,7 +279,7 @@ std::vector<float> exposed_areas(const Hierarchy& h, const trace::EmbreeScene& a
       const Vec3 p = sample_triangle(node.corners, {(float(k) + rng.next_float()) / float(kPoints), rng.next_float()});
       const auto hit = accel.intersect(trace::spawn_ray(p, node.normal, node.normal));
       bool inside = false;
-      if (hit) {
+      if (hit && closed[hit->mesh]) {
         const TriangleMesh& mesh = scene.meshes[hit->mesh];
         const Vec3 a = mesh.vertex(hit->face, 0);
         inside = dot(cross(mesh.vertex(hit->face, 1) - a, mesh.vertex(hit->face, 2) - a), node.normal) > 0;
@@ -291,6 +300,12 @@ std::vector<float> exposed_areas(const Hierarchy& h, const trace::EmbreeScene& a
 }
 
 double channel_sum(Rgb c) { return double(c.r) + double(c.g) + double(c.b); }
+
+// The first leaf below node `id` (its element tells the node's mesh).
+std::uint32_t first_leaf(const Hierarchy& h, std::uint32_t id) {
+  while (!h.nodes[id].leaf()) id = h.nodes[id].first_child;
+  return h.nodes[id].element;
+}
 
 // Jacobi sweeps of gather and push-pull until the change of power in a sweep is below the
 // convergence threshold; b is the start and the result. Returns the sweeps made.
@@ -317,7 +332,8 @@ std::size_t iterate(const Hierarchy& h, const std::vector<float>& exposed, const
       }
     b.swap(next);
     s.unshot_fraction = emitted > 0 ? change / emitted : 0;
-    bar.update(std::min(1.0, std::log(std::max(s.unshot_fraction, 1e-12)) / std::log(options.convergence)));
+    if (options.convergence < 1)
+      bar.update(std::min(1.0, std::log(std::max(s.unshot_fraction, 1e-12)) / std::log(options.convergence)));
     if (s.unshot_fraction < options.convergence) return sweeps + 1;
     if (interrupt_requested()) {
       s.interrupted = true;
@@ -327,6 +343,36 @@ std::size_t iterate(const Hierarchy& h, const std::vector<float>& exposed, const
   return sweeps;
 }
 
+// Per mesh: whether its source triangles (the roots) close a volume, every edge met by exactly
+// one other triangle running it the other way (by the corners' exact positions, so that a
+// box whose faces do not share vertex indices still closes). Only the back of a closed mesh's
+// faces has an inside behind it; an open one-sided panel's back is just its underside.
+std::vector<bool> closed_meshes(const Hierarchy& h, std::size_t mesh_count, const Elements& elements) {
+  struct Key {
+    Vec3 a, b;
+    bool operator<(const Key& o) const {
+      return std::tie(a.x, a.y, a.z, b.x, b.y, b.z) < std::tie(o.a.x, o.a.y, o.a.z, o.b.x, o.b.y, o.b.z);
+    }
+  };
+  std::vector<std::map<Key, int>> edges(mesh_count);
+  for (std::size_t r = 0; r < h.root_count; ++r) {
+    const HierarchyNode& node = h.nodes[r];
+    const std::uint32_t mesh = elements.elements[first_leaf(h, std::uint32_t(r))].mesh;
+    for (int k = 0; k < 3; ++k) ++edges[mesh][{node.corners[std::size_t(k)], node.corners[std::size_t((k + 1) % 3)]}];
+  }
+  std::vector<bool> closed(mesh_count, false);
+  for (std::size_t m = 0; m < mesh_count; ++m) {
+    bool ok = !edges[m].empty();
+    for (const auto& [edge, count] : edges[m]) {
+      const auto twin = edges[m].find({edge.b, edge.a});
+      ok = ok && count == 1 && twin != edges[m].end() && twin->second == 1;
+      if (!ok) break;
+    }
+    closed[m] = ok;
+  }
+  return closed;
+}
+
 }  // namespace
 
 Solution solve_hierarchical(const Elements& elements, const SolveOptions& options) {
@@ -334,7 +380,7 @@ Solution solve_hierarchical(const Elements& elements, const SolveOptions& option
   const Hierarchy h = build_hierarchy(elements);
   if (h.root_count > kMaxHierarchyRoots)
     throw std::invalid_argument("hierarchical radiosity links every pair of source triangles, and this scene has " +
-                                std::to_string(h.root_count) + " (at most " + std::to_string(kMaxHierarchyRoots) +
+                                std::to_string(h.root_count) + " source triangles (at most " + std::to_string(kMaxHierarchyRoots) +
                                 "); use --solver progressive");
   Solution s;
   const std::size_t n = elements.size();
@@ -350,12 +396,14 @@ Solution solve_hierarchical(const Elements& elements, const SolveOptions& option
   }
   s.emitted_power = channel_sum(emitted);
   for (std::size_t i = 0; i < n; ++i) s.radiosity[i] = elements.elements[i].exitance;
+  s.links_through.assign(n, 0.0f);
   if (!(s.emitted_power > 0) || n == 0 || !(area > 0)) return s;
 
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   arena.execute([&] {
     const trace::EmbreeScene accel(elements.scene);
-    const std::vector<float> exposed = exposed_areas(h, accel, elements.scene, options.seed);
+    const std::vector<bool> closed = closed_meshes(h, elements.scene.meshes.size(), elements);
+    const std::vector<float> exposed = exposed_areas(h, accel, elements.scene, closed, options.seed);
     // The first linking's guess: every node reflects the radiosity of a uniform, closed room
     // of the scene's area and mean reflectance, B = rho E_total / (A (1 - rho_mean)).
     const Rgb rho_mean = reflectance_sum / float(area);
@@ -374,7 +422,13 @@ Solution solve_hierarchical(const Elements& elements, const SolveOptions& option
       double mean = 0;
       for (std::size_t r = 0; r < h.root_count; ++r) mean += double(irradiance[r].luminance()) * h.nodes[r].area;
       const double tolerance = options.link_tolerance * (pass == 0 ? 10 : 1);
-      const Links links = link_all(h, accel, elements.scene, b, irradiance, tolerance, 1e-3 * mean / area, options);
+      bool interrupted = false;
+      const Links links = link_all(h, accel, elements.scene, closed, b, irradiance, tolerance, 1e-3 * mean / area, options,
+                                   interrupted);
+      if (interrupted) {
+        s.interrupted = true;
+        break;
+      }
       s.links = links.links.size();
       for (std::size_t i = 0; i < h.nodes.size(); ++i) own[i] = float(links.begin[i + 1] - links.begin[i]);
       s.steps += iterate(h, exposed, links, s.emitted_power, options, b, irradiance, bar, s);
@@ -387,7 +441,6 @@ Solution solve_hierarchical(const Elements& elements, const SolveOptions& option
     for (std::size_t i = 0; i < h.nodes.size(); ++i)
       if (!h.nodes[i].leaf())
         for (std::uint32_t c = h.nodes[i].first_child; c < h.nodes[i].first_child + 4; ++c) own[c] += own[i];
-    s.links_through.assign(n, 0.0f);
     for (std::size_t i = 0; i < h.nodes.size(); ++i)
       if (h.nodes[i].leaf()) {
         s.radiosity[h.nodes[i].element] = b[i];

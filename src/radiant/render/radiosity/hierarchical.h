@@ -19,7 +19,7 @@
 //    (B_s F above the allowance) is split further: that refines shadow boundaries. A link
 //    ends at its source's four children, each with its own factor, so the gather sees B's
 //    variation over the source to first order.
-//  * Points inside closed objects (the floor under a block) are no part of a receiver: their
+//  * Points inside closed meshes (the floor under a block) are no part of a receiver: their
 //    rays are left out of its visibility, and its exposed area (exposed_areas) weighs its
 //    children's radiosity, so that B is the radiosity of what can be seen.
 // Linking runs from the roots again after each solve with the new B and H: first 10 times
@@ -39,7 +39,8 @@
 
 namespace radiant::radiosity {
 
-inline constexpr std::size_t kMaxHierarchyRoots = 8192;
+// Measured: 2016 input triangles link in 22 s on 2 threads (the pairs grow as its square).
+inline constexpr std::size_t kMaxHierarchyRoots = 2048;
 
 // The solution on `elements` (made with MeshingOptions::power_of_two, not refined since).
 Solution solve_hierarchical(const Elements& elements, const SolveOptions& options);
