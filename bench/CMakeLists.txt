@@ -18,3 +18,14 @@ endif()
 if(TARGET mesh_bench)
   target_link_libraries(mesh_bench PRIVATE assimp::assimp)
 endif()
+
+# The llvmpipe peer of raster_bench's sphere (bench/peers/osmesa_sphere.cpp), built where
+# Mesa's off-screen library is installed (Debian libosmesa6-dev); not linked to Radiant.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
+  if(OSMESA_FOUND)
+    add_executable(osmesa_sphere ${CMAKE_CURRENT_SOURCE_DIR}/peers/osmesa_sphere.cpp)
+    target_link_libraries(osmesa_sphere PRIVATE PkgConfig::OSMESA)
+  endif()
+endif()

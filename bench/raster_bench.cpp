@@ -82,9 +82,9 @@ const Scene& sphere_scene() {
 
 enum SceneId : int { kCornell = 0, kSphere = 1 };
 
-// steady: frames drawn by one RasterContext, after a first frame outside the timing (what a
-// viewer or a frame loop gets: no fresh memory); otherwise each frame from scratch, as one
-// `radiant render` does.
+// steady: frames drawn by one RasterContext, after two frames outside the timing (what a viewer
+// or a frame loop gets: no fresh memory, back faces of closed meshes culled); otherwise each
+// frame from scratch, as one `radiant render` does.
 void BM_Raster(benchmark::State& state, SceneId id, ShadingMode mode, int threads, bool steady) {
   const Scene& scene = id == kCornell ? cornell_scene() : sphere_scene();
   raster::RasterOptions options;
@@ -95,7 +95,8 @@ void BM_Raster(benchmark::State& state, SceneId id, ShadingMode mode, int thread
   const double triangles = double(scene.triangle_count());
 
   raster::RasterContext context;
-  if (steady) context.render(scene, options);
+  if (steady)  // the first frame fills the buffers, the second learns which meshes are closed
+    for (int warm = 0; warm < 2; ++warm) context.render(scene, options);
   for (auto _ : state) {
     if (steady) {
       const Film& film = context.render(scene, options);

@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "radiant/import/builtin_scenes.h"
+#include "radiant/geometry/shapes.h"
+#include "radiant/import/common/bake.h"
+#include "radiant/render/raster/closed_mesh.h"
 
 using namespace radiant;
 
@@ -58,4 +61,33 @@ TEST(RasterContext, EveryFrameIsWhatAFreshRenderGives) {
   double sum = 0;
   for (const Rgb& p : last.pixels()) sum += p.luminance();
   EXPECT_GT(sum, 0);
+}
+
+// From its second frame a context skips the back faces of meshes that bound volumes from
+// outside; the image must not change: a closed sphere, a box, and an open quad (never
+// culled) under every shading mode, compared with a fresh render pixel for pixel.
+TEST(RasterContext, CullingTheBackFacesOfClosedMeshesChangesNothing) {
+  const Scene cornell = *builtin_scene("cornell");  // its blocks are closed boxes, its walls open
+  const Scene shading = *builtin_scene("shading");  // spheres
+  for (const Scene* scene : {&cornell, &shading})
+    for (const ShadingMode mode : {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong}) {
+      raster::RasterContext context;
+      const raster::RasterOptions o = options(80, 60, mode);
+      context.render(*scene, o);
+      const Film& culled = context.render(*scene, o);  // the second frame culls
+      expect_same(culled, raster::render(*scene, o), shading_mode_name(mode));
+    }
+}
+
+TEST(RasterContext, ClosedMeshesAreRecognised) {
+  EXPECT_TRUE(raster::bounds_volumes_from_outside(make_uv_sphere({0, 0, 0}, 1, 24, 12)));  // seam and poles welded
+  EXPECT_TRUE(raster::bounds_volumes_from_outside(make_ico_sphere({0, 0, 0}, 1, 2)));
+  TriangleMesh inward = make_ico_sphere({0, 0, 0}, 1, 1);
+  flip(inward);
+  EXPECT_FALSE(raster::bounds_volumes_from_outside(inward)) << "a room seen from outside shows its backs";
+  EXPECT_FALSE(raster::bounds_volumes_from_outside(make_quad({0, 0, 0}, {1, 1}, {0, 0, 1})));
+  TriangleMesh open = make_ico_sphere({0, 0, 0}, 1, 1);
+  open.triangles.pop_back();
+  open.face_material.pop_back();
+  EXPECT_FALSE(raster::bounds_volumes_from_outside(open)) << "a hole";
 }

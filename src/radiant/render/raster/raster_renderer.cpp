@@ -1,5 +1,6 @@
 #include "radiant/render/raster/raster_renderer.h"
 #include "radiant/render/raster/raster_context.h"
+#include "radiant/render/raster/closed_mesh.h"
 
 #include "radiant/material/material_choice.h"
 
@@ -40,6 +41,15 @@ struct PreShaded {
 
 // What a frame allocates, kept for the next one (raster_context.h).
 struct RasterContext::Storage {
+  // Which meshes bound volumes from outside (closed_mesh.h), learnt on a context's second
+  // frame (a single render would spend more finding out than culling saves), per mesh storage.
+  struct Closure {
+    const Vec3* positions = nullptr;
+    std::size_t vertices = 0, triangles = 0;
+    bool closed = false;
+  };
+  std::vector<Closure> closure;
+  int frames = 0;
   std::vector<std::vector<Vec4>> clip_vertices;
   std::vector<PreShaded> pre_shaded;
   RasterizeScratch scratch;
@@ -78,7 +88,7 @@ class Renderer {
         clip[v] = view_projection * Vec4(p.x, p.y, p.z, 1);
       });
       first_ids_[m] = next_id;
-      clip_meshes[m] = {clip, meshes[m].triangles, next_id, mask_of(masks, m)};
+      clip_meshes[m] = {clip, meshes[m].triangles, next_id, mask_of(masks, m), may_cull(m, mask_of(masks, m) != nullptr)};
       next_id += static_cast<std::uint32_t>(meshes[m].triangle_count());
     }
     if (options_.shading != ShadingMode::kPhong) {
@@ -107,6 +117,26 @@ class Renderer {
  private:
   const Material& material_of(const TriangleMesh& mesh, std::size_t face) const {
     return scene_.materials[mesh.face_material[face]];
+  }
+
+  // Whether mesh m's back faces may be skipped: a context's later frames, a perspective eye
+  // outside the mesh's bounds, no opacity mask, and a mesh that bounds volumes from outside.
+  bool may_cull(std::size_t m, bool masked) {
+    if (storage_.frames == 0 || masked || scene_.camera.orthographic()) return false;
+    const TriangleMesh& mesh = scene_.meshes[m];
+    if (storage_.closure.size() < scene_.meshes.size()) storage_.closure.resize(scene_.meshes.size());
+    auto& c = storage_.closure[m];
+    if (c.positions != mesh.positions.data() || c.vertices != mesh.positions.size() || c.triangles != mesh.triangles.size())
+      c = {mesh.positions.data(), mesh.positions.size(), mesh.triangles.size(), bounds_volumes_from_outside(mesh)};
+    if (!c.closed) return false;
+    Vec3 lo = mesh.positions.front(), hi = lo;
+    for (const Vec3& p : mesh.positions) lo = min(lo, p), hi = max(hi, p);
+    const Vec3 eye = scene_.camera.position;
+    // The near plane must not cut into the mesh either: its corners lie this far from the eye.
+    const float t = std::tan(scene_.camera.vfov / 2), aspect = float(options_.width) / float(std::max(1, options_.height));
+    const float margin = scene_.camera.near * std::sqrt(1 + t * t * (1 + aspect * aspect)) * 1.01f;
+    return eye.x < lo.x - margin || eye.y < lo.y - margin || eye.z < lo.z - margin || eye.x > hi.x + margin ||
+           eye.y > hi.y + margin || eye.z > hi.z + margin;
   }
 
   // Textured materials are pre-shaded (flat and Gouraud) with a white main colour, and the
@@ -324,13 +354,14 @@ const Film& RasterContext::render(const Scene& scene, const RasterOptions& optio
     const int s = std::max(1, options.supersample);
     if (s == 1) {
       Renderer(scene, options, *storage_).run(storage_->film);
-      return;
+    } else {
+      RasterOptions fine = options;
+      fine.width *= s;
+      fine.height *= s;
+      Renderer(scene, fine, *storage_).run(storage_->fine);
+      storage_->film = box_downsample(storage_->fine, s);
     }
-    RasterOptions fine = options;
-    fine.width *= s;
-    fine.height *= s;
-    Renderer(scene, fine, *storage_).run(storage_->fine);
-    storage_->film = box_downsample(storage_->fine, s);
+    ++storage_->frames;
   });
   return storage_->film;
 }

@@ -30,10 +30,13 @@ struct TileGrid {
 };
 
 void add_setup(Chunk& chunk, const std::array<Vec4, 3>& clip, const std::array<Vec3, 3>* weights,
-               std::uint32_t id, int width, int height, bool linear_depth) {
+               std::uint32_t id, int width, int height, bool linear_depth, bool cull_back_faces) {
   SetupTriangle t;
   bool reordered = false;
   if (!setup_triangle(clip, width, height, t, reordered)) return;
+  // Screen y runs down, so a triangle wound counter-clockwise as the viewer sees it (its front)
+  // comes out clockwise there and is reordered; one left as it is faces away.
+  if (!reordered && cull_back_faces) return;
   t.id = id;
   if (linear_depth) {
     // w = 1 everywhere: inv_w holds the depth key instead, (1 - z_ndc) / 2, larger nearer.
@@ -46,7 +49,7 @@ void add_setup(Chunk& chunk, const std::array<Vec4, 3>& clip, const std::array<V
     t.weights_index = static_cast<std::int32_t>(chunk.weights.size());
     chunk.weights.push_back(w);
   } else {
-    // An unclipped triangle needs no stored weights even when reordered (every back-facing
+    // An unclipped triangle needs no stored weights even when reordered (every front-facing
     // one is): draw() swaps the two weights itself. For a closed mesh, half of whose
     // triangles face away, that is a fifth less memory written per frame.
     t.weights_index = reordered ? kSwappedWeights : kSourceWeights;
@@ -69,7 +72,7 @@ void set_up_chunk(Chunk& chunk, const ClipSpaceMesh& mesh, int width, int height
                         c2 = outcode(clip[2], clip_far);
     if (c0 & c1 & c2) continue;  // wholly outside one plane
     if ((c0 | c1 | c2) == 0) {
-      add_setup(chunk, clip, nullptr, id, width, height, linear_depth);
+      add_setup(chunk, clip, nullptr, id, width, height, linear_depth, mesh.cull_back_faces);
       continue;
     }
     const ClipPolygon poly = clip_triangle(clip, clip_far);
@@ -78,7 +81,7 @@ void set_up_chunk(Chunk& chunk, const ClipSpaceMesh& mesh, int width, int height
       const auto& b = poly.vertices[i];
       const auto& c = poly.vertices[i + 1];
       const std::array<Vec3, 3> w = {a.weights, b.weights, c.weights};
-      add_setup(chunk, {a.position, b.position, c.position}, &w, id, width, height, linear_depth);
+      add_setup(chunk, {a.position, b.position, c.position}, &w, id, width, height, linear_depth, mesh.cull_back_faces);
     }
   }
   // Counting sort of (tile, setup) pairs.

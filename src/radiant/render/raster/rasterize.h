@@ -22,6 +22,9 @@ struct ClipSpaceMesh {
   std::span<const std::array<std::uint32_t, 3>> triangles;
   std::uint32_t first_id = 0;
   const FragmentMask* mask = nullptr;
+  // Skip the triangles that face away from the viewer (closed_mesh.h says when that changes
+  // nothing).
+  bool cull_back_faces = false;
 };
 
 struct RasterizeOptions {

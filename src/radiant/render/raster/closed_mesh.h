@@ -1,0 +1,16 @@
+#pragma once
+// Back-face culling without changing the image. A mesh whose triangles bound solid volumes
+// from outside (every edge, by exact vertex positions, met by exactly one other triangle
+// running it the other way, and every connected part of positive signed volume) hides, from
+// any viewpoint outside its bounding box, each triangle facing away from the viewer behind one
+// facing it: a ray reaches a back face only after entering the volume through a front face.
+// So the rasterizer may skip those triangles for such a mesh and such a viewpoint, whatever
+// the material's sidedness. (An opacity mask lets the back show through: no culling there.)
+
+#include "radiant/geometry/mesh.h"
+
+namespace radiant::raster {
+
+bool bounds_volumes_from_outside(const TriangleMesh& mesh);
+
+}  // namespace radiant::raster
