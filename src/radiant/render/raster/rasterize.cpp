@@ -103,7 +103,7 @@ void set_up_chunk(Chunk& chunk, const ClipSpaceMesh& mesh, int width, int height
 // kLinearDepth (an orthographic view, w = 1): t.inv_w holds depth keys, interpolated as they
 // are, and the weights are the screen-space barycentrics themselves.
 // kMasked: `mask` may discard fragments (triangle t.id - first_id of its mesh).
-template <bool kLinearDepth, bool kMasked>
+template <bool kLinearDepth, bool kMasked, bool kDepthOnly = false>
 void draw(const SetupTriangle& t, const std::array<Vec3, 3>* weights, int x0, int y0, int x1, int y1,
           VisibilityBuffer& vis, const FragmentMask* mask = nullptr, std::uint32_t first_id = 0) {
   const int min_x = std::max(x0, t.min_x), max_x = std::min(x1, t.max_x);
@@ -126,6 +126,10 @@ void draw(const SetupTriangle& t, const std::array<Vec3, 3>* weights, int x0, in
                   p2 = kLinearDepth ? b2 : b2 * t.inv_w[2];
       const float inv_w = kLinearDepth ? b0 * t.inv_w[0] + b1 * t.inv_w[1] + b2 * t.inv_w[2] : p0 + p1 + p2;
       if (!(inv_w > vis.inv_w[index])) continue;
+      if constexpr (kDepthOnly && !kMasked) {
+        vis.inv_w[index] = inv_w;
+        continue;
+      }
       const float norm = kLinearDepth ? 1.0f : 1.0f / inv_w;
       Vec2 w12;
       if (weights) {
@@ -141,6 +145,7 @@ void draw(const SetupTriangle& t, const std::array<Vec3, 3>* weights, int x0, in
       if constexpr (kMasked)
         if (!mask->keeps(t.id - first_id, w12, x, y)) continue;
       vis.inv_w[index] = inv_w;
+      if constexpr (kDepthOnly) continue;
       vis.primitive[index] = t.id;
       vis.weights[index] = w12;
     }
@@ -172,13 +177,13 @@ const VisibilityBuffer& rasterize(std::span<const ClipSpaceMesh> meshes, int wid
   vis.width = width;
   vis.height = height;
   vis.inv_w.resize(pixels);
-  vis.primitive.resize(pixels);
-  vis.weights.resize(pixels);
+  vis.primitive.resize(options.depth_only ? 0 : pixels);
+  vis.weights.resize(options.depth_only ? 0 : pixels);
   // Cleared in parallel, in rows: the memory is touched already from the last frame.
   tbb::parallel_for(0, height, [&](int y) {
     const std::size_t row = std::size_t(y) * std::size_t(width);
     std::fill_n(vis.inv_w.begin() + std::ptrdiff_t(row), width, 0.0f);
-    std::fill_n(vis.primitive.begin() + std::ptrdiff_t(row), width, kNoPrimitive);
+    if (!options.depth_only) std::fill_n(vis.primitive.begin() + std::ptrdiff_t(row), width, kNoPrimitive);
   });
   const TileGrid grid{(width + kTileSize - 1) / kTileSize, (height + kTileSize - 1) / kTileSize};
 
@@ -211,10 +216,17 @@ const VisibilityBuffer& rasterize(std::span<const ClipSpaceMesh> meshes, int wid
         const std::array<Vec3, 3>* w = t.weights_index >= 0 ? &c.weights[t.weights_index] : nullptr;
         const ClipSpaceMesh& mesh = meshes[c.mesh];
         if (mesh.mask) {
-          if (options.linear_depth)
+          if (options.depth_only) {
+            if (options.linear_depth) draw<true, true, true>(t, w, x0, y0, x1, y1, vis, mesh.mask, mesh.first_id);
+            else draw<false, true, true>(t, w, x0, y0, x1, y1, vis, mesh.mask, mesh.first_id);
+          } else if (options.linear_depth) {
             draw<true, true>(t, w, x0, y0, x1, y1, vis, mesh.mask, mesh.first_id);
-          else
+          } else {
             draw<false, true>(t, w, x0, y0, x1, y1, vis, mesh.mask, mesh.first_id);
+          }
+        } else if (options.depth_only) {
+          if (options.linear_depth) draw<true, false, true>(t, w, x0, y0, x1, y1, vis);
+          else draw<false, false, true>(t, w, x0, y0, x1, y1, vis);
         } else if (options.linear_depth) {
           draw<true, false>(t, w, x0, y0, x1, y1, vis);
         } else {

@@ -30,6 +30,9 @@ struct ClipSpaceMesh {
 struct RasterizeOptions {
   bool clip_far = true;       // false for an infinite far plane
   bool linear_depth = false;  // an orthographic projection (w = 1): depth from z_ndc
+  // Depth alone (shadow maps): the buffer's primitive and weights are neither cleared nor
+  // written, which saves four fifths of the memory traffic of a pass.
+  bool depth_only = false;
 };
 
 VisibilityBuffer rasterize(std::span<const ClipSpaceMesh> meshes, int width, int height,

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <optional>
 
-#include "radiant/render/raster/fragment_mask.h"
-#include "radiant/render/raster/rasterize.h"
 #include "radiant/scene/camera.h"
 
 namespace radiant::raster {
@@ -43,7 +41,8 @@ std::uint64_t ShadowMaps::bytes_needed(const DeltaLights& lights, int resolution
 }
 
 ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolution)
-    : resolution_(std::clamp(resolution, 16, 8192)) {
+    : resolution_(std::clamp(resolution, 16, 8192)), masks_(fragment_masks(scene)), clip_(scene.meshes.size()),
+      scratch_(std::make_unique<RasterizeScratch>()) {
   const SceneBounds bounds = bounds_of(scene.meshes);
   const float radius = std::max(bounds.radius, 1e-6f);
   const float near = radius * 1e-4f;
@@ -84,7 +83,7 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
 }
 
 ShadowMaps::Face ShadowMaps::draw(const Scene& scene, Vec3 eye, Vec3 forward, Vec3 up, float fov, float near,
-                                  int size) const {
+                                  int size) {
   Camera view;
   view.position = eye;
   view.look_at = eye + forward;
@@ -94,18 +93,19 @@ ShadowMaps::Face ShadowMaps::draw(const Scene& scene, Vec3 eye, Vec3 forward, Ve
   Face face;
   face.view_projection = view.view_projection(1);
   face.size = size;
-  std::vector<std::vector<Vec4>> clip(scene.meshes.size());
   std::vector<ClipSpaceMesh> meshes;
   std::uint32_t first = 0;
-  const std::vector<FragmentMask> masks = fragment_masks(scene);
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
     const TriangleMesh& mesh = scene.meshes[m];
-    clip[m].reserve(mesh.positions.size());
-    for (const Vec3& p : mesh.positions) clip[m].push_back(face.view_projection * Vec4(p.x, p.y, p.z, 1));
-    meshes.push_back({clip[m], mesh.triangles, first, mask_of(masks, m)});
+    clip_[m].resize(mesh.positions.size());
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+      const Vec3 p = mesh.positions[v];
+      clip_[m][v] = face.view_projection * Vec4(p.x, p.y, p.z, 1);
+    }
+    meshes.push_back({clip_[m], mesh.triangles, first, mask_of(masks_, m)});
     first += std::uint32_t(mesh.triangle_count());
   }
-  const VisibilityBuffer vis = rasterize(meshes, size, size, {.clip_far = false});
+  const VisibilityBuffer& vis = rasterize(meshes, size, size, {.clip_far = false, .depth_only = true}, *scratch_);
   face.inv_w.assign(vis.inv_w.begin(), vis.inv_w.end());
   return face;
 }

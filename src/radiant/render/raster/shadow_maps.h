@@ -11,9 +11,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "radiant/light/delta_lights.h"
+#include "radiant/render/raster/fragment_mask.h"
+#include "radiant/render/raster/rasterize.h"
 #include "radiant/math/transform.h"
 #include "radiant/scene/scene.h"
 
@@ -45,11 +48,16 @@ class ShadowMaps {
     float texel_per_depth = 0;  // a texel's width at unit distance, 2 tan(fov / 2) / resolution
     std::vector<Face> faces;  // 6 (+x, -x, +y, -y, +z, -z) or 1
   };
-  Face draw(const Scene& scene, Vec3 eye, Vec3 forward, Vec3 up, float fov, float near, int size) const;
+  Face draw(const Scene& scene, Vec3 eye, Vec3 forward, Vec3 up, float fov, float near, int size);
   float lookup(const Face& face, Vec3 p) const;
 
   int resolution_;
   std::vector<Source> sources_;
+  // Shared by every face while the maps are drawn: the masks, and one depth-only buffer whose
+  // memory each face reuses (fresh memory per face was most of the time).
+  std::vector<FragmentMask> masks_;
+  std::vector<std::vector<Vec4>> clip_;
+  std::unique_ptr<RasterizeScratch> scratch_;
 };
 
 }  // namespace radiant::raster
