@@ -106,11 +106,17 @@ void check_option_pairs(const RenderArgs& args, const std::function<bool(const s
   if (args.renderer == "raster" && args.raster.shadows == "off")
     warn_if_given(given, {"--shadow-map-res"}, "with --shadows off");
   if (args.renderer != "radiosity") return;
-  if (args.radiosity.solver == "hierarchical")
+  const std::string& solver = args.radiosity.solver;
+  const std::string& form_factors = args.radiosity.form_factors;
+  const bool classic = solver == "progressive" || solver == "gauss-seidel";
+  if (solver == "hierarchical")
     warn_if_given(given, {"--form-factors", "--hemicube-res"}, "with --solver hierarchical (its links are ray cast)");
-  else if (args.radiosity.form_factors == "hemicube") warn_if_given(given, {"--visibility-rays"}, "with --form-factors hemicube");
-  else warn_if_given(given, {"--hemicube-res"}, "with --form-factors ray");
-  if (args.radiosity.solver != "hierarchical") warn_if_given(given, {"--link-tolerance"}, "without --solver hierarchical");
+  else if (form_factors == "hemicube" || (form_factors.empty() && classic))
+    warn_if_given(given, {"--visibility-rays"}, "with --form-factors hemicube");
+  else if (form_factors == "ray")
+    warn_if_given(given, {"--hemicube-res"}, "with --form-factors ray");
+  if (classic || !form_factors.empty() || args.radiosity.refine_passes > 0)
+    warn_if_given(given, {"--link-tolerance"}, "without --solver hierarchical");
   if (args.radiosity.refine_passes == 0) warn_if_given(given, {"--refine-threshold", "--refine-levels"}, "without --refine N");
 }
 
@@ -123,7 +129,7 @@ void check_radiosity_options(const std::string& display, const std::string& solv
     warn_if_given({"--supersample"}, "with --display gather (it takes --spp samples per pixel)");
   else
     // The hierarchical solve casts visibility rays too: --seed counts there.
-    warn_if_given(solver == "hierarchical" && !loading ? std::initializer_list<const char*>{"--spp", "--max-depth", "--gather-rays"}
+    warn_if_given((solver == "hierarchical" || solver == "auto") && !loading ? std::initializer_list<const char*>{"--spp", "--max-depth", "--gather-rays"}
                                                        : std::initializer_list<const char*>{"--spp", "--seed", "--max-depth", "--gather-rays"},
                   "with --display " + display + " (only gather traces rays)");
   if (!loading) return;

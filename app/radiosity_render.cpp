@@ -11,6 +11,7 @@
 #include "radiant/render/radiosity/adaptive.h"
 #include "radiant/render/radiosity/display.h"
 #include "radiant/render/radiosity/elements.h"
+#include "radiant/render/radiosity/hierarchical.h"
 #include "radiant/render/radiosity/solution_file.h"
 #include "radiant/render/radiosity/solver.h"
 
@@ -27,16 +28,18 @@ void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
       ->check(finite_number())->check(CLI::NonNegativeNumber)->capture_default_str()->group(group);
   r->add_option("--max-elements", a.max_elements, "Element budget; the element size grows to keep it")
       ->check(CLI::Range(std::size_t(1), std::size_t(1) << 26))->capture_default_str()->group(group);
-  r->add_option("--form-factors", a.form_factors, "hemicube (rasterized) or ray (contour formula, Embree visibility)")
-      ->check(CLI::IsMember({"hemicube", "ray"}))->capture_default_str()->group(group);
+  r->add_option("--form-factors", a.form_factors,
+                "Progressive and gauss-seidel solvers: hemicube (rasterized; the default) or ray (contour formula, Embree visibility)")
+      ->check(CLI::IsMember({"hemicube", "ray"}))->group(group);
   r->add_option("--solver", a.solver,
                 "hierarchical (links between quadtree levels, ray-cast form factors; splits each triangle 2^k x 2^k), "
-                "progressive (shooting) or gauss-seidel (gathering, stores n^2 form factors)")
-      ->check(CLI::IsMember({"progressive", "gauss-seidel", "hierarchical"}))->capture_default_str()->group(group);
+                "progressive (shooting) or gauss-seidel (gathering, stores n^2 form factors); auto: hierarchical, "
+                "unless the scene has more input triangles than it links or --form-factors or --refine asks for the others")
+      ->check(CLI::IsMember({"auto", "hierarchical", "progressive", "gauss-seidel"}))->capture_default_str()->group(group);
   r->add_option("--link-tolerance", a.link_tolerance,
                 "Hierarchical: split a link whose estimated error exceeds this fraction of the receiver's irradiance")
       ->check(finite_number())->check(CLI::Range(1e-4, 1.0))->capture_default_str()->group(group);
-  r->add_option("--converge", a.convergence, "Stop when the unshot power is below this fraction of the emitted")
+  r->add_option("--converge", a.convergence, "Stop when the unshot power (hierarchical, gauss-seidel: a sweep's change) is below this fraction of the emitted")
       ->check(finite_number())->check(CLI::Range(1e-9, 1.0))->capture_default_str()->group(group);
   r->add_option("--hemicube-res", a.hemicube_resolution, "Hemicube top face resolution (even)")
       ->check(CLI::Range(2, 4096))->capture_default_str()->group(group);
@@ -93,7 +96,7 @@ std::uint64_t radiosity_memory(const Scene&, const RenderSettings& settings, con
   // at most the budget; the display like the rasterizer's.
   // Hierarchical: its links (measured 19 to 99 per element, 12 bytes, held twice while sorted)
   // and the quadtree, about 4 kB per element at most.
-  const std::uint64_t per_element = args.radiosity.solver == "hierarchical" ? 4096 : 512;
+  const std::uint64_t per_element = args.radiosity.solver == "hierarchical" || args.radiosity.solver == "auto" ? 4096 : 512;
   return std::uint64_t(args.radiosity.max_elements) * per_element + pixels * ss * ss * (16 + sizeof(Rgb)) + 3 * pixels * sizeof(Rgb);
 }
 
@@ -102,7 +105,18 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
   const RadiosityArgs& args = all_args.radiosity;
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  const bool hierarchical = args.solver == "hierarchical";
+  // auto: hierarchical, unless the classic solvers' options ask for them or the scene has more
+  // input triangles than the hierarchical solver links (it pairs them all: no clustering yet).
+  std::string solver = args.solver;
+  if (solver == "auto") {
+    const bool classic = !args.form_factors.empty() || args.refine_passes > 0;
+    const std::size_t triangles = scene.triangle_count();
+    solver = classic || triangles > radiosity::kMaxHierarchyRoots ? "progressive" : "hierarchical";
+    if (!classic && solver == "progressive")
+      std::cerr << "radiant: note: " << triangles << " input triangles are more than the hierarchical solver links ("
+                << radiosity::kMaxHierarchyRoots << "): solving by progressive shooting\n";
+  }
+  const bool hierarchical = solver == "hierarchical";
   if (args.display == "links" && (!hierarchical || !args.load_solution.empty()))
     throw std::invalid_argument("--display links shows the links of a hierarchical solve: give --solver hierarchical (without --load-solution)");
   if (hierarchical && args.refine_passes > 0)
@@ -119,9 +133,10 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
     std::cerr << "radiant: warning: light " << l << " is two-sided: radiosity shoots from its front face only\n";
 
   radiosity::SolveOptions options;
-  options.form_factors = args.form_factors == "ray" ? radiosity::FormFactorMethod::kRayCast : radiosity::FormFactorMethod::kHemicube;
+  const std::string form_factors = args.form_factors.empty() ? "hemicube" : args.form_factors;
+  options.form_factors = form_factors == "ray" ? radiosity::FormFactorMethod::kRayCast : radiosity::FormFactorMethod::kHemicube;
   options.solver = hierarchical                   ? radiosity::SolverKind::kHierarchical
-                   : args.solver == "gauss-seidel" ? radiosity::SolverKind::kGaussSeidel
+                   : solver == "gauss-seidel" ? radiosity::SolverKind::kGaussSeidel
                                                    : radiosity::SolverKind::kProgressive;
   options.link_tolerance = args.link_tolerance;
   if (args.hemicube_resolution % 2 != 0) throw std::invalid_argument("--hemicube-res must be even");
@@ -172,7 +187,7 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
   std::snprintf(buf, sizeof buf,
                 "radiosity (%s form factors, %s, %zu patches of size %.3g, %zu elements, %zu %s, unshot %.2g%s; solve %.2f s) "
                 "shown %s%s in %.2f s",
-                hierarchical ? "ray-cast" : args.form_factors.c_str(), args.solver.c_str(), elements.patches.size(), double(elements.element_size), elements.size(),
+                hierarchical ? "ray-cast" : form_factors.c_str(), solver.c_str(), elements.patches.size(), double(elements.element_size), elements.size(),
                 solution.steps, options.solver == radiosity::SolverKind::kProgressive ? "shots"
                                 : hierarchical ? ("sweeps over " + std::to_string(solution.links) + " links").c_str()
                                                : "sweeps",

@@ -28,8 +28,8 @@ struct RadiosityArgs {
   std::string display = "gouraud";
   float element_size = 0;
   std::size_t max_elements = 200000;
-  std::string form_factors = "hemicube";
-  std::string solver = "hierarchical";
+  std::string form_factors;  // hemicube or ray; empty: hemicube (and, with solver auto, no preference)
+  std::string solver = "auto";
   double convergence = 1e-3;
   double link_tolerance = 0.01;   // hierarchical: link error / the receiver's irradiance
   int hemicube_resolution = 128;

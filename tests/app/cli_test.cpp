@@ -165,6 +165,23 @@ TEST_F(Cli, TheHierarchicalSolverRunsAndSaysWhatItIgnores) {
   EXPECT_NE(links.output.find("--display links shows the links of a hierarchical solve"), std::string::npos) << links.output;
 }
 
+// The default solver, auto: hierarchical for the Cornell box; progressive where --refine or
+// --form-factors asks for the classic solvers, or where the scene has more input triangles than
+// the hierarchical solver links (a note says so).
+TEST_F(Cli, TheAutoSolverPicksWhatTheSceneAndOptionsNeed) {
+  const Result box = run("render cornell --renderer radiosity --element-size 150 --size 8x8 -o " + path("a.png"));
+  EXPECT_EQ(box.exit_code, 0) << box.output;
+  EXPECT_NE(box.output.find("ray-cast form factors, hierarchical"), std::string::npos) << box.output;
+  const Result refined = run("render cornell --renderer radiosity --converge 0.5 --element-size 150 --refine 1 --size 8x8 -o " + path("b.png"));
+  EXPECT_EQ(refined.exit_code, 0) << refined.output;
+  EXPECT_NE(refined.output.find("hemicube form factors, progressive"), std::string::npos) << refined.output;
+  const Result big = run("render shading --renderer radiosity --converge 0.5 --element-size 10 --max-elements 20000 --size 8x8 -o " + path("c.png"));
+  EXPECT_EQ(big.exit_code, 0) << big.output;
+  EXPECT_NE(big.output.find("radiant: note: 16250 input triangles are more than the hierarchical solver links (2048)"),
+            std::string::npos) << big.output;
+  EXPECT_NE(big.output.find(", progressive,"), std::string::npos) << big.output;
+}
+
 // More threads than cores: one line of Radiant's, not oneTBB's own warnings.
 TEST_F(Cli, MoreThreadsThanCoresIsOneWarning) {
   const Result r = run("render cornell --renderer path --spp 1 --size 8x8 -q --threads 4096 -o " + path("t.png"));
