@@ -110,10 +110,13 @@ class Linker {
     if (sn.leaf()) {
       out.push_back({r, s, float(f_mean) * v});
     } else {
-      for (std::uint32_t c = sn.first_child; c < sn.first_child + 4; ++c) {
-        double f = 0;
-        for (const Vec3& corner : rn.corners) f += factor_at((rn.centroid + corner) * 0.5f, rn.normal, h_.nodes[c]) / 3;
-        if (f > 0) out.push_back({r, c, float(f) * v});
+      // Each child's share from r's centroid alone, scaled so that the four add up to the
+      // three-point mean: a quarter of the evaluations, and the link's total unchanged.
+      double f[4], sum = 0;
+      for (std::uint32_t k = 0; k < 4; ++k) sum += f[k] = factor_at(rn.centroid, rn.normal, h_.nodes[sn.first_child + k]);
+      for (std::uint32_t k = 0; k < 4; ++k) {
+        const double share = sum > 0 ? f[k] / sum : 0.25;
+        if (share > 0) out.push_back({r, sn.first_child + k, float(f_mean * share) * v});
       }
     }
     budget_.fetch_sub(std::int64_t(out.size() - before), std::memory_order_relaxed);
