@@ -105,8 +105,8 @@ ShadowMaps::Face ShadowMaps::draw(const Scene& scene, Vec3 eye, Vec3 forward, Ve
     meshes.push_back({clip_[m], mesh.triangles, first, mask_of(masks_, m)});
     first += std::uint32_t(mesh.triangle_count());
   }
-  const VisibilityBuffer& vis = rasterize(meshes, size, size, {.clip_far = false, .depth_only = true}, *scratch_);
-  face.inv_w.assign(vis.inv_w.begin(), vis.inv_w.end());
+  rasterize(meshes, size, size, {.clip_far = false, .depth_only = true}, *scratch_);
+  scratch_->swap_depth(face.inv_w);
   return face;
 }
 

@@ -18,6 +18,7 @@
 #include "radiant/render/raster/fragment_mask.h"
 #include "radiant/render/raster/rasterize.h"
 #include "radiant/math/transform.h"
+#include "radiant/util/huge_page_allocator.h"
 #include "radiant/scene/scene.h"
 
 namespace radiant::raster {
@@ -40,7 +41,9 @@ class ShadowMaps {
   struct Face {
     Mat4 view_projection;
     int size = 0;              // texels along a side
-    std::vector<float> inv_w;  // size^2, 0 where nothing was drawn
+    // size^2, 0 where nothing was drawn: the rasterizer's own depth buffer, swapped out of the
+    // shared scratch (which takes this face's old one for the next face), never copied.
+    std::vector<float, HugePageAllocator<float>> inv_w;
   };
   struct Source {
     Vec3 position;  // for distant lights the far-away viewpoint
