@@ -115,7 +115,7 @@ void check_option_pairs(const RenderArgs& args, const std::function<bool(const s
     warn_if_given(given, {"--visibility-rays"}, "with --form-factors hemicube");
   else if (form_factors == "ray")
     warn_if_given(given, {"--hemicube-res"}, "with --form-factors ray");
-  if (classic || !form_factors.empty() || args.radiosity.refine_passes > 0)
+  if (solver != "hierarchical" && (classic || !form_factors.empty() || args.radiosity.refine_passes > 0))
     warn_if_given(given, {"--link-tolerance"}, "without --solver hierarchical");
   if (args.radiosity.refine_passes == 0) warn_if_given(given, {"--refine-threshold", "--refine-levels"}, "without --refine N");
 }
@@ -136,8 +136,8 @@ void check_radiosity_options(const std::string& display, const std::string& solv
   warn_if_given({"--form-factors", "--converge", "--hemicube-res", "--visibility-rays", "--refine", "--refine-threshold",
                  "--refine-levels", "--link-tolerance"},
                 "with --load-solution (the solution is not solved again)");
-  // --solver hierarchical still counts: it meshes 2^k x 2^k, as the saved solution was.
-  if (solver != "hierarchical") warn_if_given({"--solver"}, "with --load-solution (the solution is not solved again)");
+  // --solver still counts: hierarchical meshes 2^k x 2^k, the others n x n, as the saved
+  // solution was (auto picks by the scene alone when loading).
 }
 
 }  // namespace radiant::app

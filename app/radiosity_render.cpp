@@ -109,7 +109,9 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
   // input triangles than the hierarchical solver links (it pairs them all: no clustering yet).
   std::string solver = args.solver;
   if (solver == "auto") {
-    const bool classic = !args.form_factors.empty() || args.refine_passes > 0;
+    // Loading, the classic solvers' options are ignored (and said so): the scene alone picks,
+    // as it did for the solve that saved the solution.
+    const bool classic = args.load_solution.empty() && (!args.form_factors.empty() || args.refine_passes > 0);
     const std::size_t triangles = scene.triangle_count();
     solver = classic || triangles > radiosity::kMaxHierarchyRoots ? "progressive" : "hierarchical";
     if (!classic && solver == "progressive")
@@ -118,7 +120,9 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
   }
   const bool hierarchical = solver == "hierarchical";
   if (args.display == "links" && (!hierarchical || !args.load_solution.empty()))
-    throw std::invalid_argument("--display links shows the links of a hierarchical solve: give --solver hierarchical (without --load-solution)");
+    throw std::invalid_argument("--display links shows the links of a hierarchical solve: give --solver hierarchical (without "
+                                "--load-solution), for a scene of at most " + std::to_string(radiosity::kMaxHierarchyRoots) +
+                                " input triangles");
   if (hierarchical && args.refine_passes > 0)
     throw std::invalid_argument("--refine is for the progressive and gauss-seidel solvers: the hierarchical solver refines its links");
   radiosity::Elements elements = radiosity::make_elements(

@@ -198,11 +198,13 @@ TEST_F(Cli, ARadiosityOptionTheDisplayDoesNotUseIsAWarning) {
   EXPECT_EQ(gouraud.output, "radiant: warning: --spp does nothing with --display gouraud (only gather traces rays) (ignored)\n");
   const std::string solution = path("s.sol");
   ASSERT_EQ(run("render cornell --renderer radiosity --solver progressive --converge 0.5 --element-size 150 --size 8x8 -q --save-solution " + solution + " -o " + path("a.png")).exit_code, 0);
-  const Result loaded = run("render cornell --renderer radiosity --display gather --supersample 2 --element-size 150 --solver gauss-seidel --load-solution " +
+  const Result loaded = run("render cornell --renderer radiosity --display gather --supersample 2 --element-size 150 --solver gauss-seidel --converge 0.1 --load-solution " +
                             solution + " --size 8x8 -q -o " + path("b.png"));
   EXPECT_EQ(loaded.exit_code, 0) << loaded.output;
   EXPECT_NE(loaded.output.find("--supersample does nothing with --display gather"), std::string::npos) << loaded.output;
-  EXPECT_NE(loaded.output.find("--solver does nothing with --load-solution"), std::string::npos) << loaded.output;
+  // --solver decides the meshing the solution must match: not called useless.
+  EXPECT_EQ(loaded.output.find("--solver does nothing"), std::string::npos) << loaded.output;
+  EXPECT_NE(loaded.output.find("--converge does nothing with --load-solution"), std::string::npos) << loaded.output;
   EXPECT_EQ(line_count(loaded.output), 2) << loaded.output;
 }
 

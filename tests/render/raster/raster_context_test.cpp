@@ -90,4 +90,32 @@ TEST(RasterContext, ClosedMeshesAreRecognised) {
   open.triangles.pop_back();
   open.face_material.pop_back();
   EXPECT_FALSE(raster::bounds_volumes_from_outside(open)) << "a hole";
+  // Far from the origin, the volume's sign is not rounding (float products of coordinates near
+  // 1000 made an inside-out sphere look outward).
+  TriangleMesh far = make_uv_sphere({1000, 700, -300}, 1, 64, 32);
+  EXPECT_TRUE(raster::bounds_volumes_from_outside(far));
+  flip(far);
+  EXPECT_FALSE(raster::bounds_volumes_from_outside(far)) << "inside out, far from the origin";
+  // A small inside-out shell touching an outward one at a vertex is a part of its own.
+  TriangleMesh outer = make_ico_sphere({0, 0, 0}, 1, 1), inner = make_ico_sphere({0, 0, 0}, 0.2f, 1);
+  flip(inner);
+  const Vec3 shift = outer.positions[0] - inner.positions[0];
+  for (Vec3& p : inner.positions) p = p + shift;  // they share a vertex
+  const auto offset = std::uint32_t(outer.positions.size());
+  for (const Vec3& p : inner.positions) outer.positions.push_back(p);
+  for (const auto& t : inner.triangles) outer.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  outer.face_material.resize(outer.triangles.size(), 0);
+  outer.normals.clear();
+  EXPECT_FALSE(raster::bounds_volumes_from_outside(outer)) << "an inside-out part touching at a vertex";
+}
+
+// take() leaves the context able to draw the next frame (a moved film kept its size and no
+// pixels, and the next same-size frame wrote past them).
+TEST(RasterContext, TakeThenDrawAgain) {
+  const Scene cornell = *builtin_scene("cornell");
+  raster::RasterContext context;
+  const raster::RasterOptions o = options(40, 30, ShadingMode::kGouraud);
+  context.render(cornell, o);
+  const Film first = context.take();
+  expect_same(context.render(cornell, o), first, "after take()");
 }

@@ -108,7 +108,7 @@ Solution load_solution(const std::string& path, Elements& elements) {
     throw std::runtime_error(path + ": the solution was made for other elements (" +
                              std::to_string(header.elements) + " elements, this scene meshes into " +
                              std::to_string(elements.size()) +
-                             "; give the --element-size, --max-elements and --solver hierarchical, if any, it was solved with)");
+                             "; give the --element-size, --max-elements and --solver it was solved with)");
   Solution s;
   s.ambient = header.ambient;
   s.steps = static_cast<std::size_t>(steps);

@@ -1,6 +1,7 @@
 #include "radiant/render/raster/closed_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <unordered_map>
@@ -38,28 +39,44 @@ std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t x) {
 bool bounds_volumes_from_outside(const TriangleMesh& mesh) {
   if (mesh.triangles.empty()) return false;
   const std::vector<std::uint32_t> w = welded(mesh);
-  // Each directed edge once, and its reverse once: a closed, consistently wound surface.
+  // Each directed edge once (with its triangle), and its reverse once: a closed, consistently
+  // wound surface.
   std::unordered_map<std::uint64_t, std::uint32_t> directed;
   directed.reserve(mesh.triangles.size() * 3);
-  for (const auto& tri : mesh.triangles)
+  for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f)
     for (int k = 0; k < 3; ++k) {
+      const auto& tri = mesh.triangles[f];
       const std::uint32_t a = w[tri[std::size_t(k)]], b = w[tri[std::size_t((k + 1) % 3)]];
       if (a == b) return false;  // a degenerate edge: not a clean surface
-      if (++directed[(std::uint64_t(a) << 32) | b] > 1) return false;
+      if (!directed.try_emplace((std::uint64_t(a) << 32) | b, f).second) return false;
     }
-  for (const auto& [edge, count] : directed)
-    if (!directed.contains((edge << 32) | (edge >> 32))) return false;
-  // Connected parts (by shared welded vertices), each of positive signed volume.
-  std::vector<std::uint32_t> parent(mesh.positions.size());
+  // Parts are triangles joined across their paired edges (not at a shared vertex: a shell
+  // touching another at one point is a part of its own).
+  std::vector<std::uint32_t> parent(mesh.triangles.size());
   std::iota(parent.begin(), parent.end(), 0u);
-  for (const auto& tri : mesh.triangles)
-    for (int k = 1; k < 3; ++k) parent[find(parent, w[tri[0]])] = find(parent, w[tri[std::size_t(k)]]);
-  std::unordered_map<std::uint32_t, double> volume;  // six times each part's signed volume
-  for (const auto& tri : mesh.triangles) {
-    const Vec3 a = mesh.positions[tri[0]], b = mesh.positions[tri[1]], c = mesh.positions[tri[2]];
-    volume[find(parent, w[tri[0]])] += double(dot(a, cross(b, c)));
+  for (const auto& [edge, f] : directed) {
+    const auto twin = directed.find((edge << 32) | (edge >> 32));
+    if (twin == directed.end()) return false;
+    parent[find(parent, f)] = find(parent, twin->second);
   }
-  return std::all_of(volume.begin(), volume.end(), [](const auto& v) { return v.second > 0; });
+  // Each part's signed volume, in double about a point of the mesh (far from the origin, float
+  // products of absolute coordinates would be all rounding), clearly positive: a flat
+  // two-sided sheet has none.
+  const Vec3 o = mesh.positions[mesh.triangles[0][0]];
+  std::unordered_map<std::uint32_t, std::pair<double, double>> volume;  // 6 V and the sum of |terms|
+  for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    const auto& tri = mesh.triangles[f];
+    auto rel = [&](std::uint32_t v) {
+      const Vec3 p = mesh.positions[v];
+      return std::array<double, 3>{double(p.x) - o.x, double(p.y) - o.y, double(p.z) - o.z};
+    };
+    const auto a = rel(tri[0]), b = rel(tri[1]), c = rel(tri[2]);
+    const double term = a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    auto& [v, magnitude] = volume[find(parent, f)];
+    v += term;
+    magnitude += std::abs(term);
+  }
+  return std::all_of(volume.begin(), volume.end(), [](const auto& part) { return part.second.first > 1e-9 * part.second.second; });
 }
 
 }  // namespace radiant::raster

@@ -6,6 +6,9 @@
 // facing it: a ray reaches a back face only after entering the volume through a front face.
 // So the rasterizer may skip those triangles for such a mesh and such a viewpoint, whatever
 // the material's sidedness. (An opacity mask lets the back show through: no culling there.)
+// Up to depth ties: where a back face and a front face are equally near at a pixel (an edge
+// through the pixel centre, a slab thinner than depth precision), the front one now wins, and
+// cracks narrower than the weld grid (2^-20 of the mesh's extent) count as closed.
 
 #include "radiant/geometry/mesh.h"
 

@@ -24,6 +24,9 @@ class RasterContext {
   const Film& render(const Scene& scene, const RasterOptions& options);
   // The last frame's film, moved out (the next frame allocates a new one).
   Film take();
+  // What the context learnt about the scene's meshes (which are closed, for culling) is keyed
+  // by their storage: call this after changing a mesh's positions or triangles in place.
+  void forget_meshes();
 
   struct Storage;
 

@@ -42,10 +42,12 @@ struct PreShaded {
 // What a frame allocates, kept for the next one (raster_context.h).
 struct RasterContext::Storage {
   // Which meshes bound volumes from outside (closed_mesh.h), learnt on a context's second
-  // frame (a single render would spend more finding out than culling saves), per mesh storage.
+  // frame (a single render would spend more finding out than culling saves), per mesh storage
+  // (RasterContext::forget_meshes() after changing a mesh in place).
   struct Closure {
     const Vec3* positions = nullptr;
-    std::size_t vertices = 0, triangles = 0;
+    const std::array<std::uint32_t, 3>* triangles = nullptr;
+    std::size_t vertex_count = 0, triangle_count = 0;
     bool closed = false;
   };
   std::vector<Closure> closure;
@@ -126,8 +128,10 @@ class Renderer {
     const TriangleMesh& mesh = scene_.meshes[m];
     if (storage_.closure.size() < scene_.meshes.size()) storage_.closure.resize(scene_.meshes.size());
     auto& c = storage_.closure[m];
-    if (c.positions != mesh.positions.data() || c.vertices != mesh.positions.size() || c.triangles != mesh.triangles.size())
-      c = {mesh.positions.data(), mesh.positions.size(), mesh.triangles.size(), bounds_volumes_from_outside(mesh)};
+    if (c.positions != mesh.positions.data() || c.triangles != mesh.triangles.data() ||
+        c.vertex_count != mesh.positions.size() || c.triangle_count != mesh.triangles.size())
+      c = {mesh.positions.data(), mesh.triangles.data(), mesh.positions.size(), mesh.triangles.size(),
+           bounds_volumes_from_outside(mesh)};
     if (!c.closed) return false;
     Vec3 lo = mesh.positions.front(), hi = lo;
     for (const Vec3& p : mesh.positions) lo = min(lo, p), hi = max(hi, p);
@@ -366,7 +370,13 @@ const Film& RasterContext::render(const Scene& scene, const RasterOptions& optio
   return storage_->film;
 }
 
-Film RasterContext::take() { return std::move(storage_->film); }
+void RasterContext::forget_meshes() { storage_->closure.clear(); }
+
+Film RasterContext::take() {
+  Film out = std::move(storage_->film);
+  storage_->film = Film();  // a moved-from film may keep its size with no pixels
+  return out;
+}
 
 Film render(const Scene& scene, const RasterOptions& options) {
   RasterContext context;

@@ -33,10 +33,9 @@ std::uint64_t ShadowMaps::bytes_needed(const DeltaLights& lights, int resolution
     texels += 6 * (cosine ? base * base : twice * twice);
   }
   texels += lights.distants.size() * twice * twice + lights.spots.size() * 6 * twice * twice;
-  // While a map is drawn, its visibility buffer (depth, primitive and two weights a texel)
-  // lives beside the maps already made: the sky's 16 maps of 8192^2 peaked 1 GiB above them.
+  // While a map is drawn, its depth-only buffer lives beside the maps already made.
   const bool any = !lights.points.empty() || !lights.distants.empty() || !lights.spots.empty();
-  const std::uint64_t drawing = any ? twice * twice * (sizeof(float) + sizeof(std::uint32_t) + sizeof(Vec2)) : 0;
+  const std::uint64_t drawing = any ? twice * twice * sizeof(float) : 0;
   return texels * sizeof(float) + drawing;
 }
 

@@ -42,7 +42,7 @@ class ShadowMaps {
     Mat4 view_projection;
     int size = 0;              // texels along a side
     // size^2, 0 where nothing was drawn: the rasterizer's own depth buffer, swapped out of the
-    // shared scratch (which takes this face's old one for the next face), never copied.
+    // shared scratch without a copy (the scratch then allocates afresh for the next face).
     std::vector<float, HugePageAllocator<float>> inv_w;
   };
   struct Source {
@@ -56,8 +56,8 @@ class ShadowMaps {
 
   int resolution_;
   std::vector<Source> sources_;
-  // Shared by every face while the maps are drawn: the masks, and one depth-only buffer whose
-  // memory each face reuses (fresh memory per face was most of the time).
+  // Shared by every face while the maps are drawn: the masks, the clip-space vertices and the
+  // rasterizer's setups and bins (a fresh visibility buffer per face was most of the time).
   std::vector<FragmentMask> masks_;
   std::vector<std::vector<Vec4>> clip_;
   std::unique_ptr<RasterizeScratch> scratch_;
