@@ -80,18 +80,25 @@ const Scene& sphere_scene() {
   return scene;
 }
 
-enum SceneId : int { kCornell = 0, kSphere = 1 };
+// kCornellShadowed: the Cornell box at 512x512 as `radiant render cornell` draws it by
+// default: shadow maps from the 16 point samples of its area light (80 maps of 512^2) and
+// 2 x 2 supersampling (issue 17's 30 ms target).
+enum SceneId : int { kCornell = 0, kSphere = 1, kCornellShadowed = 2 };
 
 // steady: frames drawn by one RasterContext, after two frames outside the timing (what a viewer
 // or a frame loop gets: no fresh memory, back faces of closed meshes culled); otherwise each
 // frame from scratch, as one `radiant render` does.
 void BM_Raster(benchmark::State& state, SceneId id, ShadingMode mode, int threads, bool steady) {
-  const Scene& scene = id == kCornell ? cornell_scene() : sphere_scene();
+  const Scene& scene = id == kSphere ? sphere_scene() : cornell_scene();
   raster::RasterOptions options;
-  options.width = id == kCornell ? 1024 : 1920;
-  options.height = id == kCornell ? 1024 : 1080;
+  options.width = id == kCornell ? 1024 : id == kSphere ? 1920 : 512;
+  options.height = id == kCornell ? 1024 : id == kSphere ? 1080 : 512;
   options.shading = mode;
   options.threads = threads;
+  if (id == kCornellShadowed) {
+    options.shadows = true;
+    options.supersample = 2;
+  }
   const double triangles = double(scene.triangle_count());
 
   raster::RasterContext context;
@@ -113,11 +120,14 @@ void BM_Raster(benchmark::State& state, SceneId id, ShadingMode mode, int thread
 
 // One case per scene, shading mode and thread count, named e.g. sphere1M_1920x1080/phong/threads:2.
 [[maybe_unused]] const bool registered = [] {
-  for (int scene : {kCornell, kSphere})
+  for (int scene : {kCornell, kSphere, kCornellShadowed})
     for (ShadingMode mode : {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong})
       for (int threads : {1, 2})
         for (bool steady : {false, true}) {
-          const std::string name = std::string(scene == kCornell ? "cornell_1024x1024" : "sphere1M_1920x1080") +
+          if (scene == kCornellShadowed && mode != ShadingMode::kPhong) continue;  // the command line's default
+          const std::string name = std::string(scene == kCornell   ? "cornell_1024x1024"
+                                               : scene == kSphere ? "sphere1M_1920x1080"
+                                                                  : "cornell_shadowed_512x512") +
                                    (steady ? "_steady" : "") + "/" + shading_mode_name(mode) + "/threads:" +
                                    std::to_string(threads);
           benchmark::RegisterBenchmark(name.c_str(), BM_Raster, static_cast<SceneId>(scene), mode, threads, steady)
