@@ -1,6 +1,10 @@
 #include "radiant/render/raster/closed_mesh.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
+#include <atomic>
 #include <array>
 #include <cmath>
 #include <numeric>
@@ -40,30 +44,38 @@ bool bounds_volumes_from_outside(const TriangleMesh& mesh) {
   if (mesh.triangles.empty()) return false;
   const std::vector<std::uint32_t> w = welded(mesh);
   // Each directed edge once (with its triangle), and its reverse once: a closed, consistently
-  // wound surface.
-  std::unordered_map<std::uint64_t, std::uint32_t> directed;
-  directed.reserve(mesh.triangles.size() * 3);
-  for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f)
+  // wound surface. A sorted array of (edge, triangle), filled and sorted in parallel: a hash
+  // map of a 1M-triangle mesh's 3M edges took most of a second.
+  const std::size_t n = mesh.triangles.size();
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> edges(3 * n);
+  std::atomic<bool> degenerate{false};
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t f) {
+    const auto& tri = mesh.triangles[f];
     for (int k = 0; k < 3; ++k) {
-      const auto& tri = mesh.triangles[f];
       const std::uint32_t a = w[tri[std::size_t(k)]], b = w[tri[std::size_t((k + 1) % 3)]];
-      if (a == b) return false;  // a degenerate edge: not a clean surface
-      if (!directed.try_emplace((std::uint64_t(a) << 32) | b, f).second) return false;
+      if (a == b) degenerate = true;  // a degenerate edge: not a clean surface
+      edges[3 * f + std::size_t(k)] = {(std::uint64_t(a) << 32) | b, std::uint32_t(f)};
     }
+  });
+  if (degenerate) return false;
+  tbb::parallel_sort(edges.begin(), edges.end());
+  for (std::size_t i = 1; i < edges.size(); ++i)
+    if (edges[i].first == edges[i - 1].first) return false;  // an edge run twice the same way
   // Parts are triangles joined across their paired edges (not at a shared vertex: a shell
   // touching another at one point is a part of its own).
-  std::vector<std::uint32_t> parent(mesh.triangles.size());
+  std::vector<std::uint32_t> parent(n);
   std::iota(parent.begin(), parent.end(), 0u);
-  for (const auto& [edge, f] : directed) {
-    const auto twin = directed.find((edge << 32) | (edge >> 32));
-    if (twin == directed.end()) return false;
+  for (const auto& [edge, f] : edges) {
+    const std::uint64_t reverse = (edge << 32) | (edge >> 32);
+    const auto twin = std::lower_bound(edges.begin(), edges.end(), std::pair{reverse, std::uint32_t(0)});
+    if (twin == edges.end() || twin->first != reverse) return false;
     parent[find(parent, f)] = find(parent, twin->second);
   }
   // Each part's signed volume, in double about a point of the mesh (far from the origin, float
   // products of absolute coordinates would be all rounding), clearly positive: a flat
   // two-sided sheet has none.
   const Vec3 o = mesh.positions[mesh.triangles[0][0]];
-  std::unordered_map<std::uint32_t, std::pair<double, double>> volume;  // 6 V and the sum of |terms|
+  std::unordered_map<std::uint32_t, std::pair<double, double>> volume;  // per part: 6 V, the sum of |terms|
   for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& tri = mesh.triangles[f];
     auto rel = [&](std::uint32_t v) {
