@@ -8,6 +8,7 @@
 #include "radiant/geometry/shapes.h"
 #include "radiant/render/raster/raster_renderer.h"
 #include "radiant/render/trace/trace_renderer.h"
+#include "render_test_options.h"
 #include "trace_test_scenes.h"
 
 namespace radiant {
@@ -31,14 +32,7 @@ Scene edge_at(float z, float lens_radius, float focus, float vfov_degrees) {
 }
 
 Film render_emission(const Scene& s, int width, int height, int spp) {
-  trace::TraceOptions o;
-  o.width = width;
-  o.height = height;
-  o.spp = spp;
-  o.filter = trace::FilterKind::kBox;
-  o.integrator.kind = trace::IntegratorKind::kDirect;
-  o.progress = false;
-  return trace::render(s, o);
+  return trace::render(s, test::direct_box_options(width, height, spp));
 }
 
 // What a pixel x pixels right of the edge's image sees of the bright half-plane, when each
@@ -94,12 +88,7 @@ TEST(Orthographic, ASquareKeepsItsSizeAtAnyDistanceInBothRenderers) {
     s.camera.projection = Projection::kOrthographic;
     s.camera.ortho_height = 2;  // the square covers half the view's height: 16 of 32 pixels
     const Film traced = render_emission(s, 32, 32, 16);
-    raster::RasterOptions r;
-    r.width = r.height = 32;
-    r.supersample = 1;
-    r.shadows = false;
-    r.progress = false;
-    const Film drawn = raster::render(s, r);
+    const Film drawn = raster::render(s, test::raster_options(32));  // no supersampling, no shadows
     int lit_traced = 0, lit_drawn = 0;
     for (int y = 0; y < 32; ++y)
       for (int x = 0; x < 32; ++x) {
