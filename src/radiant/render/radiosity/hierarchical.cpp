@@ -9,13 +9,12 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
-#include <map>
 #include <string>
-#include <tuple>
 
 #include "radiant/math/rng.h"
 #include "radiant/render/radiosity/form_factors.h"
 #include "radiant/render/radiosity/hierarchy.h"
+#include "radiant/render/raster/closed_mesh.h"
 #include "radiant/render/trace/surface.h"
 #include "radiant/util/interrupt.h"
 #include "radiant/util/progress_bar.h"
@@ -351,28 +350,15 @@ std::size_t iterate(const Hierarchy& h, const std::vector<float>& exposed, const
 // box whose faces do not share vertex indices still closes). Only the back of a closed mesh's
 // faces has an inside behind it; an open one-sided panel's back is just its underside.
 std::vector<bool> closed_meshes(const Hierarchy& h, std::size_t mesh_count, const Elements& elements) {
-  struct Key {
-    Vec3 a, b;
-    bool operator<(const Key& o) const {
-      return std::tie(a.x, a.y, a.z, b.x, b.y, b.z) < std::tie(o.a.x, o.a.y, o.a.z, o.b.x, o.b.y, o.b.z);
-    }
-  };
-  std::vector<std::map<Key, int>> edges(mesh_count);
+  std::vector<TriangleMesh> sources(mesh_count);  // each mesh's input triangles, from its roots
   for (std::size_t r = 0; r < h.root_count; ++r) {
-    const HierarchyNode& node = h.nodes[r];
-    const std::uint32_t mesh = elements.elements[first_leaf(h, std::uint32_t(r))].mesh;
-    for (int k = 0; k < 3; ++k) ++edges[mesh][{node.corners[std::size_t(k)], node.corners[std::size_t((k + 1) % 3)]}];
+    TriangleMesh& m = sources[elements.elements[first_leaf(h, std::uint32_t(r))].mesh];
+    const auto first = std::uint32_t(m.positions.size());
+    for (const Vec3& c : h.nodes[r].corners) m.positions.push_back(c);
+    m.triangles.push_back({first, first + 1, first + 2});
   }
   std::vector<bool> closed(mesh_count, false);
-  for (std::size_t m = 0; m < mesh_count; ++m) {
-    bool ok = !edges[m].empty();
-    for (const auto& [edge, count] : edges[m]) {
-      const auto twin = edges[m].find({edge.b, edge.a});
-      ok = ok && count == 1 && twin != edges[m].end() && twin->second == 1;
-      if (!ok) break;
-    }
-    closed[m] = ok;
-  }
+  for (std::size_t m = 0; m < mesh_count; ++m) closed[m] = raster::closed_surface_parts(sources[m], raster::Weld::kExact).has_value();
   return closed;
 }
 
