@@ -42,6 +42,19 @@ double factor_at(Vec3 p, Vec3 n, const HierarchyNode& s) {
   return point_to_polygon(p, n, s.corners);
 }
 
+// Whether the first thing `ray` meets is the back of a face of a closed mesh (closed_meshes):
+// its origin is then inside a closed object (the floor under a block), a point no light
+// reaches from anywhere, not one in shadow. Without closed meshes, no ray is traced.
+bool starts_inside_closed_mesh(const trace::EmbreeScene& accel, const Scene& scene, const std::vector<bool>& closed,
+                               const Ray& ray) {
+  if (std::find(closed.begin(), closed.end(), true) == closed.end()) return false;
+  const auto hit = accel.intersect(ray);
+  if (!hit || !closed[hit->mesh]) return false;
+  const TriangleMesh& mesh = scene.meshes[hit->mesh];
+  const Vec3 a = mesh.vertex(hit->face, 0);
+  return dot(cross(mesh.vertex(hit->face, 1) - a, mesh.vertex(hit->face, 2) - a), ray.direction) > 0;
+}
+
 class Linker {
  public:
   // radiosity and irradiance: per node, from the last solve (or the first guess).
@@ -177,27 +190,17 @@ class Linker {
       if (!accel_.occluded(ray)) {
         total += kernel;
         visible += kernel;
-      } else if (!inside_closed_object(ray)) {
+      } else if (!starts_inside_closed_mesh(accel_, scene_, closed_, ray)) {
+        // Blocked rays from points inside a closed object are left out: a node's radiosity is
+        // that of its exposed part (what the camera can see), and the hidden part's share of
+        // the power is taken off where light comes from it, by the rays that arrive at it
+        // blocked. Counting it here too would take it off twice.
         total += kernel;
       }
     }
     // No ray tested: the two see each other only at grazing angles, as F says; every ray from
     // inside an object: r has no exposed point here, and receives nothing.
     return total > 0 ? float(visible / total) : tested ? 0 : 1;
-  }
-
-  // Whether a blocked ray's first hit is the back of a face: its origin is then inside a
-  // closed object (the floor under a block), a point no light reaches from anywhere, not one
-  // in shadow. Such points are left out of the node's visibility: a node's radiosity is that
-  // of its exposed part (what the camera can see), and the hidden part's share of the power
-  // is taken off where light comes from it, by the rays that arrive at it blocked. Counting
-  // it in both would take it off twice.
-  bool inside_closed_object(const Ray& ray) const {
-    const auto hit = accel_.intersect(ray);
-    if (!hit || !closed_[hit->mesh]) return false;
-    const TriangleMesh& mesh = scene_.meshes[hit->mesh];
-    const Vec3 a = mesh.vertex(hit->face, 0);
-    return dot(cross(mesh.vertex(hit->face, 1) - a, mesh.vertex(hit->face, 2) - a), ray.direction) > 0;
   }
 
   const Hierarchy& h_;
@@ -279,14 +282,7 @@ std::vector<float> exposed_areas(const Hierarchy& h, const trace::EmbreeScene& a
     int open = 0;
     for (int k = 0; k < kPoints; ++k) {
       const Vec3 p = sample_triangle(node.corners, {(float(k) + rng.next_float()) / float(kPoints), rng.next_float()});
-      const auto hit = accel.intersect(trace::spawn_ray(p, node.normal, node.normal));
-      bool inside = false;
-      if (hit && closed[hit->mesh]) {
-        const TriangleMesh& mesh = scene.meshes[hit->mesh];
-        const Vec3 a = mesh.vertex(hit->face, 0);
-        inside = dot(cross(mesh.vertex(hit->face, 1) - a, mesh.vertex(hit->face, 2) - a), node.normal) > 0;
-      }
-      if (!inside) ++open;
+      if (!starts_inside_closed_mesh(accel, scene, closed, trace::spawn_ray(p, node.normal, node.normal))) ++open;
     }
     exposed[i] = node.area * float(open) / float(kPoints);
   });
