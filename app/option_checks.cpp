@@ -72,6 +72,7 @@ void check_renderer_options(const std::string& renderer, const std::function<boo
       {"--spp", trace_and_radiosity, false}, {"--max-depth", trace_and_radiosity, false},
       {"--seed", trace_and_radiosity, false}, {"--shading", raster, false},
       {"--shadows", raster, false},          {"--shadow-map-res", raster, false},
+      {"--sample-shading", raster, false},
       {"--supersample", raster_and_radiosity, false}, {"--light-samples", raster_and_whitted, false},
       {"--ambient", raster_and_whitted, false}, {"--save-solution", radiosity, true},
       {"--load-solution", radiosity, true},  {"--display", radiosity, false},
@@ -105,6 +106,8 @@ void check_option_pairs(const RenderArgs& args, const std::function<bool(const s
   if (traces && args.trace.checkpoint.empty()) warn_if_given(given, {"--checkpoint-interval"}, "without --checkpoint");
   if (args.renderer == "raster" && args.raster.shadows == "off")
     warn_if_given(given, {"--shadow-map-res"}, "with --shadows off");
+  if (args.renderer == "raster" && args.raster.supersample == 1)
+    warn_if_given(given, {"--sample-shading"}, "with --supersample 1");
   if (args.renderer != "radiosity") return;
   const std::string& solver = args.radiosity.solver;
   const std::string& form_factors = args.radiosity.form_factors;

@@ -14,6 +14,9 @@ void add_raster_options(CLI::App* r, RasterArgs& a) {
   auto* group = "Rasterizer";
   r->add_option("--supersample", a.supersample, "Anti-aliasing: N x N samples per pixel (1 to 8)")
       ->check(CLI::Range(1, 8))->capture_default_str()->group(group);
+  r->add_option("--sample-shading", a.sample_shading,
+                "With --supersample: shade every sample (on) or once per pixel and triangle (off: multisampling)")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str()->group(group);
   r->add_option("--shadows", a.shadows, "Rasterizer shadows from depth maps drawn from every light: on or off")
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str()->group(group);
   r->add_option("--shadow-map-res", a.shadow_map_resolution, "Texels along each side of a shadow map (16 to 8192)")
@@ -43,6 +46,7 @@ Rendered render_raster(const Scene& scene, const RenderSettings& settings, const
   raster::RasterOptions options = raster::options_from(settings);
   static_cast<RenderOptions&>(options) = common;
   options.supersample = args.raster.supersample;
+  options.sample_shading = args.raster.sample_shading == "on";
   options.light_samples = args.raster.light_samples;
   options.shadows = args.raster.shadows == "on";
   options.shadow_map_resolution = args.raster.shadow_map_resolution;

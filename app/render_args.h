@@ -10,6 +10,7 @@ namespace radiant::app {
 
 struct RasterArgs {
   int supersample = 2;
+  std::string sample_shading = "off";  // multisampling
   int light_samples = 16;  // also whitted's
   std::string shadows = "on";
   int shadow_map_resolution = 512;

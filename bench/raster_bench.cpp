@@ -82,7 +82,8 @@ const Scene& sphere_scene() {
 
 // kCornellShadowed: the Cornell box at 512x512 as `radiant render cornell` draws it by
 // default: shadow maps from the 16 point samples of its area light (80 maps of 512^2) and
-// 2 x 2 supersampling (issue 17's 30 ms target).
+// 2 x 2 multisampling (issue 17's 30 ms target). Its steady state keeps the maps (the lights
+// do not move).
 enum SceneId : int { kCornell = 0, kSphere = 1, kCornellShadowed = 2 };
 
 // steady: frames drawn by one RasterContext, after two frames outside the timing (what a viewer

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "radiant/render/raster/raster_context.h"
 #include "radiant/render/raster/raster_renderer.h"
 #include "radiant/render/trace/trace_renderer.h"
 #include "raster_test_scenes.h"
@@ -99,4 +100,29 @@ TEST(ShadowMaps, TheShadowedRasterImageMatchesTheRayTracersHardShadows) {
     EXPECT_LT(differ, size / 4) << differ << " pixels differ, " << shadowed << " shadowed";
     std::printf("%d shadowed pixels, %d differ\n", shadowed, differ);
   }
+}
+
+// A context keeps its maps while nothing they depend on changes, and draws them again when a
+// light moves: each frame must be what a fresh render of the scene as it is gives.
+TEST(ShadowMaps, AContextKeepsItsMapsUntilALightMoves) {
+  Scene scene = floor_and_plate({PointLight{{0, 2, 0}, Rgb(4), std::nullopt}});
+  raster::RasterOptions r;
+  r.width = r.height = 48;
+  r.shadows = true;
+  r.shadow_map_resolution = 256;
+  raster::RasterContext context;
+  const Film first = context.render(scene, r);
+  const Film again = context.render(scene, r);  // the kept maps
+  std::get<PointLight>(scene.lights[0]).position = {1.5f, 2, 0.5f};
+  const Film moved = context.render(scene, r);
+  const Film fresh_moved = raster::render(scene, r);
+  std::size_t same_again = 0, same_moved = 0, changed = 0;
+  for (std::size_t i = 0; i < first.pixels().size(); ++i) {
+    same_again += again.pixels()[i] == first.pixels()[i];
+    same_moved += moved.pixels()[i] == fresh_moved.pixels()[i];
+    changed += !(moved.pixels()[i] == first.pixels()[i]);
+  }
+  EXPECT_EQ(same_again, first.pixels().size());
+  EXPECT_EQ(same_moved, first.pixels().size()) << "the maps of the light's old place were used";
+  EXPECT_GT(changed, first.pixels().size() / 4);
 }

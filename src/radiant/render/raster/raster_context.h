@@ -1,7 +1,8 @@
 #pragma once
 // A rasterizer that draws frame after frame (a viewer, a camera path, a benchmark's steady
 // state) keeps its buffers between frames in a RasterContext: the visibility buffer, the
-// triangle setups and tile bins, the clip-space vertices, the pre-shaded colours and the film.
+// triangle setups and tile bins, the clip-space vertices, the pre-shaded colours, the film, and
+// the shadow maps while the lights and the geometry stay where they are.
 // Fresh memory costs a page fault per 4 KiB on first touch, which was a third of a frame of a
 // 1M-triangle mesh at 1080p; reused memory costs nothing. raster::render() is a context used
 // once.
@@ -24,8 +25,10 @@ class RasterContext {
   const Film& render(const Scene& scene, const RasterOptions& options);
   // The last frame's film, moved out (the next frame allocates a new one).
   Film take();
-  // What the context learnt about the scene's meshes (which are closed, for culling) is keyed
-  // by their storage: call this after changing a mesh's positions or triangles in place.
+  // What the context learnt about the scene's meshes (which are closed, for culling) and the
+  // shadow maps it drew are keyed by the meshes' and materials' storage (and the lights'
+  // positions): call this after changing a mesh's positions or triangles, or a material's
+  // opacity, in place.
   void forget_meshes();
 
   struct Storage;

@@ -55,6 +55,9 @@ struct RasterContext::Storage {
   std::vector<std::vector<Vec4>> clip_vertices;
   std::vector<PreShaded> pre_shaded;
   RasterizeScratch scratch;
+  // The shadow maps, drawn again only when what they depend on changes (ShadowMaps::Key).
+  std::unique_ptr<ShadowMaps> shadows;
+  ShadowMaps::Key shadow_key;
   Film film, fine;  // fine: the supersampled frame before its downsampling
 };
 
@@ -67,12 +70,20 @@ class Renderer {
         backward_(normalize(scene.camera.position - scene.camera.look_at)) {
     for (const Light& l : scene.lights)
       if (is_infinite_light(l)) infinite_lights_.push_back(&l);
-    if (options.shadows && lights_.size() > 0)
-      shadows_ = std::make_unique<ShadowMaps>(scene, lights_, options.shadow_map_resolution);
+    if (!options.shadows || lights_.size() == 0) return;
+    ShadowMaps::Key key = ShadowMaps::key_of(scene, lights_, options.shadow_map_resolution);
+    if (!storage.shadows || !(key == storage.shadow_key)) {
+      storage.shadows.reset();  // before the new maps are drawn: never two sets at once
+      storage.shadows = std::make_unique<ShadowMaps>(scene, lights_, options.shadow_map_resolution);
+      storage.shadow_key = std::move(key);
+    }
+    shadows_ = storage.shadows.get();
   }
 
-  // Draws the frame into `film` (resized to the options' size).
-  void run(Film& film) {
+  // Draws the frame into `film`: the options' size when `multisample` is 1, or that size
+  // divided by `multisample`, each pixel resolved from multisample^2 samples
+  // (RasterOptions::sample_shading = false).
+  void run(Film& film, int multisample = 1) {
     const auto& meshes = scene_.meshes;
     const RasterView view = raster_view(scene_.camera, meshes, options_.width, options_.height);
     const Mat4& view_projection = view.view_projection;
@@ -101,8 +112,9 @@ class Renderer {
     }
 
     const VisibilityBuffer& vis = rasterize(clip_meshes, options_.width, options_.height, view.options, storage_.scratch);
-    if (film.width() != options_.width || film.height() != options_.height) film = Film(options_.width, options_.height);
     const CameraRays rays(scene_.camera, options_.width, options_.height);
+    if (multisample > 1) return resolve_multisampled(vis, rays, multisample, film);
+    if (film.width() != options_.width || film.height() != options_.height) film = Film(options_.width, options_.height);
     tbb::parallel_for(0, options_.height, [&](int y) {
       for (int x = 0; x < options_.width; ++x) {
         const std::size_t i = vis.index(x, y);
@@ -117,6 +129,49 @@ class Renderer {
   }
 
  private:
+  // One shade per pixel and triangle: at the mean position of the pixel's samples that see it
+  // (inside the triangle, which is convex on screen), weighted by their share of the pixel.
+  // The background is taken per sample. Textures are filtered over the whole pixel.
+  void resolve_multisampled(const VisibilityBuffer& vis, const CameraRays& rays, int s, Film& film) {
+    const int width = options_.width / s, height = options_.height / s;
+    if (film.width() != width || film.height() != height) film = Film(width, height);
+    footprint_scale_ = float(s);
+    tbb::parallel_for(0, height, [&](int y) {
+      constexpr int kMaxSamples = 64;  // supersample <= 8
+      std::uint32_t ids[kMaxSamples];
+      float sx[kMaxSamples], sy[kMaxSamples];
+      Vec2 weights[kMaxSamples];
+      int counts[kMaxSamples];
+      for (int x = 0; x < width; ++x) {
+        int groups = 0;
+        Rgb sum(0);
+        for (int j = 0; j < s; ++j)
+          for (int i = 0; i < s; ++i) {
+            const int fx = x * s + i, fy = y * s + j;
+            const std::size_t k = vis.index(fx, fy);
+            const std::uint32_t id = vis.primitive[k];
+            const float px = float(fx) + 0.5f, py = float(fy) + 0.5f;
+            if (id == kNoPrimitive) {
+              if (!infinite_lights_.empty()) sum += background(rays.ray(px, py).direction);
+              continue;
+            }
+            int g = 0;
+            while (g < groups && ids[g] != id) ++g;
+            if (g == groups) {
+              ids[g] = id, sx[g] = sy[g] = 0, weights[g] = {0, 0}, counts[g] = 0;
+              ++groups;
+            }
+            sx[g] += px, sy[g] += py, weights[g] = weights[g] + vis.weights[k], ++counts[g];
+          }
+        for (int g = 0; g < groups; ++g) {
+          const float n = float(counts[g]);
+          sum += resolve(ids[g], weights[g] * (1 / n), rays.ray(sx[g] / n, sy[g] / n)) * n;
+        }
+        film.at(x, y) = sum / float(s * s);
+      }
+    });
+  }
+
   const Material& material_of(const TriangleMesh& mesh, std::size_t face) const {
     return scene_.materials[mesh.face_material[face]];
   }
@@ -157,7 +212,7 @@ class Renderer {
     return sum;
   }
   Rgb shade_with(const Bsdf& bsdf, bool two_sided, Vec3 p, Vec3 ns, Vec3 ng, Vec3 tangent = {0, 0, 0}) const {
-    return shade(bsdf, two_sided, {p, ns, ng, tangent}, toward_viewer(p), lights_, options_.ambient, shadows_.get());
+    return shade(bsdf, two_sided, {p, ns, ng, tangent}, toward_viewer(p), lights_, options_.ambient, shadows_);
   }
   // The face's dpdu where its material is anisotropic (zero otherwise: any frame will do).
   Vec3 tangent_of(const TriangleMesh& mesh, std::size_t face) const {
@@ -184,8 +239,8 @@ class Renderer {
   // The footprint of one pixel at p, in world units: the camera's ray cone.
   float pixel_width_at(Vec3 p) const {
     const Camera& c = scene_.camera;
-    if (c.orthographic()) return c.ortho_height / float(options_.height);
-    return 2 * std::tan(c.vfov / 2) / float(options_.height) * length(p - eye_);
+    if (c.orthographic()) return footprint_scale_ * c.ortho_height / float(options_.height);
+    return footprint_scale_ * 2 * std::tan(c.vfov / 2) / float(options_.height) * length(p - eye_);
   }
 
   void pre_shade() {
@@ -328,9 +383,10 @@ class Renderer {
   std::vector<std::vector<Vec4>>& clip_vertices_;
   std::vector<PreShaded>& pre_shaded_;
   DeltaLights lights_;
-  std::unique_ptr<ShadowMaps> shadows_;
+  const ShadowMaps* shadows_ = nullptr;  // the storage's
   std::vector<const Light*> infinite_lights_;
   Vec3 eye_;
+  float footprint_scale_ = 1;  // the shaded pixel's width in the rasterized grid's pixels
   Vec3 backward_;  // toward the viewer everywhere in an orthographic view
 
   Vec3 toward_viewer(Vec3 p) const { return scene_.camera.orthographic() ? backward_ : normalize(eye_ - p); }
@@ -362,15 +418,22 @@ const Film& RasterContext::render(const Scene& scene, const RasterOptions& optio
       RasterOptions fine = options;
       fine.width *= s;
       fine.height *= s;
-      Renderer(scene, fine, *storage_).run(storage_->fine);
-      storage_->film = box_downsample(storage_->fine, s);
+      if (options.sample_shading) {
+        Renderer(scene, fine, *storage_).run(storage_->fine);
+        storage_->film = box_downsample(storage_->fine, s);
+      } else {
+        Renderer(scene, fine, *storage_).run(storage_->film, s);
+      }
     }
     ++storage_->frames;
   });
   return storage_->film;
 }
 
-void RasterContext::forget_meshes() { storage_->closure.clear(); }
+void RasterContext::forget_meshes() {
+  storage_->closure.clear();
+  storage_->shadows.reset();
+}
 
 Film RasterContext::take() {
   Film out = std::move(storage_->film);

@@ -12,9 +12,14 @@ namespace radiant::raster {
 struct RasterOptions : RenderOptions {
   ShadingMode shading = ShadingMode::kPhong;
   Rgb ambient{0};
-  // Anti-aliasing: render supersample^2 samples per pixel on a regular grid and average them
-  // (a box filter). 1 shades each pixel centre once.
+  // Anti-aliasing: supersample^2 visibility samples per pixel on a regular grid, averaged (a
+  // box filter). 1 shades each pixel centre once.
   int supersample = 1;
+  // With supersample > 1: false shades each triangle a pixel's samples see once, at the mean of
+  // those samples, weighted by their count (multisampling, as GPUs' MSAA: edges anti-aliased
+  // at the cost of one shade per pixel inside a triangle); true shades every sample
+  // (supersampling: also smooths highlights and shadow edges within a triangle).
+  bool sample_shading = false;
   // How many point (or distant) sources stand for each light with extent: area lights as N
   // cosine point sources of equal power on a stratified grid (N x N cells on a quad when N is
   // a square), line lights as N points, skies as N distant sources. 1: one point per emitter.

@@ -160,7 +160,6 @@ struct RasterizeScratch::Storage {
 };
 
 RasterizeScratch::RasterizeScratch() : storage_(std::make_unique<Storage>()) {}
-void RasterizeScratch::swap_depth(std::vector<float, HugePageAllocator<float>>& depth) { storage_->vis.inv_w.swap(depth); }
 RasterizeScratch::~RasterizeScratch() = default;
 
 VisibilityBuffer rasterize(std::span<const ClipSpaceMesh> meshes, int width, int height,

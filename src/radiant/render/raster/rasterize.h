@@ -51,9 +51,6 @@ class RasterizeScratch {
   RasterizeScratch& operator=(const RasterizeScratch&) = delete;
   struct Storage;
   Storage& storage() { return *storage_; }
-  // Swaps the last frame's depth (1/w) buffer with `depth`: the caller keeps the frame's depth
-  // without a copy, and the next frame draws into what the caller gave back.
-  void swap_depth(std::vector<float, HugePageAllocator<float>>& depth);
 
  private:
   std::unique_ptr<Storage> storage_;

@@ -31,11 +31,30 @@ Rgb shade(const Bsdf& bsdf, bool two_sided, const SurfacePoint& sp, Vec3 to_eye,
   // Uniform ambient radiance times the albedo at normal incidence (the only light that reaches
   // delta lobes here); skipped when black, as estimating some albedos costs a few hundred samples.
   Rgb radiance = ambient.is_black() ? Rgb(0) : ambient * albedo(bsdf, {0, 0, 1});
+  if (!shadows) {
+    lights.for_each_sample(sp.position, ns, [&](const LightSample& ls) { radiance += reflect_delta(bsdf, frame, wo, ls); });
+    return radiance;
+  }
+  // The shadow lookups of a batch of sources in one tight loop, apart from the BSDF: they are
+  // independent, so the processor overlaps their cache misses.
+  constexpr int kBatch = 32;
+  Rgb unshadowed[kBatch];
+  std::uint32_t sources[kBatch];
+  float visible[kBatch];
+  int n = 0;
+  auto flush = [&] {
+    shadows->visibility(sources, n, sp.position, sp.geometric_normal, visible);
+    for (int i = 0; i < n; ++i) radiance += unshadowed[i] * visible[i];
+    n = 0;
+  };
   lights.for_each_sample(sp.position, ns, [&](const LightSample& ls, std::size_t source) {
     const Rgb r = reflect_delta(bsdf, frame, wo, ls);
     if (r.is_black()) return;
-    radiance += shadows ? r * shadows->visibility(source, sp.position, sp.geometric_normal) : r;
+    unshadowed[n] = r;
+    sources[n] = std::uint32_t(source);
+    if (++n == kBatch) flush();
   });
+  if (n > 0) flush();
   return radiance;
 }
 

@@ -22,6 +22,27 @@ int cube_face(Vec3 d) {
 
 }  // namespace
 
+ShadowMaps::Key ShadowMaps::key_of(const Scene& scene, const DeltaLights& lights, int resolution) {
+  Key key;
+  key.resolution = resolution;
+  for (const TriangleMesh& m : scene.meshes) {
+    key.storage.insert(key.storage.end(), {m.positions.data(), m.triangles.data(), m.uvs.data(), m.face_material.data()});
+    key.sizes.insert(key.sizes.end(), {m.positions.size(), m.triangles.size(), m.uvs.size(), m.face_material.size()});
+  }
+  // Opacity masks are materials' textures.
+  key.storage.insert(key.storage.end(), {scene.materials.data(), scene.textures.data()});
+  key.sizes.insert(key.sizes.end(), {scene.materials.size(), scene.textures.size()});
+  auto add = [&](Vec3 v) { key.sources.insert(key.sources.end(), {v.x, v.y, v.z}); };
+  for (const PointLight& l : lights.points) {
+    add(l.position);
+    add(l.cosine_axis && !l.two_sided ? *l.cosine_axis : Vec3(0, 0, 0));
+  }
+  for (const DistantLight& l : lights.distants) add(l.direction);
+  for (const SpotLight& l : lights.spots) add(l.position);
+  key.sizes.insert(key.sizes.end(), {lights.points.size(), lights.distants.size(), lights.spots.size()});
+  return key;
+}
+
 // The same sizes as the constructor below chooses.
 std::uint64_t ShadowMaps::bytes_needed(const DeltaLights& lights, int resolution) {
   const std::uint64_t base = std::uint64_t(std::clamp(resolution, 16, 8192));
@@ -45,6 +66,17 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
   const SceneBounds bounds = bounds_of(scene.meshes);
   const float radius = std::max(bounds.radius, 1e-6f);
   const float near = radius * 1e-4f;
+  // First every face's view and size, then one atlas for all, then the drawing.
+  std::vector<std::pair<std::array<std::size_t, 2>, View>> views;  // (source, face), view
+  std::size_t texels = 0;
+  auto add_face = [&](Source& s, int size, const View& view) {
+    Face face;
+    face.size = size;
+    face.offset = texels;
+    texels += std::size_t(size) * std::size_t(size);
+    views.push_back({{sources_.size(), s.faces.size()}, view});
+    s.faces.push_back(face);
+  };
   // `behind`: a direction the source does not shine into (a cosine emitter's back), whose
   // face needs no map; lookups there say "lit" and the light's own falloff gives zero.
   // The point sources that stand for an area light (cosine emitters) soften each other's
@@ -55,11 +87,8 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
     const int size = behind ? resolution_ : std::min(2 * resolution_, 8192);
     s.texel_per_depth = 2 / float(size);
     for (int f = 0; f < 6; ++f) {
-      if (behind && dot(kCubeAxes[f], *behind) > 0.999f) {
-        s.faces.push_back({});
-        continue;
-      }
-      s.faces.push_back(draw(scene, position, kCubeAxes[f], cube_up(f), radians(90), near, size));
+      if (behind && dot(kCubeAxes[f], *behind) > 0.999f) s.faces.push_back({});
+      else add_face(s, size, {position, kCubeAxes[f], cube_up(f), radians(90), near});
     }
     sources_.push_back(std::move(s));
   };
@@ -75,62 +104,76 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
     const float fov = 2 * std::asin(std::min(1.0f, 1.001f * radius / distance));
     const int size = std::min(2 * resolution_, 8192);
     s.texel_per_depth = 2 * std::tan(fov / 2) / float(size);
-    s.faces.push_back(draw(scene, s.position, l.direction, up, fov, distance - 2 * radius, size));
+    add_face(s, size, {s.position, l.direction, up, fov, distance - 2 * radius});
     sources_.push_back(std::move(s));
   }
   for (const SpotLight& l : lights.spots) add_cube(l.position, std::nullopt);
+
+  if (texels > 0) atlas_ = {HugePageAllocator<float>().allocate(texels), AtlasDeleter{texels}};
+  for (const auto& [where, view] : views) draw(scene, view, sources_[where[0]].faces[where[1]]);
 }
 
-ShadowMaps::Face ShadowMaps::draw(const Scene& scene, Vec3 eye, Vec3 forward, Vec3 up, float fov, float near,
-                                  int size) {
+void ShadowMaps::draw(const Scene& scene, const View& v, Face& face) {
   Camera view;
-  view.position = eye;
-  view.look_at = eye + forward;
-  view.up = up;
-  view.vfov = fov;
-  view.near = near;
-  Face face;
-  face.view_projection = view.view_projection(1);
-  face.size = size;
+  view.position = v.eye;
+  view.look_at = v.eye + v.forward;
+  view.up = v.up;
+  view.vfov = v.fov;
+  view.near = v.near;
+  const Mat4 view_projection = view.view_projection(1);
+  const int size = face.size;
+  // tx = (x / w + 1) size / 2 - 1/2, ty = (1 - y / w) size / 2 - 1/2.
+  const float half = 0.5f * float(size);
+  for (int j = 0; j < 4; ++j) {
+    const float w = view_projection.m[3][j];
+    face.projection.to_x[j] = half * view_projection.m[0][j] + (half - 0.5f) * w;
+    face.projection.to_y[j] = -half * view_projection.m[1][j] + (half - 0.5f) * w;
+    face.projection.to_w[j] = w;
+  }
   std::vector<ClipSpaceMesh> meshes;
   std::uint32_t first = 0;
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
     const TriangleMesh& mesh = scene.meshes[m];
     clip_[m].resize(mesh.positions.size());
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-      const Vec3 p = mesh.positions[v];
-      clip_[m][v] = face.view_projection * Vec4(p.x, p.y, p.z, 1);
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+      const Vec3 p = mesh.positions[i];
+      clip_[m][i] = view_projection * Vec4(p.x, p.y, p.z, 1);
     }
     meshes.push_back({clip_[m], mesh.triangles, first, mask_of(masks_, m)});
     first += std::uint32_t(mesh.triangle_count());
   }
-  rasterize(meshes, size, size, {.clip_far = false, .depth_only = true}, *scratch_);
-  scratch_->swap_depth(face.inv_w);
-  return face;
+  // Drawn in the scratch's own buffer (touched already from the last face), then copied.
+  const VisibilityBuffer& vis = rasterize(meshes, size, size, {.clip_far = false, .depth_only = true}, *scratch_);
+  std::copy(vis.inv_w.begin(), vis.inv_w.end(), atlas_.get() + face.offset);
 }
 
-float ShadowMaps::lookup(const Face& face, Vec3 p) const {
-  if (face.inv_w.empty()) return 1;
-  const Vec4 c = face.view_projection * Vec4(p.x, p.y, p.z, 1);
-  if (!(c.w > 0)) return 1;
-  const float receiver = 1 / c.w;
+// Lean on purpose, with no branch on the depth tests (in a penumbra they are a coin's toss):
+// it runs for every light sample at every shaded point.
+inline float ShadowMaps::lookup(const Face& face, Vec3 p) const {
+  if (face.size == 0) return 1;
+  const Projection& m = face.projection;
+  const float w = m.to_w[0] * p.x + m.to_w[1] * p.y + m.to_w[2] * p.z + m.to_w[3];
+  if (!(w > 0)) return 1;
+  const float receiver = 1 / w;
   const int r = face.size;
-  // Continuous texel coordinates, centres at +0.5, row 0 at the top (as the rasterizer's).
-  const float tx = (c.x / c.w + 1) * 0.5f * float(r) - 0.5f;
-  const float ty = (1 - c.y / c.w) * 0.5f * float(r) - 0.5f;
-  const int x0 = int(std::floor(tx)), y0 = int(std::floor(ty));
+  const float last = float(r - 1);
+  // Clamped to the edge texels' centres, so that truncation is floor and the 2 x 2 footprint
+  // stays inside (bilinear weights with clamp-to-edge, as before).
+  const float tx = std::clamp((m.to_x[0] * p.x + m.to_x[1] * p.y + m.to_x[2] * p.z + m.to_x[3]) * receiver, 0.0f, last);
+  const float ty = std::clamp((m.to_y[0] * p.x + m.to_y[1] * p.y + m.to_y[2] * p.z + m.to_y[3]) * receiver, 0.0f, last);
+  const int x0 = int(tx), y0 = int(ty);
   const float fx = tx - float(x0), fy = ty - float(y0);
-  auto lit = [&](int x, int y) -> float {
-    x = std::clamp(x, 0, r - 1);
-    y = std::clamp(y, 0, r - 1);
-    // Larger 1/w is nearer: lit unless something nearer the source was drawn here.
-    return face.inv_w[std::size_t(y) * r + x] <= receiver * (1 + 1e-5f) ? 1.0f : 0.0f;
-  };
-  return (lit(x0, y0) * (1 - fx) + lit(x0 + 1, y0) * fx) * (1 - fy) +
-         (lit(x0, y0 + 1) * (1 - fx) + lit(x0 + 1, y0 + 1) * fx) * fy;
+  const float* row0 = atlas_.get() + face.offset + std::size_t(y0) * std::size_t(r) + std::size_t(x0);
+  const std::size_t dx = x0 < r - 1 ? 1 : 0, dy = y0 < r - 1 ? std::size_t(r) : 0;
+  const float* row1 = row0 + dy;
+  // Larger 1/w is nearer: lit unless something nearer the source was drawn here.
+  const float limit = receiver * (1 + 1e-5f);
+  const float top = float(row0[0] <= limit) + (float(row0[dx] <= limit) - float(row0[0] <= limit)) * fx;
+  const float bottom = float(row1[0] <= limit) + (float(row1[dx] <= limit) - float(row1[0] <= limit)) * fx;
+  return top + (bottom - top) * fy;
 }
 
-float ShadowMaps::visibility(std::size_t index, Vec3 p, Vec3 ng) const {
+inline float ShadowMaps::visible(std::size_t index, Vec3 p, Vec3 ng) const {
   if (index >= sources_.size()) return 1;
   const Source& s = sources_[index];
   Vec3 to_source = s.position - p;
@@ -142,5 +185,11 @@ float ShadowMaps::visibility(std::size_t index, Vec3 p, Vec3 ng) const {
   const Vec3 q = p + n * (1.5f * s.texel_per_depth * distance);
   return lookup(s.faces[s.cube ? std::size_t(cube_face(q - s.position)) : 0], q);
 }
+
+void ShadowMaps::visibility(const std::uint32_t* sources, int n, Vec3 p, Vec3 ng, float* out) const {
+  for (int i = 0; i < n; ++i) out[i] = visible(sources[i], p, ng);
+}
+
+float ShadowMaps::visibility(std::size_t index, Vec3 p, Vec3 ng) const { return visible(index, p, ng); }
 
 }  // namespace radiant::raster

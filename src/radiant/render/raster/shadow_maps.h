@@ -33,17 +33,36 @@ class ShadowMaps {
   // The bytes the maps of these lights will hold, without drawing them (for a memory estimate).
   static std::uint64_t bytes_needed(const DeltaLights& lights, int resolution);
 
+  // What the maps depend on: the meshes' and materials' storage (not their contents: a caller
+  // that edits a mesh or an opacity mask in place must say so, as RasterContext::forget_meshes
+  // does), where the sources are and which way they face, and the resolution. Equal keys draw
+  // equal maps, so a frame loop keeps its maps while only the camera moves.
+  struct Key {
+    std::vector<const void*> storage;
+    std::vector<std::size_t> sizes;
+    std::vector<float> sources;
+    int resolution = 0;
+    bool operator==(const Key&) const = default;
+  };
+  static Key key_of(const Scene& scene, const DeltaLights& lights, int resolution);
+
   // The fraction of source `index` (counted as DeltaLights::for_each_sample counts: points,
   // then distants, then spots) that reaches p, whose geometric normal is ng.
   float visibility(std::size_t index, Vec3 p, Vec3 ng) const;
+  // The same for n sources at once: out[i] for sources[i].
+  void visibility(const std::uint32_t* sources, int n, Vec3 p, Vec3 ng, float* out) const;
 
  private:
+  // Rows of the face's view-projection with the viewport folded in: a point p's continuous
+  // texel coordinates are (dot(to_x, p), dot(to_y, p)) / dot(to_w, p) (texel centres at
+  // integers, row 0 at the top, as the rasterizer's), its 1/w one over the last.
+  struct Projection {
+    float to_x[4], to_y[4], to_w[4];
+  };
   struct Face {
-    Mat4 view_projection;
-    int size = 0;              // texels along a side
-    // size^2, 0 where nothing was drawn: the rasterizer's own depth buffer, swapped out of the
-    // shared scratch without a copy (the scratch then allocates afresh for the next face).
-    std::vector<float, HugePageAllocator<float>> inv_w;
+    Projection projection;
+    int size = 0;              // texels along a side; 0 where nothing was drawn
+    std::size_t offset = 0;    // where its size^2 depths (1/w, row by row) start in the atlas
   };
   struct Source {
     Vec3 position;  // for distant lights the far-away viewpoint
@@ -51,11 +70,24 @@ class ShadowMaps {
     float texel_per_depth = 0;  // a texel's width at unit distance, 2 tan(fov / 2) / resolution
     std::vector<Face> faces;  // 6 (+x, -x, +y, -y, +z, -z) or 1
   };
-  Face draw(const Scene& scene, Vec3 eye, Vec3 forward, Vec3 up, float fov, float near, int size);
+  // A face to draw once the atlas is allocated.
+  struct View {
+    Vec3 eye, forward, up;
+    float fov, near;
+  };
+  void draw(const Scene& scene, const View& view, Face& face);
   float lookup(const Face& face, Vec3 p) const;
+  float visible(std::size_t index, Vec3 p, Vec3 ng) const;  // visibility(), inlined into the batch
 
   int resolution_;
   std::vector<Source> sources_;
+  // Every face's depths in one allocation of huge pages: a map of 512^2 is half a huge page,
+  // and 80 of them in small pages cost a page fault per 4 KiB, which was most of a frame.
+  struct AtlasDeleter {
+    std::size_t count;  // no default member initialiser: unique_ptr needs the deleter default-constructible here
+    void operator()(float* p) const { HugePageAllocator<float>().deallocate(p, count); }
+  };
+  std::unique_ptr<float[], AtlasDeleter> atlas_;
   // Shared by every face while the maps are drawn: the masks, the clip-space vertices and the
   // rasterizer's setups and bins (a fresh visibility buffer per face was most of the time).
   std::vector<FragmentMask> masks_;
