@@ -94,9 +94,11 @@ std::uint64_t radiosity_memory(const Scene&, const RenderSettings& settings, con
   const std::uint64_t ss = std::uint64_t(args.raster.supersample);
   // Elements (geometry, radiosities, links into the adaptive mesh: a few hundred bytes each),
   // at most the budget; the display like the rasterizer's.
-  // Hierarchical: its links (measured 19 to 99 per element, 12 bytes, held twice while sorted)
-  // and the quadtree, about 4 kB per element at most.
-  const std::uint64_t per_element = args.radiosity.solver == "hierarchical" || args.radiosity.solver == "auto" ? 4096 : 512;
+  // Hierarchical: its links (measured 19 to 99 per element in the Cornell box, up to 400 with
+  // clusters of many small triangles; 12 bytes, held twice while sorted), the quadtree and the
+  // clusters' tables: 8 kB per element at most (measured 14 kB of peak RSS per element in all,
+  // scene and Embree included, for 18,912 elements of 16,256 input triangles).
+  const std::uint64_t per_element = args.radiosity.solver == "hierarchical" || args.radiosity.solver == "auto" ? 8192 : 512;
   return std::uint64_t(args.radiosity.max_elements) * per_element + pixels * ss * ss * (16 + sizeof(Rgb)) + 3 * pixels * sizeof(Rgb);
 }
 
@@ -105,24 +107,17 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
   const RadiosityArgs& args = all_args.radiosity;
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  // auto: hierarchical, unless the classic solvers' options ask for them or the scene has more
-  // input triangles than the hierarchical solver links (it pairs them all: no clustering yet).
+  // auto: hierarchical, unless the classic solvers' options ask for them. Loading, those
+  // options are ignored (and said so): auto is then hierarchical, as for the solve that saved it.
   std::string solver = args.solver;
   if (solver == "auto") {
-    // Loading, the classic solvers' options are ignored (and said so): the scene alone picks,
-    // as it did for the solve that saved the solution.
     const bool classic = args.load_solution.empty() && (!args.form_factors.empty() || args.refine_passes > 0);
-    const std::size_t triangles = scene.triangle_count();
-    solver = classic || triangles > radiosity::kMaxHierarchyRoots ? "progressive" : "hierarchical";
-    if (!classic && solver == "progressive")
-      std::cerr << "radiant: note: " << triangles << " input triangles are more than the hierarchical solver links ("
-                << radiosity::kMaxHierarchyRoots << "): solving by progressive shooting\n";
+    solver = classic ? "progressive" : "hierarchical";
   }
   const bool hierarchical = solver == "hierarchical";
   if (args.display == "links" && (!hierarchical || !args.load_solution.empty()))
     throw std::invalid_argument("--display links shows the links of a hierarchical solve: give --solver hierarchical (without "
-                                "--load-solution), for a scene of at most " + std::to_string(radiosity::kMaxHierarchyRoots) +
-                                " input triangles");
+                                "--load-solution)");
   if (hierarchical && args.refine_passes > 0)
     throw std::invalid_argument("--refine is for the progressive and gauss-seidel solvers: the hierarchical solver refines its links");
   radiosity::Elements elements = radiosity::make_elements(

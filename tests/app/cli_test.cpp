@@ -179,9 +179,9 @@ TEST_F(Cli, TheAutoSolverPicksWhatTheSceneAndOptionsNeed) {
   EXPECT_NE(refined.output.find("hemicube form factors, progressive"), std::string::npos) << refined.output;
   const Result big = run("render shading --renderer radiosity --converge 0.5 --element-size 10 --max-elements 20000 --size 8x8 -o " + path("c.png"));
   EXPECT_EQ(big.exit_code, 0) << big.output;
-  EXPECT_NE(big.output.find("radiant: note: 16250 input triangles are more than the hierarchical solver links (2048)"),
-            std::string::npos) << big.output;
-  EXPECT_NE(big.output.find(", progressive,"), std::string::npos) << big.output;
+  // 16250 input triangles: more than the 2048 that pairing every two allowed, clusters link them.
+  EXPECT_NE(big.output.find(", hierarchical,"), std::string::npos) << big.output;
+  EXPECT_EQ(big.output.find("radiant: note:"), std::string::npos) << big.output;
 }
 
 // More threads than cores: one line of Radiant's, not oneTBB's own warnings.

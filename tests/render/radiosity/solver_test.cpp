@@ -58,31 +58,6 @@ Scene furnace(Rgb rho, Rgb e) {
 
 // A sphere seen from inside: its highest triangles, 10% of the area (to a triangle), emit E;
 // all reflect rho.
-Scene sphere_with_cap(float rho, Rgb e) {
-  TriangleMesh sphere = make_ico_sphere({0, 0, 0}, 1, 2);
-  flip(sphere);
-  std::vector<std::size_t> order(sphere.triangle_count());
-  for (std::size_t f = 0; f < order.size(); ++f) order[f] = f;
-  auto height = [&](std::size_t f) { return sphere.vertex(f, 0).y + sphere.vertex(f, 1).y + sphere.vertex(f, 2).y; };
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return height(a) > height(b); });
-  TriangleMesh cap, rest;
-  for (TriangleMesh* m : {&cap, &rest}) m->positions = sphere.positions, m->normals = sphere.normals;
-  const float total = sphere.area();
-  float cap_area = 0;
-  for (std::size_t f : order) {
-    const float a = 0.5f * length(sphere.face_normal(f));
-    const bool in_cap = cap_area + 0.5f * a < 0.1f * total;
-    if (in_cap) cap_area += a;
-    (in_cap ? cap : rest).triangles.push_back(sphere.triangles[f]);
-  }
-  Scene s;
-  const auto mat = add_material(s, Rgb(rho));
-  add_mesh(s, std::move(cap), mat);
-  add_mesh(s, std::move(rest), mat);
-  make_emitter(s, 0, e);
-  return s;
-}
-
 class Solvers : public testing::TestWithParam<Config> {};
 
 }  // namespace

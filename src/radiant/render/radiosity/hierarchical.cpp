@@ -13,7 +13,9 @@
 
 #include "radiant/math/rng.h"
 #include "radiant/render/radiosity/form_factors.h"
+#include "radiant/render/radiosity/clusters.h"
 #include "radiant/render/radiosity/hierarchy.h"
+#include "radiant/render/radiosity/linking.h"
 #include "radiant/render/raster/closed_mesh.h"
 #include "radiant/render/trace/surface.h"
 #include "radiant/util/interrupt.h"
@@ -22,229 +24,7 @@
 namespace radiant::radiosity {
 namespace {
 
-// Light from `source` to `receiver`: form factor (from the receiver) times visibility.
-struct Link {
-  std::uint32_t receiver, source;
-  float factor;
-};
-
 constexpr int kMaxPasses = 4;
-
-Vec3 sample_triangle(const std::array<Vec3, 3>& t, Vec2 u) {
-  const float s = std::sqrt(u.x);
-  const float b0 = 1 - s, b1 = u.y * s;
-  return t[0] * b0 + t[1] * b1 + t[2] * (1 - b0 - b1);
-}
-
-// The unoccluded form factor from the point p (normal n) to node s; 0 behind s.
-double factor_at(Vec3 p, Vec3 n, const HierarchyNode& s) {
-  if (dot(s.normal, p - s.centroid) <= 0) return 0;
-  return point_to_polygon(p, n, s.corners);
-}
-
-// Whether the first thing `ray` meets is the back of a face of a closed mesh (closed_meshes):
-// its origin is then inside a closed object (the floor under a block), a point no light
-// reaches from anywhere, not one in shadow. Without closed meshes, no ray is traced.
-bool starts_inside_closed_mesh(const trace::EmbreeScene& accel, const Scene& scene, const std::vector<bool>& closed,
-                               const Ray& ray) {
-  if (std::find(closed.begin(), closed.end(), true) == closed.end()) return false;
-  const auto hit = accel.intersect(ray);
-  if (!hit || !closed[hit->mesh]) return false;
-  const TriangleMesh& mesh = scene.meshes[hit->mesh];
-  const Vec3 a = mesh.vertex(hit->face, 0);
-  return dot(cross(mesh.vertex(hit->face, 1) - a, mesh.vertex(hit->face, 2) - a), ray.direction) > 0;
-}
-
-class Linker {
- public:
-  // radiosity and irradiance: per node, from the last solve (or the first guess).
-  Linker(const Hierarchy& h, const trace::EmbreeScene& accel, const Scene& scene, const std::vector<bool>& closed,
-         const std::vector<Rgb>& radiosity,
-         const std::vector<Rgb>& irradiance, double tolerance, double darkest, const SolveOptions& options,
-         std::atomic<std::int64_t>& budget)
-      : h_(h), accel_(accel), scene_(scene), closed_(closed), b_(radiosity), h_irr_(irradiance), tolerance_(tolerance), darkest_(darkest),
-        options_(options), budget_(budget) {}
-
-  void refine(std::uint32_t r, std::uint32_t s, std::vector<Link>& out) const {
-    const HierarchyNode& rn = h_.nodes[r];
-    const HierarchyNode& sn = h_.nodes[s];
-    if (rn.root == sn.root || !(rn.area > 0) || !(sn.area > 0)) return;
-    if (!faces(rn, sn) || !faces(sn, rn)) return;  // no point of one is in front of the other
-    // A node that reaches behind the other's plane sees it from part of itself only, which
-    // a few points of it cannot tell: split it until the part is a leaf or the straddling ends.
-    const bool r_straddles = behind(rn, sn), s_straddles = behind(sn, rn);
-    if (((r_straddles && !rn.leaf()) || (s_straddles && !sn.leaf())) && budget_.load(std::memory_order_relaxed) > 0) {
-      split(r, s, r_straddles && !rn.leaf(), out);
-      return;
-    }
-    // The link's factor is the mean over the node of the factor to s, by the three-point rule
-    // exact for quadratics (points at barycentric (2/3, 1/6, 1/6), halfway from the centroid
-    // to each corner). The centroid's value joins them in bounding F's spread over the node.
-    const double f_centre = factor_at(rn.centroid, rn.normal, sn);
-    double f_min = f_centre, f_max = f_centre, f_mean = 0;
-    for (const Vec3& corner : rn.corners) {
-      const double f = factor_at((rn.centroid + corner) * 0.5f, rn.normal, sn);
-      f_min = std::min(f_min, f);
-      f_max = std::max(f_max, f);
-      f_mean += f / 3;
-    }
-    if (!(f_max > 0)) return;
-    // Errors in irradiance at r, against the tolerance times r's own irradiance (a relative
-    // criterion: a dim wall's light is as exact as a bright one's; light bounced off bright
-    // spots reaches dim surfaces through many small links whose errors share a sign).
-    const double bs = b_[s].luminance();
-    const double receiver_error = bs * (f_max - f_min);
-    double source_error = 0;
-    if (!sn.leaf()) {
-      double lo = b_[sn.first_child].luminance(), hi = lo;
-      for (std::uint32_t c = sn.first_child + 1; c < sn.first_child + 4; ++c) {
-        lo = std::min(lo, double(b_[c].luminance()));
-        hi = std::max(hi, double(b_[c].luminance()));
-      }
-      source_error = f_mean * (hi - lo);
-    }
-    const bool black = !(rn.reflectance.luminance() > 0);  // what it gets changes nothing
-    const double allowed = tolerance_ * std::max(double(h_irr_[r].luminance()), darkest_);
-    const bool refinable = !black && budget_.load(std::memory_order_relaxed) > 0;
-    if (refinable && std::max(receiver_error, source_error) > allowed && split(r, s, receiver_error >= source_error, out))
-      return;
-    const float v = visibility(rn, sn, r, s);
-    if (v <= 0) return;
-    // A partly hidden source whose light matters: split where the shadow boundary is.
-    if (refinable && v < 1 && bs * f_max > allowed && split(r, s, rn.area >= sn.area, out)) return;
-    // The link ends at the source's children where it has them, each with its own factor
-    // (their sum is F: contour integrals add): then the gather sees how B varies over the
-    // source to first order, which the source's mean alone would not. Light from the bright
-    // part of a source reaches the receivers facing that part most (the floor's pool of light
-    // under the lamp, seen by the ceiling above it): with the mean alone, a dim surface
-    // receiving from a bright one came out a few percent dark.
-    const std::size_t before = out.size();
-    if (sn.leaf()) {
-      out.push_back({r, s, float(f_mean) * v});
-    } else {
-      // Each child's share from r's centroid alone, scaled so that the four add up to the
-      // three-point mean: a quarter of the evaluations, and the link's total unchanged.
-      double f[4], sum = 0;
-      for (std::uint32_t k = 0; k < 4; ++k) sum += f[k] = factor_at(rn.centroid, rn.normal, h_.nodes[sn.first_child + k]);
-      for (std::uint32_t k = 0; k < 4; ++k) {
-        const double share = sum > 0 ? f[k] / sum : 0.25;
-        if (share > 0) out.push_back({r, sn.first_child + k, float(f_mean * share) * v});
-      }
-    }
-    budget_.fetch_sub(std::int64_t(out.size() - before), std::memory_order_relaxed);
-  }
-
- private:
-  // Whether any corner of a lies in front of b's plane.
-  static bool faces(const HierarchyNode& a, const HierarchyNode& b) {
-    const float scale = 1e-6f * std::sqrt(b.area);
-    for (const Vec3& c : a.corners)
-      if (dot(b.normal, c - b.centroid) > scale) return true;
-    return false;
-  }
-
-  // Whether any corner of a lies behind b's plane.
-  static bool behind(const HierarchyNode& a, const HierarchyNode& b) {
-    const float scale = 1e-6f * std::sqrt(b.area);
-    for (const Vec3& c : a.corners)
-      if (dot(b.normal, c - b.centroid) < -scale) return true;
-    return false;
-  }
-
-  // Links the children of r (receiver_first) or of s instead, whichever can split; false when
-  // both are leaves.
-  bool split(std::uint32_t r, std::uint32_t s, bool receiver_first, std::vector<Link>& out) const {
-    const HierarchyNode& rn = h_.nodes[r];
-    const HierarchyNode& sn = h_.nodes[s];
-    const bool split_receiver = !rn.leaf() && (receiver_first || sn.leaf());
-    if (!split_receiver && sn.leaf()) return false;
-    for (std::uint32_t k = 0; k < 4; ++k) {
-      if (split_receiver) refine(rn.first_child + k, s, out);
-      else refine(r, sn.first_child + k, out);
-    }
-    return true;
-  }
-
-  // The fraction of rays between random points of r and s that nothing blocks (1 without
-  // visibility rays). Seeded by the pair, so linking is the same for any thread count.
-  float visibility(const HierarchyNode& rn, const HierarchyNode& sn, std::uint32_t r, std::uint32_t s) const {
-    const int n = options_.visibility_rays;
-    if (n <= 0) return 1;
-    Rng rng(mix_bits(options_.seed ^ (std::uint64_t(r) << 32) ^ s), 3);
-    double total = 0, visible = 0;
-    bool tested = false;
-    for (int k = 0; k < n; ++k) {
-      const Vec3 p = sample_triangle(rn.corners, {(float(k) + rng.next_float()) / float(n), rng.next_float()});
-      const Vec3 q = sample_triangle(sn.corners, rng.next_vec2());
-      const Vec3 d = q - p;
-      const float dist = length(d);
-      if (!(dist > 0)) continue;
-      const Vec3 dir = d / dist;
-      const float cos_r = dot(dir, rn.normal), cos_s = -dot(dir, sn.normal);
-      if (cos_r <= 0 || cos_s <= 0) continue;  // behind one of them
-      // Each ray counts by the kernel between its two points: close pairs carry more of the
-      // transport and are seldom blocked, so an unweighted fraction would be low.
-      const double kernel = double(cos_r) * cos_s / (double(dist) * dist);
-      const Ray ray = trace::spawn_shadow_ray(p, rn.normal, dir, dist);
-      tested = true;
-      if (!accel_.occluded(ray)) {
-        total += kernel;
-        visible += kernel;
-      } else if (!starts_inside_closed_mesh(accel_, scene_, closed_, ray)) {
-        // Blocked rays from points inside a closed object are left out: a node's radiosity is
-        // that of its exposed part (what the camera can see), and the hidden part's share of
-        // the power is taken off where light comes from it, by the rays that arrive at it
-        // blocked. Counting it here too would take it off twice.
-        total += kernel;
-      }
-    }
-    // No ray tested: the two see each other only at grazing angles, as F says; every ray from
-    // inside an object: r has no exposed point here, and receives nothing.
-    return total > 0 ? float(visible / total) : tested ? 0 : 1;
-  }
-
-  const Hierarchy& h_;
-  const trace::EmbreeScene& accel_;
-  const Scene& scene_;
-  const std::vector<bool>& closed_;
-  const std::vector<Rgb>& b_;
-  const std::vector<Rgb>& h_irr_;
-  double tolerance_, darkest_;
-  const SolveOptions& options_;
-  std::atomic<std::int64_t>& budget_;  // links still allowed; at or below 0: no more refining
-};
-
-// Links from every root to every other, sorted by receiver; link_begin[r] .. link_begin[r+1]
-// are node r's.
-struct Links {
-  std::vector<Link> links;
-  std::vector<std::uint32_t> begin;
-};
-
-Links link_all(const Hierarchy& h, const trace::EmbreeScene& accel, const Scene& scene, const std::vector<bool>& closed,
-               const std::vector<Rgb>& radiosity, const std::vector<Rgb>& irradiance, double tolerance, double darkest,
-               const SolveOptions& options, bool& interrupted) {
-  std::atomic<std::int64_t> budget{std::int64_t(std::min<std::size_t>(options.max_links, std::size_t(1) << 62))};
-  const Linker linker(h, accel, scene, closed, radiosity, irradiance, tolerance, darkest, options, budget);
-  std::vector<std::vector<Link>> per_root(h.root_count);
-  std::atomic<bool> stop{false};
-  tbb::parallel_for(std::size_t(0), h.root_count, [&](std::size_t r) {
-    if (stop.load(std::memory_order_relaxed) || (interrupt_requested() && (stop = true))) return;
-    for (std::size_t s = 0; s < h.root_count; ++s)
-      if (s != r) linker.refine(std::uint32_t(r), std::uint32_t(s), per_root[r]);
-  });
-  interrupted = stop.load();
-  Links out;
-  std::size_t total = 0;
-  for (const auto& v : per_root) total += v.size();
-  out.links.reserve(total);
-  for (auto& v : per_root) out.links.insert(out.links.end(), v.begin(), v.end());
-  std::stable_sort(out.links.begin(), out.links.end(), [](const Link& a, const Link& b) { return a.receiver < b.receiver; });
-  out.begin.assign(h.nodes.size() + 1, 0);
-  for (const Link& l : out.links) ++out.begin[l.receiver + 1];
-  for (std::size_t i = 0; i < h.nodes.size(); ++i) out.begin[i + 1] += out.begin[i];
-  return out;
-}
 
 // Push-pull below `id`: its irradiance is what arrives from above plus its own links'; a leaf
 // turns it into radiosity, a parent averages its children's (radiosity and irradiance) by
@@ -297,6 +77,25 @@ std::vector<float> exposed_areas(const Hierarchy& h, const trace::EmbreeScene& a
   return exposed;
 }
 
+// Each cluster's radiosity, the exposed-area-weighted mean of its children's: b holds the
+// nodes' and then the clusters' (children come after their parent, so backwards).
+void pull_clusters(const Hierarchy& h, const Clusters& clusters, const std::vector<float>& exposed, std::vector<Rgb>& b) {
+  const std::size_t base = h.nodes.size();
+  for (std::size_t c = clusters.nodes.size(); c-- > 0;) {
+    const Cluster& cn = clusters.nodes[c];
+    Rgb sum(0);
+    for (const std::uint32_t child : cn.children) {
+      if (child & Cluster::kRootBit) {
+        const std::uint32_t root = child & ~Cluster::kRootBit;
+        sum += b[root] * exposed[root];
+      } else {
+        sum += b[base + child] * clusters.nodes[child].area;
+      }
+    }
+    b[base + c] = cn.area > 0 ? sum / cn.area : Rgb(0);
+  }
+}
+
 double channel_sum(Rgb c) { return double(c.r) + double(c.g) + double(c.b); }
 
 // The first leaf below node `id` (its element tells the node's mesh).
@@ -307,10 +106,10 @@ std::uint32_t first_leaf(const Hierarchy& h, std::uint32_t id) {
 
 // Jacobi sweeps of gather and push-pull until the change of power in a sweep is below the
 // convergence threshold; b is the start and the result. Returns the sweeps made.
-std::size_t iterate(const Hierarchy& h, const std::vector<float>& exposed, const Links& links, double emitted,
+std::size_t iterate(const Hierarchy& h, const Clusters& clusters, const std::vector<float>& exposed, const Links& links, double emitted,
                     const SolveOptions& options, std::vector<Rgb>& b, std::vector<Rgb>& irradiance, ProgressBar& bar,
                     Solution& s) {
-  std::vector<Rgb> gathered(h.nodes.size()), next(h.nodes.size());
+  std::vector<Rgb> gathered(h.nodes.size()), next(b.size());
   std::size_t sweeps = 0;
   for (; sweeps < std::size_t(options.max_sweeps); ++sweeps) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, h.nodes.size(), 256), [&](const auto& range) {
@@ -322,6 +121,7 @@ std::size_t iterate(const Hierarchy& h, const std::vector<float>& exposed, const
     });
     tbb::parallel_for(std::size_t(0), h.root_count,
                       [&](std::size_t r) { push_pull(h, exposed, std::uint32_t(r), Rgb(0), gathered, next, irradiance); });
+    pull_clusters(h, clusters, exposed, next);
     double change = 0;
     for (std::size_t i = 0; i < h.nodes.size(); ++i)
       if (h.nodes[i].leaf()) {
@@ -363,10 +163,6 @@ std::vector<bool> closed_meshes(const Hierarchy& h, std::size_t mesh_count, cons
 Solution solve_hierarchical(const Elements& elements, const SolveOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const Hierarchy h = build_hierarchy(elements);
-  if (h.root_count > kMaxHierarchyRoots)
-    throw std::invalid_argument("hierarchical radiosity links every pair of source triangles, and this scene has " +
-                                std::to_string(h.root_count) + " source triangles (at most " + std::to_string(kMaxHierarchyRoots) +
-                                "); use --solver progressive");
   Solution s;
   const std::size_t n = elements.size();
   s.radiosity.assign(n, Rgb(0));
@@ -389,14 +185,17 @@ Solution solve_hierarchical(const Elements& elements, const SolveOptions& option
     const trace::EmbreeScene accel(elements.scene);
     const std::vector<bool> closed = closed_meshes(h, elements.scene.meshes.size(), elements);
     const std::vector<float> exposed = exposed_areas(h, accel, elements.scene, closed, options.seed);
+    const Clusters clusters = build_clusters(h, exposed);
+    const LinkingScene linking{h, clusters, accel, elements.scene, closed};
     // The first linking's guess: every node reflects the radiosity of a uniform, closed room
     // of the scene's area and mean reflectance, B = rho E_total / (A (1 - rho_mean)).
     const Rgb rho_mean = reflectance_sum / float(area);
     const Rgb e = emitted / float(area);
     const Rgb reflected(e.r / std::max(0.05f, 1 - rho_mean.r), e.g / std::max(0.05f, 1 - rho_mean.g),
                         e.b / std::max(0.05f, 1 - rho_mean.b));
-    std::vector<Rgb> b(h.nodes.size()), irradiance(h.nodes.size(), reflected);
+    std::vector<Rgb> b(h.nodes.size() + clusters.nodes.size()), irradiance(h.nodes.size(), reflected);
     for (std::size_t i = 0; i < h.nodes.size(); ++i) b[i] = h.nodes[i].exitance + h.nodes[i].reflectance * reflected;
+    pull_clusters(h, clusters, exposed, b);
     ProgressBar bar("radiosity", 1.0, options.progress);
     // The first linking, from the guess, is 10 times coarser: it need only get B roughly
     // right for the oracle. Then link again from each solution until the links settle.
@@ -408,15 +207,14 @@ Solution solve_hierarchical(const Elements& elements, const SolveOptions& option
       for (std::size_t r = 0; r < h.root_count; ++r) mean += double(irradiance[r].luminance()) * h.nodes[r].area;
       const double tolerance = options.link_tolerance * (pass == 0 ? 10 : 1);
       bool interrupted = false;
-      const Links links = link_all(h, accel, elements.scene, closed, b, irradiance, tolerance, 1e-3 * mean / area, options,
-                                   interrupted);
+      const Links links = link_all(linking, b, irradiance, tolerance, 1e-3 * mean / area, options, interrupted);
       if (interrupted) {
         s.interrupted = true;
         break;
       }
       s.links = links.links.size();
       for (std::size_t i = 0; i < h.nodes.size(); ++i) own[i] = float(links.begin[i + 1] - links.begin[i]);
-      s.steps += iterate(h, exposed, links, s.emitted_power, options, b, irradiance, bar, s);
+      s.steps += iterate(h, clusters, exposed, links, s.emitted_power, options, b, irradiance, bar, s);
       const double change = std::abs(double(s.links) - double(previous)) / double(std::max<std::size_t>(1, s.links));
       if (pass > 1 && change < 0.02) break;
       previous = s.links;

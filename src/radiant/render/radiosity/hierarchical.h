@@ -30,17 +30,17 @@
 // pulled up as exposed-area-weighted means), until the radiosity's change in a sweep, summed as
 // power over the elements, is below `convergence` times the emitted power.
 //
-// Every ordered pair of source triangles is tried at the top, so the number of source
-// triangles is limited (kMaxHierarchyRoots); clustering them would lift the limit.
+// At the top, each source triangle's quadtree is linked as a receiver against a tree of
+// clusters of source triangles (clusters.h, linking.h): a far cluster whose light is small or
+// uniform enough sends it through one link, with its mean radiosity and a projected area
+// that knows which way its members face; a near one is split down to its triangles. So
+// linking costs about n log n in the number n of source triangles, not n^2.
 
 #include <cstddef>
 
 #include "radiant/render/radiosity/solver.h"
 
 namespace radiant::radiosity {
-
-// Measured: 2016 input triangles link in 22 s on 2 threads (the pairs grow as its square).
-inline constexpr std::size_t kMaxHierarchyRoots = 2048;
 
 // The solution on `elements` (made with MeshingOptions::power_of_two, not refined since).
 Solution solve_hierarchical(const Elements& elements, const SolveOptions& options);
