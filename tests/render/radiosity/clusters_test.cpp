@@ -54,11 +54,10 @@ Vec3 random_direction(Rng& rng) {
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
-// An open height field of 24 x 24 x 2 triangles over [0, sx] x [0, sy]; with bumps, normals
+// An open height field of n x n x 2 triangles over [0, sx] x [0, sy]; with bumps, normals
 // all over the upper hemisphere.
-TriangleMesh sheet(float sx, float sy, float bumps) {
+TriangleMesh sheet(float sx, float sy, float bumps, int n = 24) {
   TriangleMesh m;
-  const int n = 24;
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) {
       const float x = float(i) / n, y = float(j) / n;
@@ -211,4 +210,58 @@ TEST(Clusters, ASphereOfManyTrianglesMatchesItsClosedFormWithFewLinks) {
     std::printf("level %d: %zu triangles, %zu links, %.2f s\n", level, el.size(), s.links, seconds);
   }
   EXPECT_LT(double(links_per_root[1]), 2.0 * double(links_per_root[0])) << "4x the triangles";
+}
+
+// Members of a cluster hide one another: a comb of 12 glowing plates, one behind the other,
+// all facing the wall x = 0, which sees only the first. Counting every plate's projected area,
+// a cluster link would send that wall up to 12 times the light; its visibility rays, which run
+// to points on the members, take the hidden ones off. Clusters against pairing every two
+// triangles, per mesh.
+TEST(Clusters, MembersHiddenBehindOthersSendNoLight) {
+  Scene s;
+  const auto grey = test::add_material(s, Rgb(0.5f));
+  // The room [0, 1]^3 facing inwards, its wall x = 0 in 288 triangles (small receivers).
+  TriangleMesh wall = sheet(1, 1, 0, 12);  // z = 0 facing +z; (x, y, z) -> (z, x, y) keeps the turn: x = 0 facing +x
+  for (Vec3& p : wall.positions) p = {0, p.x, p.y};
+  test::add_mesh(s, std::move(wall), grey);
+  const Vec3 axes[5] = {{-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (const Vec3& a : axes) test::add_mesh(s, make_quad(Vec3(0.5f, 0.5f, 0.5f) - a * 0.5f, {1, 1}, a), grey);
+  // The comb: plates at x = 0.3, 0.33, ..., 0.63 over y in [0.1, 0.6], z in [0.25, 0.75], each
+  // 6 x 6 x 2 triangles facing -x.
+  TriangleMesh comb;
+  for (int i = 0; i < 12; ++i) {
+    TriangleMesh plate = sheet(0.5f, 0.5f, 0, 6);
+    const float x = 0.3f + 0.03f * float(i);
+    for (Vec3& p : plate.positions) p = {x, 0.1f + p.x, 0.25f + p.y};
+    // Turned as the wall, it would face +x: flipped to face -x.
+    const auto first = std::uint32_t(comb.positions.size());
+    comb.positions.insert(comb.positions.end(), plate.positions.begin(), plate.positions.end());
+    for (auto t : plate.triangles) comb.triangles.push_back({t[0] + first, t[2] + first, t[1] + first});
+  }
+  test::add_mesh(s, std::move(comb), grey);
+  test::make_emitter(s, 6, Rgb(1));
+  ASSERT_LT(s.meshes[6].face_normal(0).x, 0) << "the plates face the wall x = 0";
+  ASSERT_GT(s.meshes[0].face_normal(0).x, 0) << "the wall faces the room";
+  const Elements el = make_elements(s, {.element_size = 10, .power_of_two = true});
+  std::vector<double> means[2];
+  std::size_t links[2] = {0, 0};
+  for (int pass = 0; pass < 2; ++pass) {
+    SolveOptions o;
+    o.solver = SolverKind::kHierarchical;
+    o.visibility_rays = 16;
+    o.convergence = 1e-4;
+    o.clusters = pass == 0;
+    const Solution sol = solve(el, o);
+    links[pass] = sol.links;
+    std::vector<double> sum(s.meshes.size(), 0), area(s.meshes.size(), 0);
+    for (std::size_t i = 0; i < el.size(); ++i) {
+      sum[el.elements[i].mesh] += el.elements[i].area * sol.radiosity[i].g;
+      area[el.elements[i].mesh] += el.elements[i].area;
+    }
+    for (std::size_t m = 0; m < s.meshes.size(); ++m) means[pass].push_back(sum[m] / area[m]);
+  }
+  for (std::size_t m = 0; m < s.meshes.size(); ++m)
+    EXPECT_NEAR(means[0][m], means[1][m], 0.03 * means[1][m]) << "mesh " << m;
+  EXPECT_LT(links[0], links[1]) << "clusters link with fewer links";
+  std::printf("wall x = 0: B %.4f with clusters, %.4f without; links %zu, %zu\n", means[0][0], means[1][0], links[0], links[1]);
 }

@@ -7,7 +7,7 @@ namespace radiant::radiosity {
 
 namespace {
 
-// Texel k of the residual table: face k / 16 (+x, -x, +y, -y, +z, -z), then row and column.
+// Texel k of the residual table: face k / kSide^2 (+x, -x, +y, -y, +z, -z), then row and column.
 Vec3 table_direction(int k) {
   const int face = k / (Clusters::kSide * Clusters::kSide), texel = k % (Clusters::kSide * Clusters::kSide);
   const float u = (float(texel % Clusters::kSide) + 0.5f) / Clusters::kSide * 2 - 1;
@@ -42,8 +42,8 @@ float Clusters::projected_area(std::uint32_t c, Vec3 w, float* spread) const {
   const int face = 2 * axis + (w[axis] >= 0 ? 0 : 1);
   // Continuous texel coordinates, clamped to the centres of the face's outer texels.
   const float last = float(kSide - 1);
-  const float tu = std::clamp((w[(axis + 1) % 3] / major + 1) * 0.5f * kSide - 0.5f, 0.0f, last);
-  const float tv = std::clamp((w[(axis + 2) % 3] / major + 1) * 0.5f * kSide - 0.5f, 0.0f, last);
+  const float tu = std::max(0.0f, std::min((w[(axis + 1) % 3] / major + 1) * 0.5f * kSide - 0.5f, last));  // NaN: 0
+  const float tv = std::max(0.0f, std::min((w[(axis + 2) % 3] / major + 1) * 0.5f * kSide - 0.5f, last));  // NaN: 0
   const int u0 = std::min(int(tu), kSide - 2), v0 = std::min(int(tv), kSide - 2);
   const float fu = tu - float(u0), fv = tv - float(v0);
   const float* t = residual.data() + std::size_t(cn.table) * kTable + std::size_t(face) * kSide * kSide;

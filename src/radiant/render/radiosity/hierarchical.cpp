@@ -186,7 +186,7 @@ Solution solve_hierarchical(const Elements& elements, const SolveOptions& option
     const std::vector<bool> closed = closed_meshes(h, elements.scene.meshes.size(), elements);
     const std::vector<float> exposed = exposed_areas(h, accel, elements.scene, closed, options.seed);
     const Clusters clusters = build_clusters(h, exposed);
-    const LinkingScene linking{h, clusters, accel, elements.scene, closed};
+    const LinkingScene linking{h, clusters, accel, elements.scene, closed, exposed};
     // The first linking's guess: every node reflects the radiosity of a uniform, closed room
     // of the scene's area and mean reflectance, B = rho E_total / (A (1 - rho_mean)).
     const Rgb rho_mean = reflectance_sum / float(area);

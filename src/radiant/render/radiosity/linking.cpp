@@ -43,7 +43,7 @@ class Linker {
  public:
   Linker(const LinkingScene& in, const std::vector<Rgb>& radiosity, const std::vector<Rgb>& irradiance, double tolerance,
          double darkest, const SolveOptions& options, std::atomic<std::int64_t>& budget)
-      : h_(in.hierarchy), cl_(in.clusters), accel_(in.accel), scene_(in.scene), closed_(in.closed), b_(radiosity),
+      : h_(in.hierarchy), cl_(in.clusters), accel_(in.accel), scene_(in.scene), closed_(in.closed), exposed_(in.exposed), b_(radiosity),
         h_irr_(irradiance), tolerance_(tolerance), darkest_(darkest), options_(options), budget_(budget),
         cluster_base_(std::uint32_t(in.hierarchy.nodes.size())) {}
 
@@ -78,8 +78,11 @@ class Linker {
         double f = 0;
         for (const std::uint32_t child : cn.children) {
           float child_spread = 0;
-          f += child & Cluster::kRootBit ? factor_at(points[k], rn.normal, h_.nodes[child & ~Cluster::kRootBit])
-                                         : cluster_factor(points[k], rn.normal, child, &child_spread);
+          // A triangle's factor scaled to its exposed part, as the clusters' P counts it.
+          const std::uint32_t root = child & ~Cluster::kRootBit;
+          f += child & Cluster::kRootBit
+                   ? factor_at(points[k], rn.normal, h_.nodes[root]) * (exposed_[root] / std::max(h_.nodes[root].area, 1e-30f))
+                   : cluster_factor(points[k], rn.normal, child, &child_spread);
           spread = std::max(spread, child_spread);
         }
         point_difference = std::max(point_difference, std::abs(f - cluster_factor(points[k], rn.normal, c)));
@@ -117,6 +120,13 @@ class Linker {
         for (std::uint32_t k = 0; k < 4; ++k) refine_cluster(rn.first_child + k, c, out);
         return;
       }
+    }
+    // A receiver larger than the cluster and too large to be far from it, though its centre is
+    // (a wall's quadtree node seeing an object of many triangles): its children may be far.
+    const float d_centres = d_min + r_radius;
+    if (!rn.leaf() && cn.count > 64 && r_radius > cn.radius && d_centres > 3 * cn.radius && budget_.load(std::memory_order_relaxed) > 0) {
+      for (std::uint32_t k = 0; k < 4; ++k) refine_cluster(rn.first_child + k, c, out);
+      return;
     }
     for (const std::uint32_t child : cn.children) {
       if (child & Cluster::kRootBit) refine(r, child & ~Cluster::kRootBit, out);
@@ -279,15 +289,18 @@ class Linker {
     return double(cl_.projected_area(c, -w, spread)) * cos_r / (kPi * d2);
   }
 
-  // The fraction of rays from random points of r towards random points of c's members (by
-  // area) that nothing blocks before they enter c's bounding sphere: what hides the cluster
-  // from r, not its members hiding one another, which P accounts for. Each ray counts by
-  // cos at r over d^2.
+  // The fraction of rays from random points of r to random points of c's members (by area)
+  // that arrive, each weighted by the kernel cos cos / d^2 between its ends and counted only
+  // where the member faces r: with P, which counts every member facing a direction whether
+  // hidden or not, V P is the visible projected area; so V takes off what hides the cluster
+  // and what its members hide of one another (a table top over the floor). Rays from points
+  // inside closed meshes are left out, as in visibility().
   float cluster_visibility(const HierarchyNode& rn, const Cluster& cn, std::uint32_t r, std::uint32_t c) const {
     const int n = options_.visibility_rays;
     if (n <= 0) return 1;
     Rng rng(mix_bits(options_.seed ^ (std::uint64_t(r) << 32) ^ (cluster_base_ + c) ^ 0x9e3779b97f4a7c15ull), 7);
     double total = 0, visible = 0;
+    bool tested = false;
     for (int k = 0; k < n; ++k) {
       const Vec3 p = sample_triangle(rn.corners, {(float(k) + rng.next_float()) / float(n), rng.next_float()});
       const HierarchyNode& member = h_.nodes[member_at(cl_, cn, rng.next_float())];
@@ -295,15 +308,11 @@ class Linker {
       const float dist = length(d);
       if (!(dist > 0)) continue;
       const Vec3 dir = d / dist;
-      const float cos_r = dot(dir, rn.normal);
-      if (cos_r <= 0) continue;
-      // Where the ray enters the sphere: |p + t dir - centre| = radius.
-      const Vec3 pc = p - cn.center;
-      const float b = dot(dir, pc), disc = b * b - (length_squared(pc) - cn.radius * cn.radius);
-      const float enter = disc > 0 ? -b - std::sqrt(disc) : dist;
-      const float reach = enter > 0 ? std::min(enter, dist) : dist;
-      const double kernel = double(cos_r) / (double(dist) * dist);
-      const Ray ray = trace::spawn_shadow_ray(p, rn.normal, dir, reach);
+      const float cos_r = dot(dir, rn.normal), cos_m = -dot(dir, member.normal);
+      if (cos_r <= 0 || cos_m <= 0) continue;
+      const double kernel = double(cos_r) * cos_m / (double(dist) * dist);
+      const Ray ray = trace::spawn_shadow_ray(p, rn.normal, dir, dist);
+      tested = true;
       if (!accel_.occluded(ray)) {
         total += kernel;
         visible += kernel;
@@ -311,7 +320,9 @@ class Linker {
         total += kernel;
       }
     }
-    return total > 0 ? float(visible / total) : 1;
+    // No ray tested: every sampled point of the cluster faced away (P is small then too);
+    // every ray from inside an object: r has no exposed point here, and receives nothing.
+    return total > 0 ? float(visible / total) : tested ? 0 : 1;
   }
 
   const Hierarchy& h_;
@@ -319,6 +330,7 @@ class Linker {
   const trace::EmbreeScene& accel_;
   const Scene& scene_;
   const std::vector<bool>& closed_;
+  const std::vector<float>& exposed_;
   const std::vector<Rgb>& b_;
   const std::vector<Rgb>& h_irr_;
   double tolerance_, darkest_;
@@ -338,7 +350,12 @@ Links link_all(const LinkingScene& in, const std::vector<Rgb>& radiosity, const 
   std::atomic<bool> stop{false};
   tbb::parallel_for(std::size_t(0), h.root_count, [&](std::size_t r) {
     if (stop.load(std::memory_order_relaxed) || (interrupt_requested() && (stop = true))) return;
-    if (!in.clusters.nodes.empty()) linker.refine_cluster(std::uint32_t(r), 0, per_root[r]);
+    if (!options.clusters) {
+      for (std::size_t s = 0; s < h.root_count; ++s)
+        if (s != r) linker.refine(std::uint32_t(r), std::uint32_t(s), per_root[r]);
+    } else if (!in.clusters.nodes.empty()) {
+      linker.refine_cluster(std::uint32_t(r), 0, per_root[r]);
+    }
   });
   interrupted = stop.load();
   Links out;

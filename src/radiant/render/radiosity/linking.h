@@ -42,6 +42,7 @@ struct LinkingScene {
   const trace::EmbreeScene& accel;
   const Scene& scene;
   const std::vector<bool>& closed;  // per mesh: whether it bounds volumes (closed_surface_parts)
+  const std::vector<float>& exposed;  // per node: its area outside closed meshes
 };
 
 // radiosity: per node, then per cluster, from the last solve (or the first guess);

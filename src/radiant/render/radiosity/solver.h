@@ -43,6 +43,9 @@ struct SolveOptions : WorkOptions {
   // below this fraction of the receiver's irradiance; at most max_links links.
   double link_tolerance = 0.01;
   std::size_t max_links = std::size_t(1) << 26;
+  // Link through clusters of source triangles (clusters.h); false pairs every two of them at
+  // the top instead (n^2 in their number: for checking the clusters against).
+  bool clusters = true;
 };
 
 struct Solution {

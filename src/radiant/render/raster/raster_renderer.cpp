@@ -418,7 +418,7 @@ const Film& RasterContext::render(const Scene& scene, const RasterOptions& optio
       RasterOptions fine = options;
       fine.width *= s;
       fine.height *= s;
-      if (options.sample_shading) {
+      if (options.sample_shading || s > 8) {  // the multisampled resolve groups at most 8 x 8 samples
         Renderer(scene, fine, *storage_).run(storage_->fine);
         storage_->film = box_downsample(storage_->fine, s);
       } else {

@@ -18,7 +18,9 @@ struct RasterOptions : RenderOptions {
   // With supersample > 1: false shades each triangle a pixel's samples see once, at the mean of
   // those samples, weighted by their count (multisampling, as GPUs' MSAA: edges anti-aliased
   // at the cost of one shade per pixel inside a triangle); true shades every sample
-  // (supersampling: also smooths highlights and shadow edges within a triangle).
+  // (supersampling: also smooths highlights and shadow edges within a triangle). The mean of a
+  // triangle's samples may lie where another triangle covers it (the caveat of GPUs' centroid
+  // sampling too); above 8 x 8 samples every sample is shaded.
   bool sample_shading = false;
   // How many point (or distant) sources stand for each light with extent: area lights as N
   // cosine point sources of equal power on a stratified grid (N x N cells on a quad when N is

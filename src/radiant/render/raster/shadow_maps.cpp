@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <optional>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "radiant/scene/camera.h"
 
@@ -13,11 +18,24 @@ constexpr Vec3 kCubeAxes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0,
 
 Vec3 cube_up(int face) { return face == 2 || face == 3 ? Vec3(0, 0, 1) : Vec3(0, 1, 0); }
 
-int cube_face(Vec3 d) {
-  const float ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
-  if (ax >= ay && ax >= az) return d.x >= 0 ? 0 : 1;
-  if (ay >= az) return d.y >= 0 ? 2 : 3;
-  return d.z >= 0 ? 4 : 5;
+// Clamped to [0, last]: std::clamp would pass a NaN through, and int(NaN) is a wild index;
+// this gives 0 (and for finite values the same as the SSE2 lanes' min then max).
+float clamp_texel(float t, float last) { return std::max(0.0f, std::min(t, last)); }
+
+// FNV-1a over 8-byte words (and the tail byte by byte): a few milliseconds for a mesh of a
+// million triangles, against redrawing every map.
+template <class T>
+void hash_into(std::uint64_t& h, const std::vector<T>& v) {
+  const auto* bytes = reinterpret_cast<const unsigned char*>(v.data());
+  const std::size_t n = v.size() * sizeof(T);
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, bytes + i, 8);
+    h = (h ^ word) * 0x100000001b3ull;
+  }
+  for (; i < n; ++i) h = (h ^ bytes[i]) * 0x100000001b3ull;
+  h = (h ^ n) * 0x100000001b3ull;
 }
 
 }  // namespace
@@ -25,7 +43,12 @@ int cube_face(Vec3 d) {
 ShadowMaps::Key ShadowMaps::key_of(const Scene& scene, const DeltaLights& lights, int resolution) {
   Key key;
   key.resolution = resolution;
+  key.contents = 0xcbf29ce484222325ull;
   for (const TriangleMesh& m : scene.meshes) {
+    hash_into(key.contents, m.positions);
+    hash_into(key.contents, m.triangles);
+    hash_into(key.contents, m.uvs);
+    hash_into(key.contents, m.face_material);
     key.storage.insert(key.storage.end(), {m.positions.data(), m.triangles.data(), m.uvs.data(), m.face_material.data()});
     key.sizes.insert(key.sizes.end(), {m.positions.size(), m.triangles.size(), m.uvs.size(), m.face_material.size()});
   }
@@ -86,9 +109,10 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
     s.position = position;
     const int size = behind ? resolution_ : std::min(2 * resolution_, 8192);
     s.texel_per_depth = 2 / float(size);
+    s.face_size = size;
     for (int f = 0; f < 6; ++f) {
       if (behind && dot(kCubeAxes[f], *behind) > 0.999f) s.faces.push_back({});
-      else add_face(s, size, {position, kCubeAxes[f], cube_up(f), radians(90), near});
+      else add_face(s, size, {position, kCubeAxes[f], cube_up(f), radians(90), near, f});
     }
     sources_.push_back(std::move(s));
   };
@@ -104,6 +128,7 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
     const float fov = 2 * std::asin(std::min(1.0f, 1.001f * radius / distance));
     const int size = std::min(2 * resolution_, 8192);
     s.texel_per_depth = 2 * std::tan(fov / 2) / float(size);
+    s.face_size = size;
     add_face(s, size, {s.position, l.direction, up, fov, distance - 2 * radius});
     sources_.push_back(std::move(s));
   }
@@ -111,6 +136,11 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
 
   if (texels > 0) atlas_ = {HugePageAllocator<float>().allocate(texels), AtlasDeleter{texels}};
   for (const auto& [where, view] : views) draw(scene, view, sources_[where[0]].faces[where[1]]);
+  // Kept across frames, the maps need none of what drew them (the scratch's buffers may be
+  // larger than a map; the masks point into this scene).
+  scratch_.reset();
+  clip_ = {};
+  masks_ = {};
 }
 
 void ShadowMaps::draw(const Scene& scene, const View& v, Face& face) {
@@ -129,6 +159,17 @@ void ShadowMaps::draw(const Scene& scene, const View& v, Face& face) {
     face.projection.to_x[j] = half * view_projection.m[0][j] + (half - 0.5f) * w;
     face.projection.to_y[j] = -half * view_projection.m[1][j] + (half - 0.5f) * w;
     face.projection.to_w[j] = w;
+  }
+  if (v.cube_face >= 0) {
+    // The signed axes the projection reads u and v from: (to_x - (half - 1/2) to_w) / half
+    // and the same of to_y, each a signed unit axis for a cube face.
+    CubeAxes& axes = cube_axes_[v.cube_face];
+    for (int j = 0; j < 3; ++j) {
+      const float u = (face.projection.to_x[j] - (half - 0.5f) * face.projection.to_w[j]) / half;
+      const float w = (face.projection.to_y[j] - (half - 0.5f) * face.projection.to_w[j]) / half;
+      if (std::abs(u) > 0.5f) axes.u_axis = j, axes.u_sign = u > 0 ? 1.0f : -1.0f;
+      if (std::abs(w) > 0.5f) axes.v_axis = j, axes.v_sign = w > 0 ? 1.0f : -1.0f;
+    }
   }
   std::vector<ClipSpaceMesh> meshes;
   std::uint32_t first = 0;
@@ -159,8 +200,8 @@ inline float ShadowMaps::lookup(const Face& face, Vec3 p) const {
   const float last = float(r - 1);
   // Clamped to the edge texels' centres, so that truncation is floor and the 2 x 2 footprint
   // stays inside (bilinear weights with clamp-to-edge, as before).
-  const float tx = std::clamp((m.to_x[0] * p.x + m.to_x[1] * p.y + m.to_x[2] * p.z + m.to_x[3]) * receiver, 0.0f, last);
-  const float ty = std::clamp((m.to_y[0] * p.x + m.to_y[1] * p.y + m.to_y[2] * p.z + m.to_y[3]) * receiver, 0.0f, last);
+  const float tx = clamp_texel((m.to_x[0] * p.x + m.to_x[1] * p.y + m.to_x[2] * p.z + m.to_x[3]) * receiver, last);
+  const float ty = clamp_texel((m.to_y[0] * p.x + m.to_y[1] * p.y + m.to_y[2] * p.z + m.to_y[3]) * receiver, last);
   const int x0 = int(tx), y0 = int(ty);
   const float fx = tx - float(x0), fy = ty - float(y0);
   const float* row0 = atlas_.get() + face.offset + std::size_t(y0) * std::size_t(r) + std::size_t(x0);
@@ -173,21 +214,142 @@ inline float ShadowMaps::lookup(const Face& face, Vec3 p) const {
   return top + (bottom - top) * fy;
 }
 
+inline float ShadowMaps::filtered_test(const Face& face, float tx, float ty, float receiver) const {
+  const int r = face.size;
+  const int x0 = int(tx), y0 = int(ty);
+  const float fx = tx - float(x0), fy = ty - float(y0);
+  const float* row0 = atlas_.get() + face.offset + std::size_t(y0) * std::size_t(r) + std::size_t(x0);
+  const std::size_t dx = x0 < r - 1 ? 1 : 0, dy = y0 < r - 1 ? std::size_t(r) : 0;
+  const float* row1 = row0 + dy;
+  const float limit = receiver * (1 + 1e-5f);
+  const float l00 = float(row0[0] <= limit), l10 = float(row0[dx] <= limit);
+  const float l01 = float(row1[0] <= limit), l11 = float(row1[dx] <= limit);
+  const float top = l00 + (l10 - l00) * fx, bottom = l01 + (l11 - l01) * fx;
+  return top + (bottom - top) * fy;
+}
+
+// Off the surface, towards the source's side, by 1.5 texels at the distance; then the cube
+// face that e = q - source points into, and its texel coordinates from e's components (the
+// same operations, in the same order, as visible4's lanes: the two agree to the bit).
 inline float ShadowMaps::visible(std::size_t index, Vec3 p, Vec3 ng) const {
   if (index >= sources_.size()) return 1;
   const Source& s = sources_[index];
-  Vec3 to_source = s.position - p;
-  const float distance = length(to_source);
+  const float dx = s.position.x - p.x, dy = s.position.y - p.y, dz = s.position.z - p.z;
+  const float distance = std::sqrt(dx * dx + dy * dy + dz * dz);
   if (!(distance > 0)) return 1;
-  to_source = to_source / distance;
-  // Off the surface, towards the source's side, by 1.5 texels at this distance.
-  const Vec3 n = dot(ng, to_source) >= 0 ? ng : -ng;
-  const Vec3 q = p + n * (1.5f * s.texel_per_depth * distance);
-  return lookup(s.faces[s.cube ? std::size_t(cube_face(q - s.position)) : 0], q);
+  float offset = 1.5f * s.texel_per_depth * distance;
+  if (ng.x * dx + ng.y * dy + ng.z * dz < 0) offset = -offset;
+  const Vec3 e{p.x + ng.x * offset - s.position.x, p.y + ng.y * offset - s.position.y, p.z + ng.z * offset - s.position.z};
+  if (!s.cube) return lookup(s.faces[0], s.position + e);
+  const float ax = std::abs(e.x), ay = std::abs(e.y), az = std::abs(e.z);
+  const int axis = ax >= ay && ax >= az ? 0 : ay >= az ? 1 : 2;
+  const float w = axis == 0 ? ax : axis == 1 ? ay : az;
+  const int f = 2 * axis + (e[axis] < 0 ? 1 : 0);
+  const Face& face = s.faces[std::size_t(f)];
+  if (face.size == 0 || !(w > 0)) return 1;
+  const float receiver = 1 / w, half = 0.5f * float(face.size), last = float(face.size - 1);
+  const CubeAxes& c = cube_axes_[f];
+  const float tx = clamp_texel(half * (c.u_sign * e[c.u_axis]) * receiver + (half - 0.5f), last);
+  const float ty = clamp_texel(half * (c.v_sign * e[c.v_axis]) * receiver + (half - 0.5f), last);
+  return filtered_test(face, tx, ty, receiver);
 }
 
+#if defined(__SSE2__)
+void ShadowMaps::visible4(const std::uint32_t* indices, Vec3 p, Vec3 ng, float* out) const {
+  const Source* s[4] = {&sources_[indices[0]], &sources_[indices[1]], &sources_[indices[2]], &sources_[indices[3]]};
+  const __m128 sx = _mm_setr_ps(s[0]->position.x, s[1]->position.x, s[2]->position.x, s[3]->position.x);
+  const __m128 sy = _mm_setr_ps(s[0]->position.y, s[1]->position.y, s[2]->position.y, s[3]->position.y);
+  const __m128 sz = _mm_setr_ps(s[0]->position.z, s[1]->position.z, s[2]->position.z, s[3]->position.z);
+  const __m128 tpd = _mm_setr_ps(s[0]->texel_per_depth, s[1]->texel_per_depth, s[2]->texel_per_depth, s[3]->texel_per_depth);
+  const __m128 px = _mm_set1_ps(p.x), py = _mm_set1_ps(p.y), pz = _mm_set1_ps(p.z);
+  const __m128 nx = _mm_set1_ps(ng.x), ny = _mm_set1_ps(ng.y), nz = _mm_set1_ps(ng.z);
+  const __m128 sign_bit = _mm_set1_ps(-0.0f), zero = _mm_setzero_ps();
+  const __m128 dx = _mm_sub_ps(sx, px), dy = _mm_sub_ps(sy, py), dz = _mm_sub_ps(sz, pz);
+  const __m128 distance =
+      _mm_sqrt_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz)));
+  const __m128 facing = _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, dx), _mm_mul_ps(ny, dy)), _mm_mul_ps(nz, dz));
+  __m128 offset = _mm_mul_ps(_mm_mul_ps(_mm_set1_ps(1.5f), tpd), distance);
+  offset = _mm_xor_ps(offset, _mm_and_ps(_mm_cmplt_ps(facing, zero), sign_bit));
+  const __m128 e[3] = {_mm_sub_ps(_mm_add_ps(px, _mm_mul_ps(nx, offset)), sx),
+                       _mm_sub_ps(_mm_add_ps(py, _mm_mul_ps(ny, offset)), sy),
+                       _mm_sub_ps(_mm_add_ps(pz, _mm_mul_ps(nz, offset)), sz)};
+  const __m128 ax = _mm_andnot_ps(sign_bit, e[0]), ay = _mm_andnot_ps(sign_bit, e[1]), az = _mm_andnot_ps(sign_bit, e[2]);
+  const __m128 mx = _mm_and_ps(_mm_cmpge_ps(ax, ay), _mm_cmpge_ps(ax, az));
+  const __m128 my = _mm_andnot_ps(mx, _mm_cmpge_ps(ay, az));
+  const __m128 mz = _mm_andnot_ps(_mm_or_ps(mx, my), _mm_castsi128_ps(_mm_set1_epi32(-1)));
+  const __m128 w = _mm_or_ps(_mm_or_ps(_mm_and_ps(mx, ax), _mm_and_ps(my, ay)), _mm_and_ps(mz, az));
+  const __m128 major = _mm_or_ps(_mm_or_ps(_mm_and_ps(mx, e[0]), _mm_and_ps(my, e[1])), _mm_and_ps(mz, e[2]));
+  const __m128 receiver = _mm_div_ps(_mm_set1_ps(1.0f), w);
+  // The face, 2 axis + (major < 0), and the signed components it reads u and v from.
+  const __m128i one = _mm_set1_epi32(1);
+  const __m128i face = _mm_or_si128(
+      _mm_or_si128(_mm_and_si128(_mm_castps_si128(my), _mm_set1_epi32(2)), _mm_and_si128(_mm_castps_si128(mz), _mm_set1_epi32(4))),
+      _mm_and_si128(_mm_castps_si128(_mm_cmplt_ps(major, zero)), one));
+  __m128 u = zero, v = zero;
+  for (int f = 0; f < 6; ++f) {
+    const __m128 is = _mm_castsi128_ps(_mm_cmpeq_epi32(face, _mm_set1_epi32(f)));
+    const CubeAxes& c = cube_axes_[f];
+    u = _mm_or_ps(u, _mm_and_ps(is, _mm_mul_ps(_mm_set1_ps(c.u_sign), e[c.u_axis])));
+    v = _mm_or_ps(v, _mm_and_ps(is, _mm_mul_ps(_mm_set1_ps(c.v_sign), e[c.v_axis])));
+  }
+  const __m128 half = _mm_setr_ps(0.5f * float(s[0]->face_size), 0.5f * float(s[1]->face_size),
+                                  0.5f * float(s[2]->face_size), 0.5f * float(s[3]->face_size));
+  const __m128 last = _mm_setr_ps(float(s[0]->face_size - 1), float(s[1]->face_size - 1), float(s[2]->face_size - 1),
+                                  float(s[3]->face_size - 1));
+  const __m128 centre = _mm_sub_ps(half, _mm_set1_ps(0.5f));
+  const __m128 tx = _mm_max_ps(_mm_min_ps(_mm_add_ps(_mm_mul_ps(_mm_mul_ps(half, u), receiver), centre), last), zero);
+  const __m128 ty = _mm_max_ps(_mm_min_ps(_mm_add_ps(_mm_mul_ps(_mm_mul_ps(half, v), receiver), centre), last), zero);
+  const __m128i x0 = _mm_cvttps_epi32(tx), y0 = _mm_cvttps_epi32(ty);
+  const __m128 fx = _mm_sub_ps(tx, _mm_cvtepi32_ps(x0)), fy = _mm_sub_ps(ty, _mm_cvtepi32_ps(y0));
+  alignas(16) std::int32_t lane_face[4], lane_x[4], lane_y[4];
+  alignas(16) float lane_w[4], lane_distance[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(lane_face), face);
+  _mm_store_si128(reinterpret_cast<__m128i*>(lane_x), x0);
+  _mm_store_si128(reinterpret_cast<__m128i*>(lane_y), y0);
+  _mm_store_ps(lane_w, w);
+  _mm_store_ps(lane_distance, distance);
+  // The four texels of each lane (SSE2 has no gather); 0 (nothing drawn: lit) where the lane
+  // has no map.
+  alignas(16) float t00[4], t10[4], t01[4], t11[4];
+  alignas(16) float valid[4];
+  for (int k = 0; k < 4; ++k) {
+    const Face& f = s[k]->faces[std::size_t(lane_face[k])];
+    const bool ok = f.size > 0 && lane_w[k] > 0 && lane_distance[k] > 0;
+    valid[k] = ok ? 1.0f : 0.0f;
+    if (!ok) {
+      t00[k] = t10[k] = t01[k] = t11[k] = 0;
+      continue;
+    }
+    const int r = f.size;
+    const float* row0 = atlas_.get() + f.offset + std::size_t(lane_y[k]) * std::size_t(r) + std::size_t(lane_x[k]);
+    const std::size_t ddx = lane_x[k] < r - 1 ? 1 : 0, ddy = lane_y[k] < r - 1 ? std::size_t(r) : 0;
+    t00[k] = row0[0], t10[k] = row0[ddx], t01[k] = row0[ddy], t11[k] = row0[ddy + ddx];
+  }
+  const __m128 limit = _mm_mul_ps(receiver, _mm_set1_ps(1 + 1e-5f));
+  const __m128 ones = _mm_set1_ps(1.0f);
+  auto lit = [&](const float* t) { return _mm_and_ps(_mm_cmple_ps(_mm_load_ps(t), limit), ones); };
+  const __m128 l00 = lit(t00), l10 = lit(t10), l01 = lit(t01), l11 = lit(t11);
+  const __m128 top = _mm_add_ps(l00, _mm_mul_ps(_mm_sub_ps(l10, l00), fx));
+  const __m128 bottom = _mm_add_ps(l01, _mm_mul_ps(_mm_sub_ps(l11, l01), fx));
+  const __m128 filtered = _mm_add_ps(top, _mm_mul_ps(_mm_sub_ps(bottom, top), fy));
+  // Lanes without a map are lit.
+  const __m128 has = _mm_cmpgt_ps(_mm_load_ps(valid), zero);
+  _mm_storeu_ps(out, _mm_or_ps(_mm_and_ps(has, filtered), _mm_andnot_ps(has, ones)));
+}
+#endif
+
 void ShadowMaps::visibility(const std::uint32_t* sources, int n, Vec3 p, Vec3 ng, float* out) const {
-  for (int i = 0; i < n; ++i) out[i] = visible(sources[i], p, ng);
+  int i = 0;
+#if defined(__SSE2__)
+  for (; i + 4 <= n; i += 4) {
+    bool cubes = true;
+    for (int k = 0; k < 4; ++k) cubes = cubes && sources[i + k] < sources_.size() && sources_[sources[i + k]].cube;
+    if (cubes) visible4(sources + i, p, ng, out + i);
+    else
+      for (int k = 0; k < 4; ++k) out[i + k] = visible(sources[i + k], p, ng);
+  }
+#endif
+  for (; i < n; ++i) out[i] = visible(sources[i], p, ng);
 }
 
 float ShadowMaps::visibility(std::size_t index, Vec3 p, Vec3 ng) const { return visible(index, p, ng); }

@@ -33,13 +33,15 @@ class ShadowMaps {
   // The bytes the maps of these lights will hold, without drawing them (for a memory estimate).
   static std::uint64_t bytes_needed(const DeltaLights& lights, int resolution);
 
-  // What the maps depend on: the meshes' and materials' storage (not their contents: a caller
-  // that edits a mesh or an opacity mask in place must say so, as RasterContext::forget_meshes
-  // does), where the sources are and which way they face, and the resolution. Equal keys draw
+  // What the maps depend on: the meshes' storage and a hash of their positions, triangles,
+  // uvs and materials; the materials' and textures' storage (not the textures' texels: a caller
+  // that edits an opacity mask's image in place must say so, as RasterContext::forget_meshes
+  // does); where the sources are and which way they face; the resolution. Equal keys draw
   // equal maps, so a frame loop keeps its maps while only the camera moves.
   struct Key {
     std::vector<const void*> storage;
     std::vector<std::size_t> sizes;
+    std::uint64_t contents = 0;
     std::vector<float> sources;
     int resolution = 0;
     bool operator==(const Key&) const = default;
@@ -68,17 +70,32 @@ class ShadowMaps {
     Vec3 position;  // for distant lights the far-away viewpoint
     bool cube = true;
     float texel_per_depth = 0;  // a texel's width at unit distance, 2 tan(fov / 2) / resolution
+    int face_size = 0;          // texels along each drawn face's side
     std::vector<Face> faces;  // 6 (+x, -x, +y, -y, +z, -z) or 1
   };
-  // A face to draw once the atlas is allocated.
+  // A face to draw once the atlas is allocated; cube_face: which of a cube's, or -1.
   struct View {
     Vec3 eye, forward, up;
     float fov, near;
+    int cube_face = -1;
+  };
+  // A cube face's texel coordinates from e = receiver - source, whose major axis the face is:
+  // tx = half (u_sign e[u_axis]) / |e_major| + half - 1/2, ty likewise with v; read off the
+  // projection the face was drawn with (the same for every cube).
+  struct CubeAxes {
+    int u_axis = 0, v_axis = 0;
+    float u_sign = 0, v_sign = 0;
   };
   void draw(const Scene& scene, const View& view, Face& face);
   float lookup(const Face& face, Vec3 p) const;
   float visible(std::size_t index, Vec3 p, Vec3 ng) const;  // visibility(), inlined into the batch
+  // The depth test of a cube face at continuous texel coordinates (tx, ty), clamped, against
+  // the receiver's 1/w.
+  float filtered_test(const Face& face, float tx, float ty, float receiver) const;
+  // Four cube sources at once (SSE2): out[0..3].
+  void visible4(const std::uint32_t* sources, Vec3 p, Vec3 ng, float* out) const;
 
+  CubeAxes cube_axes_[6];
   int resolution_;
   std::vector<Source> sources_;
   // Every face's depths in one allocation of huge pages: a map of 512^2 is half a huge page,
