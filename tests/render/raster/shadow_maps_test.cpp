@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "radiant/import/builtin_scenes.h"
+#include "radiant/math/rng.h"
 #include "radiant/render/raster/raster_context.h"
 #include "radiant/render/raster/raster_renderer.h"
 #include "radiant/render/trace/trace_renderer.h"
@@ -125,4 +127,29 @@ TEST(ShadowMaps, AContextKeepsItsMapsUntilALightMoves) {
   EXPECT_EQ(same_again, first.pixels().size());
   EXPECT_EQ(same_moved, first.pixels().size()) << "the maps of the light's old place were used";
   EXPECT_GT(changed, first.pixels().size() / 4);
+}
+
+// The batched lookups (four cube sources at a time in SSE2 where the machine has it) give the
+// single lookup's value to the bit, at points all over the Cornell box, lit and shadowed.
+TEST(ShadowMaps, BatchedLookupsAreTheSingleOnes) {
+  const Scene cornell = *builtin_scene("cornell");
+  const DeltaLights lights = delta_lights_of(cornell.lights, 16);
+  const raster::ShadowMaps maps(cornell, lights, 128);
+  std::vector<std::uint32_t> sources(lights.size());
+  for (std::uint32_t i = 0; i < sources.size(); ++i) sources[i] = i;
+  Rng rng(3, 1);
+  std::size_t lit = 0, dark = 0;
+  std::vector<float> batch(sources.size());
+  for (int k = 0; k < 2000; ++k) {
+    const Vec3 p{556 * rng.next_float(), 548 * rng.next_float(), 559 * rng.next_float()};
+    const Vec3 n = normalize(Vec3(rng.next_float() - 0.5f, rng.next_float() - 0.5f, rng.next_float() - 0.5f));
+    maps.visibility(sources.data(), int(sources.size()), p, n, batch.data());
+    for (std::uint32_t i = 0; i < sources.size(); ++i) {
+      const float single = maps.visibility(i, p, n);
+      ASSERT_EQ(batch[i], single) << "point " << k << ", source " << i;
+      lit += single == 1, dark += single == 0;
+    }
+  }
+  EXPECT_GT(lit, 1000u);
+  EXPECT_GT(dark, 1000u);
 }
