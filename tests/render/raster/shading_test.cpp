@@ -7,7 +7,12 @@
 
 #include <cmath>
 
+#include "radiant/import/builtin_scenes.h"
 #include "radiant/import/common/emitters.h"
+#include "radiant/math/rng.h"
+#include "radiant/render/raster/point_light_batch.h"
+#include "radiant/render/raster/shade.h"
+#include "radiant/render/raster/shadow_maps.h"
 #include "raster_test_scenes.h"
 
 using namespace radiant;
@@ -161,4 +166,43 @@ TEST(Shading, OutputIsTheSameForAnyThreadCount) {
   const Film b = raster::render(scene, o);
   ASSERT_EQ(a.pixels().size(), b.pixels().size());
   for (std::size_t i = 0; i < a.pixels().size(); ++i) ASSERT_EQ(a.pixels()[i], b.pixels()[i]);
+}
+
+// The Lambertian fast path (point_light_batch.h) against the general light loop, at points all
+// over the Cornell box lit by its light's 16 cosine point samples, with and without shadows,
+// and under isotropic and two-sided sources: the same radiance to float rounding.
+TEST(Shading, TheLambertianPointLightBatchIsTheGeneralLoop) {
+  const Scene cornell = *builtin_scene("cornell");
+  DeltaLights lights = delta_lights_of(cornell.lights, 16);
+  PointLight lamp;  // an isotropic one and a two-sided cosine one besides
+  lamp.position = {100, 400, 300};
+  lamp.intensity = Rgb(5000, 4000, 3000);
+  lights.points.push_back(lamp);
+  lamp.position = {400, 300, 100};
+  lamp.cosine_axis = normalize(Vec3(0.3f, -1, 0.2f));
+  lamp.two_sided = true;
+  lights.points.push_back(lamp);
+  const raster::PointLightBatch batch = raster::PointLightBatch::of(lights);
+  ASSERT_TRUE(batch.usable());
+  ASSERT_EQ(batch.count, 18u);
+  const raster::ShadowMaps maps(cornell, lights, 128);
+  const Bsdf bsdf = Lambert{Rgb(0.7f, 0.5f, 0.3f)};
+  Rng rng(4, 1);
+  int compared = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Vec3 p{556 * rng.next_float(), 548 * rng.next_float(), 559 * rng.next_float()};
+    const Vec3 n = normalize(Vec3(rng.next_float() - 0.5f, rng.next_float() - 0.5f, rng.next_float() - 0.5f));
+    const Vec3 to_eye = normalize(Vec3(rng.next_float() - 0.5f, rng.next_float() - 0.5f, rng.next_float() - 0.5f));
+    const raster::SurfacePoint sp{p, n, n};
+    for (const raster::ShadowMaps* shadows : {static_cast<const raster::ShadowMaps*>(nullptr), &maps}) {
+      const Rgb general = raster::shade(bsdf, true, sp, to_eye, lights, Rgb(0.01f), shadows);
+      const Rgb fast = raster::shade(bsdf, true, sp, to_eye, lights, Rgb(0.01f), shadows, &batch);
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(fast[c], general[c], 1e-5f * std::max(general[c], 1e-3f)) << k;
+      compared += general.g > 0.02f;
+    }
+  }
+  EXPECT_GT(compared, 1000) << "points lit beyond the ambient term";
+  // Not all point sources: no batch.
+  lights.distants.push_back(DistantLight{});
+  EXPECT_FALSE(raster::PointLightBatch::of(lights).usable());
 }

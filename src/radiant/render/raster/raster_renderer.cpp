@@ -17,6 +17,7 @@
 #include "radiant/material/surface_detail.h"
 #include "radiant/material/textured_bsdf.h"
 #include "radiant/render/raster/fragment_mask.h"
+#include "radiant/render/raster/point_light_batch.h"
 #include "radiant/render/raster/raster_view.h"
 #include "radiant/render/raster/rasterize.h"
 #include "radiant/render/raster/shade.h"
@@ -70,6 +71,7 @@ class Renderer {
         backward_(normalize(scene.camera.position - scene.camera.look_at)) {
     for (const Light& l : scene.lights)
       if (is_infinite_light(l)) infinite_lights_.push_back(&l);
+    points_ = PointLightBatch::of(lights_);
     if (!options.shadows || lights_.size() == 0) return;
     ShadowMaps::Key key = ShadowMaps::key_of(scene, lights_, options.shadow_map_resolution);
     if (!storage.shadows || !(key == storage.shadow_key)) {
@@ -212,7 +214,7 @@ class Renderer {
     return sum;
   }
   Rgb shade_with(const Bsdf& bsdf, bool two_sided, Vec3 p, Vec3 ns, Vec3 ng, Vec3 tangent = {0, 0, 0}) const {
-    return shade(bsdf, two_sided, {p, ns, ng, tangent}, toward_viewer(p), lights_, options_.ambient, shadows_);
+    return shade(bsdf, two_sided, {p, ns, ng, tangent}, toward_viewer(p), lights_, options_.ambient, shadows_, &points_);
   }
   // The face's dpdu where its material is anisotropic (zero otherwise: any frame will do).
   Vec3 tangent_of(const TriangleMesh& mesh, std::size_t face) const {
@@ -384,6 +386,7 @@ class Renderer {
   std::vector<PreShaded>& pre_shaded_;
   DeltaLights lights_;
   const ShadowMaps* shadows_ = nullptr;  // the storage's
+  PointLightBatch points_;                // lights_ as arrays, if they are all point sources
   std::vector<const Light*> infinite_lights_;
   Vec3 eye_;
   float footprint_scale_ = 1;  // the shaded pixel's width in the rasterized grid's pixels

@@ -1,6 +1,7 @@
 #include "radiant/render/raster/shade.h"
 
 #include "radiant/math/frame.h"
+#include "radiant/render/raster/point_light_batch.h"
 #include "radiant/render/raster/shadow_maps.h"
 #include "radiant/util/visit.h"
 
@@ -54,12 +55,18 @@ Rgb reflect_lights(const Model& model, const Frame& frame, Vec3 wo, const Surfac
 }  // namespace
 
 Rgb shade(const Bsdf& bsdf, bool two_sided, const SurfacePoint& sp, Vec3 to_eye, const DeltaLights& lights,
-          Rgb ambient, const ShadowMaps* shadows) {
+          Rgb ambient, const ShadowMaps* shadows, const PointLightBatch* points) {
   Vec3 ns = sp.shading_normal;
   // The viewer is behind the face; transmissive models tell the sides apart themselves.
   if (dot(sp.geometric_normal, to_eye) < 0 && !handles_both_sides(bsdf)) {
     if (!two_sided) return Rgb(0);
     ns = -ns;
+  }
+  if (const Lambert* lambert = std::get_if<Lambert>(&bsdf); lambert && points && points->usable()) {
+    // Lambert's eval is rho / pi where the viewer and the light are both above (wo.z > 0).
+    const Rgb base = ambient.is_black() ? Rgb(0) : ambient * lambert->albedo({0, 0, 1});
+    if (!(dot(to_eye, ns) > 0)) return base;
+    return base + lambert_point_lights(lambert->reflectance, sp.position, ns, sp.geometric_normal, *points, shadows);
   }
   const Frame frame = sp.tangent == Vec3(0, 0, 0) ? Frame::from_normal(ns) : Frame::from_normal_tangent(ns, sp.tangent);
   const Vec3 wo = frame.to_local(to_eye);

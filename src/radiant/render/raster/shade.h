@@ -15,9 +15,12 @@ struct SurfacePoint {
 };
 
 class ShadowMaps;
+struct PointLightBatch;
 
 // Radiance leaving the point towards `to_eye` (unit, world); shadowed by `shadows` when given.
+// `points`: `lights` as a PointLightBatch, if they are all point sources: a Lambertian BSDF
+// then takes the batch's SIMD path (the same radiance to float rounding).
 Rgb shade(const Bsdf& bsdf, bool two_sided, const SurfacePoint& sp, Vec3 to_eye, const DeltaLights& lights,
-          Rgb ambient, const ShadowMaps* shadows = nullptr);
+          Rgb ambient, const ShadowMaps* shadows = nullptr, const PointLightBatch* points = nullptr);
 
 }  // namespace radiant::raster

@@ -16,6 +16,8 @@ namespace {
 
 constexpr Vec3 kCubeAxes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
 
+constexpr std::size_t kStagger = 17 * 16;  // floats between one face's end and the next's start
+
 Vec3 cube_up(int face) { return face == 2 || face == 3 ? Vec3(0, 0, 1) : Vec3(0, 1, 0); }
 
 // Clamped to [0, last]: std::clamp would pass a NaN through, and int(NaN) is a wild index;
@@ -96,7 +98,10 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
     Face face;
     face.size = size;
     face.offset = texels;
-    texels += std::size_t(size) * std::size_t(size);
+    // Staggered by 17 cache lines: maps of 512^2 floats are 1 MiB apart otherwise, so a
+    // pixel's 16 lookups at about the same texel of 16 maps fell in one cache set (16 ways
+    // of L2, 12 of L1) and evicted one another.
+    texels += std::size_t(size) * std::size_t(size) + kStagger;
     views.push_back({{sources_.size(), s.faces.size()}, view});
     s.faces.push_back(face);
   };
@@ -309,31 +314,34 @@ void ShadowMaps::visible4(const std::uint32_t* indices, Vec3 p, Vec3 ng, float* 
   _mm_store_ps(lane_w, w);
   _mm_store_ps(lane_distance, distance);
   // The four texels of each lane (SSE2 has no gather); 0 (nothing drawn: lit) where the lane
-  // has no map.
-  alignas(16) float t00[4], t10[4], t01[4], t11[4];
-  alignas(16) float valid[4];
-  for (int k = 0; k < 4; ++k) {
+  // has no map. Built in registers: stored to the stack as scalars and loaded as vectors,
+  // they stalled store-to-load forwarding.
+  struct Texels {
+    float t00 = 0, t10 = 0, t01 = 0, t11 = 0, valid = 0;
+  };
+  auto texels = [&](int k) {
+    Texels t;
     const Face& f = s[k]->faces[std::size_t(lane_face[k])];
-    const bool ok = f.size > 0 && lane_w[k] > 0 && lane_distance[k] > 0;
-    valid[k] = ok ? 1.0f : 0.0f;
-    if (!ok) {
-      t00[k] = t10[k] = t01[k] = t11[k] = 0;
-      continue;
-    }
+    if (f.size == 0 || !(lane_w[k] > 0) || !(lane_distance[k] > 0)) return t;
     const int r = f.size;
     const float* row0 = atlas_.get() + f.offset + std::size_t(lane_y[k]) * std::size_t(r) + std::size_t(lane_x[k]);
     const std::size_t ddx = lane_x[k] < r - 1 ? 1 : 0, ddy = lane_y[k] < r - 1 ? std::size_t(r) : 0;
-    t00[k] = row0[0], t10[k] = row0[ddx], t01[k] = row0[ddy], t11[k] = row0[ddy + ddx];
-  }
+    t.t00 = row0[0], t.t10 = row0[ddx], t.t01 = row0[ddy], t.t11 = row0[ddy + ddx], t.valid = 1;
+    return t;
+  };
+  const Texels k0 = texels(0), k1 = texels(1), k2 = texels(2), k3 = texels(3);
+  const __m128 v00 = _mm_setr_ps(k0.t00, k1.t00, k2.t00, k3.t00), v10 = _mm_setr_ps(k0.t10, k1.t10, k2.t10, k3.t10);
+  const __m128 v01 = _mm_setr_ps(k0.t01, k1.t01, k2.t01, k3.t01), v11 = _mm_setr_ps(k0.t11, k1.t11, k2.t11, k3.t11);
+  const __m128 valid = _mm_setr_ps(k0.valid, k1.valid, k2.valid, k3.valid);
   const __m128 limit = _mm_mul_ps(receiver, _mm_set1_ps(1 + 1e-5f));
   const __m128 ones = _mm_set1_ps(1.0f);
-  auto lit = [&](const float* t) { return _mm_and_ps(_mm_cmple_ps(_mm_load_ps(t), limit), ones); };
-  const __m128 l00 = lit(t00), l10 = lit(t10), l01 = lit(t01), l11 = lit(t11);
+  auto lit = [&](__m128 t) { return _mm_and_ps(_mm_cmple_ps(t, limit), ones); };
+  const __m128 l00 = lit(v00), l10 = lit(v10), l01 = lit(v01), l11 = lit(v11);
   const __m128 top = _mm_add_ps(l00, _mm_mul_ps(_mm_sub_ps(l10, l00), fx));
   const __m128 bottom = _mm_add_ps(l01, _mm_mul_ps(_mm_sub_ps(l11, l01), fx));
   const __m128 filtered = _mm_add_ps(top, _mm_mul_ps(_mm_sub_ps(bottom, top), fy));
   // Lanes without a map are lit.
-  const __m128 has = _mm_cmpgt_ps(_mm_load_ps(valid), zero);
+  const __m128 has = _mm_cmpgt_ps(valid, zero);
   _mm_storeu_ps(out, _mm_or_ps(_mm_and_ps(has, filtered), _mm_andnot_ps(has, ones)));
 }
 #endif
