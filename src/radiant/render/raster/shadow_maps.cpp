@@ -16,8 +16,6 @@ namespace {
 
 constexpr Vec3 kCubeAxes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
 
-constexpr std::size_t kStagger = 17 * 16;  // floats between one face's end and the next's start
-
 Vec3 cube_up(int face) { return face == 2 || face == 3 ? Vec3(0, 0, 1) : Vec3(0, 1, 0); }
 
 // Clamped to [0, last]: std::clamp would pass a NaN through, and int(NaN) is a wild index;
@@ -98,10 +96,7 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
     Face face;
     face.size = size;
     face.offset = texels;
-    // Staggered by 17 cache lines: maps of 512^2 floats are 1 MiB apart otherwise, so a
-    // pixel's 16 lookups at about the same texel of 16 maps fell in one cache set (16 ways
-    // of L2, 12 of L1) and evicted one another.
-    texels += std::size_t(size) * std::size_t(size) + kStagger;
+    texels += std::size_t(size) * std::size_t(size);
     views.push_back({{sources_.size(), s.faces.size()}, view});
     s.faces.push_back(face);
   };
