@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 #include "option_checks.h"
 #include "renderers.h"
@@ -12,6 +13,7 @@
 #include "radiant/render/radiosity/display.h"
 #include "radiant/render/radiosity/elements.h"
 #include "radiant/render/radiosity/hierarchical.h"
+#include "radiant/render/radiosity/repeated_triangles.h"
 #include "radiant/render/radiosity/solution_file.h"
 #include "radiant/render/radiosity/solver.h"
 
@@ -34,7 +36,7 @@ void add_radiosity_options(CLI::App* r, RadiosityArgs& a) {
   r->add_option("--solver", a.solver,
                 "hierarchical (links between quadtree levels, ray-cast form factors; splits each triangle 2^k x 2^k), "
                 "progressive (shooting) or gauss-seidel (gathering, stores n^2 form factors); auto: hierarchical, "
-                "unless the scene has more input triangles than it links or --form-factors or --refine asks for the others")
+                "unless --form-factors or --refine asks for the others")
       ->check(CLI::IsMember({"auto", "hierarchical", "progressive", "gauss-seidel"}))->capture_default_str()->group(group);
   r->add_option("--link-tolerance", a.link_tolerance,
                 "Hierarchical: split a link whose estimated error exceeds this fraction of the receiver's irradiance")
@@ -120,8 +122,13 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
                                 "--load-solution)");
   if (hierarchical && args.refine_passes > 0)
     throw std::invalid_argument("--refine is for the progressive and gauss-seidel solvers: the hierarchical solver refines its links");
+  // Exact repeats of a triangle would each send and receive as if alone (repeated_triangles.h).
+  Scene unrepeated = scene;
+  if (const std::size_t repeats = radiosity::drop_repeated_triangles(unrepeated); repeats > 0)
+    std::cerr << "radiant: warning: " << repeats << " triangle" << (repeats == 1 ? " repeats" : "s repeat")
+              << " another exactly (the same corners and facing): radiosity leaves the repeats out\n";
   radiosity::Elements elements = radiosity::make_elements(
-      scene, {.element_size = args.element_size, .max_elements = args.max_elements, .power_of_two = hierarchical});
+      unrepeated, {.element_size = args.element_size, .max_elements = args.max_elements, .power_of_two = hierarchical});
   for (const auto& m : elements.non_diffuse_materials)
     std::cerr << "radiant: warning: radiosity treats material '" << m
               << "' as diffuse with its albedo at normal incidence (the gather display still traces mirrors and glass)\n";
@@ -155,6 +162,11 @@ Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, co
         {.passes = args.refine_passes, .threshold = args.refine_threshold, .max_level = args.refine_levels,
          .max_elements = args.max_elements});
   }
+  // A solve that diverged (it should not: a bug, or geometry no solver here handles) is an
+  // error, not an image of black pixels.
+  for (const Rgb& b : solution.radiosity)
+    if (!b.is_finite())
+      throw std::runtime_error("radiosity: the solution diverged (a radiosity is not finite); try --solver progressive");
   std::vector<std::string> failed;
   if (!args.save_solution.empty()) {
     // A solution that cannot be saved must not cost the image: it is reported at the end.

@@ -152,6 +152,51 @@ void draw(const SetupTriangle& t, const std::array<Vec3, 3>* weights, int x0, in
   }
 }
 
+// Depth only, unmasked, perspective (the shadow passes): 8 x 8 blocks wholly inside the
+// triangle take 1/w, affine in screen space, from its plane without edge tests, in a loop of a
+// max per texel that the compiler vectorises; blocks on an edge go texel by texel. A frame's
+// 80 shadow maps of 512^2 were most of a fresh shadowed frame, nearly all of it such blocks.
+void draw_depth(const SetupTriangle& t, int x0, int y0, int x1, int y1, VisibilityBuffer& vis) {
+  constexpr int kBlock = 8;
+  const int min_x = std::max(x0, t.min_x), max_x = std::min(x1, t.max_x);
+  const int min_y = std::max(y0, t.min_y), max_y = std::min(y1, t.max_y);
+  if (min_x > max_x || min_y > max_y) return;
+  const EdgeFunction e[3] = {edge_function(t, 0), edge_function(t, 1), edge_function(t, 2)};
+  const double inv_area = 1.0 / double(t.double_area);
+  const std::int64_t half = kSubpixelOne / 2;
+  // Per corner of a block, which edges it is inside of (bit i: edge i).
+  auto inside = [&](int x, int y) {
+    const std::int64_t px = x * kSubpixelOne + half, py = y * kSubpixelOne + half;
+    return (e[0].at(px, py) + t.bias[0] >= 0 ? 1 : 0) | (e[1].at(px, py) + t.bias[1] >= 0 ? 2 : 0) |
+           (e[2].at(px, py) + t.bias[2] >= 0 ? 4 : 0);
+  };
+  double step_x = 0, step_y = 0;
+  for (int i = 0; i < 3; ++i) {
+    step_x += double(e[i].a * kSubpixelOne) * inv_area * t.inv_w[i];
+    step_y += double(e[i].b * kSubpixelOne) * inv_area * t.inv_w[i];
+  }
+  for (int by = min_y; by <= max_y; by += kBlock)
+    for (int bx = min_x; bx <= max_x; bx += kBlock) {
+      const int ex = std::min(bx + kBlock - 1, max_x), ey = std::min(by + kBlock - 1, max_y);
+      // The edge functions are affine: inside an edge at the four corners is inside it over
+      // the block, outside at all four is outside.
+      const int c0 = inside(bx, by), c1 = inside(ex, by), c2 = inside(bx, ey), c3 = inside(ex, ey);
+      if ((c0 | c1 | c2 | c3) != 7) continue;  // wholly outside one edge
+      if ((c0 & c1 & c2 & c3) != 7) {
+        draw<false, false, true>(t, nullptr, bx, by, ex, ey, vis);
+        continue;
+      }
+      const std::int64_t px = bx * kSubpixelOne + half, py = by * kSubpixelOne + half;
+      double corner = 0;
+      for (int i = 0; i < 3; ++i) corner += double(e[i].at(px, py) + t.bias[i]) * inv_area * t.inv_w[i];
+      for (int y = by; y <= ey; ++y) {
+        const double row = corner + double(y - by) * step_y;
+        float* depth = vis.inv_w.data() + vis.index(bx, y);
+        for (int k = 0; k <= ex - bx; ++k) depth[k] = std::max(depth[k], float(row + double(k) * step_x));
+      }
+    }
+}
+
 }  // namespace
 
 struct RasterizeScratch::Storage {
@@ -226,7 +271,7 @@ const VisibilityBuffer& rasterize(std::span<const ClipSpaceMesh> meshes, int wid
           }
         } else if (options.depth_only) {
           if (options.linear_depth) draw<true, false, true>(t, w, x0, y0, x1, y1, vis);
-          else draw<false, false, true>(t, w, x0, y0, x1, y1, vis);
+          else draw_depth(t, x0, y0, x1, y1, vis);
         } else if (options.linear_depth) {
           draw<true, false>(t, w, x0, y0, x1, y1, vis);
         } else {
