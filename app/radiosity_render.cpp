@@ -91,7 +91,7 @@ std::vector<Rgb> link_colours(const std::vector<float>& links) {
 
 }  // namespace
 
-std::uint64_t radiosity_memory(const Scene&, const RenderSettings& settings, const RenderArgs& args) {
+std::uint64_t radiosity_memory(const Scene& scene, const RenderSettings& settings, const RenderArgs& args) {
   const std::uint64_t pixels = std::uint64_t(settings.width) * std::uint64_t(settings.height);
   const std::uint64_t ss = std::uint64_t(args.raster.supersample);
   // Elements (geometry, radiosities, links into the adaptive mesh: a few hundred bytes each),
@@ -100,8 +100,22 @@ std::uint64_t radiosity_memory(const Scene&, const RenderSettings& settings, con
   // clusters of many small triangles; 12 bytes, held twice while sorted), the quadtree and the
   // clusters' tables: 8 kB per element at most (measured 14 kB of peak RSS per element in all,
   // scene and Embree included, for 18,912 elements of 16,256 input triangles).
-  const std::uint64_t per_element = args.radiosity.solver == "hierarchical" || args.radiosity.solver == "auto" ? 8192 : 512;
-  return std::uint64_t(args.radiosity.max_elements) * per_element + pixels * ss * ss * (16 + sizeof(Rgb)) + 3 * pixels * sizeof(Rgb);
+  // Finer tolerances make more links: 27 kB per element measured at --link-tolerance 1e-4 on
+  // scenes/cornell-ball.json, so the allowance grows as (0.01 / tolerance)^0.3 below 0.01.
+  const bool hierarchical = args.radiosity.solver == "hierarchical" || args.radiosity.solver == "auto";
+  const double finer = std::pow(std::max(1.0, 0.01 / std::max(args.radiosity.link_tolerance, 1e-4)), 0.3);
+  const std::uint64_t per_element = hierarchical ? std::uint64_t(8192 * finer) : 512;
+  // The hierarchical solver does not refine its elements: the meshing's count is the count
+  // (the classic solvers' --refine may grow to the budget). An error in planning (too many
+  // triangles) is said by the render itself.
+  std::uint64_t elements = args.radiosity.max_elements;
+  if (hierarchical && args.radiosity.refine_passes == 0) try {
+      elements = std::min<std::uint64_t>(
+          elements, radiosity::planned_element_count(
+                        scene, {.element_size = args.radiosity.element_size, .max_elements = args.radiosity.max_elements, .power_of_two = true}));
+    } catch (const std::exception&) {
+    }
+  return elements * per_element + pixels * ss * ss * (16 + sizeof(Rgb)) + 3 * pixels * sizeof(Rgb);
 }
 
 Rendered render_radiosity(const Scene& scene, const RenderSettings& settings, const RenderArgs& all_args,

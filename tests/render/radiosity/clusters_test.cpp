@@ -60,7 +60,7 @@ TriangleMesh sheet(float sx, float sy, float bumps, int n = 24) {
   TriangleMesh m;
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) {
-      const float x = float(i) / n, y = float(j) / n;
+      const float x = float(i) / float(n), y = float(j) / float(n);
       m.positions.push_back({sx * x, sy * y, bumps * std::sin(9 * x) * std::cos(7 * y)});
     }
   for (int j = 0; j < n; ++j)

@@ -252,16 +252,26 @@ void build_elements(const Scene& source, Elements& out) {
 
 }  // namespace
 
-Elements make_elements(const Scene& scene, const MeshingOptions& options) {
-  Elements out;
+namespace {
+
+// The element size make_elements uses, each mesh's splits, and the element count.
+struct Meshing {
+  float size = 0;
+  std::vector<int> splits;
+  std::size_t total = 0;
+};
+
+Meshing plan_meshing(const Scene& scene, const MeshingOptions& options) {
+  Meshing plan;
   float size = options.element_size;
   if (!(size > 0)) size = 2 * bounds_of(scene.meshes).radius / 15;
   if (!(size > 0)) size = 1;
   std::vector<int> splits(scene.meshes.size());
   // The size grows until the elements fit the budget; it always can once every triangle is one
   // element, so a scene with more triangles than the budget is refused.
+  std::size_t total = 0;
   for (;;) {
-    std::size_t total = 0;
+    total = 0;
     bool all_whole = true;
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
       splits[m] = splits_for(scene.meshes[m], size, options.power_of_two);
@@ -274,6 +284,20 @@ Elements make_elements(const Scene& scene, const MeshingOptions& options) {
                                   std::to_string(options.max_elements) + ", --max-elements)");
     size *= 1.25f;
   }
+  return {size, std::move(splits), total};
+}
+
+}  // namespace
+
+std::size_t planned_element_count(const Scene& scene, const MeshingOptions& options) {
+  return plan_meshing(scene, options).total;
+}
+
+Elements make_elements(const Scene& scene, const MeshingOptions& options) {
+  Elements out;
+  const Meshing plan = plan_meshing(scene, options);
+  const float size = plan.size;
+  const std::vector<int>& splits = plan.splits;
   out.element_size = size;
   out.splits = splits;
 

@@ -90,6 +90,9 @@ Rgb diffuse_reflectance(const Material& material);
 
 // Subdivides every mesh of `scene` into elements.
 Elements make_elements(const Scene& scene, const MeshingOptions& options = {});
+// How many elements make_elements would make (before any refinement), without making them;
+// throws as make_elements does.
+std::size_t planned_element_count(const Scene& scene, const MeshingOptions& options = {});
 
 // Splits the marked elements (one flag per element) into four, keeping the mesh free of
 // T-vertices (see adaptive_mesh.h), and rebuilds the derived scene and the element list.
