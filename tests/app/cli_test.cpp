@@ -313,3 +313,24 @@ TEST_F(Cli, CompareSurfacesGivesEachSurfacesMean) {
   EXPECT_NEAR(ratio_of("red wall"), 2, 1e-4);
   EXPECT_NEAR(ratio_of("green wall"), 1, 1e-4);
 }
+
+// A triangle repeated in the scene is left out of radiosity, and said so; the image is finite.
+TEST_F(Cli, RadiosityLeavesRepeatedTrianglesOutAndSaysSo) {
+  const std::string scene = path("repeats.json");
+  {
+    std::ofstream out(scene);
+    out << R"({"camera": {"position": [0, 1, 3], "look_at": [0, 1, 0]},
+      "materials": {"grey": {"type": "lambert", "albedo": 0.5}},
+      "objects": [
+        {"name": "floor", "shape": "quad", "center": [0, 0, 0], "size": 4, "normal": [0, 1, 0], "material": "grey"},
+        {"name": "plate", "shape": "triangles", "material": "grey",
+         "positions": [[-0.5, 0.5, 0], [0.5, 0.5, 0], [0, 1.2, 0]],
+         "indices": [[0, 1, 2], [0, 1, 2], [1, 2, 0], [0, 1, 2]]},
+        {"name": "lamp", "shape": "quad", "center": [0, 2, 0], "size": 1, "normal": [0, -1, 0], "material": "grey",
+         "emission": [5, 5, 5]}]})";
+  }
+  const Result r = run("render " + scene + " --renderer radiosity --size 16x16 -o " + path("r.pfm"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("radiant: warning: 3 triangles repeat another exactly"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("not finite"), std::string::npos) << r.output;
+}
