@@ -106,7 +106,7 @@ void check_option_pairs(const RenderArgs& args, const std::function<bool(const s
   if (traces && args.trace.checkpoint.empty()) warn_if_given(given, {"--checkpoint-interval"}, "without --checkpoint");
   if (args.renderer == "raster" && args.raster.shadows == "off")
     warn_if_given(given, {"--shadow-map-res"}, "with --shadows off");
-  if (args.renderer == "raster" && args.raster.supersample == 1)
+  if (args.renderer == "raster" && args.raster.supersample == 1 && args.raster.sample_shading == "on")
     warn_if_given(given, {"--sample-shading"}, "with --supersample 1");
   if (args.renderer != "radiosity") return;
   const std::string& solver = args.radiosity.solver;

@@ -132,6 +132,8 @@ TEST_F(Cli, AnOptionThatAnotherMakesUselessIsAWarning) {
   EXPECT_EQ(r.output, "radiant: warning: --shadow-map-res does nothing with --shadows off (ignored)\n");
   const Result m = run("render cornell --size 8x8 -q --supersample 1 --sample-shading on -o " + path("m.png"));
   EXPECT_EQ(m.output, "radiant: warning: --sample-shading does nothing with --supersample 1 (ignored)\n");
+  const Result off = run("render cornell --size 8x8 -q --supersample 1 --sample-shading off -o " + path("o.png"));
+  EXPECT_EQ(off.output, "") << "off is what --supersample 1 does anyway";
   const Result t = run("render cornell --renderer path --spp 1 --size 8x8 -q --checkpoint-interval 5 -o " + path("t.png"));
   EXPECT_EQ(t.output, "radiant: warning: --checkpoint-interval does nothing without --checkpoint (ignored)\n");
   const Result h = run("render cornell --renderer radiosity --solver progressive --converge 0.5 --element-size 150 --size 8x8 -q --visibility-rays 4 "
