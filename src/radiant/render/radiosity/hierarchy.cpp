@@ -1,6 +1,7 @@
 #include "radiant/render/radiosity/hierarchy.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -27,7 +28,7 @@ class Builder {
     p2_ = el_.patches[first + local(0, n - 1, false)].corners[2];
     first_patch_ = first;
     const Vec3 c = cross(p1_ - p0_, p2_ - p0_);
-    const float len = length(c);
+    const float len = float(std::sqrt(double(c.x) * c.x + double(c.y) * c.y + double(c.z) * c.z));  // no float overflow
     normal_ = len > 0 ? c / len : Vec3(0, 0, 1);
     fill(root, {0, 0}, {n, 0}, {0, n}, root, n);
   }
