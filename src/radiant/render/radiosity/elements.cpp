@@ -128,6 +128,16 @@ class Subdivider {
 
 }  // namespace
 
+void triangle_geometry(Vec3 p0, Vec3 p1, Vec3 p2, Vec3& centroid, Vec3& normal, float& area) {
+  centroid = (p0 + p1 + p2) / 3;
+  const Vec3 n = cross(p1 - p0, p2 - p0);
+  // In double: the squares of a large triangle's cross product overflow a float (a ground
+  // quad of 1e11 had infinite area and a zero normal, and nothing was lit).
+  const float len = float(std::sqrt(double(n.x) * n.x + double(n.y) * n.y + double(n.z) * n.z));
+  area = 0.5f * len;
+  normal = len > 0 && std::isfinite(len) ? n / len : Vec3(0, 0, 1);
+}
+
 float Elements::total_area() const {
   double a = 0;
   for (const auto& e : elements) a += e.area;
@@ -212,16 +222,6 @@ Rgb element_reflectance(const Scene& source, const TriangleMesh& mesh, std::size
   return sum;
 }
 
-// Centroid, unit normal (from the winding) and area of a triangle.
-void triangle_geometry(Vec3 p0, Vec3 p1, Vec3 p2, Vec3& centroid, Vec3& normal, float& area) {
-  centroid = (p0 + p1 + p2) / 3;
-  const Vec3 n = cross(p1 - p0, p2 - p0);
-  // In double: the squares of a large triangle's cross product overflow a float (a ground
-  // quad of 1e11 had infinite area and a zero normal, and nothing was lit).
-  const float len = float(std::sqrt(double(n.x) * n.x + double(n.y) * n.y + double(n.z) * n.z));
-  area = 0.5f * len;
-  normal = len > 0 && std::isfinite(len) ? n / len : Vec3(0, 0, 1);
-}
 
 // Rebuilds the derived meshes and the element list from the adaptive meshes (materials and
 // lights are read from `source`, the scene or the derived scene: they are the same).

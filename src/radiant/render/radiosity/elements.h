@@ -82,6 +82,11 @@ struct Elements {
   float total_area() const;
 };
 
+// Centroid, unit normal (from the winding; (0, 0, 1) for a degenerate triangle) and area of a
+// triangle, its cross product's length taken in double (a large triangle's squares overflow a
+// float).
+void triangle_geometry(Vec3 p0, Vec3 p1, Vec3 p2, Vec3& centroid, Vec3& normal, float& area);
+
 // An element's own triangle as a patch (for element-to-element form factors).
 Patch element_patch(const Elements& elements, std::uint32_t id);
 

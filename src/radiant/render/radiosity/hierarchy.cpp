@@ -27,9 +27,9 @@ class Builder {
     p1_ = el_.patches[first + local(n - 1, 0, false)].corners[1];
     p2_ = el_.patches[first + local(0, n - 1, false)].corners[2];
     first_patch_ = first;
-    const Vec3 c = cross(p1_ - p0_, p2_ - p0_);
-    const float len = float(std::sqrt(double(c.x) * c.x + double(c.y) * c.y + double(c.z) * c.z));  // no float overflow
-    normal_ = len > 0 ? c / len : Vec3(0, 0, 1);
+    Vec3 centroid;
+    float area = 0;
+    triangle_geometry(p0_, p1_, p2_, centroid, normal_, area);
     fill(root, {0, 0}, {n, 0}, {0, n}, root, n);
   }
 

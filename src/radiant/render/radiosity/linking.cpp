@@ -237,22 +237,30 @@ class Linker {
   // The fraction of rays between random points of r and s that nothing blocks (1 without
   // visibility rays). Seeded by the pair, so linking is the same for any thread count.
   float visibility(const HierarchyNode& rn, const HierarchyNode& sn, std::uint32_t r, std::uint32_t s) const {
-    const int n = options_.visibility_rays;
-    if (n <= 0) return 1;
+    if (options_.visibility_rays <= 0) return 1;
     Rng rng(mix_bits(options_.seed ^ (std::uint64_t(r) << 32) ^ s), 3);
+    return weighted_visibility(rn, rng, [&](Rng&) -> const HierarchyNode& { return sn; });
+  }
+
+  // Shadow rays from stratified random points of r to random points of the triangle target(rng)
+  // picks for each (the source, or a cluster's member), each counted by the kernel
+  // cos cos / d^2 between its two points and only where both face each other: close pairs carry
+  // more of the transport and are seldom blocked, so an unweighted fraction would be low.
+  // Returns the visible share of the kernel.
+  template <class Target>
+  float weighted_visibility(const HierarchyNode& rn, Rng& rng, Target&& target) const {
+    const int n = options_.visibility_rays;
     double total = 0, visible = 0;
     bool tested = false;
     for (int k = 0; k < n; ++k) {
       const Vec3 p = sample_triangle(rn.corners, {(float(k) + rng.next_float()) / float(n), rng.next_float()});
-      const Vec3 q = sample_triangle(sn.corners, rng.next_vec2());
-      const Vec3 d = q - p;
+      const HierarchyNode& sn = target(rng);
+      const Vec3 d = sample_triangle(sn.corners, rng.next_vec2()) - p;
       const float dist = length(d);
       if (!(dist > 0)) continue;
       const Vec3 dir = d / dist;
       const float cos_r = dot(dir, rn.normal), cos_s = -dot(dir, sn.normal);
       if (cos_r <= 0 || cos_s <= 0) continue;  // behind one of them
-      // Each ray counts by the kernel between its two points: close pairs carry more of the
-      // transport and are seldom blocked, so an unweighted fraction would be low.
       const double kernel = double(cos_r) * cos_s / (double(dist) * dist);
       const Ray ray = trace::spawn_shadow_ray(p, rn.normal, dir, dist);
       tested = true;
@@ -267,8 +275,9 @@ class Linker {
         total += kernel;
       }
     }
-    // No ray tested: the two see each other only at grazing angles, as F says; every ray from
-    // inside an object: r has no exposed point here, and receives nothing.
+    // No ray tested: the two see each other only at grazing angles, as F says (or every point
+    // of a cluster sampled faced away, where P is small too); every ray from inside an object:
+    // r has no exposed point here, and receives nothing.
     return total > 0 ? float(visible / total) : tested ? 0 : 1;
   }
 
@@ -289,40 +298,14 @@ class Linker {
     return double(cl_.projected_area(c, -w, spread)) * cos_r / (kPi * d2);
   }
 
-  // The fraction of rays from random points of r to random points of c's members (by area)
-  // that arrive, each weighted by the kernel cos cos / d^2 between its ends and counted only
-  // where the member faces r: with P, which counts every member facing a direction whether
-  // hidden or not, V P is the visible projected area; so V takes off what hides the cluster
-  // and what its members hide of one another (a table top over the floor). Rays from points
-  // inside closed meshes are left out, as in visibility().
+  // weighted_visibility() to random points of c's members (by area), counted only where the
+  // member faces r: with P, which counts every member facing a direction whether hidden or
+  // not, V P is the visible projected area; so V takes off what hides the cluster and what its
+  // members hide of one another (a table top over the floor).
   float cluster_visibility(const HierarchyNode& rn, const Cluster& cn, std::uint32_t r, std::uint32_t c) const {
-    const int n = options_.visibility_rays;
-    if (n <= 0) return 1;
+    if (options_.visibility_rays <= 0) return 1;
     Rng rng(mix_bits(options_.seed ^ (std::uint64_t(r) << 32) ^ (cluster_base_ + c) ^ 0x9e3779b97f4a7c15ull), 7);
-    double total = 0, visible = 0;
-    bool tested = false;
-    for (int k = 0; k < n; ++k) {
-      const Vec3 p = sample_triangle(rn.corners, {(float(k) + rng.next_float()) / float(n), rng.next_float()});
-      const HierarchyNode& member = h_.nodes[member_at(cl_, cn, rng.next_float())];
-      const Vec3 d = sample_triangle(member.corners, rng.next_vec2()) - p;
-      const float dist = length(d);
-      if (!(dist > 0)) continue;
-      const Vec3 dir = d / dist;
-      const float cos_r = dot(dir, rn.normal), cos_m = -dot(dir, member.normal);
-      if (cos_r <= 0 || cos_m <= 0) continue;
-      const double kernel = double(cos_r) * cos_m / (double(dist) * dist);
-      const Ray ray = trace::spawn_shadow_ray(p, rn.normal, dir, dist);
-      tested = true;
-      if (!accel_.occluded(ray)) {
-        total += kernel;
-        visible += kernel;
-      } else if (!starts_inside_closed_mesh(accel_, scene_, closed_, ray)) {
-        total += kernel;
-      }
-    }
-    // No ray tested: every sampled point of the cluster faced away (P is small then too);
-    // every ray from inside an object: r has no exposed point here, and receives nothing.
-    return total > 0 ? float(visible / total) : tested ? 0 : 1;
+    return weighted_visibility(rn, rng, [&](Rng& g) -> const HierarchyNode& { return h_.nodes[member_at(cl_, cn, g.next_float())]; });
   }
 
   const Hierarchy& h_;

@@ -202,28 +202,24 @@ inline float ShadowMaps::lookup(const Face& face, Vec3 p) const {
   // stays inside (bilinear weights with clamp-to-edge, as before).
   const float tx = clamp_texel((m.to_x[0] * p.x + m.to_x[1] * p.y + m.to_x[2] * p.z + m.to_x[3]) * receiver, last);
   const float ty = clamp_texel((m.to_y[0] * p.x + m.to_y[1] * p.y + m.to_y[2] * p.z + m.to_y[3]) * receiver, last);
-  const int x0 = int(tx), y0 = int(ty);
-  const float fx = tx - float(x0), fy = ty - float(y0);
+  return filtered_test(face, tx, ty, receiver);
+}
+
+inline ShadowMaps::Texels ShadowMaps::texels_at(const Face& face, int x0, int y0) const {
+  const int r = face.size;
   const float* row0 = atlas_.get() + face.offset + std::size_t(y0) * std::size_t(r) + std::size_t(x0);
   const std::size_t dx = x0 < r - 1 ? 1 : 0, dy = y0 < r - 1 ? std::size_t(r) : 0;
-  const float* row1 = row0 + dy;
-  // Larger 1/w is nearer: lit unless something nearer the source was drawn here.
-  const float limit = receiver * (1 + 1e-5f);
-  const float top = float(row0[0] <= limit) + (float(row0[dx] <= limit) - float(row0[0] <= limit)) * fx;
-  const float bottom = float(row1[0] <= limit) + (float(row1[dx] <= limit) - float(row1[0] <= limit)) * fx;
-  return top + (bottom - top) * fy;
+  return {row0[0], row0[dx], row0[dy], row0[dy + dx]};
 }
 
 inline float ShadowMaps::filtered_test(const Face& face, float tx, float ty, float receiver) const {
-  const int r = face.size;
   const int x0 = int(tx), y0 = int(ty);
   const float fx = tx - float(x0), fy = ty - float(y0);
-  const float* row0 = atlas_.get() + face.offset + std::size_t(y0) * std::size_t(r) + std::size_t(x0);
-  const std::size_t dx = x0 < r - 1 ? 1 : 0, dy = y0 < r - 1 ? std::size_t(r) : 0;
-  const float* row1 = row0 + dy;
+  const Texels t = texels_at(face, x0, y0);
+  // Larger 1/w is nearer: lit unless something nearer the source was drawn here.
   const float limit = receiver * (1 + 1e-5f);
-  const float l00 = float(row0[0] <= limit), l10 = float(row0[dx] <= limit);
-  const float l01 = float(row1[0] <= limit), l11 = float(row1[dx] <= limit);
+  const float l00 = float(t.t00 <= limit), l10 = float(t.t10 <= limit);
+  const float l01 = float(t.t01 <= limit), l11 = float(t.t11 <= limit);
   const float top = l00 + (l10 - l00) * fx, bottom = l01 + (l11 - l01) * fx;
   return top + (bottom - top) * fy;
 }
@@ -308,20 +304,14 @@ void ShadowMaps::visible4(const std::uint32_t* indices, Vec3 p, Vec3 ng, float* 
   _mm_store_si128(reinterpret_cast<__m128i*>(lane_y), y0);
   _mm_store_ps(lane_w, w);
   _mm_store_ps(lane_distance, distance);
-  // The four texels of each lane (SSE2 has no gather); 0 (nothing drawn: lit) where the lane
-  // has no map. Built in registers: stored to the stack as scalars and loaded as vectors,
-  // they stalled store-to-load forwarding.
-  struct Texels {
-    float t00 = 0, t10 = 0, t01 = 0, t11 = 0, valid = 0;
-  };
+  // The four texels of each lane (SSE2 has no gather); 0 (nothing drawn: lit) and not valid
+  // where the lane has no map. Built in registers: stored to the stack as scalars and loaded
+  // as vectors, they stalled store-to-load forwarding.
   auto texels = [&](int k) {
-    Texels t;
     const Face& f = s[k]->faces[std::size_t(lane_face[k])];
-    if (f.size == 0 || !(lane_w[k] > 0) || !(lane_distance[k] > 0)) return t;
-    const int r = f.size;
-    const float* row0 = atlas_.get() + f.offset + std::size_t(lane_y[k]) * std::size_t(r) + std::size_t(lane_x[k]);
-    const std::size_t ddx = lane_x[k] < r - 1 ? 1 : 0, ddy = lane_y[k] < r - 1 ? std::size_t(r) : 0;
-    t.t00 = row0[0], t.t10 = row0[ddx], t.t01 = row0[ddy], t.t11 = row0[ddy + ddx], t.valid = 1;
+    if (f.size == 0 || !(lane_w[k] > 0) || !(lane_distance[k] > 0)) return Texels{};
+    Texels t = texels_at(f, lane_x[k], lane_y[k]);
+    t.valid = 1;
     return t;
   };
   const Texels k0 = texels(0), k1 = texels(1), k2 = texels(2), k3 = texels(3);

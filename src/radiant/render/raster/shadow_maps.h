@@ -89,8 +89,14 @@ class ShadowMaps {
   void draw(const Scene& scene, const View& view, Face& face);
   float lookup(const Face& face, Vec3 p) const;
   float visible(std::size_t index, Vec3 p, Vec3 ng) const;  // visibility(), inlined into the batch
-  // The depth test of a cube face at continuous texel coordinates (tx, ty), clamped, against
-  // the receiver's 1/w.
+  // The 2 x 2 texels from (x0, y0), clamped to the face; `valid` is visible4's lane flag (1
+  // where the lane has a map, which texels_at leaves to the caller).
+  struct Texels {
+    float t00 = 0, t10 = 0, t01 = 0, t11 = 0, valid = 0;
+  };
+  Texels texels_at(const Face& face, int x0, int y0) const;
+  // The depth test of a face at continuous texel coordinates (tx, ty), clamped, against the
+  // receiver's 1/w, filtered bilinearly (percentage closer).
   float filtered_test(const Face& face, float tx, float ty, float receiver) const;
   // Four cube sources at once (SSE2): out[0..3].
   void visible4(const std::uint32_t* sources, Vec3 p, Vec3 ng, float* out) const;
