@@ -129,8 +129,9 @@ TEST(ShadowMaps, AContextKeepsItsMapsUntilALightMoves) {
   EXPECT_GT(changed, first.pixels().size() / 4);
 }
 
-// The batched lookups (four cube sources at a time in SSE2 where the machine has it) give the
-// single lookup's value to the bit, at points all over the Cornell box, lit and shadowed.
+// The batched lookups (eight cube sources at a time in AVX2 and four in SSE2 where the machine
+// has them) give the single lookup's value to the bit, at points all over the Cornell box, lit
+// and shadowed. Batches of 16, 12 and 5 sources take both vector widths and the scalar tail.
 TEST(ShadowMaps, BatchedLookupsAreTheSingleOnes) {
   const Scene cornell = *builtin_scene("cornell");
   const DeltaLights lights = delta_lights_of(cornell.lights, 16);
@@ -143,8 +144,9 @@ TEST(ShadowMaps, BatchedLookupsAreTheSingleOnes) {
   for (int k = 0; k < 2000; ++k) {
     const Vec3 p{556 * rng.next_float(), 548 * rng.next_float(), 559 * rng.next_float()};
     const Vec3 n = normalize(Vec3(rng.next_float() - 0.5f, rng.next_float() - 0.5f, rng.next_float() - 0.5f));
-    maps.visibility(sources.data(), int(sources.size()), p, n, batch.data());
-    for (std::uint32_t i = 0; i < sources.size(); ++i) {
+    const int count = k % 3 == 0 ? int(sources.size()) : k % 3 == 1 ? 12 : 5;
+    maps.visibility(sources.data(), count, p, n, batch.data());
+    for (std::uint32_t i = 0; i < std::uint32_t(count); ++i) {
       const float single = maps.visibility(i, p, n);
       ASSERT_EQ(batch[i], single) << "point " << k << ", source " << i;
       lit += single == 1, dark += single == 0;

@@ -136,6 +136,7 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
 
   if (texels > 0) atlas_ = {HugePageAllocator<float>().allocate(texels), AtlasDeleter{texels}};
   for (const auto& [where, view] : views) draw(scene, view, sources_[where[0]].faces[where[1]]);
+  build_lanes();
   // Kept across frames, the maps need none of what drew them (the scratch's buffers may be
   // larger than a map; the masks point into this scene).
   scratch_.reset();
@@ -331,13 +332,39 @@ void ShadowMaps::visible4(const std::uint32_t* indices, Vec3 p, Vec3 ng, float* 
 }
 #endif
 
+void ShadowMaps::build_lanes() {
+  Lanes& l = lanes_;
+  for (const Source& s : sources_) {
+    l.x.push_back(s.position.x), l.y.push_back(s.position.y), l.z.push_back(s.position.z);
+    l.texel_per_depth.push_back(s.texel_per_depth);
+    l.half.push_back(0.5f * float(s.face_size));
+    l.last.push_back(float(s.face_size - 1));
+    for (int f = 0; f < 6; ++f) {
+      const bool drawn = s.cube && s.faces[std::size_t(f)].size > 0;
+      l.face_offset.push_back(drawn ? std::int32_t(s.faces[std::size_t(f)].offset) : 0);
+      l.face_size.push_back(drawn ? s.face_size : 0);
+    }
+  }
+  std::size_t texels = 0;
+  for (const Source& s : sources_)
+    for (const Face& f : s.faces) texels = std::max(texels, f.offset + std::size_t(f.size) * std::size_t(f.size));
+#if defined(__x86_64__) || defined(__i386__)
+  l.usable = __builtin_cpu_supports("avx2") && texels < (std::size_t(1) << 31);
+#endif
+}
+
 void ShadowMaps::visibility(const std::uint32_t* sources, int n, Vec3 p, Vec3 ng, float* out) const {
   int i = 0;
+  auto cubes = [&](int first, int count) {
+    for (int k = first; k < first + count; ++k)
+      if (sources[k] >= sources_.size() || !sources_[sources[k]].cube) return false;
+    return true;
+  };
+  if (lanes_.usable)
+    for (; i + 8 <= n && cubes(i, 8); i += 8) visible8(sources + i, p, ng, out + i);
 #if defined(__SSE2__)
   for (; i + 4 <= n; i += 4) {
-    bool cubes = true;
-    for (int k = 0; k < 4; ++k) cubes = cubes && sources[i + k] < sources_.size() && sources_[sources[i + k]].cube;
-    if (cubes) visible4(sources + i, p, ng, out + i);
+    if (cubes(i, 4)) visible4(sources + i, p, ng, out + i);
     else
       for (int k = 0; k < 4; ++k) out[i + k] = visible(sources[i + k], p, ng);
   }

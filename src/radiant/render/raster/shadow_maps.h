@@ -100,6 +100,18 @@ class ShadowMaps {
   float filtered_test(const Face& face, float tx, float ty, float receiver) const;
   // Four cube sources at once (SSE2): out[0..3].
   void visible4(const std::uint32_t* sources, Vec3 p, Vec3 ng, float* out) const;
+  // Eight at once (AVX2, where the processor has it: shadow_maps_avx2.cpp), from lanes_.
+  void visible8(const std::uint32_t* sources, Vec3 p, Vec3 ng, float* out) const;
+  void build_lanes();
+
+  // The sources as arrays, for visible8's gathers: per source, and per source and cube face
+  // (6 source + face; size 0 where no map was drawn).
+  struct Lanes {
+    std::vector<float> x, y, z, texel_per_depth, half, last;
+    std::vector<std::int32_t> face_offset, face_size;
+    bool usable = false;  // AVX2, and an atlas that 32-bit texel indices reach
+  };
+  Lanes lanes_;
 
   CubeAxes cube_axes_[6];
   int resolution_;

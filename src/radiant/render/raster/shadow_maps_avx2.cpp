@@ -1,0 +1,96 @@
+// Eight cube-map shadow lookups at once in AVX2, chosen at run time (ShadowMaps::Lanes::usable)
+// as Embree chooses its kernels, so that one binary runs on any x86-64. The operations and
+// their order are visible()'s, lane by lane, without fused multiply-adds: the result equals the
+// single lookup to the bit (tests/render/raster/shadow_maps_test.cpp). Only this function is
+// compiled for AVX2; it calls nothing that another translation unit could share.
+
+#include "radiant/render/raster/shadow_maps.h"
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+namespace radiant::raster {
+
+#if defined(__x86_64__) || defined(__i386__)
+__attribute__((target("avx2"))) void ShadowMaps::visible8(const std::uint32_t* indices, Vec3 p, Vec3 ng, float* out) const {
+  const Lanes& l = lanes_;
+  const __m256i source = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(indices));
+  const __m256 sx = _mm256_i32gather_ps(l.x.data(), source, 4), sy = _mm256_i32gather_ps(l.y.data(), source, 4),
+               sz = _mm256_i32gather_ps(l.z.data(), source, 4);
+  const __m256 tpd = _mm256_i32gather_ps(l.texel_per_depth.data(), source, 4);
+  const __m256 px = _mm256_set1_ps(p.x), py = _mm256_set1_ps(p.y), pz = _mm256_set1_ps(p.z);
+  const __m256 nx = _mm256_set1_ps(ng.x), ny = _mm256_set1_ps(ng.y), nz = _mm256_set1_ps(ng.z);
+  const __m256 sign_bit = _mm256_set1_ps(-0.0f), zero = _mm256_setzero_ps(), ones = _mm256_set1_ps(1.0f);
+  const __m256 dx = _mm256_sub_ps(sx, px), dy = _mm256_sub_ps(sy, py), dz = _mm256_sub_ps(sz, pz);
+  const __m256 distance = _mm256_sqrt_ps(
+      _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz)));
+  const __m256 facing = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(nx, dx), _mm256_mul_ps(ny, dy)), _mm256_mul_ps(nz, dz));
+  __m256 offset = _mm256_mul_ps(_mm256_mul_ps(_mm256_set1_ps(1.5f), tpd), distance);
+  offset = _mm256_xor_ps(offset, _mm256_and_ps(_mm256_cmp_ps(facing, zero, _CMP_LT_OQ), sign_bit));
+  const __m256 e[3] = {_mm256_sub_ps(_mm256_add_ps(px, _mm256_mul_ps(nx, offset)), sx),
+                       _mm256_sub_ps(_mm256_add_ps(py, _mm256_mul_ps(ny, offset)), sy),
+                       _mm256_sub_ps(_mm256_add_ps(pz, _mm256_mul_ps(nz, offset)), sz)};
+  const __m256 ax = _mm256_andnot_ps(sign_bit, e[0]), ay = _mm256_andnot_ps(sign_bit, e[1]),
+               az = _mm256_andnot_ps(sign_bit, e[2]);
+  const __m256 mx = _mm256_and_ps(_mm256_cmp_ps(ax, ay, _CMP_GE_OQ), _mm256_cmp_ps(ax, az, _CMP_GE_OQ));
+  const __m256 my = _mm256_andnot_ps(mx, _mm256_cmp_ps(ay, az, _CMP_GE_OQ));
+  const __m256 mz = _mm256_andnot_ps(_mm256_or_ps(mx, my), _mm256_castsi256_ps(_mm256_set1_epi32(-1)));
+  const __m256 w = _mm256_or_ps(_mm256_or_ps(_mm256_and_ps(mx, ax), _mm256_and_ps(my, ay)), _mm256_and_ps(mz, az));
+  const __m256 major =
+      _mm256_or_ps(_mm256_or_ps(_mm256_and_ps(mx, e[0]), _mm256_and_ps(my, e[1])), _mm256_and_ps(mz, e[2]));
+  const __m256 receiver = _mm256_div_ps(ones, w);
+  // The face, 2 axis + (major < 0), and the signed components it reads u and v from.
+  const __m256i face = _mm256_or_si256(
+      _mm256_or_si256(_mm256_and_si256(_mm256_castps_si256(my), _mm256_set1_epi32(2)),
+                      _mm256_and_si256(_mm256_castps_si256(mz), _mm256_set1_epi32(4))),
+      _mm256_and_si256(_mm256_castps_si256(_mm256_cmp_ps(major, zero, _CMP_LT_OQ)), _mm256_set1_epi32(1)));
+  __m256 u = zero, v = zero;
+  for (int f = 0; f < 6; ++f) {
+    const __m256 is = _mm256_castsi256_ps(_mm256_cmpeq_epi32(face, _mm256_set1_epi32(f)));
+    const CubeAxes& c = cube_axes_[f];
+    u = _mm256_or_ps(u, _mm256_and_ps(is, _mm256_mul_ps(_mm256_set1_ps(c.u_sign), e[c.u_axis])));
+    v = _mm256_or_ps(v, _mm256_and_ps(is, _mm256_mul_ps(_mm256_set1_ps(c.v_sign), e[c.v_axis])));
+  }
+  const __m256 half = _mm256_i32gather_ps(l.half.data(), source, 4), last = _mm256_i32gather_ps(l.last.data(), source, 4);
+  const __m256 centre = _mm256_sub_ps(half, _mm256_set1_ps(0.5f));
+  // min then max, as clamp_texel: a NaN coordinate becomes 0.
+  const __m256 tx = _mm256_max_ps(_mm256_min_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(half, u), receiver), centre), last), zero);
+  const __m256 ty = _mm256_max_ps(_mm256_min_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(half, v), receiver), centre), last), zero);
+  const __m256i x0 = _mm256_cvttps_epi32(tx), y0 = _mm256_cvttps_epi32(ty);
+  const __m256 fx = _mm256_sub_ps(tx, _mm256_cvtepi32_ps(x0)), fy = _mm256_sub_ps(ty, _mm256_cvtepi32_ps(y0));
+
+  // Each lane's face: where its depths start and how wide it is (0: no map, lit).
+  const __m256i slot = _mm256_add_epi32(_mm256_mullo_epi32(source, _mm256_set1_epi32(6)), face);
+  const __m256i base = _mm256_i32gather_epi32(l.face_offset.data(), slot, 4);
+  const __m256i size = _mm256_i32gather_epi32(l.face_size.data(), slot, 4);
+  const __m256i has_map = _mm256_cmpgt_epi32(size, _mm256_setzero_si256());
+  const __m256 valid = _mm256_and_ps(_mm256_castsi256_ps(has_map),
+                                     _mm256_and_ps(_mm256_cmp_ps(w, zero, _CMP_GT_OQ), _mm256_cmp_ps(distance, zero, _CMP_GT_OQ)));
+  const __m256i edge = _mm256_sub_epi32(size, _mm256_set1_epi32(1));
+  const __m256i index = _mm256_add_epi32(base, _mm256_add_epi32(_mm256_mullo_epi32(y0, size), x0));
+  const __m256i step_x = _mm256_and_si256(_mm256_cmpgt_epi32(edge, x0), _mm256_set1_epi32(1));
+  const __m256i step_y = _mm256_and_si256(_mm256_cmpgt_epi32(edge, y0), size);
+  const float* atlas = atlas_.get();
+  // (No lambdas here: they would not inherit the function's target.)
+  const __m256 t00 = _mm256_mask_i32gather_ps(zero, atlas, index, valid, 4);
+  const __m256 t10 = _mm256_mask_i32gather_ps(zero, atlas, _mm256_add_epi32(index, step_x), valid, 4);
+  const __m256 t01 = _mm256_mask_i32gather_ps(zero, atlas, _mm256_add_epi32(index, step_y), valid, 4);
+  const __m256 t11 = _mm256_mask_i32gather_ps(zero, atlas, _mm256_add_epi32(index, _mm256_add_epi32(step_x, step_y)), valid, 4);
+  const __m256 limit = _mm256_mul_ps(receiver, _mm256_set1_ps(1 + 1e-5f));
+  const __m256 l00 = _mm256_and_ps(_mm256_cmp_ps(t00, limit, _CMP_LE_OQ), ones);
+  const __m256 l10 = _mm256_and_ps(_mm256_cmp_ps(t10, limit, _CMP_LE_OQ), ones);
+  const __m256 l01 = _mm256_and_ps(_mm256_cmp_ps(t01, limit, _CMP_LE_OQ), ones);
+  const __m256 l11 = _mm256_and_ps(_mm256_cmp_ps(t11, limit, _CMP_LE_OQ), ones);
+  const __m256 top = _mm256_add_ps(l00, _mm256_mul_ps(_mm256_sub_ps(l10, l00), fx));
+  const __m256 bottom = _mm256_add_ps(l01, _mm256_mul_ps(_mm256_sub_ps(l11, l01), fx));
+  const __m256 filtered = _mm256_add_ps(top, _mm256_mul_ps(_mm256_sub_ps(bottom, top), fy));
+  _mm256_storeu_ps(out, _mm256_blendv_ps(ones, filtered, valid));
+}
+#else
+void ShadowMaps::visible8(const std::uint32_t* indices, Vec3 p, Vec3 ng, float* out) const {
+  for (int k = 0; k < 8; ++k) out[k] = visibility(indices[k], p, ng);
+}
+#endif
+
+}  // namespace radiant::raster
