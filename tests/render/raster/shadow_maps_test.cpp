@@ -56,6 +56,35 @@ TEST(ShadowMaps, APointLightsShadowHasTheSizeOfSimilarTriangles) {
   EXPECT_EQ(maps.visibility(0, {3, 2, 0}, kUp), 1.0f);
 }
 
+// The maps keep 16-bit depth codes, whose step is a fixed fraction of depth (5e-4 here):
+// every point of the floor, out to grazing light, and of the plate's top must be lit (no acne
+// from the coarser depths), and the shadow keep its place. A light at height h over the plate
+// at height 1 casts a shadow of half-width 0.5 h / (h - 1): 1 for h = 2, 0.51 for h = 50 (whose
+// texels are 0.1 wide on the floor).
+TEST(ShadowMaps, DepthCodesKeepTheShadowAndAddNoAcne) {
+  for (const float h : {2.0f, 50.0f}) {
+    const Scene scene = floor_and_plate({PointLight{{0, h, 0}, Rgb(1), std::nullopt}});
+    const raster::ShadowMaps maps(scene, delta_lights_of(scene.lights), 1024);
+    const float edge = 0.5f * h / (h - 1), blur = h > 10 ? 0.12f : 0.05f;
+    int under = 0, beside = 0;
+    for (float x = -3.93f; x < 4; x += 0.11f)
+      for (float z = -3.91f; z < 4; z += 0.13f) {
+        const float d = std::max(std::abs(x), std::abs(z));
+        if (d < edge - blur) {
+          EXPECT_EQ(maps.visibility(0, {x, 0, z}, kUp), 0.0f) << h << ": " << x << ", " << z;
+          ++under;
+        }
+        if (d > edge + blur) {
+          EXPECT_EQ(maps.visibility(0, {x, 0, z}, kUp), 1.0f) << h << ": " << x << ", " << z;
+          ++beside;
+        }
+        if (d < 0.5f) EXPECT_EQ(maps.visibility(0, {x, 1, z}, kUp), 1.0f) << h << ": plate " << x << ", " << z;
+      }
+    EXPECT_GT(under, 20);
+    EXPECT_GT(beside, 2000);
+  }
+}
+
 TEST(ShadowMaps, ADistantLightsShadowIsThePlateShiftedAlongTheLight) {
   // Light travelling down and along +x at 45 degrees: the shadow is the plate moved by 1 in x.
   const Vec3 direction = normalize(Vec3(1, -1, 0));

@@ -1,6 +1,8 @@
 #include "radiant/render/raster/shadow_maps.h"
 
 #include <algorithm>
+#include <bit>
+#include <limits>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -8,6 +10,10 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include "radiant/scene/camera.h"
 
@@ -80,7 +86,7 @@ std::uint64_t ShadowMaps::bytes_needed(const DeltaLights& lights, int resolution
   // While a map is drawn, its depth-only buffer lives beside the maps already made.
   const bool any = !lights.points.empty() || !lights.distants.empty() || !lights.spots.empty();
   const std::uint64_t drawing = any ? twice * twice * sizeof(float) : 0;
-  return texels * sizeof(float) + drawing;
+  return (texels + 2) * sizeof(std::uint16_t) + drawing;
 }
 
 ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolution)
@@ -112,7 +118,7 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
     s.face_size = size;
     for (int f = 0; f < 6; ++f) {
       if (behind && dot(kCubeAxes[f], *behind) > 0.999f) s.faces.push_back({});
-      else add_face(s, size, {position, kCubeAxes[f], cube_up(f), radians(90), near, f});
+      else add_face(s, size, {position, kCubeAxes[f], cube_up(f), radians(90), near, length(position - bounds.center) + radius, f});
     }
     sources_.push_back(std::move(s));
   };
@@ -129,12 +135,15 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
     const int size = std::min(2 * resolution_, 8192);
     s.texel_per_depth = 2 * std::tan(fov / 2) / float(size);
     s.face_size = size;
-    add_face(s, size, {s.position, l.direction, up, fov, distance - 2 * radius});
+    add_face(s, size, {s.position, l.direction, up, fov, distance - 2 * radius, distance + 2 * radius});
     sources_.push_back(std::move(s));
   }
   for (const SpotLight& l : lights.spots) add_cube(l.position, std::nullopt);
 
-  if (texels > 0) atlas_ = {HugePageAllocator<float>().allocate(texels), AtlasDeleter{texels}};
+  if (texels > 0) {
+    atlas_ = {HugePageAllocator<std::uint16_t>().allocate(texels + 2), AtlasDeleter{texels + 2}};
+    atlas_[texels] = atlas_[texels + 1] = kNothingDrawn;
+  }
   for (const auto& [where, view] : views) draw(scene, view, sources_[where[0]].faces[where[1]]);
   build_lanes();
   // Kept across frames, the maps need none of what drew them (the scratch's buffers may be
@@ -184,13 +193,39 @@ void ShadowMaps::draw(const Scene& scene, const View& v, Face& face) {
     meshes.push_back({clip_[m], mesh.triangles, first, mask_of(masks_, m)});
     first += std::uint32_t(mesh.triangle_count());
   }
-  // Drawn in the scratch's own buffer (touched already from the last face), then copied.
+  // Drawn in the scratch's own buffer (touched already from the last face), then coded.
   const VisibilityBuffer& vis = rasterize(meshes, size, size, {.clip_far = false, .depth_only = true}, *scratch_);
-  std::copy(vis.inv_w.begin(), vis.inv_w.end(), atlas_.get() + face.offset);
+  encode_depths(vis.inv_w, v.near, v.far, face);
 }
 
-// Lean on purpose, with no branch on the depth tests (in a penumbra they are a coin's toss):
-// it runs for every light sample at every shaded point.
+// The codes of a face's depths (1/w, 0 where nothing was drawn) over the range the view can
+// draw, 1/far to 1/near: one pass of integer work, in parallel, as it runs for every texel of
+// every map (a first pass for the range actually drawn cost more than the lookups saved).
+void ShadowMaps::encode_depths(std::span<const float> inv_w, float near, float far, Face& face) {
+  constexpr std::int32_t kInfinity = 0x7f800000;  // the bits of +inf; positive finite floats lie in (0, this)
+  face.depth_top = std::bit_cast<std::int32_t>(1 / near);
+  const std::int32_t range = face.depth_top - std::bit_cast<std::int32_t>(1 / std::max(far, near));
+  face.depth_shift = 0;
+  while ((range >> face.depth_shift) >= kNothingDrawn - 1) ++face.depth_shift;
+  const std::int32_t top = face.depth_top, round_up = (1 << face.depth_shift) - 1;
+  const int shift = face.depth_shift;
+  std::uint16_t* codes = atlas_.get() + face.offset;
+  const float* depths = inv_w.data();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, inv_w.size(), 1 << 15), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      const std::int32_t b = std::bit_cast<std::int32_t>(depths[i]);
+      const std::int32_t code = std::min((std::max(top - b, 0) + round_up) >> shift, kNothingDrawn - 1);
+      codes[i] = std::uint16_t(b > 0 && b < kInfinity ? code : kNothingDrawn);
+    }
+  });
+}
+
+inline int ShadowMaps::receiver_code(const Face& face, float receiver) {
+  // A hair nearer (1/w times 1 + 1e-5), against the rasterizer's rounding of 1/w.
+  const std::int32_t bits = std::bit_cast<std::int32_t>(receiver * (1 + 1e-5f));
+  return std::min(std::max(face.depth_top - bits, 0) >> face.depth_shift, int(kNothingDrawn));
+}
+
 inline float ShadowMaps::lookup(const Face& face, Vec3 p) const {
   if (face.size == 0) return 1;
   const Projection& m = face.projection;
@@ -203,24 +238,23 @@ inline float ShadowMaps::lookup(const Face& face, Vec3 p) const {
   // stays inside (bilinear weights with clamp-to-edge, as before).
   const float tx = clamp_texel((m.to_x[0] * p.x + m.to_x[1] * p.y + m.to_x[2] * p.z + m.to_x[3]) * receiver, last);
   const float ty = clamp_texel((m.to_y[0] * p.x + m.to_y[1] * p.y + m.to_y[2] * p.z + m.to_y[3]) * receiver, last);
-  return filtered_test(face, tx, ty, receiver);
+  return filtered_test(face, tx, ty, receiver_code(face, receiver));
 }
 
 inline ShadowMaps::Texels ShadowMaps::texels_at(const Face& face, int x0, int y0) const {
   const int r = face.size;
-  const float* row0 = atlas_.get() + face.offset + std::size_t(y0) * std::size_t(r) + std::size_t(x0);
+  const std::uint16_t* row0 = atlas_.get() + face.offset + std::size_t(y0) * std::size_t(r) + std::size_t(x0);
   const std::size_t dx = x0 < r - 1 ? 1 : 0, dy = y0 < r - 1 ? std::size_t(r) : 0;
   return {row0[0], row0[dx], row0[dy], row0[dy + dx]};
 }
 
-inline float ShadowMaps::filtered_test(const Face& face, float tx, float ty, float receiver) const {
+inline float ShadowMaps::filtered_test(const Face& face, float tx, float ty, int receiver) const {
   const int x0 = int(tx), y0 = int(ty);
   const float fx = tx - float(x0), fy = ty - float(y0);
   const Texels t = texels_at(face, x0, y0);
-  // Larger 1/w is nearer: lit unless something nearer the source was drawn here.
-  const float limit = receiver * (1 + 1e-5f);
-  const float l00 = float(t.t00 <= limit), l10 = float(t.t10 <= limit);
-  const float l01 = float(t.t01 <= limit), l11 = float(t.t11 <= limit);
+  // Lit unless something nearer the source was drawn here.
+  const float l00 = float(t.t00 >= receiver), l10 = float(t.t10 >= receiver);
+  const float l01 = float(t.t01 >= receiver), l11 = float(t.t11 >= receiver);
   const float top = l00 + (l10 - l00) * fx, bottom = l01 + (l11 - l01) * fx;
   return top + (bottom - top) * fy;
 }
@@ -248,7 +282,7 @@ inline float ShadowMaps::visible(std::size_t index, Vec3 p, Vec3 ng) const {
   const CubeAxes& c = cube_axes_[f];
   const float tx = clamp_texel(half * (c.u_sign * e[c.u_axis]) * receiver + (half - 0.5f), last);
   const float ty = clamp_texel(half * (c.v_sign * e[c.v_axis]) * receiver + (half - 0.5f), last);
-  return filtered_test(face, tx, ty, receiver);
+  return filtered_test(face, tx, ty, receiver_code(face, receiver));
 }
 
 #if defined(__SSE2__)
@@ -299,29 +333,33 @@ void ShadowMaps::visible4(const std::uint32_t* indices, Vec3 p, Vec3 ng, float* 
   const __m128i x0 = _mm_cvttps_epi32(tx), y0 = _mm_cvttps_epi32(ty);
   const __m128 fx = _mm_sub_ps(tx, _mm_cvtepi32_ps(x0)), fy = _mm_sub_ps(ty, _mm_cvtepi32_ps(y0));
   alignas(16) std::int32_t lane_face[4], lane_x[4], lane_y[4];
-  alignas(16) float lane_w[4], lane_distance[4];
+  alignas(16) float lane_w[4], lane_distance[4], lane_receiver[4];
   _mm_store_si128(reinterpret_cast<__m128i*>(lane_face), face);
   _mm_store_si128(reinterpret_cast<__m128i*>(lane_x), x0);
   _mm_store_si128(reinterpret_cast<__m128i*>(lane_y), y0);
   _mm_store_ps(lane_w, w);
   _mm_store_ps(lane_distance, distance);
+  _mm_store_ps(lane_receiver, receiver);
   // The four texels of each lane (SSE2 has no gather); 0 (nothing drawn: lit) and not valid
   // where the lane has no map. Built in registers: stored to the stack as scalars and loaded
   // as vectors, they stalled store-to-load forwarding.
+  int code[4] = {0, 0, 0, 0};
   auto texels = [&](int k) {
     const Face& f = s[k]->faces[std::size_t(lane_face[k])];
     if (f.size == 0 || !(lane_w[k] > 0) || !(lane_distance[k] > 0)) return Texels{};
     Texels t = texels_at(f, lane_x[k], lane_y[k]);
     t.valid = 1;
+    code[k] = receiver_code(f, lane_receiver[k]);
     return t;
   };
   const Texels k0 = texels(0), k1 = texels(1), k2 = texels(2), k3 = texels(3);
-  const __m128 v00 = _mm_setr_ps(k0.t00, k1.t00, k2.t00, k3.t00), v10 = _mm_setr_ps(k0.t10, k1.t10, k2.t10, k3.t10);
-  const __m128 v01 = _mm_setr_ps(k0.t01, k1.t01, k2.t01, k3.t01), v11 = _mm_setr_ps(k0.t11, k1.t11, k2.t11, k3.t11);
+  const __m128i v00 = _mm_setr_epi32(k0.t00, k1.t00, k2.t00, k3.t00), v10 = _mm_setr_epi32(k0.t10, k1.t10, k2.t10, k3.t10);
+  const __m128i v01 = _mm_setr_epi32(k0.t01, k1.t01, k2.t01, k3.t01), v11 = _mm_setr_epi32(k0.t11, k1.t11, k2.t11, k3.t11);
   const __m128 valid = _mm_setr_ps(k0.valid, k1.valid, k2.valid, k3.valid);
-  const __m128 limit = _mm_mul_ps(receiver, _mm_set1_ps(1 + 1e-5f));
+  const __m128i receiver_codes = _mm_setr_epi32(code[0], code[1], code[2], code[3]);
   const __m128 ones = _mm_set1_ps(1.0f);
-  auto lit = [&](__m128 t) { return _mm_and_ps(_mm_cmple_ps(t, limit), ones); };
+  // Lit where the texel's code is not below the receiver's.
+  auto lit = [&](__m128i t) { return _mm_andnot_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(receiver_codes, t)), ones); };
   const __m128 l00 = lit(v00), l10 = lit(v10), l01 = lit(v01), l11 = lit(v11);
   const __m128 top = _mm_add_ps(l00, _mm_mul_ps(_mm_sub_ps(l10, l00), fx));
   const __m128 bottom = _mm_add_ps(l01, _mm_mul_ps(_mm_sub_ps(l11, l01), fx));
@@ -343,6 +381,8 @@ void ShadowMaps::build_lanes() {
       const bool drawn = s.cube && s.faces[std::size_t(f)].size > 0;
       l.face_offset.push_back(drawn ? std::int32_t(s.faces[std::size_t(f)].offset) : 0);
       l.face_size.push_back(drawn ? s.face_size : 0);
+      l.depth_top.push_back(drawn ? s.faces[std::size_t(f)].depth_top : 0);
+      l.depth_shift.push_back(drawn ? s.faces[std::size_t(f)].depth_shift : 0);
     }
   }
   std::size_t texels = 0;

@@ -5,6 +5,15 @@
 //   distant lights: one face seen from a point far up the light's direction, a nearly parallel
 //   projection (a true orthographic one would make the rasterizer's depth, 1/w, constant).
 // A receiver is lit where its depth from the source is no further than what the map holds.
+// Depths are kept in 16 bits (half the bytes that every frame's lookups pull from memory): a
+// depth code is the float bit pattern of the face's largest 1/w (at its near plane) less that
+// of the depth's 1/w, shifted right until the face's range fits. It grows with distance, and
+// roughly as its logarithm (a float's bits are about 2^23 log2 of it), so its relative step is
+// the same near and far: for a face whose depths span 16 octaves 2^-11 = 5e-4, against the
+// 1.5-texel offset's 6e-3 at 512 texels. A texel's code rounds up (away from the source) and a
+// receiver's down: rounding may light an occluder within a step or two of its receiver, and
+// never shadows what exact 1/w would light. (A source far outside the scene widens the range:
+// a million radii away, 33 octaves, the step is 1e-3.)
 // Against self-shadowing "acne" the receiver is first moved off its surface, along its normal,
 // by a texel and a half at its distance; 2 x 2 percentage-closer filtering (bilinear weights of
 // the four nearest depth tests) softens the texel steps of the shadow's edge.
@@ -12,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "radiant/light/delta_lights.h"
@@ -64,7 +74,9 @@ class ShadowMaps {
   struct Face {
     Projection projection;
     int size = 0;              // texels along a side; 0 where nothing was drawn
-    std::size_t offset = 0;    // where its size^2 depths (1/w, row by row) start in the atlas
+    std::size_t offset = 0;    // where its size^2 depth codes (row by row) start in the atlas
+    std::int32_t depth_top = 0;  // the bit pattern of the largest 1/w drawn
+    int depth_shift = 0;         // code = (depth_top - bits(1/w)) >> depth_shift
   };
   struct Source {
     Vec3 position;  // for distant lights the far-away viewpoint
@@ -77,6 +89,7 @@ class ShadowMaps {
   struct View {
     Vec3 eye, forward, up;
     float fov, near;
+    float far;  // no drawn point lies further along `forward` (the codes' range)
     int cube_face = -1;
   };
   // A cube face's texel coordinates from e = receiver - source, whose major axis the face is:
@@ -87,17 +100,23 @@ class ShadowMaps {
     float u_sign = 0, v_sign = 0;
   };
   void draw(const Scene& scene, const View& view, Face& face);
+  void encode_depths(std::span<const float> inv_w, float near, float far, Face& face);
   float lookup(const Face& face, Vec3 p) const;
+  // The code of a receiver whose 1/w is `receiver`: lit by texels whose code is at least this
+  // (kNothingDrawn where nothing was drawn).
+  static constexpr int kNothingDrawn = 65535;
+  static int receiver_code(const Face& face, float receiver);
   float visible(std::size_t index, Vec3 p, Vec3 ng) const;  // visibility(), inlined into the batch
-  // The 2 x 2 texels from (x0, y0), clamped to the face; `valid` is visible4's lane flag (1
-  // where the lane has a map, which texels_at leaves to the caller).
+  // The 2 x 2 texels' codes from (x0, y0), clamped to the face; `valid` is visible4's lane
+  // flag (1 where the lane has a map, which texels_at leaves to the caller).
   struct Texels {
-    float t00 = 0, t10 = 0, t01 = 0, t11 = 0, valid = 0;
+    int t00 = kNothingDrawn, t10 = kNothingDrawn, t01 = kNothingDrawn, t11 = kNothingDrawn;
+    float valid = 0;
   };
   Texels texels_at(const Face& face, int x0, int y0) const;
   // The depth test of a face at continuous texel coordinates (tx, ty), clamped, against the
-  // receiver's 1/w, filtered bilinearly (percentage closer).
-  float filtered_test(const Face& face, float tx, float ty, float receiver) const;
+  // receiver's code, filtered bilinearly (percentage closer).
+  float filtered_test(const Face& face, float tx, float ty, int receiver) const;
   // Four cube sources at once (SSE2): out[0..3].
   void visible4(const std::uint32_t* sources, Vec3 p, Vec3 ng, float* out) const;
   // Eight at once (AVX2, where the processor has it: shadow_maps_avx2.cpp), from lanes_.
@@ -108,7 +127,7 @@ class ShadowMaps {
   // (6 source + face; size 0 where no map was drawn).
   struct Lanes {
     std::vector<float> x, y, z, texel_per_depth, half, last;
-    std::vector<std::int32_t> face_offset, face_size;
+    std::vector<std::int32_t> face_offset, face_size, depth_top, depth_shift;
     bool usable = false;  // AVX2, and an atlas that 32-bit texel indices reach
   };
   Lanes lanes_;
@@ -116,13 +135,14 @@ class ShadowMaps {
   CubeAxes cube_axes_[6];
   int resolution_;
   std::vector<Source> sources_;
-  // Every face's depths in one allocation of huge pages: a map of 512^2 is half a huge page,
-  // and 80 of them in small pages cost a page fault per 4 KiB, which was most of a frame.
+  // Every face's depth codes in one allocation of huge pages (80 maps in small pages cost a
+  // page fault per 4 KiB, which was most of a frame), one code of padding at the end: the AVX2
+  // lookups read each texel with its right-hand neighbour in one 32-bit load.
   struct AtlasDeleter {
     std::size_t count;  // no default member initialiser: unique_ptr needs the deleter default-constructible here
-    void operator()(float* p) const { HugePageAllocator<float>().deallocate(p, count); }
+    void operator()(std::uint16_t* p) const { HugePageAllocator<std::uint16_t>().deallocate(p, count); }
   };
-  std::unique_ptr<float[], AtlasDeleter> atlas_;
+  std::unique_ptr<std::uint16_t[], AtlasDeleter> atlas_;
   // Shared by every face while the maps are drawn: the masks, the clip-space vertices and the
   // rasterizer's setups and bins (a fresh visibility buffer per face was most of the time).
   std::vector<FragmentMask> masks_;

@@ -54,7 +54,7 @@ __attribute__((target("avx2"))) void ShadowMaps::visible8(const std::uint32_t* i
   }
   const __m256 half = _mm256_i32gather_ps(l.half.data(), source, 4), last = _mm256_i32gather_ps(l.last.data(), source, 4);
   const __m256 centre = _mm256_sub_ps(half, _mm256_set1_ps(0.5f));
-  // min then max, as clamp_texel: a NaN coordinate becomes 0.
+  // min then max, as visible4's lanes.
   const __m256 tx = _mm256_max_ps(_mm256_min_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(half, u), receiver), centre), last), zero);
   const __m256 ty = _mm256_max_ps(_mm256_min_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(half, v), receiver), centre), last), zero);
   const __m256i x0 = _mm256_cvttps_epi32(tx), y0 = _mm256_cvttps_epi32(ty);
@@ -69,19 +69,28 @@ __attribute__((target("avx2"))) void ShadowMaps::visible8(const std::uint32_t* i
                                      _mm256_and_ps(_mm256_cmp_ps(w, zero, _CMP_GT_OQ), _mm256_cmp_ps(distance, zero, _CMP_GT_OQ)));
   const __m256i edge = _mm256_sub_epi32(size, _mm256_set1_epi32(1));
   const __m256i index = _mm256_add_epi32(base, _mm256_add_epi32(_mm256_mullo_epi32(y0, size), x0));
-  const __m256i step_x = _mm256_and_si256(_mm256_cmpgt_epi32(edge, x0), _mm256_set1_epi32(1));
   const __m256i step_y = _mm256_and_si256(_mm256_cmpgt_epi32(edge, y0), size);
-  const float* atlas = atlas_.get();
-  // (No lambdas here: they would not inherit the function's target.)
-  const __m256 t00 = _mm256_mask_i32gather_ps(zero, atlas, index, valid, 4);
-  const __m256 t10 = _mm256_mask_i32gather_ps(zero, atlas, _mm256_add_epi32(index, step_x), valid, 4);
-  const __m256 t01 = _mm256_mask_i32gather_ps(zero, atlas, _mm256_add_epi32(index, step_y), valid, 4);
-  const __m256 t11 = _mm256_mask_i32gather_ps(zero, atlas, _mm256_add_epi32(index, _mm256_add_epi32(step_x, step_y)), valid, 4);
-  const __m256 limit = _mm256_mul_ps(receiver, _mm256_set1_ps(1 + 1e-5f));
-  const __m256 l00 = _mm256_and_ps(_mm256_cmp_ps(t00, limit, _CMP_LE_OQ), ones);
-  const __m256 l10 = _mm256_and_ps(_mm256_cmp_ps(t10, limit, _CMP_LE_OQ), ones);
-  const __m256 l01 = _mm256_and_ps(_mm256_cmp_ps(t01, limit, _CMP_LE_OQ), ones);
-  const __m256 l11 = _mm256_and_ps(_mm256_cmp_ps(t11, limit, _CMP_LE_OQ), ones);
+  // Each row's two texels in one 32-bit load (scale 2: the atlas holds 16-bit codes). On a
+  // face's last column the right-hand one belongs to the next row, but there fx is 0 and it
+  // weighs nothing, as the single lookup's repeated texel does.
+  const int* atlas = reinterpret_cast<const int*>(atlas_.get());
+  const __m256i valid_bits = _mm256_castps_si256(valid), low = _mm256_set1_epi32(0xffff);
+  const __m256i top_pair = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), atlas, index, valid_bits, 2);
+  const __m256i bottom_pair =
+      _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), atlas, _mm256_add_epi32(index, step_y), valid_bits, 2);
+  // The receiver's code, as receiver_code(): the face's top less bits(1/w (1 + 1e-5)), shifted.
+  const __m256i depth_top = _mm256_i32gather_epi32(l.depth_top.data(), slot, 4);
+  const __m256i depth_shift = _mm256_i32gather_epi32(l.depth_shift.data(), slot, 4);
+  const __m256i bits = _mm256_castps_si256(_mm256_mul_ps(receiver, _mm256_set1_ps(1 + 1e-5f)));
+  const __m256i code = _mm256_min_epi32(
+      _mm256_srlv_epi32(_mm256_max_epi32(_mm256_sub_epi32(depth_top, bits), _mm256_setzero_si256()), depth_shift),
+      _mm256_set1_epi32(kNothingDrawn));
+  // Lit where the texel's code is not below the receiver's. (No lambdas here: they would not
+  // inherit the function's target.)
+  const __m256 l00 = _mm256_andnot_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(code, _mm256_and_si256(top_pair, low))), ones);
+  const __m256 l10 = _mm256_andnot_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(code, _mm256_srli_epi32(top_pair, 16))), ones);
+  const __m256 l01 = _mm256_andnot_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(code, _mm256_and_si256(bottom_pair, low))), ones);
+  const __m256 l11 = _mm256_andnot_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(code, _mm256_srli_epi32(bottom_pair, 16))), ones);
   const __m256 top = _mm256_add_ps(l00, _mm256_mul_ps(_mm256_sub_ps(l10, l00), fx));
   const __m256 bottom = _mm256_add_ps(l01, _mm256_mul_ps(_mm256_sub_ps(l11, l01), fx));
   const __m256 filtered = _mm256_add_ps(top, _mm256_mul_ps(_mm256_sub_ps(bottom, top), fy));
