@@ -170,7 +170,8 @@ TEST(Shading, OutputIsTheSameForAnyThreadCount) {
 
 // The Lambertian fast path (point_light_batch.h) against the general light loop, at points all
 // over the Cornell box lit by its light's 16 cosine point samples, with and without shadows,
-// and under isotropic and two-sided sources: the same radiance to float rounding.
+// and under isotropic and two-sided sources: the same radiance to float rounding, from the
+// SSE2 loop and (where the processor has it) the AVX2 one.
 TEST(Shading, TheLambertianPointLightBatchIsTheGeneralLoop) {
   const Scene cornell = *builtin_scene("cornell");
   DeltaLights lights = delta_lights_of(cornell.lights, 16);
@@ -199,6 +200,14 @@ TEST(Shading, TheLambertianPointLightBatchIsTheGeneralLoop) {
       const Rgb fast = raster::shade(bsdf, true, sp, to_eye, lights, Rgb(0.01f), shadows, &batch);
       for (int c = 0; c < 3; ++c) EXPECT_NEAR(fast[c], general[c], 1e-5f * std::max(general[c], 1e-3f)) << k;
       compared += general.g > 0.02f;
+      // Each width directly (the ambient term and the viewer's side are shade()'s).
+      if (!(dot(to_eye, n) > 0)) continue;
+      const Rgb direct = general - Rgb(0.01f) * Rgb(0.7f, 0.5f, 0.3f);
+      const Rgb sse = raster::detail::lambert_point_lights_sse(Rgb(0.7f, 0.5f, 0.3f), p, n, n, batch, shadows);
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(sse[c], direct[c], 1e-5f * std::max(general[c], 1e-3f)) << k;
+      if (!raster::detail::has_avx2()) continue;
+      const Rgb avx2 = raster::detail::lambert_point_lights_avx2(Rgb(0.7f, 0.5f, 0.3f), p, n, n, batch, shadows);
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(avx2[c], direct[c], 1e-5f * std::max(general[c], 1e-3f)) << k;
     }
   }
   EXPECT_GT(compared, 1000) << "points lit beyond the ambient term";

@@ -15,7 +15,7 @@ namespace radiant::raster {
 PointLightBatch PointLightBatch::of(const DeltaLights& lights) {
   PointLightBatch b;
   if (lights.points.empty() || !lights.distants.empty() || !lights.spots.empty()) return b;
-  const std::size_t n = lights.points.size(), padded = (n + 3) / 4 * 4;
+  const std::size_t n = lights.points.size(), padded = (n + 7) / 8 * 8;
   for (std::vector<float>* v : {&b.x, &b.y, &b.z, &b.ax, &b.ay, &b.az, &b.two_sided, &b.r, &b.g, &b.b}) v->assign(padded, 0.0f);
   b.isotropic.assign(padded, 1.0f);
   for (std::size_t i = 0; i < n; ++i) {
@@ -52,6 +52,20 @@ inline float weight_of(const PointLightBatch& b, std::size_t i, Vec3 p, Vec3 ns)
 }  // namespace
 
 Rgb lambert_point_lights(Rgb rho, Vec3 p, Vec3 ns, Vec3 ng, const PointLightBatch& b, const ShadowMaps* shadows) {
+  static const bool avx2 = detail::has_avx2();
+  return avx2 ? detail::lambert_point_lights_avx2(rho, p, ns, ng, b, shadows)
+              : detail::lambert_point_lights_sse(rho, p, ns, ng, b, shadows);
+}
+
+bool detail::has_avx2() {
+#if defined(__x86_64__) || defined(__i386__)
+  return __builtin_cpu_supports("avx2");
+#else
+  return false;
+#endif
+}
+
+Rgb detail::lambert_point_lights_sse(Rgb rho, Vec3 p, Vec3 ns, Vec3 ng, const PointLightBatch& b, const ShadowMaps* shadows) {
   float sum_r = 0, sum_g = 0, sum_b = 0;
   alignas(16) float weight[kChunk];
   std::uint32_t sources[kChunk];
