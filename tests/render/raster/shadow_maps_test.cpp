@@ -160,13 +160,15 @@ TEST(ShadowMaps, AContextKeepsItsMapsUntilALightMoves) {
 
 // The batched lookups (eight cube sources at a time in AVX2 and four in SSE2 where the machine
 // has them) give the single lookup's value to the bit, at points all over the Cornell box, lit
-// and shadowed. Batches of 16, 12 and 5 sources take both vector widths and the scalar tail.
+// and shadowed. Batches of 16, 12 and 5 sources take both vector widths and the scalar tail,
+// in order and in reverse.
 TEST(ShadowMaps, BatchedLookupsAreTheSingleOnes) {
   const Scene cornell = *builtin_scene("cornell");
   const DeltaLights lights = delta_lights_of(cornell.lights, 16);
   const raster::ShadowMaps maps(cornell, lights, 128);
   std::vector<std::uint32_t> sources(lights.size());
   for (std::uint32_t i = 0; i < sources.size(); ++i) sources[i] = i;
+  const std::vector<std::uint32_t> reversed(sources.rbegin(), sources.rend());
   Rng rng(3, 1);
   std::size_t lit = 0, dark = 0;
   std::vector<float> batch(sources.size());
@@ -174,9 +176,12 @@ TEST(ShadowMaps, BatchedLookupsAreTheSingleOnes) {
     const Vec3 p{556 * rng.next_float(), 548 * rng.next_float(), 559 * rng.next_float()};
     const Vec3 n = normalize(Vec3(rng.next_float() - 0.5f, rng.next_float() - 0.5f, rng.next_float() - 0.5f));
     const int count = k % 3 == 0 ? int(sources.size()) : k % 3 == 1 ? 12 : 5;
-    maps.visibility(sources.data(), count, p, n, batch.data());
+    // Consecutive sources load their data, others gather it: every other point takes them
+    // in reverse.
+    const std::vector<std::uint32_t>& order = k % 2 ? reversed : sources;
+    maps.visibility(order.data(), count, p, n, batch.data());
     for (std::uint32_t i = 0; i < std::uint32_t(count); ++i) {
-      const float single = maps.visibility(i, p, n);
+      const float single = maps.visibility(order[i], p, n);
       ASSERT_EQ(batch[i], single) << "point " << k << ", source " << i;
       lit += single == 1, dark += single == 0;
     }

@@ -377,14 +377,17 @@ void ShadowMaps::build_lanes() {
     l.texel_per_depth.push_back(s.texel_per_depth);
     l.half.push_back(0.5f * float(s.face_size));
     l.last.push_back(float(s.face_size - 1));
+    l.size.push_back(s.face_size);
+    const auto drawn = std::find_if(s.faces.begin(), s.faces.end(), [](const Face& f) { return f.size > 0; });
+    l.depth_top.push_back(drawn != s.faces.end() ? drawn->depth_top : 0);
+    l.depth_shift.push_back(drawn != s.faces.end() ? drawn->depth_shift : 0);
     for (int f = 0; f < 6; ++f) {
-      const bool drawn = s.cube && s.faces[std::size_t(f)].size > 0;
-      l.face_offset.push_back(drawn ? std::int32_t(s.faces[std::size_t(f)].offset) : 0);
-      l.face_size.push_back(drawn ? s.face_size : 0);
-      l.depth_top.push_back(drawn ? s.faces[std::size_t(f)].depth_top : 0);
-      l.depth_shift.push_back(drawn ? s.faces[std::size_t(f)].depth_shift : 0);
+      const bool has_map = s.cube && s.faces[std::size_t(f)].size > 0;
+      l.face_offset.push_back(has_map ? std::int32_t(s.faces[std::size_t(f)].offset) : -1);
     }
   }
+  for (std::vector<float>* v : {&l.x, &l.y, &l.z, &l.texel_per_depth, &l.half, &l.last}) v->resize(v->size() + 8, 0.0f);
+  for (std::vector<std::int32_t>* v : {&l.size, &l.depth_top, &l.depth_shift}) v->resize(v->size() + 8, 0);
   std::size_t texels = 0;
   for (const Source& s : sources_)
     for (const Face& f : s.faces) texels = std::max(texels, f.offset + std::size_t(f.size) * std::size_t(f.size));

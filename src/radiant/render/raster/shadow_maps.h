@@ -123,11 +123,13 @@ class ShadowMaps {
   void visible8(const std::uint32_t* sources, Vec3 p, Vec3 ng, float* out) const;
   void build_lanes();
 
-  // The sources as arrays, for visible8's gathers: per source, and per source and cube face
-  // (6 source + face; size 0 where no map was drawn).
+  // The sources as arrays, for visible8: per source (padded with eight more, so that eight
+  // from any source load in bounds), and per source and cube face (6 source + face). A cube's
+  // faces share their depth codes' top and shift (one near plane, one range).
   struct Lanes {
     std::vector<float> x, y, z, texel_per_depth, half, last;
-    std::vector<std::int32_t> face_offset, face_size, depth_top, depth_shift;
+    std::vector<std::int32_t> size, depth_top, depth_shift;
+    std::vector<std::int32_t> face_offset;  // -1 where no map was drawn
     bool usable = false;  // AVX2, and an atlas that 32-bit texel indices reach
   };
   Lanes lanes_;

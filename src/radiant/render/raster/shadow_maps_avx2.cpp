@@ -16,9 +16,17 @@ namespace radiant::raster {
 __attribute__((target("avx2"))) void ShadowMaps::visible8(const std::uint32_t* indices, Vec3 p, Vec3 ng, float* out) const {
   const Lanes& l = lanes_;
   const __m256i source = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(indices));
-  const __m256 sx = _mm256_i32gather_ps(l.x.data(), source, 4), sy = _mm256_i32gather_ps(l.y.data(), source, 4),
-               sz = _mm256_i32gather_ps(l.z.data(), source, 4);
-  const __m256 tpd = _mm256_i32gather_ps(l.texel_per_depth.data(), source, 4);
+  // Eight consecutive sources (an area light's samples, as the Lambertian loop asks for them)
+  // load their arrays directly; any others gather them.
+  const std::uint32_t first = indices[0];
+  const __m256i run = _mm256_add_epi32(_mm256_set1_epi32(int(first)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+  const bool consecutive = _mm256_movemask_epi8(_mm256_cmpeq_epi32(source, run)) == -1;
+#define RADIANT_LANE_PS(array) (consecutive ? _mm256_loadu_ps(l.array.data() + first) : _mm256_i32gather_ps(l.array.data(), source, 4))
+#define RADIANT_LANE_EPI32(array)                                                                        \
+  (consecutive ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(l.array.data() + first)) \
+               : _mm256_i32gather_epi32(l.array.data(), source, 4))
+  const __m256 sx = RADIANT_LANE_PS(x), sy = RADIANT_LANE_PS(y), sz = RADIANT_LANE_PS(z);
+  const __m256 tpd = RADIANT_LANE_PS(texel_per_depth);
   const __m256 px = _mm256_set1_ps(p.x), py = _mm256_set1_ps(p.y), pz = _mm256_set1_ps(p.z);
   const __m256 nx = _mm256_set1_ps(ng.x), ny = _mm256_set1_ps(ng.y), nz = _mm256_set1_ps(ng.z);
   const __m256 sign_bit = _mm256_set1_ps(-0.0f), zero = _mm256_setzero_ps(), ones = _mm256_set1_ps(1.0f);
@@ -52,7 +60,7 @@ __attribute__((target("avx2"))) void ShadowMaps::visible8(const std::uint32_t* i
     u = _mm256_or_ps(u, _mm256_and_ps(is, _mm256_mul_ps(_mm256_set1_ps(c.u_sign), e[c.u_axis])));
     v = _mm256_or_ps(v, _mm256_and_ps(is, _mm256_mul_ps(_mm256_set1_ps(c.v_sign), e[c.v_axis])));
   }
-  const __m256 half = _mm256_i32gather_ps(l.half.data(), source, 4), last = _mm256_i32gather_ps(l.last.data(), source, 4);
+  const __m256 half = RADIANT_LANE_PS(half), last = RADIANT_LANE_PS(last);
   const __m256 centre = _mm256_sub_ps(half, _mm256_set1_ps(0.5f));
   // min then max, as visible4's lanes.
   const __m256 tx = _mm256_max_ps(_mm256_min_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(half, u), receiver), centre), last), zero);
@@ -60,11 +68,11 @@ __attribute__((target("avx2"))) void ShadowMaps::visible8(const std::uint32_t* i
   const __m256i x0 = _mm256_cvttps_epi32(tx), y0 = _mm256_cvttps_epi32(ty);
   const __m256 fx = _mm256_sub_ps(tx, _mm256_cvtepi32_ps(x0)), fy = _mm256_sub_ps(ty, _mm256_cvtepi32_ps(y0));
 
-  // Each lane's face: where its depths start and how wide it is (0: no map, lit).
+  // Each lane's face: where its depths start (-1: no map, lit) and how wide it is.
   const __m256i slot = _mm256_add_epi32(_mm256_mullo_epi32(source, _mm256_set1_epi32(6)), face);
   const __m256i base = _mm256_i32gather_epi32(l.face_offset.data(), slot, 4);
-  const __m256i size = _mm256_i32gather_epi32(l.face_size.data(), slot, 4);
-  const __m256i has_map = _mm256_cmpgt_epi32(size, _mm256_setzero_si256());
+  const __m256i size = RADIANT_LANE_EPI32(size);
+  const __m256i has_map = _mm256_cmpgt_epi32(base, _mm256_set1_epi32(-1));
   const __m256 valid = _mm256_and_ps(_mm256_castsi256_ps(has_map),
                                      _mm256_and_ps(_mm256_cmp_ps(w, zero, _CMP_GT_OQ), _mm256_cmp_ps(distance, zero, _CMP_GT_OQ)));
   const __m256i edge = _mm256_sub_epi32(size, _mm256_set1_epi32(1));
@@ -79,8 +87,9 @@ __attribute__((target("avx2"))) void ShadowMaps::visible8(const std::uint32_t* i
   const __m256i bottom_pair =
       _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), atlas, _mm256_add_epi32(index, step_y), valid_bits, 2);
   // The receiver's code, as receiver_code(): the face's top less bits(1/w (1 + 1e-5)), shifted.
-  const __m256i depth_top = _mm256_i32gather_epi32(l.depth_top.data(), slot, 4);
-  const __m256i depth_shift = _mm256_i32gather_epi32(l.depth_shift.data(), slot, 4);
+  const __m256i depth_top = RADIANT_LANE_EPI32(depth_top), depth_shift = RADIANT_LANE_EPI32(depth_shift);
+#undef RADIANT_LANE_PS
+#undef RADIANT_LANE_EPI32
   const __m256i bits = _mm256_castps_si256(_mm256_mul_ps(receiver, _mm256_set1_ps(1 + 1e-5f)));
   const __m256i code = _mm256_min_epi32(
       _mm256_srlv_epi32(_mm256_max_epi32(_mm256_sub_epi32(depth_top, bits), _mm256_setzero_si256()), depth_shift),
