@@ -5,7 +5,7 @@ namespace {
 
 constexpr int kPlaneCount = 6;
 
-// Signed distance to plane i; inside where >= 0.
+// Signed distance to plane i; inside where >= 0 (outcode()'s expressions, plane by plane).
 float plane_distance(int plane, Vec4 p) {
   switch (plane) {
     case 0: return p.z + p.w;  // near
@@ -27,15 +27,6 @@ ClipVertex intersect(int plane, const ClipVertex& in, const ClipVertex& out) {
 }
 
 }  // namespace
-
-std::uint32_t outcode(Vec4 p, bool clip_far) {
-  std::uint32_t code = 0;
-  for (int i = 0; i < kPlaneCount; ++i) {
-    if (i == 1 && !clip_far) continue;
-    if (plane_distance(i, p) < 0) code |= 1u << i;
-  }
-  return code;
-}
 
 ClipPolygon clip_triangle(const std::array<Vec4, 3>& triangle, bool clip_far) {
   ClipPolygon poly;

@@ -29,8 +29,14 @@ struct ClipPolygon {
 // small enough for fixed-point rasterization.
 inline constexpr float kGuardBand = 2.0f;
 
-// Bit mask of the clip planes a clip-space point lies outside of (0 = inside all).
-std::uint32_t outcode(Vec4 p, bool clip_far);
+// Bit mask of the clip planes a clip-space point lies outside of (0 = inside all): bit 0 near,
+// 1 far (when clip_far), 2 to 5 the guard band's -x, +x, -y, +y. Inline and branch-free, as it
+// runs three times per triangle; the same expressions as clip.cpp's plane distances.
+inline std::uint32_t outcode(Vec4 p, bool clip_far) {
+  const float band = kGuardBand * p.w;
+  return std::uint32_t(p.z + p.w < 0) | (std::uint32_t(clip_far && p.w - p.z < 0) << 1) | (std::uint32_t(band + p.x < 0) << 2) |
+         (std::uint32_t(band - p.x < 0) << 3) | (std::uint32_t(band + p.y < 0) << 4) | (std::uint32_t(band - p.y < 0) << 5);
+}
 
 // Clips a triangle to the view volume: near (z >= -w), far (z <= w, when clip_far),
 // and the guard band in x and y. Returns the polygon, possibly empty.

@@ -4,12 +4,27 @@
 #include <cmath>
 #include <utility>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace radiant::raster {
 namespace {
 
 // floor(a / b) and ceil(a / b) for b > 0 and any sign of a.
 std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_div(-a, b); }
+
+// The nearest integer (ties to even), inline: std::lround is a library call, and it was 6% of
+// a million-triangle frame. Any rounding that is a function of the coordinate alone keeps
+// shared edges watertight.
+std::int32_t round_to_int(float x) {
+#if defined(__SSE2__)
+  return _mm_cvtss_si32(_mm_set_ss(x));
+#else
+  return static_cast<std::int32_t>(std::lrint(x));
+#endif
+}
 
 // With y down and positive double area, an edge i -> j is a top edge when it is horizontal
 // and runs to the right, and a left edge when it runs upwards.
@@ -24,8 +39,8 @@ bool setup_triangle(const std::array<Vec4, 3>& clip, int width, int height, Setu
     const float iw = 1.0f / clip[v].w;
     const float sx = (clip[v].x * iw + 1) * half_w;
     const float sy = (1 - clip[v].y * iw) * half_h;
-    t.x[v] = static_cast<std::int32_t>(std::lround(sx * float(kSubpixelOne)));
-    t.y[v] = static_cast<std::int32_t>(std::lround(sy * float(kSubpixelOne)));
+    t.x[v] = round_to_int(sx * float(kSubpixelOne));
+    t.y[v] = round_to_int(sy * float(kSubpixelOne));
     t.inv_w[v] = iw;
   }
   t.double_area = (std::int64_t(t.x[1]) - t.x[0]) * (std::int64_t(t.y[2]) - t.y[0]) -
