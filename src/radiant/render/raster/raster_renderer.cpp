@@ -20,6 +20,7 @@
 #include "radiant/render/raster/point_light_batch.h"
 #include "radiant/render/raster/raster_view.h"
 #include "radiant/render/raster/rasterize.h"
+#include "radiant/render/raster/seen_elements.h"
 #include "radiant/render/raster/shade.h"
 #include "radiant/render/raster/shadow_maps.h"
 #include "radiant/scene/camera_rays.h"
@@ -32,7 +33,8 @@ bool has_uniform_material(const TriangleMesh& m) {
                      [&](std::uint32_t i) { return i == m.face_material.front(); });
 }
 
-// Pre-shaded colours: per face (flat), or per vertex / per face corner (Gouraud).
+// Pre-shaded colours: per face (flat), or per vertex / per face corner (Gouraud); only those
+// the frame shows are lit (SeenElements), the others keep whatever they held.
 struct PreShaded {
   std::vector<Rgb> colors;
   bool per_corner = false;
@@ -55,6 +57,7 @@ struct RasterContext::Storage {
   int frames = 0;
   std::vector<std::vector<Vec4>> clip_vertices;
   std::vector<PreShaded> pre_shaded;
+  SeenElements seen;
   RasterizeScratch scratch;
   // The shadow maps, drawn again only when what they depend on changes (ShadowMaps::Key).
   std::unique_ptr<ShadowMaps> shadows;
@@ -106,14 +109,14 @@ class Renderer {
       clip_meshes[m] = {clip, meshes[m].triangles, next_id, mask_of(masks, m), may_cull(m, mask_of(masks, m) != nullptr)};
       next_id += static_cast<std::uint32_t>(meshes[m].triangle_count());
     }
+    const VisibilityBuffer& vis = rasterize(clip_meshes, options_.width, options_.height, view.options, storage_.scratch);
     if (options_.shading != ShadingMode::kPhong) {
       // Pre-shaded composites take their textured weights at the texture's mean.
       if (std::any_of(scene_.materials.begin(), scene_.materials.end(), [](const Material& x) { return x.composite(); }))
         for (const Texture& t : scene_.textures) mean_textures_.push_back(ConstantTexture{texture_mean(t)});
-      pre_shade();
+      find_seen_elements(vis, meshes, first_ids_, storage_.seen);
+      pre_shade(storage_.seen);
     }
-
-    const VisibilityBuffer& vis = rasterize(clip_meshes, options_.width, options_.height, view.options, storage_.scratch);
     const CameraRays rays(scene_.camera, options_.width, options_.height);
     if (multisample > 1) return resolve_multisampled(vis, rays, multisample, film);
     if (film.width() != options_.width || film.height() != options_.height) film = Film(options_.width, options_.height);
@@ -245,7 +248,8 @@ class Renderer {
     return footprint_scale_ * 2 * std::tan(c.vfov / 2) / float(options_.height) * length(p - eye_);
   }
 
-  void pre_shade() {
+  // Lights the faces (flat) or vertices (Gouraud) that the frame shows.
+  void pre_shade(const SeenElements& seen) {
     pre_shaded_.resize(scene_.meshes.size());
     for (std::size_t m = 0; m < scene_.meshes.size(); ++m) {
       const TriangleMesh& mesh = scene_.meshes[m];
@@ -254,6 +258,7 @@ class Renderer {
       if (options_.shading == ShadingMode::kFlat) {
         out.colors.resize(mesh.triangle_count());
         tbb::parallel_for(std::size_t(0), mesh.triangle_count(), [&](std::size_t f) {
+          if (!seen.faces[m][f]) return;
           const Vec3 c = (mesh.vertex(f, 0) + mesh.vertex(f, 1) + mesh.vertex(f, 2)) / 3;
           const Vec3 n = normalize(mesh.face_normal(f));
           out.colors[f] = shade_at(material_of(mesh, f), c, n, n, tangent_of(mesh, f));
@@ -263,6 +268,7 @@ class Renderer {
         const Material& material = mesh.triangles.empty() ? scene_.materials.front() : material_of(mesh, 0);
         const std::vector<Vec3> tangents = is_anisotropic(material.bsdf) ? vertex_tangents(mesh) : std::vector<Vec3>();
         tbb::parallel_for(std::size_t(0), mesh.positions.size(), [&](std::size_t v) {
+          if (!seen.vertices[m][v]) return;
           out.colors[v] = shade_at(material, mesh.positions[v], mesh.normals[v], mesh.normals[v],
                                    tangents.empty() ? Vec3(0, 0, 0) : tangents[v]);
         });
@@ -270,6 +276,7 @@ class Renderer {
         out.per_corner = true;
         out.colors.resize(3 * mesh.triangle_count());
         tbb::parallel_for(std::size_t(0), mesh.triangle_count(), [&](std::size_t f) {
+          if (!seen.faces[m][f]) return;
           for (int c = 0; c < 3; ++c) {
             const std::uint32_t v = mesh.triangles[f][c];
             out.colors[3 * f + c] = shade_at(material_of(mesh, f), mesh.positions[v], mesh.normals[v], mesh.normals[v], tangent_of(mesh, f));
