@@ -85,6 +85,30 @@ TEST(ShadowMaps, DepthCodesKeepTheShadowAndAddNoAcne) {
   }
 }
 
+// A source far outside the scene (about 18 radii): its codes must span the depths the scene
+// can occupy, not the octaves from the near plane. A plate 0.31 over a floor, a lone light
+// (1024 texels: the 1.5-texel offset lifts the floor's receivers 0.292 towards the plate),
+// leaves a margin of 0.018, which codes spanning 17.5 octaves (steps of 0.05 there) let light
+// through; spanning the scene's one octave, their steps are 0.0015.
+TEST(ShadowMaps, AFarSourcesCodesSpanTheSceneNotItsNearPlane) {
+  Scene s = floor_and_plate({PointLight{{30, 90, 30}, Rgb(1), std::nullopt}});
+  s.meshes[1] = make_quad(Vec3(-1.2f, 0.31f, 0.5f), {0.8f, 0.8f}, {0, 1, 0});
+  assign_material(s.meshes[1], 0);
+  const raster::ShadowMaps maps(s, delta_lights_of(s.lights), 512);
+  // The lifted receivers see the plate 0.018 above them: their shadow is the plate moved by
+  // 0.018 (30, 30) / 89.7 = 0.006 away from the light. Inside it by 0.2, past the filter's
+  // reach: dark; 1.5 further along x, clear of plate and shadow: lit.
+  const Vec3 centre{-1.2f - 0.006f, 0, 0.5f - 0.006f};
+  int dark = 0, lit = 0;
+  for (float dx = -0.2f; dx <= 0.201f; dx += 0.05f)
+    for (float dz = -0.2f; dz <= 0.201f; dz += 0.05f) {
+      dark += maps.visibility(0, centre + Vec3(dx, 0, dz), kUp) == 0;
+      lit += maps.visibility(0, centre + Vec3(dx + 1.5f, 0, dz), kUp) == 1;
+    }
+  EXPECT_EQ(dark, 81);
+  EXPECT_EQ(lit, 81);
+}
+
 TEST(ShadowMaps, ADistantLightsShadowIsThePlateShiftedAlongTheLight) {
   // Light travelling down and along +x at 45 degrees: the shadow is the plate moved by 1 in x.
   const Vec3 direction = normalize(Vec3(1, -1, 0));

@@ -43,7 +43,11 @@ __attribute__((target("avx2"))) Rgb lambert_point_lights_avx2(Rgb rho, Vec3 p, V
     const __m256 isotropic = _mm256_cmp_ps(_mm256_loadu_ps(&b.isotropic[i]), zero, _CMP_GT_OQ);
     const __m256 cosine = _mm256_blendv_ps(_mm256_max_ps(zero, c), _mm256_andnot_ps(sign_bit, c), two_sided);
     const __m256 profile = _mm256_blendv_ps(cosine, one, isotropic);
-    __m256 weight = _mm256_and_ps(valid, _mm256_div_ps(_mm256_mul_ps(profile, cos_r), r2));
+    // The padding's lanes (sources of no intensity at the origin) weigh nothing: 0 times an
+    // overflowing weight near the origin would be NaN.
+    const __m256 real = _mm256_castsi256_ps(
+        _mm256_cmpgt_epi32(_mm256_set1_epi32(int(b.count)), _mm256_add_epi32(_mm256_set1_epi32(int(i)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7))));
+    __m256 weight = _mm256_and_ps(_mm256_and_ps(valid, real), _mm256_div_ps(_mm256_mul_ps(profile, cos_r), r2));
     const __m256 lit = _mm256_cmp_ps(weight, zero, _CMP_GT_OQ);
     if (_mm256_movemask_ps(lit) == 0) continue;
     if (shadows) {

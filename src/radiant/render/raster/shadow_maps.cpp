@@ -111,6 +111,11 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
   // The point sources that stand for an area light (cosine emitters) soften each other's
   // edges; a lone isotropic point or spot light gets maps of twice the resolution.
   auto add_cube = [&](Vec3 position, std::optional<Vec3> behind) {
+    // The depths any face can draw: along a face's axis a point lies at least its distance over
+    // sqrt(3) away, and at most its distance; the scene lies within `radius` of its centre.
+    // (A source far outside the scene would otherwise spend the codes on octaves of nothing.)
+    const float d = length(position - bounds.center);
+    const float nearest = std::max(near, (d - radius) / std::sqrt(3.0f)), farthest = d + radius;
     Source s;
     s.position = position;
     const int size = behind ? resolution_ : std::min(2 * resolution_, 8192);
@@ -118,7 +123,7 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
     s.face_size = size;
     for (int f = 0; f < 6; ++f) {
       if (behind && dot(kCubeAxes[f], *behind) > 0.999f) s.faces.push_back({});
-      else add_face(s, size, {position, kCubeAxes[f], cube_up(f), radians(90), near, length(position - bounds.center) + radius, f});
+      else add_face(s, size, {position, kCubeAxes[f], cube_up(f), radians(90), near, nearest, farthest, f});
     }
     sources_.push_back(std::move(s));
   };
@@ -135,7 +140,7 @@ ShadowMaps::ShadowMaps(const Scene& scene, const DeltaLights& lights, int resolu
     const int size = std::min(2 * resolution_, 8192);
     s.texel_per_depth = 2 * std::tan(fov / 2) / float(size);
     s.face_size = size;
-    add_face(s, size, {s.position, l.direction, up, fov, distance - 2 * radius, distance + 2 * radius});
+    add_face(s, size, {s.position, l.direction, up, fov, distance - 2 * radius, distance - 2 * radius, distance + 2 * radius});
     sources_.push_back(std::move(s));
   }
   for (const SpotLight& l : lights.spots) add_cube(l.position, std::nullopt);
@@ -195,7 +200,7 @@ void ShadowMaps::draw(const Scene& scene, const View& v, Face& face) {
   }
   // Drawn in the scratch's own buffer (touched already from the last face), then coded.
   const VisibilityBuffer& vis = rasterize(meshes, size, size, {.clip_far = false, .depth_only = true}, *scratch_);
-  encode_depths(vis.inv_w, v.near, v.far, face);
+  encode_depths(vis.inv_w, v.nearest, v.farthest, face);
 }
 
 // The codes of a face's depths (1/w, 0 where nothing was drawn) over the range the view can
@@ -328,8 +333,9 @@ void ShadowMaps::visible4(const std::uint32_t* indices, Vec3 p, Vec3 ng, float* 
   const __m128 last = _mm_setr_ps(float(s[0]->face_size - 1), float(s[1]->face_size - 1), float(s[2]->face_size - 1),
                                   float(s[3]->face_size - 1));
   const __m128 centre = _mm_sub_ps(half, _mm_set1_ps(0.5f));
-  const __m128 tx = _mm_max_ps(_mm_min_ps(_mm_add_ps(_mm_mul_ps(_mm_mul_ps(half, u), receiver), centre), last), zero);
-  const __m128 ty = _mm_max_ps(_mm_min_ps(_mm_add_ps(_mm_mul_ps(_mm_mul_ps(half, v), receiver), centre), last), zero);
+  // min then max with these operands, as clamp_texel: a NaN coordinate becomes 0.
+  const __m128 tx = _mm_max_ps(_mm_min_ps(last, _mm_add_ps(_mm_mul_ps(_mm_mul_ps(half, u), receiver), centre)), zero);
+  const __m128 ty = _mm_max_ps(_mm_min_ps(last, _mm_add_ps(_mm_mul_ps(_mm_mul_ps(half, v), receiver), centre)), zero);
   const __m128i x0 = _mm_cvttps_epi32(tx), y0 = _mm_cvttps_epi32(ty);
   const __m128 fx = _mm_sub_ps(tx, _mm_cvtepi32_ps(x0)), fy = _mm_sub_ps(ty, _mm_cvtepi32_ps(y0));
   alignas(16) std::int32_t lane_face[4], lane_x[4], lane_y[4];
@@ -403,13 +409,17 @@ void ShadowMaps::visibility(const std::uint32_t* sources, int n, Vec3 p, Vec3 ng
       if (sources[k] >= sources_.size() || !sources_[sources[k]].cube) return false;
     return true;
   };
-  if (lanes_.usable)
-    for (; i + 8 <= n && cubes(i, 8); i += 8) visible8(sources + i, p, ng, out + i);
 #if defined(__SSE2__)
-  for (; i + 4 <= n; i += 4) {
+  while (i + 4 <= n) {
+    if (lanes_.usable && i + 8 <= n && cubes(i, 8)) {
+      visible8(sources + i, p, ng, out + i);
+      i += 8;
+      continue;
+    }
     if (cubes(i, 4)) visible4(sources + i, p, ng, out + i);
     else
       for (int k = 0; k < 4; ++k) out[i + k] = visible(sources[i + k], p, ng);
+    i += 4;
   }
 #endif
   for (; i < n; ++i) out[i] = visible(sources[i], p, ng);

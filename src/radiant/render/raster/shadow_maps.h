@@ -6,14 +6,15 @@
 //   projection (a true orthographic one would make the rasterizer's depth, 1/w, constant).
 // A receiver is lit where its depth from the source is no further than what the map holds.
 // Depths are kept in 16 bits (half the bytes that every frame's lookups pull from memory): a
-// depth code is the float bit pattern of the face's largest 1/w (at its near plane) less that
-// of the depth's 1/w, shifted right until the face's range fits. It grows with distance, and
-// roughly as its logarithm (a float's bits are about 2^23 log2 of it), so its relative step is
-// the same near and far: for a face whose depths span 16 octaves 2^-11 = 5e-4, against the
-// 1.5-texel offset's 6e-3 at 512 texels. A texel's code rounds up (away from the source) and a
-// receiver's down: rounding may light an occluder within a step or two of its receiver, and
-// never shadows what exact 1/w would light. (A source far outside the scene widens the range:
-// a million radii away, 33 octaves, the step is 1e-3.)
+// depth code is the float bit pattern of the face's largest possible 1/w (its nearest depth)
+// less that of the depth's 1/w, shifted right until the face's range fits. It grows with
+// distance, and roughly as its logarithm (a float's bits are about 2^23 log2 of it), so its
+// relative step is the same near and far: 2^-12 = 2.4e-4 for a source inside the scene (14
+// octaves from its near plane, 1e-4 of the scene's radius, to the far side), 2^-14 or finer
+// for one outside it; the 1.5-texel offset is 2.9e-3 at 1024 texels (a lone light's default),
+// 3.7e-4 at 8192. A texel's code rounds up (away from the source) and a receiver's down:
+// rounding may light an occluder within a step or two of its receiver, and never shadows
+// what exact 1/w would light.
 // Against self-shadowing "acne" the receiver is first moved off its surface, along its normal,
 // by a texel and a half at its distance; 2 x 2 percentage-closer filtering (bilinear weights of
 // the four nearest depth tests) softens the texel steps of the shadow's edge.
@@ -89,7 +90,7 @@ class ShadowMaps {
   struct View {
     Vec3 eye, forward, up;
     float fov, near;
-    float far;  // no drawn point lies further along `forward` (the codes' range)
+    float nearest, farthest;  // no drawn point lies nearer or further along `forward` (the codes' range)
     int cube_face = -1;
   };
   // A cube face's texel coordinates from e = receiver - source, whose major axis the face is:

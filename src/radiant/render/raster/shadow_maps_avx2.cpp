@@ -62,9 +62,9 @@ __attribute__((target("avx2"))) void ShadowMaps::visible8(const std::uint32_t* i
   }
   const __m256 half = RADIANT_LANE_PS(half), last = RADIANT_LANE_PS(last);
   const __m256 centre = _mm256_sub_ps(half, _mm256_set1_ps(0.5f));
-  // min then max, as visible4's lanes.
-  const __m256 tx = _mm256_max_ps(_mm256_min_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(half, u), receiver), centre), last), zero);
-  const __m256 ty = _mm256_max_ps(_mm256_min_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(half, v), receiver), centre), last), zero);
+  // min then max with these operands, as clamp_texel: a NaN coordinate becomes 0.
+  const __m256 tx = _mm256_max_ps(_mm256_min_ps(last, _mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(half, u), receiver), centre)), zero);
+  const __m256 ty = _mm256_max_ps(_mm256_min_ps(last, _mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(half, v), receiver), centre)), zero);
   const __m256i x0 = _mm256_cvttps_epi32(tx), y0 = _mm256_cvttps_epi32(ty);
   const __m256 fx = _mm256_sub_ps(tx, _mm256_cvtepi32_ps(x0)), fy = _mm256_sub_ps(ty, _mm256_cvtepi32_ps(y0));
 
