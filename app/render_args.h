@@ -50,6 +50,7 @@ struct RenderArgs {
   std::optional<std::string> shading;
   std::optional<std::string> size;
   std::optional<float> exposure;
+  std::optional<std::string> tonemap;  // clamp | aces
   std::optional<float> ambient;
   std::optional<int> spp;        // default: the scene's
   std::optional<int> max_depth;  // default: the scene's

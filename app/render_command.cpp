@@ -96,6 +96,7 @@ RenderSettings settings_for(const Scene& scene, const RenderArgs& args) {
   if (args.shading) settings.shading = parse_shading(*args.shading);
   if (args.size) parse_size(*args.size, settings.width, settings.height);
   if (args.exposure) settings.exposure = *args.exposure;
+  if (args.tonemap) settings.tone_curve = *tone_curve_named(*args.tonemap);  // CLI::IsMember checked the name
   if (args.ambient) settings.ambient = Rgb(*args.ambient);
   if (args.spp) settings.spp = *args.spp;
   if (args.max_depth) settings.max_depth = *args.max_depth;
@@ -193,7 +194,7 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
 
   WriteReport written;
   try {
-    written = write_image(rendered.film, output, {.exposure_stops = settings.exposure});
+    written = write_image(rendered.film, output, {.exposure_stops = settings.exposure, .tone_curve = settings.tone_curve});
   } catch (...) {
     // Every failure is said, the side files' first; the image's is the command's error.
     for (const std::string& failure : rendered.failed_side_files) std::cerr << "radiant: error: " << failure << "\n";
@@ -231,6 +232,10 @@ Command add_render_command(CLI::App& app) {
   r->add_option("--size", a.size, "Image size WIDTHxHEIGHT (default: the scene's)");
   r->add_option("--exposure", a.exposure, "Exposure in stops: the image is scaled by 2^EV (default: the scene's)")
       ->check(finite_number())->check(CLI::Range(-64.0f, 64.0f));
+  r->add_option("--tonemap", a.tonemap,
+                "How a PNG shows radiance above 1: clamp (each channel, the default) or aces (Hill's fit of the ACES "
+                "film curve: highlights roll off); EXR and PFM stay linear (default: the scene's)")
+      ->check(CLI::IsMember({"clamp", "aces"}));
   r->add_option("--threads", a.threads, "Worker threads; 0 uses every core")->check(CLI::Range(0, 4096))->capture_default_str();
   r->add_option("--max-memory", a.max_memory_gib,
                 "Refuse a render whose buffers would need more than this many GiB (default: 3/4 of the memory)")

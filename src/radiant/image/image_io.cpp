@@ -27,7 +27,7 @@ WriteReport write_image(const Film& film, const std::string& path, const WriteOp
   // disk is an error and the previous file stays (atomic_write.h).
   std::vector<std::byte> bytes;
   switch (format) {
-    case ImageFormat::Png: bytes = encode_png(exposed); break;
+    case ImageFormat::Png: bytes = encode_png(exposed, options.tone_curve); break;
     case ImageFormat::Exr: bytes = encode_exr(exposed, options.exr_half ? ExrPixelType::Half : ExrPixelType::Float); break;
     case ImageFormat::Pfm: bytes = encode_pfm(exposed); break;
   }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "radiant/image/film.h"
+#include "radiant/image/tonemap.h"
 
 namespace radiant {
 
@@ -15,6 +16,8 @@ struct WriteOptions {
   // Scales linear values by 2^exposure_stops before encoding, in every format, so an EXR and a PNG
   // written with the same options agree. PNG then clamps to [0,1] and sRGB-encodes.
   float exposure_stops = 0;
+  // 8-bit formats only (PNG): how linear values become displayable ones (tonemap.h).
+  ToneCurve tone_curve = ToneCurve::kClamp;
   // EXR only: half floats (11 significant bits, |v| clamped to 65504) or exact 32-bit floats.
   bool exr_half = true;
   // The system calls that write the file; null: the real ones. Tests pass ones that fail.

@@ -21,11 +21,11 @@ constexpr int kChannels = 3;
 constexpr float kMax16 = 65535.0f;
 }  // namespace
 
-std::vector<std::uint8_t> encode_srgb8(const Film& linear) {
+std::vector<std::uint8_t> encode_srgb8(const Film& linear, ToneCurve curve) {
   std::vector<std::uint8_t> bytes;
   bytes.reserve(linear.pixels().size() * kChannels);
   for (const Rgb& p : linear.pixels()) {
-    const Rgb c = clamp_unit(p);
+    const Rgb c = tone_map(p, curve);
     bytes.push_back(srgb_encode_8bit(c.r));
     bytes.push_back(srgb_encode_8bit(c.g));
     bytes.push_back(srgb_encode_8bit(c.b));
@@ -33,8 +33,8 @@ std::vector<std::uint8_t> encode_srgb8(const Film& linear) {
   return bytes;
 }
 
-std::vector<std::byte> encode_png(const Film& linear) {
-  const std::vector<std::uint8_t> pixels = encode_srgb8(linear);
+std::vector<std::byte> encode_png(const Film& linear, ToneCurve curve) {
+  const std::vector<std::uint8_t> pixels = encode_srgb8(linear, curve);
   const int row_bytes = linear.width() * kChannels;
   std::vector<std::byte> file;
   // stb hands the encoded file over in pieces; it is kept in memory and written by the caller,

@@ -2,6 +2,7 @@
 // How a scene asks to be rendered; every field can be overridden on the command line.
 
 #include "radiant/color/rgb.h"
+#include "radiant/image/tonemap.h"
 
 namespace radiant {
 
@@ -25,6 +26,7 @@ struct RenderSettings {
   // rasterizer: a surface of albedo rho reflects rho * ambient. 0 (physically honest) by default.
   Rgb ambient{0};
   float exposure = 0;  // stops, applied when writing 8-bit images
+  ToneCurve tone_curve = ToneCurve::kClamp;  // how 8-bit images show what exceeds 1 (tonemap.h)
   // Ray tracer defaults a scene may carry (imported pbrt and Mitsuba scenes say them);
   // the command line overrides both.
   int spp = 16;

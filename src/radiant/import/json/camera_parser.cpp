@@ -53,7 +53,7 @@ Camera parse_camera(const JsonNode& node) {
 }
 
 RenderSettings parse_render_settings(const JsonNode& node) {
-  node.allow_only({"width", "height", "shading", "ambient", "exposure", "spp", "max_depth"});
+  node.allow_only({"width", "height", "shading", "ambient", "exposure", "tonemap", "spp", "max_depth"});
   RenderSettings s;
   if (const auto w = node.find("width")) s.width = w->integer(1, kMaxImageSide);
   if (const auto h = node.find("height")) s.height = h->integer(1, kMaxImageSide);
@@ -63,6 +63,10 @@ RenderSettings parse_render_settings(const JsonNode& node) {
   }
   s.ambient = node.rgb_or("ambient", Rgb(0));
   s.exposure = node.number_or("exposure", 0);
+  if (const auto curve = node.find("tonemap")) {
+    constexpr ToneCurve curves[] = {ToneCurve::kClamp, ToneCurve::kAcesFitted};
+    s.tone_curve = curves[curve->choice({"clamp", "aces"})];
+  }
   if (const auto spp = node.find("spp")) s.spp = spp->integer(0, 1 << 24);
   if (const auto depth = node.find("max_depth")) s.max_depth = depth->integer(1, 1024);
   return s;
