@@ -8,6 +8,8 @@
 #include <limits>
 #include <string>
 
+#include "radiant/image/image_io.h"
+#include "radiant/image/tonemap.h"
 #include "support/cli_runner.h"
 
 namespace fs = std::filesystem;
@@ -335,4 +337,29 @@ TEST_F(Cli, RadiosityLeavesRepeatedTrianglesOutAndSaysSo) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("radiant: warning: 3 triangles repeat another exactly"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("not finite"), std::string::npos) << r.output;
+}
+
+// --tonemap changes how a PNG shows radiance and leaves linear files alone: each PNG pixel is
+// the EXR's pixel through the curve (to the 8-bit step), and an unknown curve is refused.
+TEST_F(Cli, TheToneCurveShapesPngsAndLeavesExrLinear) {
+  const std::string args = "render cornell --size 40x30 --exposure 2 --shading gouraud ";
+  ASSERT_EQ(run(args + "-o " + path("plain.exr")).exit_code, 0);
+  ASSERT_EQ(run(args + "--tonemap aces -o " + path("aces.exr")).exit_code, 0);
+  ASSERT_EQ(run(args + "--tonemap aces -o " + path("aces.png")).exit_code, 0);
+  const radiant::Film plain = radiant::read_image(path("plain.exr")), aces_exr = radiant::read_image(path("aces.exr"));
+  const radiant::Film aces_png = radiant::read_image(path("aces.png"));
+  ASSERT_EQ(aces_png.pixels().size(), plain.pixels().size());
+  int above_one = 0;
+  for (std::size_t i = 0; i < plain.pixels().size(); ++i) {
+    EXPECT_EQ(plain.pixels()[i], aces_exr.pixels()[i]) << i;
+    const radiant::Rgb expected = radiant::tone_map(plain.pixels()[i], radiant::ToneCurve::kAcesFitted);
+    for (int c = 0; c < 3; ++c)  // an sRGB byte step is at most 1.3% of the linear value above 0.05
+      EXPECT_NEAR(aces_png.pixels()[i][c], expected[c], 0.002f + 0.014f * expected[c]) << i;
+    above_one += plain.pixels()[i].g > 1;
+  }
+  EXPECT_GT(above_one, 10) << "the test needs highlights the curve rolls off";
+  const Result bad = run(args + "--tonemap agx -o " + path("x.png"));
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("--tonemap: agx not in {clamp,aces}"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(path("x.png")));
 }

@@ -59,7 +59,7 @@ TEST(SceneLoader, CameraAndRenderSettings) {
       "camera": {"position": [1, 2, 3], "look_at": [1, 2, 0], "up": [0, 0.5, 0], "fov": 30,
                  "near": 0.5, "far": 70},
       "render": {"width": 320, "height": 200, "shading": "gouraud", "ambient": [0.1, 0.2, 0.3],
-                 "exposure": -1.5, "spp": 100, "max_depth": 7},
+                 "exposure": -1.5, "tonemap": "aces", "spp": 100, "max_depth": 7},
       "objects": []})", "cam.json", "");
   EXPECT_EQ(s.camera.position, Vec3(1, 2, 3));
   EXPECT_EQ(s.camera.look_at, Vec3(1, 2, 0));
@@ -71,6 +71,7 @@ TEST(SceneLoader, CameraAndRenderSettings) {
   EXPECT_EQ(s.settings.shading, ShadingMode::kGouraud);
   EXPECT_EQ(s.settings.ambient, Rgb(0.1f, 0.2f, 0.3f));
   EXPECT_FLOAT_EQ(s.settings.exposure, -1.5f);
+  EXPECT_EQ(s.settings.tone_curve, ToneCurve::kAcesFitted);
   EXPECT_EQ(s.settings.spp, 100);
   EXPECT_EQ(s.settings.max_depth, 7);
 }
