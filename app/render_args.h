@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace radiant::app {
 
@@ -51,6 +52,7 @@ struct RenderArgs {
   std::optional<std::string> size;
   std::optional<float> exposure;
   std::optional<std::string> tonemap;  // clamp | aces
+  std::vector<std::string> aovs;       // extra EXR layers: albedo, normal, depth, position, material
   std::optional<float> ambient;
   std::optional<int> spp;        // default: the scene's
   std::optional<int> max_depth;  // default: the scene's

@@ -23,6 +23,7 @@
 #include "radiant/image/texture_cache.h"
 #include "radiant/import/builtin_scenes.h"
 #include "radiant/import/scene_loader.h"
+#include "radiant/render/trace/aovs.h"
 #include "radiant/util/interrupt.h"
 
 namespace radiant::app {
@@ -143,7 +144,9 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
     throw std::invalid_argument("--spp 0 means no limit on samples, and needs --time SECONDS to end");
   if (args.output && args.output->empty()) throw std::invalid_argument("-o: an empty file name");
   const std::string output = args.output ? *args.output : default_output(args.scene);
-  image_format_from_path(output);  // refuse an unknown format before any work
+  // refuse an unknown format before any work, and AOVs where they cannot go
+  if (image_format_from_path(output) != ImageFormat::Exr && !args.aovs.empty())
+    throw std::invalid_argument("--aov needs an .exr output (its layers), not " + output);
   if (args.trace.resume && args.trace.checkpoint.empty()) throw std::invalid_argument("--resume needs --checkpoint FILE");
   const RendererEntry& renderer = find_renderer(args.renderer);
   check_outputs(args, output);
@@ -171,7 +174,9 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
     std::cerr << "radiant: warning: the camera's lens (depth of field) needs a ray tracer or --display gather; "
               << (args.renderer == "raster" ? "the rasterizer" : "this display") << " draws through its centre\n";
   const RenderSettings settings = settings_for(scene, args);
-  check_memory(renderer.memory(scene, settings, args), memory_limit_bytes(args.max_memory_gib), args.max_memory_gib <= 0,
+  // AOV layers: up to 11 float channels (and a copy if one must be sanitized before writing).
+  const std::uint64_t aov_bytes = args.aovs.empty() ? 0 : 2 * 11 * sizeof(float) * std::uint64_t(settings.width) * std::uint64_t(settings.height);
+  check_memory(renderer.memory(scene, settings, args) + aov_bytes, memory_limit_bytes(args.max_memory_gib), args.max_memory_gib <= 0,
                "--renderer " + args.renderer + " at " + std::to_string(settings.width) + "x" +
                    std::to_string(settings.height));
   RenderOptions common;
@@ -192,9 +197,15 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
   // A texture tile that could not be read back (an I/O error) saw black: nothing is written.
   if (const auto failure = texture_cache_failure()) throw std::runtime_error(*failure + "; nothing written");
 
+  WriteOptions write{.exposure_stops = settings.exposure, .tone_curve = settings.tone_curve};
+  if (!args.aovs.empty()) {
+    std::vector<trace::Aov> aovs;
+    for (const std::string& name : args.aovs) aovs.push_back(*trace::aov_named(name));  // CLI::IsMember checked
+    write.extra_channels = trace::render_aovs(scene, rendered.film.width(), rendered.film.height(), aovs, common.threads);
+  }
   WriteReport written;
   try {
-    written = write_image(rendered.film, output, {.exposure_stops = settings.exposure, .tone_curve = settings.tone_curve});
+    written = write_image(rendered.film, output, write);
   } catch (...) {
     // Every failure is said, the side files' first; the image's is the command's error.
     for (const std::string& failure : rendered.failed_side_files) std::cerr << "radiant: error: " << failure << "\n";
@@ -236,6 +247,11 @@ Command add_render_command(CLI::App& app) {
                 "How a PNG shows radiance above 1: clamp (each channel, the default) or aces (Hill's fit of the ACES "
                 "film curve: highlights roll off); EXR and PFM stay linear (default: the scene's)")
       ->check(CLI::IsMember({"clamp", "aces"}));
+  r->add_option("--aov", a.aovs,
+                "Extra EXR layers, comma-separated: albedo, normal, depth, position, material (one ray through each "
+                "pixel's centre; the output must be .exr)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"albedo", "normal", "depth", "position", "material"}));
   r->add_option("--threads", a.threads, "Worker threads; 0 uses every core")->check(CLI::Range(0, 4096))->capture_default_str();
   r->add_option("--max-memory", a.max_memory_gib,
                 "Refuse a render whose buffers would need more than this many GiB (default: 3/4 of the memory)")

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -362,4 +363,27 @@ TEST_F(Cli, TheToneCurveShapesPngsAndLeavesExrLinear) {
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.output.find("--tonemap: agx not in {clamp,aces}"), std::string::npos) << bad.output;
   EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
+// --aov adds layers to an EXR, named as docs say; another format is refused before rendering.
+TEST_F(Cli, AovsAreExtraExrLayers) {
+  const std::string out = path("a.exr");
+  const Result r = run("render cornell --size 24x20 -q --aov depth,albedo,material -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::vector<std::string> names = radiant::exr_channel_names(out);
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"B", "G", "R", "albedo.B", "albedo.G", "albedo.R", "depth.Z", "material.id"}));
+  const std::vector<float> depth = radiant::read_exr_channel(out, "depth.Z"), id = radiant::read_exr_channel(out, "material.id");
+  ASSERT_EQ(depth.size(), 24u * 20u);
+  std::size_t seen = 0;
+  for (std::size_t i = 0; i < depth.size(); ++i) {
+    seen += depth[i] > 0;
+    EXPECT_EQ(depth[i] > 0, id[i] >= 0) << i;  // a surface, or nothing (depth 0, id -1)
+  }
+  EXPECT_GT(seen, depth.size() * 3 / 4);  // the box fills most of the view
+  const Result png = run("render cornell --size 24x20 --aov depth -o " + path("a.png"));
+  EXPECT_NE(png.exit_code, 0);
+  EXPECT_NE(png.output.find("--aov needs an .exr output"), std::string::npos) << png.output;
+  EXPECT_FALSE(fs::exists(path("a.png")));
+  EXPECT_NE(run("render cornell --aov beauty -o " + path("b.exr")).output.find("--aov: beauty not in"), std::string::npos);
 }

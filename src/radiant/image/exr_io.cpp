@@ -62,7 +62,7 @@ class MemoryStream : public Imf::OStream {
 
 }  // namespace
 
-std::vector<std::byte> encode_exr(const Film& linear, ExrPixelType type) {
+std::vector<std::byte> encode_exr(const Film& linear, ExrPixelType type, const std::vector<ExtraChannel>& extra) {
   try {
     Imf::Header header(linear.width(), linear.height());
     header.compression() = Imf::ZIP_COMPRESSION;
@@ -85,6 +85,13 @@ std::vector<std::byte> encode_exr(const Film& linear, ExrPixelType type) {
         header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
         frame.insert(names[c], float_channel_slice(linear, c, window));
       }
+    }
+    const std::size_t pixels = linear.pixels().size();
+    for (const ExtraChannel& channel : extra) {
+      if (channel.values.size() != pixels) throw std::invalid_argument("channel " + channel.name + " is not the image's size");
+      header.channels().insert(channel.name, Imf::Channel(Imf::FLOAT));
+      frame.insert(channel.name, Imf::Slice::Make(Imf::FLOAT, channel.values.data(), window, sizeof(float),
+                                                  sizeof(float) * std::size_t(linear.width())));
     }
     MemoryStream stream;
     {
@@ -136,6 +143,36 @@ Film read_exr(const std::string& path) {
     if (grey)
       for (Rgb& p : film.pixels()) p = Rgb(p.r);
     return film;
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot read EXR '" + path + "': " + e.what());
+  }
+}
+
+std::vector<std::string> exr_channel_names(const std::string& path) {
+  try {
+    Imf::InputFile file(path.c_str());
+    std::vector<std::string> names;
+    for (auto c = file.header().channels().begin(); c != file.header().channels().end(); ++c) names.emplace_back(c.name());
+    return names;
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot read EXR '" + path + "': " + e.what());
+  }
+}
+
+std::vector<float> read_exr_channel(const std::string& path, const std::string& name) {
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imath::Box2i window = file.header().dataWindow();
+    const std::int64_t width = std::int64_t(window.max.x) - window.min.x + 1, height = std::int64_t(window.max.y) - window.min.y + 1;
+    if (width < 1 || height < 1 || std::uint64_t(width) * std::uint64_t(height) > kMaxTexturePixels)
+      throw std::runtime_error("its data window is empty or too large");
+    if (!file.header().channels().findChannel(name)) throw std::runtime_error("it has no channel " + name);
+    std::vector<float> values(std::size_t(width) * std::size_t(height));
+    Imf::FrameBuffer frame;
+    frame.insert(name, Imf::Slice::Make(Imf::FLOAT, values.data(), window, sizeof(float), sizeof(float) * std::size_t(width)));
+    file.setFrameBuffer(frame);
+    file.readPixels(window.min.y, window.max.y);
+    return values;
   } catch (const std::exception& e) {
     throw std::runtime_error("cannot read EXR '" + path + "': " + e.what());
   }

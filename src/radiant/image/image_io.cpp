@@ -1,5 +1,7 @@
 #include "radiant/image/image_io.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "radiant/image/atomic_write.h"
@@ -17,6 +19,18 @@ WriteReport write_image(const Film& film, const std::string& path, const WriteOp
   const ImageFormat format = image_format_from_path(path);
   if (film.width() <= 0 || film.height() <= 0)
     throw std::invalid_argument("cannot write '" + path + "': the image is empty");
+  if (!options.extra_channels.empty() && format != ImageFormat::Exr)
+    throw std::invalid_argument("cannot write '" + path + "': only EXR files hold extra channels (AOVs)");
+  // Copied only to zero a non-finite value (AOVs can be large).
+  const auto finite = [](const ExtraChannel& c) { return std::all_of(c.values.begin(), c.values.end(), [](float v) { return std::isfinite(v); }); };
+  std::vector<ExtraChannel> sanitized;
+  if (!std::all_of(options.extra_channels.begin(), options.extra_channels.end(), finite)) {
+    sanitized = options.extra_channels;
+    for (ExtraChannel& channel : sanitized)
+      for (float& v : channel.values)
+        if (!std::isfinite(v)) v = 0;
+  }
+  const std::vector<ExtraChannel>& extra = sanitized.empty() ? options.extra_channels : sanitized;
 
   Film exposed = film;
   for (Rgb& p : exposed.pixels()) p = apply_exposure(p, options.exposure_stops);
@@ -28,7 +42,7 @@ WriteReport write_image(const Film& film, const std::string& path, const WriteOp
   std::vector<std::byte> bytes;
   switch (format) {
     case ImageFormat::Png: bytes = encode_png(exposed, options.tone_curve); break;
-    case ImageFormat::Exr: bytes = encode_exr(exposed, options.exr_half ? ExrPixelType::Half : ExrPixelType::Float); break;
+    case ImageFormat::Exr: bytes = encode_exr(exposed, options.exr_half ? ExrPixelType::Half : ExrPixelType::Float, extra); break;
     case ImageFormat::Pfm: bytes = encode_pfm(exposed); break;
   }
   write_file_atomically(path, bytes, options.file_ops ? *options.file_ops : system_file_ops());

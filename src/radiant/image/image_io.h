@@ -4,7 +4,9 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
+#include "radiant/image/exr_io.h"
 #include "radiant/image/film.h"
 #include "radiant/image/tonemap.h"
 
@@ -20,6 +22,9 @@ struct WriteOptions {
   ToneCurve tone_curve = ToneCurve::kClamp;
   // EXR only: half floats (11 significant bits, |v| clamped to 65504) or exact 32-bit floats.
   bool exr_half = true;
+  // EXR only: channels beside R, G, B (AOVs), written as they are (no exposure); a non-finite
+  // value is written as 0. Other formats refuse them.
+  std::vector<ExtraChannel> extra_channels;
   // The system calls that write the file; null: the real ones. Tests pass ones that fail.
   const FileOps* file_ops = nullptr;
 };
