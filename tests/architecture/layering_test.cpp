@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 const std::map<std::string, int> kLayers = {
     {"math", 0},     {"util", 0},  {"color", 1},        {"image", 2},          {"geometry", 3},
     {"material", 4}, {"light", 5}, {"scene", 6},        {"import", 7},         {"render", 8},
-    {"render/raster", 9},          {"render/trace", 9}, {"render/radiosity", 10}};
+    {"render/raster", 9},          {"render/trace", 9}, {"render/radiosity", 10}, {"live", 11}};
 
 // The layer a path under src/radiant/ belongs to: its two-level folder if that is a layer
 // (render/trace), else its first folder (import/pbrt belongs to import).

@@ -89,7 +89,7 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
     auto stop_requested = [&] {
       // A texture tile that could not be read back makes the image wrong: stop, and let the
       // caller refuse it (image/texture_cache.h).
-      if (interrupt_requested() || texture_cache_failed()) return true;
+      if (interrupt_requested() || texture_cache_failed() || (o.cancelled && o.cancelled())) return true;
       if (o.time_limit > 0 && seconds_since(start) >= o.time_limit) out_of_time = true;
       return out_of_time.load();
     };
@@ -118,7 +118,10 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
             progress.update(unlimited ? seconds_since(start) : double(done.load()));
           });
       const bool finished = pass_spp >= target_spp;
-      const bool stopping = interrupt_requested() || out_of_time || finished || texture_cache_failed();
+      const bool cancelled = o.cancelled && o.cancelled();
+      // A pass cut short by a cancellation is no image to show.
+      if (o.on_pass && !cancelled && !interrupt_requested()) o.on_pass(acc.film(), pass_spp);
+      const bool stopping = interrupt_requested() || out_of_time || finished || texture_cache_failed() || cancelled;
       if (!o.checkpoint.empty() && checkpoint_error.empty() && !texture_cache_failed() &&
           (stopping || seconds_since(last_checkpoint) >= o.checkpoint_interval)) {
         // A checkpoint that cannot be written (a full disk) must not cost the render: it is

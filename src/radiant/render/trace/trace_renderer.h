@@ -3,6 +3,7 @@
 // averaging its samples; stoppable (Ctrl-C, time budget) and resumable from a checkpoint.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "radiant/image/film.h"
@@ -24,6 +25,11 @@ struct TraceOptions : RenderOptions {
   double checkpoint_interval = 30;  // seconds
   bool resume = false;       // continue from `checkpoint`
   bool filter_textures = true;  // over each pixel's ray cone; false: point lookups (tests)
+  // For interactive callers (live/live_render.h): asked between tiles, true stops the render
+  // as Ctrl-C does; and called after each pass (1, 2, 4, ... samples per pixel) with the image
+  // so far. Either may be empty.
+  std::function<bool()> cancelled;
+  std::function<void(const Film& image, std::uint32_t spp)> on_pass;
 };
 
 struct TraceReport {

@@ -1,0 +1,108 @@
+#include "radiant/live/live_render.h"
+
+#include <chrono>
+
+#include "radiant/render/raster/raster_context.h"
+#include "radiant/render/raster/raster_renderer.h"
+#include "radiant/render/trace/trace_renderer.h"
+
+namespace radiant::live {
+
+struct LiveRender::Contexts {
+  raster::RasterContext raster;
+};
+
+LiveRender::LiveRender() : contexts_(std::make_unique<Contexts>()), worker_([this] { work(); }) {}
+
+LiveRender::~LiveRender() {
+  {
+    std::lock_guard lock(mutex_);
+    quit_ = true;
+    ++requested_;  // cancels the running render
+  }
+  changed_.notify_all();
+  worker_.join();
+}
+
+std::uint64_t LiveRender::request(std::shared_ptr<const Scene> scene, const View& view) {
+  std::uint64_t generation;
+  {
+    std::lock_guard lock(mutex_);
+    generation = ++requested_;
+    pending_ = Request{std::move(scene), view, generation};
+  }
+  changed_.notify_all();
+  return generation;
+}
+
+std::optional<Frame> LiveRender::latest_after(std::uint64_t generation, std::uint32_t spp) const {
+  std::lock_guard lock(mutex_);
+  if (!frame_ || frame_->generation < generation || (frame_->generation == generation && frame_->spp <= spp)) return std::nullopt;
+  return frame_;
+}
+
+bool LiveRender::busy() const {
+  std::lock_guard lock(mutex_);
+  return running_ || pending_.has_value();
+}
+
+void LiveRender::wait_until_idle() const {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return !running_ && !pending_; });
+}
+
+void LiveRender::work() {
+  for (;;) {
+    Request r;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [&] { return quit_ || pending_.has_value(); });
+      if (quit_) return;
+      r = std::move(*pending_);
+      pending_.reset();
+      running_ = true;
+    }
+    render(r);
+    {
+      std::lock_guard lock(mutex_);
+      running_ = false;
+    }
+    changed_.notify_all();
+  }
+}
+
+// Only the latest request's frames are shown: one that a newer request overtook is dropped.
+void LiveRender::publish(Frame frame) {
+  std::lock_guard lock(mutex_);
+  if (frame.generation == requested_) frame_ = std::move(frame);
+}
+
+void LiveRender::render(const Request& r) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const View& v = r.view;
+  if (v.mode == Mode::kRaster) {
+    raster::RasterOptions o = raster::options_from(r.scene->settings);
+    o.width = v.width, o.height = v.height, o.threads = v.threads;
+    o.shading = v.shading;
+    o.shadows = v.shadows;
+    const Film& film = contexts_->raster.render(*r.scene, o);
+    publish({film, r.generation, 0, seconds()});
+    return;
+  }
+  trace::TraceOptions o;
+  o.width = v.width, o.height = v.height, o.threads = v.threads, o.seed = v.seed;
+  o.spp = int(v.spp);
+  o.integrator.kind = v.mode == Mode::kWhitted ? trace::IntegratorKind::kWhitted
+                      : v.mode == Mode::kDirect ? trace::IntegratorKind::kDirect
+                                                : trace::IntegratorKind::kPath;
+  o.integrator.max_depth = r.scene->settings.max_depth;
+  o.cancelled = [&] {
+    std::lock_guard lock(mutex_);
+    return requested_ != r.generation;
+  };
+  o.on_pass = [&](const Film& film, std::uint32_t spp) { publish({film, r.generation, spp, seconds()}); };
+  trace::render(*r.scene, o);
+}
+
+}  // namespace radiant::live
