@@ -56,6 +56,25 @@ file(GLOB RADIANT_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 add_executable(radiant ${RADIANT_APP_SOURCES})
 target_compile_options(radiant PRIVATE ${RADIANT_WARNINGS})
 target_link_libraries(radiant PRIVATE radiant_core CLI11::CLI11)
+target_include_directories(radiant PRIVATE app)
+
+# `radiant view`: a window (GLFW), OpenGL to show the image, Dear ImGui for the controls
+# (Debian's libimgui-dev carries the GLFW and OpenGL backends). Without them the command says
+# how to get them.
+option(RADIANT_VIEWER "Build the viewer into `radiant view` when GLFW, OpenGL and Dear ImGui are found" ON)
+if(RADIANT_VIEWER)
+  find_package(glfw3 CONFIG QUIET)
+  find_package(OpenGL QUIET)
+  pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
+  if(glfw3_FOUND AND OPENGL_FOUND AND IMGUI_FOUND)
+    file(GLOB RADIANT_VIEWER_SOURCES CONFIGURE_DEPENDS app/viewer/*.cpp)
+    target_sources(radiant PRIVATE ${RADIANT_VIEWER_SOURCES})
+    target_link_libraries(radiant PRIVATE glfw OpenGL::GL PkgConfig::IMGUI)
+    target_compile_definitions(radiant PRIVATE RADIANT_HAVE_VIEWER)
+  else()
+    message(STATUS "radiant view: not built (GLFW ${glfw3_FOUND}, OpenGL ${OPENGL_FOUND}, Dear ImGui ${IMGUI_FOUND})")
+  endif()
+endif()
 
 if(RADIANT_BUILD_TESTS)
   enable_testing()

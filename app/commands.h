@@ -15,5 +15,6 @@ Command add_render_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_scenes_command(CLI::App& app);
 Command add_show_scene_command(CLI::App& app);
+Command add_view_command(CLI::App& app);
 
 }  // namespace radiant::app

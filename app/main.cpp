@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   const std::vector<radiant::app::Command> commands = {radiant::app::add_render_command(app),
                                                        radiant::app::add_compare_command(app),
                                                        radiant::app::add_scenes_command(app),
-                                                       radiant::app::add_show_scene_command(app)};
+                                                       radiant::app::add_show_scene_command(app),
+                                                       radiant::app::add_view_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

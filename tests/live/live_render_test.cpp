@@ -44,7 +44,7 @@ TEST(LiveRender, ARasterRequestIsTheCommandLinesFrame) {
   ASSERT_TRUE(f);
   EXPECT_EQ(f->generation, g);
   raster::RasterOptions o = raster::options_from(scene->settings);
-  o.width = 48, o.height = 40, o.threads = 2, o.shadows = true;
+  o.width = 48, o.height = 40, o.threads = 2, o.shadows = true, o.supersample = 2;
   EXPECT_TRUE(same_pixels(f->film, raster::render(*scene, o)));
   EXPECT_FALSE(engine.latest_after(g, 0)) << "nothing newer than what was shown";
 }

@@ -86,6 +86,7 @@ void LiveRender::render(const Request& r) {
     o.width = v.width, o.height = v.height, o.threads = v.threads;
     o.shading = v.shading;
     o.shadows = v.shadows;
+    o.supersample = v.supersample;
     const Film& film = contexts_->raster.render(*r.scene, o);
     publish({film, r.generation, 0, seconds()});
     return;

@@ -26,6 +26,7 @@ struct View {
   Mode mode = Mode::kRaster;
   ShadingMode shading = ShadingMode::kPhong;  // the rasterizer's
   bool shadows = true;                        // the rasterizer's shadow maps
+  int supersample = 2;                        // the rasterizer's N x N multisampling, as the command line's
   int width = 512, height = 512;
   int threads = 0;          // 0: every core
   std::uint32_t spp = 1024;  // the ray tracers refine to this many samples per pixel, then rest

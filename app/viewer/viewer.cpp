@@ -1,0 +1,271 @@
+#include "viewer/viewer.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl2.h>
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "radiant/color/srgb.h"
+#include "radiant/image/image_io.h"
+#include "radiant/image/png_io.h"
+#include "radiant/live/orbit.h"
+#include "viewer/view_script.h"
+
+namespace radiant::app {
+namespace {
+
+constexpr int kPanelWidth = 330;  // the controls' column, right of the image (never over it)
+
+// The renderers as the controls list them: a mode, and the rasterizer's shading.
+struct Choice {
+  const char* label;
+  live::Mode mode;
+  ShadingMode shading;
+};
+constexpr Choice kChoices[] = {{"raster, flat", live::Mode::kRaster, ShadingMode::kFlat},
+                               {"raster, Gouraud", live::Mode::kRaster, ShadingMode::kGouraud},
+                               {"raster, Phong", live::Mode::kRaster, ShadingMode::kPhong},
+                               {"Whitted ray tracer", live::Mode::kWhitted, ShadingMode::kPhong},
+                               {"direct lighting", live::Mode::kDirect, ShadingMode::kPhong},
+                               {"path tracer", live::Mode::kPath, ShadingMode::kPhong}};
+
+int choice_of(const live::View& v) {
+  for (int i = 0; i < int(std::size(kChoices)); ++i)
+    if (kChoices[i].mode == v.mode && (v.mode != live::Mode::kRaster || kChoices[i].shading == v.shading)) return i;
+  return 2;
+}
+
+// The film as the PNG writer would encode it: exposure, tone curve, sRGB bytes.
+std::vector<std::uint8_t> display_bytes(const Film& film, float exposure, ToneCurve curve) {
+  Film exposed = film;
+  for (Rgb& p : exposed.pixels()) p = apply_exposure(p, exposure);
+  return encode_srgb8(exposed, curve);
+}
+
+// The window's pixels (controls and all) as a PNG, through the sRGB decoding that the PNG
+// writer's encoding undoes.
+void screenshot(GLFWwindow* window, const std::string& path) {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window, &w, &h);
+  std::vector<std::uint8_t> bytes(std::size_t(w) * std::size_t(h) * 3);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, bytes.data());
+  Film film(w, h);
+  for (int y = 0; y < h; ++y)  // OpenGL's rows run bottom to top
+    for (int x = 0; x < w; ++x) {
+      const std::uint8_t* b = &bytes[(std::size_t(h - 1 - y) * std::size_t(w) + std::size_t(x)) * 3];
+      film.at(x, y) = Rgb(srgb_decode(b[0] / 255.0f), srgb_decode(b[1] / 255.0f), srgb_decode(b[2] / 255.0f));
+    }
+  write_image(film, path);
+}
+
+struct Session {
+  Scene scene;
+  Camera home;  // the scene's own camera, for "reset"
+  live::View view;
+  float exposure = 0;
+  ToneCurve curve = ToneCurve::kClamp;
+  live::LiveRender engine;
+  std::uint64_t requested = 0;
+  std::optional<live::Frame> frame;  // what the window shows
+  bool reshow = false;               // the display settings changed: upload the frame again
+
+  void submit() { requested = engine.request(std::make_shared<const Scene>(scene), view); }
+  bool complete() const { return !engine.busy() && frame && frame->generation == requested; }
+};
+
+// One scripted action; false while it must wait.
+bool perform(Session& s, const ViewAction& a, GLFWwindow* window, bool& quit) {
+  const auto number = [&](std::size_t i) { return std::stof(a.words.at(i)); };
+  const std::string& w0 = a.words.empty() ? a.verb : a.words[0];
+  if (a.verb == "wait") return s.complete();
+  if (a.verb == "quit") quit = true;
+  else if (a.verb == "save") {
+    if (!s.frame) return false;
+    write_image(s.frame->film, w0, {.exposure_stops = s.exposure, .tone_curve = s.curve});
+  } else if (a.verb == "screenshot") {
+    screenshot(window, w0);
+  } else if (a.verb == "exposure") {
+    s.exposure = number(0), s.reshow = true;
+  } else if (a.verb == "tonemap") {
+    s.curve = tone_curve_named(w0).value_or(ToneCurve::kClamp), s.reshow = true;
+  } else {
+    if (a.verb == "renderer") {
+      s.view.mode = w0 == "whitted" ? live::Mode::kWhitted : w0 == "direct" ? live::Mode::kDirect : w0 == "path" ? live::Mode::kPath : live::Mode::kRaster;
+    } else if (a.verb == "shading") {
+      s.view.shading = w0 == "flat" ? ShadingMode::kFlat : w0 == "gouraud" ? ShadingMode::kGouraud : ShadingMode::kPhong;
+    } else if (a.verb == "shadows") {
+      s.view.shadows = w0 == "on";
+    } else if (a.verb == "spp") {
+      s.view.spp = std::uint32_t(std::stoul(w0));
+    } else if (a.verb == "orbit") {
+      s.scene.camera = live::orbit(s.scene.camera, radians(number(0)), radians(number(1)));
+    } else if (a.verb == "dolly") {
+      s.scene.camera = live::dolly(s.scene.camera, number(0));
+    } else if (a.verb == "pan") {
+      s.scene.camera = live::pan(s.scene.camera, number(0), number(1));
+    } else if (a.verb == "albedo") {
+      for (Material& m : s.scene.materials)
+        if (Lambert* l = std::get_if<Lambert>(&m.bsdf); l && m.name == w0) l->reflectance = Rgb(number(1), number(2), number(3));
+    }
+    s.submit();
+  }
+  return true;
+}
+
+// The controls; true when the render must start again.
+bool controls(Session& s, int image_width) {
+  bool changed = false;
+  ImGui::SetNextWindowPos(ImVec2(float(image_width), 0));
+  ImGui::SetNextWindowSize(ImVec2(float(kPanelWidth), ImGui::GetIO().DisplaySize.y));
+  ImGui::Begin("Radiant", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  int choice = choice_of(s.view);
+  const char* labels[std::size(kChoices)];
+  for (std::size_t i = 0; i < std::size(kChoices); ++i) labels[i] = kChoices[i].label;
+  if (ImGui::Combo("renderer", &choice, labels, int(std::size(kChoices)))) {
+    s.view.mode = kChoices[choice].mode, s.view.shading = kChoices[choice].shading;
+    changed = true;
+  }
+  if (s.view.mode == live::Mode::kRaster) changed |= ImGui::Checkbox("shadow maps", &s.view.shadows);
+  else {
+    int spp = int(s.view.spp);
+    if (ImGui::SliderInt("spp", &spp, 1, 4096, "%d", ImGuiSliderFlags_Logarithmic)) s.view.spp = std::uint32_t(spp), changed = true;
+  }
+  float fov = s.scene.camera.vfov * 180 / kPi;
+  if (ImGui::SliderFloat("field of view", &fov, 5, 120, "%.0f deg")) s.scene.camera.vfov = radians(fov), changed = true;
+  if (ImGui::Button("reset camera")) s.scene.camera = s.home, changed = true;
+  ImGui::Separator();
+  s.reshow |= ImGui::SliderFloat("exposure", &s.exposure, -8, 8, "%.1f EV");
+  int curve = s.curve == ToneCurve::kAcesFitted ? 1 : 0;
+  const char* curves[] = {"clamp", "ACES fitted"};
+  if (ImGui::Combo("tone curve", &curve, curves, 2)) s.curve = curve ? ToneCurve::kAcesFitted : ToneCurve::kClamp, s.reshow = true;
+  ImGui::Separator();
+  if (ImGui::CollapsingHeader("Lambertian materials", ImGuiTreeNodeFlags_DefaultOpen))
+    for (Material& m : s.scene.materials)
+      if (Lambert* l = std::get_if<Lambert>(&m.bsdf))
+        changed |= ImGui::ColorEdit3(m.name.empty() ? "(unnamed)" : m.name.c_str(), &l->reflectance.r, ImGuiColorEditFlags_Float);
+  ImGui::Separator();
+  if (s.frame) {
+    ImGui::Text("%d x %d, %s", s.frame->film.width(), s.frame->film.height(), kChoices[choice_of(s.view)].label);
+    if (s.frame->spp > 0) ImGui::Text("%u spp in %.2f s%s", s.frame->spp, s.frame->seconds, s.engine.busy() ? ", refining" : "");
+    else ImGui::Text("frame in %.1f ms", s.frame->seconds * 1000);
+    // The pixel under the cursor.
+    const ImVec2 m = ImGui::GetIO().MousePos;
+    const int x = int(m.x), y = int(m.y);
+    if (x >= 0 && y >= 0 && x < s.frame->film.width() && y < s.frame->film.height()) {
+      const Rgb p = s.frame->film.at(x, y);
+      ImGui::Text("pixel (%d, %d): radiance %.4g %.4g %.4g", x, y, p.r, p.g, p.b);
+      ImGui::Text("luminance %.4g", p.luminance());
+    }
+  }
+  ImGui::Text("drag: orbit, right-drag: pan, wheel: dolly");
+  ImGui::End();
+  return changed;
+}
+
+}  // namespace
+
+int run_viewer(Scene scene, const ViewerOptions& options) {
+  const std::vector<ViewAction> script = options.script.empty() ? std::vector<ViewAction>() : read_view_script(options.script);
+  if (!glfwInit()) throw std::runtime_error("cannot open a window: no display (is DISPLAY set?)");
+  const int image_w = options.view.width, image_h = options.view.height;
+  GLFWwindow* window = glfwCreateWindow(image_w + kPanelWidth, std::max(image_h, 560), ("radiant view " + options.title).c_str(), nullptr, nullptr);
+  if (!window) {
+    glfwTerminate();
+    throw std::runtime_error("cannot open a window (no OpenGL on this display?)");
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL2_Init();
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // 1:1, pixel for pixel
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+
+  auto session = std::make_unique<Session>();
+  Session& s = *session;
+  s.scene = std::move(scene);
+  s.home = s.scene.camera;
+  s.view = options.view;
+  s.exposure = options.exposure;
+  s.curve = options.tone_curve;
+  s.submit();
+  std::size_t next = 0;
+  bool quit = false;
+  double last_x = 0, last_y = 0;
+  while (!quit && !glfwWindowShouldClose(window)) {
+    if (script.empty()) glfwWaitEventsTimeout(1.0 / 60);  // idle without spinning; frames arrive by polling
+    else glfwPollEvents();
+    if (auto f = s.engine.latest_after(s.frame ? s.frame->generation : 0, s.frame ? s.frame->spp : 0)) s.frame = std::move(f), s.reshow = true;
+    if (s.reshow && s.frame) {
+      const std::vector<std::uint8_t> bytes = display_bytes(s.frame->film, s.exposure, s.curve);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glBindTexture(GL_TEXTURE_2D, texture);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, s.frame->film.width(), s.frame->film.height(), 0, GL_RGB, GL_UNSIGNED_BYTE, bytes.data());
+      s.reshow = false;
+    }
+    ImGui_ImplOpenGL2_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    bool changed = controls(s, image_w);
+    // The mouse moves the camera where the controls do not take it.
+    const ImGuiIO& io = ImGui::GetIO();
+    double mx = 0, my = 0;
+    glfwGetCursorPos(window, &mx, &my);
+    if (!io.WantCaptureMouse) {
+      const float dx = float(mx - last_x), dy = float(my - last_y);
+      if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && (dx != 0 || dy != 0))
+        s.scene.camera = live::orbit(s.scene.camera, radians(-0.3f * dx), radians(0.3f * dy)), changed = true;
+      if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS && (dx != 0 || dy != 0))
+        s.scene.camera = live::pan(s.scene.camera, -dx / float(image_h), dy / float(image_h)), changed = true;
+      if (io.MouseWheel != 0) s.scene.camera = live::dolly(s.scene.camera, 0.1f * io.MouseWheel), changed = true;
+    }
+    last_x = mx, last_y = my;
+    if (changed) s.submit();
+    if (s.frame) {
+      // The image at the top left, one texel a pixel, under the controls' window.
+      ImGui::GetBackgroundDrawList()->AddImage(reinterpret_cast<ImTextureID>(std::uintptr_t(texture)), ImVec2(0, 0),
+                                               ImVec2(float(s.frame->film.width()), float(s.frame->film.height())));
+    }
+    ImGui::Render();
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window, &fw, &fh);
+    glViewport(0, 0, fw, fh);
+    glClearColor(0.1f, 0.1f, 0.1f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+    // A scripted action sees the frame just drawn (a screenshot reads it back).
+    if (next < script.size()) {
+      try {
+        if (perform(s, script[next], window, quit)) ++next;
+      } catch (const std::exception& e) {
+        throw std::runtime_error(options.script + ":" + std::to_string(script[next].line) + ": " + e.what());
+      }
+    } else if (!options.script.empty()) {
+      quit = true;
+    }
+    glfwSwapBuffers(window);
+  }
+  session.reset();  // the worker stops before the window goes
+  glDeleteTextures(1, &texture);
+  ImGui_ImplOpenGL2_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return 0;
+}
+
+}  // namespace radiant::app
