@@ -77,7 +77,14 @@ struct Session {
   std::optional<live::Frame> frame;  // what the window shows
   bool reshow = false;               // the display settings changed: upload the frame again
 
-  void submit() { requested = engine.request(std::make_shared<const Scene>(scene), view); }
+  std::shared_ptr<const Scene> shared;  // what the engine renders; renewed after edits other than the camera's
+  bool edited = true;
+
+  void submit() {
+    if (edited || !shared) shared = std::make_shared<const Scene>(scene), edited = false;
+    view.camera = scene.camera;
+    requested = engine.request(shared, view);
+  }
   bool complete() const { return !engine.busy() && frame && frame->generation == requested; }
 };
 
@@ -113,7 +120,7 @@ bool perform(Session& s, const ViewAction& a, GLFWwindow* window, bool& quit) {
       s.scene.camera = live::pan(s.scene.camera, number(0), number(1));
     } else if (a.verb == "albedo") {
       for (Material& m : s.scene.materials)
-        if (Lambert* l = std::get_if<Lambert>(&m.bsdf); l && m.name == w0) l->reflectance = Rgb(number(1), number(2), number(3));
+        if (Lambert* l = std::get_if<Lambert>(&m.bsdf); l && m.name == w0) l->reflectance = Rgb(number(1), number(2), number(3)), s.edited = true;
     }
     s.submit();
   }
@@ -150,7 +157,8 @@ bool controls(Session& s, int image_width) {
   if (ImGui::CollapsingHeader("Lambertian materials", ImGuiTreeNodeFlags_DefaultOpen))
     for (Material& m : s.scene.materials)
       if (Lambert* l = std::get_if<Lambert>(&m.bsdf))
-        changed |= ImGui::ColorEdit3(m.name.empty() ? "(unnamed)" : m.name.c_str(), &l->reflectance.r, ImGuiColorEditFlags_Float);
+        if (ImGui::ColorEdit3(m.name.empty() ? "(unnamed)" : m.name.c_str(), &l->reflectance.r, ImGuiColorEditFlags_Float))
+          changed = s.edited = true;
   ImGui::Separator();
   if (s.frame) {
     ImGui::Text("%d x %d, %s", s.frame->film.width(), s.frame->film.height(), kChoices[choice_of(s.view)].label);

@@ -119,3 +119,25 @@ TEST(LiveRender, FramesAreWholeAndNeverGoBack) {
   engine.wait_until_idle();
   EXPECT_EQ(engine.latest_after(0, 0)->generation, last);
 }
+
+// A camera given with the view replaces the scene's, for the same image as a scene with that
+// camera; the scene is not copied again for it (a moved camera keeps the shadow maps).
+TEST(LiveRender, TheViewsCameraReplacesTheScenes) {
+  const auto scene = cornell();
+  live::LiveRender engine;
+  live::View v = view_of(live::Mode::kRaster, 40, 30);
+  engine.request(scene, v);
+  v.camera = scene->camera;
+  v.camera->position = v.camera->position + Vec3(60, 40, 0);
+  const std::uint64_t g = engine.request(scene, v);
+  engine.wait_until_idle();
+  Scene moved = *scene;
+  moved.camera = *v.camera;
+  raster::RasterOptions o = raster::options_from(scene->settings);
+  o.width = 40, o.height = 30, o.threads = 2, o.shadows = true, o.supersample = 2;
+  const auto f = engine.latest_after(g - 1, 0);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->generation, g);
+  EXPECT_TRUE(same_pixels(f->film, raster::render(moved, o)));
+  EXPECT_FALSE(same_pixels(f->film, raster::render(*scene, o)));
+}

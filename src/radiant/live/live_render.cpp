@@ -9,6 +9,8 @@
 namespace radiant::live {
 
 struct LiveRender::Contexts {
+  std::shared_ptr<const Scene> source;
+  Scene scene;
   raster::RasterContext raster;
 };
 
@@ -62,7 +64,10 @@ void LiveRender::work() {
       pending_.reset();
       running_ = true;
     }
-    render(r);
+    Contexts& c = *contexts_;
+    if (r.scene != c.source) c.scene = *r.scene, c.source = r.scene;
+    c.scene.camera = r.view.camera.value_or(r.scene->camera);
+    render(r, c.scene);
     {
       std::lock_guard lock(mutex_);
       running_ = false;
@@ -77,17 +82,17 @@ void LiveRender::publish(Frame frame) {
   if (frame.generation == requested_) frame_ = std::move(frame);
 }
 
-void LiveRender::render(const Request& r) {
+void LiveRender::render(const Request& r, const Scene& scene) {
   const auto start = std::chrono::steady_clock::now();
   const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const View& v = r.view;
   if (v.mode == Mode::kRaster) {
-    raster::RasterOptions o = raster::options_from(r.scene->settings);
+    raster::RasterOptions o = raster::options_from(scene.settings);
     o.width = v.width, o.height = v.height, o.threads = v.threads;
     o.shading = v.shading;
     o.shadows = v.shadows;
     o.supersample = v.supersample;
-    const Film& film = contexts_->raster.render(*r.scene, o);
+    const Film& film = contexts_->raster.render(scene, o);
     publish({film, r.generation, 0, seconds()});
     return;
   }
@@ -97,13 +102,13 @@ void LiveRender::render(const Request& r) {
   o.integrator.kind = v.mode == Mode::kWhitted ? trace::IntegratorKind::kWhitted
                       : v.mode == Mode::kDirect ? trace::IntegratorKind::kDirect
                                                 : trace::IntegratorKind::kPath;
-  o.integrator.max_depth = r.scene->settings.max_depth;
+  o.integrator.max_depth = scene.settings.max_depth;
   o.cancelled = [&] {
     std::lock_guard lock(mutex_);
     return requested_ != r.generation;
   };
   o.on_pass = [&](const Film& film, std::uint32_t spp) { publish({film, r.generation, spp, seconds()}); };
-  trace::render(*r.scene, o);
+  trace::render(scene, o);
 }
 
 }  // namespace radiant::live

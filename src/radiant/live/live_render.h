@@ -31,6 +31,9 @@ struct View {
   int threads = 0;          // 0: every core
   std::uint32_t spp = 1024;  // the ray tracers refine to this many samples per pixel, then rest
   std::uint64_t seed = 0;
+  // Instead of the scene's camera: a camera move needs no new scene, so the worker keeps its
+  // copy of the scene (and the rasterizer's shadow maps, which depend on the meshes' storage).
+  std::optional<Camera> camera;
 };
 
 struct Frame {
@@ -48,7 +51,8 @@ class LiveRender {
   LiveRender& operator=(const LiveRender&) = delete;
 
   // Renders `scene` as `view` from now on, cancelling whatever runs; returns the request's
-  // generation (1, 2, ...). The scene is shared, not copied: the caller edits a copy.
+  // generation (1, 2, ...). The worker copies a scene once, when the pointer changes: the
+  // caller edits its own copy and shares a new one after a change other than the camera's.
   std::uint64_t request(std::shared_ptr<const Scene> scene, const View& view);
   // The newest frame of the latest request, if it is newer than `generation` and `spp` (so a
   // window polls with what it shows); empty otherwise. A copy: the worker goes on.
@@ -65,7 +69,7 @@ class LiveRender {
     std::uint64_t generation = 0;
   };
   void work();
-  void render(const Request& r);
+  void render(const Request& r, const Scene& scene);
   void publish(Frame frame);
 
   mutable std::mutex mutex_;
@@ -74,7 +78,9 @@ class LiveRender {
   std::uint64_t requested_ = 0;  // the latest request's generation
   bool running_ = false, quit_ = false;
   std::optional<Frame> frame_;
-  struct Contexts;  // the rasterizer's context, kept between frames
+  // The worker's own: the scene it last copied (and from which pointer), the rasterizer's
+  // context, kept between frames.
+  struct Contexts;
   std::unique_ptr<Contexts> contexts_;
   std::thread worker_;  // last: started once the rest is built
 };
