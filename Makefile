@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure radiant build render test bench gallery fuzz clean
+.PHONY: all deps configure radiant build render view test bench gallery fuzz clean
 
 all: build
 
@@ -23,6 +23,11 @@ build: configure
 render: radiant
 	@$(BUILD)/radiant render cornell -o cornell.png
 	@echo "$(CURDIR)/cornell.png"
+
+# The built-in Cornell box in a window, live (docs/viewer.md); SCENE=file.json for another.
+SCENE ?= cornell
+view: radiant
+	@$(BUILD)/radiant view $(SCENE)
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
