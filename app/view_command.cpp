@@ -47,6 +47,10 @@ Command add_view_command(CLI::App& app) {
     o.title = args->scene;
     o.view.width = scene.settings.width, o.view.height = scene.settings.height;
     if (args->size) parse_size(*args->size, o.view.width, o.view.height);
+    // The window holds the image one texel a pixel beside the controls: OpenGL's limits (and a
+    // screen's) bound it.
+    if (o.view.width > 8192 || o.view.height > 8192)
+      throw std::invalid_argument("--size: the viewer shows at most 8192 pixels a side (render larger images with radiant render)");
     o.view.threads = args->threads;
     o.view.mode = args->renderer == "whitted" ? live::Mode::kWhitted
                   : args->renderer == "direct" ? live::Mode::kDirect

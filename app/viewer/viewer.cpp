@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "radiant/color/srgb.h"
+#include "radiant/geometry/scene_bounds.h"
 #include "radiant/image/image_io.h"
 #include "radiant/image/png_io.h"
 #include "radiant/live/orbit.h"
@@ -66,6 +67,21 @@ void screenshot(GLFWwindow* window, const std::string& path) {
   write_image(film, path);
 }
 
+// Orbit, pan and dolly turn about the look-at point; a scene whose look-at point lies just in
+// front of the eye (the Cornell box's: 1 unit of 800) would only look around. Such a point
+// moves along the same view to the depth of the scene's centre: the image does not change (a
+// thin lens keeps its focus).
+Camera with_pivot(Camera c, const Scene& scene) {
+  const SceneBounds bounds = bounds_of(scene.meshes);
+  const Vec3 forward = c.look_at - c.position;
+  const float distance = length(forward);
+  if (!(distance > 0) || !(bounds.radius > 0) || distance >= 0.25f * bounds.radius) return c;
+  const float depth = std::max(dot(bounds.center - c.position, forward / distance), 0.25f * bounds.radius);
+  if (c.focus_distance <= 0) c.focus_distance = distance;
+  c.look_at = c.position + forward * (depth / distance);
+  return c;
+}
+
 struct Session {
   Scene scene;
   Camera home;  // the scene's own camera, for "reset"
@@ -90,8 +106,29 @@ struct Session {
 
 // One scripted action; false while it must wait.
 bool perform(Session& s, const ViewAction& a, GLFWwindow* window, bool& quit) {
-  const auto number = [&](std::size_t i) { return std::stof(a.words.at(i)); };
+  const auto number = [&](std::size_t i) {
+    try {
+      return std::stof(a.words.at(i));
+    } catch (const std::exception&) {
+      throw std::invalid_argument(a.verb + ": '" + a.words.at(i) + "' is not a number");
+    }
+  };
+  const auto one_of = [&](std::initializer_list<const char*> words) {
+    for (const char* w : words)
+      if (a.words.at(0) == w) return;
+    std::string list;
+    for (const char* w : words) list += std::string(list.empty() ? "" : ", ") + w;
+    throw std::invalid_argument(a.verb + ": '" + a.words.at(0) + "' is not one of " + list);
+  };
   const std::string& w0 = a.words.empty() ? a.verb : a.words[0];
+  // A render that failed fails the script, which would otherwise wait for it for ever.
+  if (const auto failed = s.engine.failure(); failed && (a.verb == "wait" || a.verb == "save"))
+    throw std::runtime_error("the render failed: " + failed->message);
+  if (a.verb == "renderer") one_of({"raster", "whitted", "direct", "path"});
+  if (a.verb == "shading") one_of({"flat", "gouraud", "phong"});
+  if (a.verb == "shadows") one_of({"on", "off"});
+  if (a.verb == "tonemap") one_of({"clamp", "aces"});
+  if (a.verb == "spp" && !(number(0) >= 1)) throw std::invalid_argument("spp: at least 1");
   if (a.verb == "wait") return s.complete();
   if (a.verb == "quit") quit = true;
   else if (a.verb == "save") {
@@ -160,6 +197,8 @@ bool controls(Session& s, int image_width) {
         if (ImGui::ColorEdit3(m.name.empty() ? "(unnamed)" : m.name.c_str(), &l->reflectance.r, ImGuiColorEditFlags_Float))
           changed = s.edited = true;
   ImGui::Separator();
+  if (const auto failed = s.engine.failure())
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "render failed: %s", failed->message.c_str());
   if (s.frame) {
     ImGui::Text("%d x %d, %s", s.frame->film.width(), s.frame->film.height(), kChoices[choice_of(s.view)].label);
     if (s.frame->spp > 0) ImGui::Text("%u spp in %.2f s%s", s.frame->spp, s.frame->seconds, s.engine.busy() ? ", refining" : "");
@@ -205,6 +244,7 @@ int run_viewer(Scene scene, const ViewerOptions& options) {
   auto session = std::make_unique<Session>();
   Session& s = *session;
   s.scene = std::move(scene);
+  s.scene.camera = with_pivot(s.scene.camera, s.scene);
   s.home = s.scene.camera;
   s.view = options.view;
   s.exposure = options.exposure;
@@ -213,6 +253,7 @@ int run_viewer(Scene scene, const ViewerOptions& options) {
   std::size_t next = 0;
   bool quit = false;
   double last_x = 0, last_y = 0;
+  glfwGetCursorPos(window, &last_x, &last_y);
   while (!quit && !glfwWindowShouldClose(window)) {
     if (script.empty()) glfwWaitEventsTimeout(1.0 / 60);  // idle without spinning; frames arrive by polling
     else glfwPollEvents();

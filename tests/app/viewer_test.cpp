@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <cstring>
 #include <string>
 
@@ -29,9 +31,10 @@ class VirtualDisplay {
     for (int n = 100 + int(getpid() % 400), tries = 0; tries < 20 && display_.empty(); ++n, ++tries) {
       const std::string lock = "/tmp/.X" + std::to_string(n) + "-lock", socket = "/tmp/.X11-unix/X" + std::to_string(n);
       if (std::filesystem::exists(lock) || std::filesystem::exists(socket)) continue;
+      const std::string name = ":" + std::to_string(n);  // before fork: the child only execs
       pid_ = fork();
       if (pid_ == 0) {
-        const std::string name = ":" + std::to_string(n);
+        prctl(PR_SET_PDEATHSIG, SIGTERM);  // no orphaned server if the test is killed
         execlp("Xvfb", "Xvfb", name.c_str(), "-screen", "0", "1024x768x24", "-nolisten", "tcp", static_cast<char*>(nullptr));
         _exit(127);
       }
@@ -40,8 +43,9 @@ class VirtualDisplay {
           pid_ = -1;  // it died (the display was taken after all): the next number
           break;
         }
-        if (std::filesystem::exists(socket)) {
-          display_ = ":" + std::to_string(n);
+        // Ours once its lock file names it (a server of a test beside this one could own the socket).
+        if (std::filesystem::exists(socket) && lock_pid(lock) == pid_) {
+          display_ = name;
           break;
         }
         usleep(50000);
@@ -55,6 +59,16 @@ class VirtualDisplay {
     }
   }
   const std::string& display() const { return display_; }
+
+ private:
+  static pid_t lock_pid(const std::string& lock) {
+    std::ifstream in(lock);
+    long pid = -1;
+    in >> pid;
+    return pid_t(pid);
+  }
+
+ public:
 
  private:
   pid_t pid_ = -1;
@@ -79,7 +93,8 @@ TEST_F(Viewer, AScriptedSessionSavesWhatTheCommandLineRenders) {
                                                       "\nrenderer raster\nalbedo red 0.05 0.05 0.63\nwait\nsave " +
                                                       path("blue.png") + "\norbit 25 10\nwait\nsave " + path("orbit.png") + "\nquit\n");
   const std::string size = " --size 96x72 --threads 2 ";
-  const auto r = radiant::test::run_radiant_after("export DISPLAY=" + x.display(), "view cornell" + size + "--script " + script);
+  // A session that never ends is a failure, not a hung test.
+  const auto r = radiant::test::run_radiant_after("export DISPLAY=" + x.display() + "; timeout 120 \\", "view cornell" + size + "--script " + script);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_EQ(radiant::test::run_radiant("render cornell -q" + size + "-o " + path("cli_raster.png")).exit_code, 0);
   ASSERT_EQ(radiant::test::run_radiant("render cornell -q --renderer path --spp 4" + size + "-o " + path("cli_path.png")).exit_code, 0);

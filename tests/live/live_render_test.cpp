@@ -141,3 +141,25 @@ TEST(LiveRender, TheViewsCameraReplacesTheScenes) {
   EXPECT_TRUE(same_pixels(f->film, raster::render(moved, o)));
   EXPECT_FALSE(same_pixels(f->film, raster::render(*scene, o)));
 }
+
+// A render that throws (here a camera on its own look-at point) is reported, not fatal, and
+// the next request renders.
+TEST(LiveRender, AFailedRenderIsReportedAndTheNextOneRuns) {
+  const auto scene = cornell();
+  live::LiveRender engine;
+  live::View v = view_of(live::Mode::kRaster, 24, 16);
+  v.camera = scene->camera;
+  v.camera->position = v.camera->look_at;
+  engine.request(scene, v);
+  engine.wait_until_idle();
+  const auto failed = engine.failure();
+  ASSERT_TRUE(failed);
+  EXPECT_NE(failed->message.find("look_at"), std::string::npos) << failed->message;
+  EXPECT_FALSE(engine.latest_after(0, 0));
+  v.camera.reset();
+  const std::uint64_t g = engine.request(scene, v);
+  engine.wait_until_idle();
+  EXPECT_FALSE(engine.failure());
+  ASSERT_TRUE(engine.latest_after(0, 0));
+  EXPECT_EQ(engine.latest_after(0, 0)->generation, g);
+}

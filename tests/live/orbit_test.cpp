@@ -48,6 +48,10 @@ TEST(Orbit, DollyAndPan) {
   const Camera near = live::dolly(camera(), 0.2f);
   expect_near(near.position, {0, 1, 4}, 1e-5f);
   EXPECT_GT(live::dolly(camera(), 5).position.z, 0) << "the eye never reaches the point";
+  Camera c = camera();
+  for (int k = 0; k < 200; ++k) c = live::dolly(c, 0.99f);
+  EXPECT_GE(length(c.position - c.look_at), 1e-4f) << "dollied onto the point";
+  EXPECT_LT(length(c.position - c.look_at), 1e-3f) << "it did come near";
   const Camera moved = live::pan(camera(), 0.1f, -0.2f);
   expect_near(moved.position - camera().position, {0.5f, -1, 0}, 1e-5f);
   expect_near(moved.look_at - camera().look_at, {0.5f, -1, 0}, 1e-5f);

@@ -20,7 +20,7 @@ LiveRender::~LiveRender() {
   {
     std::lock_guard lock(mutex_);
     quit_ = true;
-    ++requested_;  // cancels the running render
+    latest_ = ++requested_;  // cancels the running render
   }
   changed_.notify_all();
   worker_.join();
@@ -31,10 +31,17 @@ std::uint64_t LiveRender::request(std::shared_ptr<const Scene> scene, const View
   {
     std::lock_guard lock(mutex_);
     generation = ++requested_;
+    latest_ = generation;
     pending_ = Request{std::move(scene), view, generation};
   }
   changed_.notify_all();
   return generation;
+}
+
+std::optional<LiveRender::Failure> LiveRender::failure() const {
+  std::lock_guard lock(mutex_);
+  if (error_ && error_->generation == requested_) return error_;
+  return std::nullopt;
 }
 
 std::optional<Frame> LiveRender::latest_after(std::uint64_t generation, std::uint32_t spp) const {
@@ -64,13 +71,25 @@ void LiveRender::work() {
       pending_.reset();
       running_ = true;
     }
-    Contexts& c = *contexts_;
-    if (r.scene != c.source) c.scene = *r.scene, c.source = r.scene;
-    c.scene.camera = r.view.camera.value_or(r.scene->camera);
-    render(r, c.scene);
+    std::string failure;
+    try {
+      Contexts& c = *contexts_;
+      if (r.scene != c.source) {
+        c.scene = *r.scene, c.source = r.scene;
+        // The copy may reuse the old vectors' storage, which the context's caches are keyed by.
+        c.raster.forget_meshes();
+      }
+      c.scene.camera = r.view.camera.value_or(r.scene->camera);
+      render(r, c.scene);
+    } catch (const std::exception& e) {
+      failure = e.what();  // the window says it; the next request may well succeed
+    } catch (...) {
+      failure = "unknown error";
+    }
     {
       std::lock_guard lock(mutex_);
       running_ = false;
+      if (!failure.empty() && r.generation == requested_) error_ = {failure, r.generation};
     }
     changed_.notify_all();
   }
@@ -103,10 +122,7 @@ void LiveRender::render(const Request& r, const Scene& scene) {
                       : v.mode == Mode::kDirect ? trace::IntegratorKind::kDirect
                                                 : trace::IntegratorKind::kPath;
   o.integrator.max_depth = scene.settings.max_depth;
-  o.cancelled = [&] {
-    std::lock_guard lock(mutex_);
-    return requested_ != r.generation;
-  };
+  o.cancelled = [&] { return latest_.load(std::memory_order_relaxed) != r.generation; };
   o.on_pass = [&](const Film& film, std::uint32_t spp) { publish({film, r.generation, spp, seconds()}); };
   trace::render(scene, o);
 }

@@ -6,11 +6,13 @@
 // frame. Frames are published whole, under a lock, and only for the latest request: the
 // caller (the window's thread) never blocks on a render and never sees a torn or stale frame.
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 
 #include "radiant/image/film.h"
@@ -59,6 +61,13 @@ class LiveRender {
   std::optional<Frame> latest_after(std::uint64_t generation, std::uint32_t spp) const;
   // Whether the latest request is still being rendered (a ray tracer not yet at its spp).
   bool busy() const;
+  // Why the latest request's render failed (an exception on the worker: a camera on its
+  // look-at point, memory), if it did; the worker goes on with the next request.
+  struct Failure {
+    std::string message;
+    std::uint64_t generation = 0;
+  };
+  std::optional<Failure> failure() const;
   // Blocks until the worker rests (tests; a window never waits).
   void wait_until_idle() const;
 
@@ -78,6 +87,8 @@ class LiveRender {
   std::uint64_t requested_ = 0;  // the latest request's generation
   bool running_ = false, quit_ = false;
   std::optional<Frame> frame_;
+  std::optional<Failure> error_;
+  std::atomic<std::uint64_t> latest_{0};  // requested_, read without the lock by the cancellation test
   // The worker's own: the scene it last copied (and from which pointer), the rasterizer's
   // context, kept between frames.
   struct Contexts;

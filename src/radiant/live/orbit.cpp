@@ -34,7 +34,11 @@ Camera orbit(const Camera& camera, float yaw, float pitch) {
 Camera dolly(const Camera& camera, float factor) {
   Camera c = camera;
   const Vec3 offset = camera.position - camera.look_at;
-  c.position = camera.look_at + offset * std::max(1e-3f, 1 - factor);
+  const Vec3 moved = offset * std::max(1e-3f, 1 - factor);
+  // Not nearer than floats can tell eye and point apart (the view would be undefined).
+  const Vec3 p = camera.look_at;
+  if (length(moved) < 1e-4f * (1 + std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}))) return c;
+  c.position = camera.look_at + moved;
   return c;
 }
 

@@ -13,7 +13,8 @@ namespace radiant::live {
 Camera orbit(const Camera& camera, float yaw, float pitch);
 
 // Moves the eye towards the look-at point by `factor` of its distance (0.1: a tenth nearer;
-// negative: away); the point stays, and the eye never reaches it.
+// negative: away); the point stays, and the eye never comes nearer than 1e-4 of the point's
+// coordinates (it stays where it is instead).
 Camera dolly(const Camera& camera, float factor);
 
 // Slides eye and look-at point together across the view by (right, up) times the distance

@@ -120,7 +120,7 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
       const bool finished = pass_spp >= target_spp;
       const bool cancelled = o.cancelled && o.cancelled();
       // A pass cut short by a cancellation is no image to show.
-      if (o.on_pass && !cancelled && !interrupt_requested()) o.on_pass(acc.film(), pass_spp);
+      if (o.on_pass && !cancelled && !interrupt_requested() && !texture_cache_failed()) o.on_pass(acc.film(), pass_spp);
       const bool stopping = interrupt_requested() || out_of_time || finished || texture_cache_failed() || cancelled;
       if (!o.checkpoint.empty() && checkpoint_error.empty() && !texture_cache_failed() &&
           (stopping || seconds_since(last_checkpoint) >= o.checkpoint_interval)) {
