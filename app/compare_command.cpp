@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "commands.h"
+#include "radiant/image/false_colour.h"
 #include "output_paths.h"
 #include "radiant/image/image_format.h"
 #include "radiant/image/image_io.h"
@@ -56,22 +57,6 @@ void compare_surfaces(const Scene& scene, const Film& a, const Film& b) {
     std::printf("surface %zu \"%s\" pixels %d luminance %.6g %.6g ratio %s\n", m, scene.meshes[m].name.c_str(), count[m], la, lb,
                 ratio);
   }
-}
-
-// Blue (no error) through green and yellow to red (|a - b| >= max): a simple ramp that reads
-// at a glance. The scale is the largest luminance difference in the image.
-Film false_colour_difference(const Film& a, const Film& b) {
-  Film out(a.width(), a.height());
-  float largest = 0;
-  for (std::size_t i = 0; i < a.pixels().size(); ++i)
-    largest = std::max(largest, std::abs((a.pixels()[i] - b.pixels()[i]).luminance()));
-  for (std::size_t i = 0; i < a.pixels().size(); ++i) {
-    const float t = largest > 0 ? std::abs((a.pixels()[i] - b.pixels()[i]).luminance()) / largest : 0;
-    const float r = std::clamp(2 * t - 0.5f, 0.0f, 1.0f), g = std::clamp(2 - std::abs(4 * t - 2), 0.0f, 1.0f),
-                blue = std::clamp(1 - 2 * t, 0.0f, 1.0f);
-    out.pixels()[i] = Rgb(r, g, blue);
-  }
-  return out;
 }
 
 }  // namespace

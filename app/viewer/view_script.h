@@ -5,6 +5,8 @@
 //   spp N            exposure EV          tonemap clamp|aces
 //   orbit YAW PITCH  (degrees)            dolly FACTOR                 pan RIGHT UP
 //   albedo MATERIAL R G B                 (a Lambertian material's reflectance)
+//   split off|raster|whitted|direct|path  (a second renderer right of the wipe)   wipe F (0 to 1)
+//   show image|luminance|difference       reference (the image shown now, for the difference)
 //   wait             (until the render of what was asked is complete, and shown)
 //   save FILE        (the image, as `radiant render` writes it)
 //   screenshot FILE  (the window, controls and all, as a PNG)

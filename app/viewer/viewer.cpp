@@ -5,7 +5,9 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl2.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -14,6 +16,7 @@
 
 #include "radiant/color/srgb.h"
 #include "radiant/geometry/scene_bounds.h"
+#include "radiant/image/false_colour.h"
 #include "radiant/image/image_io.h"
 #include "radiant/image/png_io.h"
 #include "radiant/live/orbit.h"
@@ -49,6 +52,9 @@ std::vector<std::uint8_t> display_bytes(const Film& film, float exposure, ToneCu
   for (Rgb& p : exposed.pixels()) p = apply_exposure(p, exposure);
   return encode_srgb8(exposed, curve);
 }
+
+// The false-colour luminance view's range: a decade below 0.01 to 10, blue to red.
+constexpr float kLuminanceLow = 1e-3f, kLuminanceHigh = 10;
 
 // The window's pixels (controls and all) as a PNG, through the sRGB decoding that the PNG
 // writer's encoding undoes.
@@ -96,12 +102,42 @@ struct Session {
   std::shared_ptr<const Scene> shared;  // what the engine renders; renewed after edits other than the camera's
   bool edited = true;
 
+  // Teaching views: a second renderer right of the wipe, on the same scene and camera; the
+  // image as itself, as false-colour luminance, or as its difference to a saved reference.
+  bool split = false;
+  float wipe = 0.5f;  // the split's place, a fraction of the width
+  live::View other_view;
+  live::LiveRender other;
+  std::uint64_t other_requested = 0;
+  std::optional<live::Frame> other_frame;
+  enum class Look { kImage, kLuminance, kDifference } look = Look::kImage;
+  std::optional<Film> reference;
+
   void submit() {
     if (edited || !shared) shared = std::make_shared<const Scene>(scene), edited = false;
     view.camera = scene.camera;
     requested = engine.request(shared, view);
+    if (split) {
+      live::View v = other_view;
+      v.width = view.width, v.height = view.height, v.threads = view.threads, v.spp = view.spp, v.camera = view.camera;
+      v.shadows = view.shadows;
+      other_requested = other.request(shared, v);
+    }
   }
-  bool complete() const { return !engine.busy() && frame && frame->generation == requested; }
+  bool complete() const {
+    const bool mine = !engine.busy() && frame && frame->generation == requested;
+    return mine && (!split || (!other.busy() && other_frame && other_frame->generation == other_requested));
+  }
+  // What the window shows: this renderer's image, the other's right of the wipe.
+  Film composed() const {
+    Film f = frame->film;
+    if (split && other_frame && other_frame->film.width() == f.width() && other_frame->film.height() == f.height()) {
+      const int cut = int(wipe * float(f.width()));
+      for (int y = 0; y < f.height(); ++y)
+        for (int x = cut; x < f.width(); ++x) f.at(x, y) = other_frame->film.at(x, y);
+    }
+    return f;
+  }
 };
 
 // One scripted action; false while it must wait.
@@ -128,6 +164,8 @@ bool perform(Session& s, const ViewAction& a, GLFWwindow* window, bool& quit) {
   if (a.verb == "shading") one_of({"flat", "gouraud", "phong"});
   if (a.verb == "shadows") one_of({"on", "off"});
   if (a.verb == "tonemap") one_of({"clamp", "aces"});
+  if (a.verb == "split") one_of({"off", "raster", "whitted", "direct", "path"});
+  if (a.verb == "show") one_of({"image", "luminance", "difference"});
   if (a.verb == "spp" && !(number(0) >= 1)) throw std::invalid_argument("spp: at least 1");
   if (a.verb == "wait") return s.complete();
   if (a.verb == "quit") quit = true;
@@ -140,7 +178,21 @@ bool perform(Session& s, const ViewAction& a, GLFWwindow* window, bool& quit) {
     s.exposure = number(0), s.reshow = true;
   } else if (a.verb == "tonemap") {
     s.curve = tone_curve_named(w0).value_or(ToneCurve::kClamp), s.reshow = true;
+  } else if (a.verb == "show") {
+    s.look = w0 == "luminance" ? Session::Look::kLuminance : w0 == "difference" ? Session::Look::kDifference : Session::Look::kImage;
+    s.reshow = true;
+  } else if (a.verb == "reference") {
+    if (!s.frame) return false;
+    s.reference = s.composed();
+  } else if (a.verb == "wipe") {
+    s.wipe = std::clamp(number(0), 0.0f, 1.0f), s.reshow = true;
   } else {
+    if (a.verb == "split") {
+      s.split = w0 != "off";
+      s.other_view.mode = w0 == "whitted" ? live::Mode::kWhitted : w0 == "direct" ? live::Mode::kDirect : w0 == "path" ? live::Mode::kPath : live::Mode::kRaster;
+      s.other_view.shading = s.view.shading;
+      s.reshow = true;
+    }
     if (a.verb == "renderer") {
       s.view.mode = w0 == "whitted" ? live::Mode::kWhitted : w0 == "direct" ? live::Mode::kDirect : w0 == "path" ? live::Mode::kPath : live::Mode::kRaster;
     } else if (a.verb == "shading") {
@@ -190,6 +242,20 @@ bool controls(Session& s, int image_width) {
   int curve = s.curve == ToneCurve::kAcesFitted ? 1 : 0;
   const char* curves[] = {"clamp", "ACES fitted"};
   if (ImGui::Combo("tone curve", &curve, curves, 2)) s.curve = curve ? ToneCurve::kAcesFitted : ToneCurve::kClamp, s.reshow = true;
+  ImGui::Separator();
+  // Teaching views.
+  if (ImGui::Checkbox("split with", &s.split)) changed = true, s.reshow = true;
+  ImGui::SameLine();
+  int other = choice_of(s.other_view);
+  if (ImGui::Combo("##other", &other, labels, int(std::size(kChoices))))
+    s.other_view.mode = kChoices[other].mode, s.other_view.shading = kChoices[other].shading, changed = s.split;
+  if (s.split) s.reshow |= ImGui::SliderFloat("wipe", &s.wipe, 0, 1, "%.2f");
+  int look = int(s.look);
+  const char* looks[] = {"image", "false-colour luminance", "difference to reference"};
+  if (ImGui::Combo("show", &look, looks, 3)) s.look = Session::Look(look), s.reshow = true;
+  if (ImGui::Button("set reference") && s.frame) s.reference = s.composed(), s.reshow = true;
+  if (s.look == Session::Look::kLuminance) ImGui::Text("blue %.3g ... green %.3g ... red %.3g", kLuminanceLow, std::sqrt(kLuminanceLow * kLuminanceHigh), kLuminanceHigh);
+  if (s.look == Session::Look::kDifference) ImGui::Text(s.reference ? "blue: equal, red: the largest difference" : "no reference set");
   ImGui::Separator();
   if (ImGui::CollapsingHeader("Lambertian materials", ImGuiTreeNodeFlags_DefaultOpen))
     for (Material& m : s.scene.materials)
@@ -258,8 +324,17 @@ int run_viewer(Scene scene, const ViewerOptions& options) {
     if (script.empty()) glfwWaitEventsTimeout(1.0 / 60);  // idle without spinning; frames arrive by polling
     else glfwPollEvents();
     if (auto f = s.engine.latest_after(s.frame ? s.frame->generation : 0, s.frame ? s.frame->spp : 0)) s.frame = std::move(f), s.reshow = true;
+    if (s.split)
+      if (auto f = s.other.latest_after(s.other_frame ? s.other_frame->generation : 0, s.other_frame ? s.other_frame->spp : 0))
+        s.other_frame = std::move(f), s.reshow = true;
     if (s.reshow && s.frame) {
-      const std::vector<std::uint8_t> bytes = display_bytes(s.frame->film, s.exposure, s.curve);
+      const Film shown = s.composed();
+      const bool against = s.look == Session::Look::kDifference && s.reference && s.reference->width() == shown.width() &&
+                           s.reference->height() == shown.height();
+      const std::vector<std::uint8_t> bytes =
+          s.look == Session::Look::kLuminance ? encode_srgb8(false_colour_luminance(shown, kLuminanceLow, kLuminanceHigh))
+          : against                           ? encode_srgb8(false_colour_difference(shown, *s.reference))
+                                              : display_bytes(shown, s.exposure, s.curve);
       glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
       glBindTexture(GL_TEXTURE_2D, texture);
       glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, s.frame->film.width(), s.frame->film.height(), 0, GL_RGB, GL_UNSIGNED_BYTE, bytes.data());
@@ -268,6 +343,7 @@ int run_viewer(Scene scene, const ViewerOptions& options) {
     ImGui_ImplOpenGL2_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
+    const bool script_running = !script.empty();
     bool changed = controls(s, image_w);
     // The mouse moves the camera where the controls do not take it.
     const ImGuiIO& io = ImGui::GetIO();
@@ -287,6 +363,10 @@ int run_viewer(Scene scene, const ViewerOptions& options) {
       // The image at the top left, one texel a pixel, under the controls' window.
       ImGui::GetBackgroundDrawList()->AddImage(reinterpret_cast<ImTextureID>(std::uintptr_t(texture)), ImVec2(0, 0),
                                                ImVec2(float(s.frame->film.width()), float(s.frame->film.height())));
+      if (s.split && !script_running) {  // the wipe's line (not in scripted screenshots, which compare pixels)
+        const float x = float(int(s.wipe * float(s.frame->film.width())));
+        ImGui::GetBackgroundDrawList()->AddLine(ImVec2(x, 0), ImVec2(x, float(s.frame->film.height())), IM_COL32(255, 255, 255, 160));
+      }
     }
     ImGui::Render();
     int fw = 0, fh = 0;

@@ -15,7 +15,10 @@
 #include <cstring>
 #include <string>
 
+#include "radiant/color/srgb.h"
+#include "radiant/image/false_colour.h"
 #include "radiant/image/image_io.h"
+#include "radiant/image/png_io.h"
 #include "support/cli_runner.h"
 
 using Viewer = radiant::test::CliTest;
@@ -120,6 +123,40 @@ TEST_F(Viewer, AScriptedSessionSavesWhatTheCommandLineRenders) {
   EXPECT_GT(blue_after, 1.5 * red_after);  // under the light's warm colour
   // The orbit moved the view.
   EXPECT_GT(rmse(radiant::read_image(path("orbit.png")), blue, 96, 72), 0.02);
+}
+
+// The teaching views: raster left of the wipe and the path tracer right of it, each the command
+// line's image there; then the raster image as false-colour luminance, pixel for pixel the
+// ramp of the command line's linear image (a PFM: floats, as the viewer has them).
+TEST_F(Viewer, ASplitShowsTwoRenderersAndFalseColourShowsLuminance) {
+  const VirtualDisplay x;
+  ASSERT_FALSE(x.display().empty());
+  const std::string script = write("split.txt", "split path\nspp 4\nwipe 0.25\nwait\nscreenshot " + path("split.png") +
+                                                    "\nsplit off\nshow luminance\nwait\nscreenshot " + path("lum.png") + "\nquit\n");
+  const std::string size = " --size 96x72 --threads 2 ";
+  const auto r = radiant::test::run_radiant_after("export DISPLAY=" + x.display() + "; timeout 120 \\", "view cornell" + size + "--script " + script);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_EQ(radiant::test::run_radiant("render cornell -q" + size + "-o " + path("raster.pfm")).exit_code, 0);
+  ASSERT_EQ(radiant::test::run_radiant("render cornell -q --renderer path --spp 4" + size + "-o " + path("path.png")).exit_code, 0);
+  ASSERT_EQ(radiant::test::run_radiant("render cornell -q" + size + "-o " + path("raster.png")).exit_code, 0);
+  const radiant::Film split = radiant::read_image(path("split.png")), raster = radiant::read_image(path("raster.png"));
+  const radiant::Film traced = radiant::read_image(path("path.png"));
+  double left = 0, right = 0;
+  for (int y = 0; y < 72; ++y)
+    for (int x = 0; x < 96; ++x)
+      for (int c = 0; c < 3; ++c) (x < 24 ? left : right) += std::abs(split.at(x, y)[c] - (x < 24 ? raster : traced).at(x, y)[c]);
+  EXPECT_LT(left, 1e-4) << "left of the wipe is not the rasterizer's image";
+  EXPECT_LT(right, 1e-4) << "right of the wipe is not the path tracer's image";
+  // The ramp of the linear image, encoded as the PNG writer encodes it.
+  const radiant::Film ramp = radiant::false_colour_luminance(radiant::read_image(path("raster.pfm")), 1e-3f, 10);
+  const std::vector<std::uint8_t> expected = radiant::encode_srgb8(ramp);
+  const radiant::Film lum = radiant::read_image(path("lum.png"));
+  int off = 0;
+  for (int y = 0; y < 72; ++y)
+    for (int x = 0; x < 96; ++x)
+      for (int c = 0; c < 3; ++c)
+        off += radiant::srgb_encode_8bit(lum.at(x, y)[c]) != expected[(std::size_t(y) * 96 + std::size_t(x)) * 3 + std::size_t(c)];
+  EXPECT_EQ(off, 0);
 }
 
 TEST_F(Viewer, ABadScriptIsOneLineNamingItsLine) {
