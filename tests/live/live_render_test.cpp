@@ -49,7 +49,8 @@ TEST(LiveRender, ARasterRequestIsTheCommandLinesFrame) {
   EXPECT_FALSE(engine.latest_after(g, 0)) << "nothing newer than what was shown";
 }
 
-// The path tracer refines in passes; the last is the one-shot render of the same samples.
+// The path tracer refines a sample per pixel a pass (the window may skip some); the last is
+// the one-shot render of the same samples, which takes them in doubling passes.
 TEST(LiveRender, ATracerRefinesPassByPassToTheOneShotImage) {
   const auto scene = cornell();
   live::LiveRender engine;
@@ -71,6 +72,7 @@ TEST(LiveRender, ATracerRefinesPassByPassToTheOneShotImage) {
   engine.wait_until_idle();
   EXPECT_FALSE(engine.busy());
   EXPECT_EQ(passes.back(), 8u);
+  for (std::size_t i = 1; i < passes.size(); ++i) EXPECT_GT(passes[i], passes[i - 1]);
   trace::TraceOptions o;
   o.width = 32, o.height = 24, o.threads = 2, o.spp = 8;
   o.integrator.max_depth = scene->settings.max_depth;

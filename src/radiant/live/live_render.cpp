@@ -124,6 +124,7 @@ void LiveRender::render(const Request& r, const Scene& scene) {
   o.integrator.max_depth = scene.settings.max_depth;
   o.cancelled = [&] { return latest_.load(std::memory_order_relaxed) != r.generation; };
   o.on_pass = [&](const Film& film, std::uint32_t spp) { publish({film, r.generation, spp, seconds()}); };
+  o.one_sample_passes = true;  // an update per sample per pixel
   trace::render(scene, o);
 }
 

@@ -2,8 +2,7 @@
 // Rendering while the user edits: the engine under `radiant view`. One worker thread renders
 // the latest request; a new request cancels the running one at its next tile and starts at
 // once. The rasterizer draws a frame in a context it keeps (no page faults from frame to
-// frame); the ray tracers refine in passes of 1, 2, 4, ... samples per pixel, each pass a
-// frame. Frames are published whole, under a lock, and only for the latest request: the
+// frame); the ray tracers refine one sample per pixel a pass, each pass a frame. Frames are published whole, under a lock, and only for the latest request: the
 // caller (the window's thread) never blocks on a render and never sees a torn or stale frame.
 
 #include <atomic>

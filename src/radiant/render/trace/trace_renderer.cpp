@@ -95,7 +95,9 @@ Film render(const Scene& scene, const TraceOptions& o, TraceReport* report) {
     };
 
     // Passes of doubling size give a quick first image, then grow towards the target.
-    for (std::uint32_t pass_spp = 1;; pass_spp = std::uint32_t(std::min<std::uint64_t>(target_spp, 2ull * pass_spp))) {
+    const std::uint64_t growth = o.one_sample_passes ? 1 : 0;  // 0: doubling
+    for (std::uint32_t pass_spp = 1;;
+         pass_spp = std::uint32_t(std::min<std::uint64_t>(target_spp, growth ? pass_spp + growth : 2ull * pass_spp))) {
       tbb::parallel_for(
           tbb::blocked_range2d<int>(0, o.height, kTile, 0, o.width, kTile), [&](const tbb::blocked_range2d<int>& r) {
             if (stop_requested()) return;

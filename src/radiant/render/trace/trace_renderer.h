@@ -27,9 +27,12 @@ struct TraceOptions : RenderOptions {
   bool filter_textures = true;  // over each pixel's ray cone; false: point lookups (tests)
   // For interactive callers (live/live_render.h): asked between tiles, true stops the render
   // as Ctrl-C does; and called after each pass (1, 2, 4, ... samples per pixel) with the image
-  // so far. Either may be empty.
+  // so far (1, 2, 3, ... with one_sample_passes). Either may be empty.
   std::function<bool()> cancelled;
   std::function<void(const Film& image, std::uint32_t spp)> on_pass;
+  // Passes of one more sample per pixel each, instead of doubling: a steady stream of updates
+  // for a window (the samples, and so the image, are the same either way).
+  bool one_sample_passes = false;
 };
 
 struct TraceReport {
