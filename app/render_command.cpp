@@ -146,7 +146,9 @@ int run(const RenderArgs& args, const std::function<bool(const std::string&)>& g
   // A texture tile that could not be read back (an I/O error) saw black: nothing is written.
   if (const auto failure = texture_cache_failure()) throw std::runtime_error(*failure + "; nothing written");
 
-  WriteOptions write{.exposure_stops = settings.exposure, .tone_curve = settings.tone_curve};
+  WriteOptions write;
+  write.exposure_stops = settings.exposure;
+  write.tone_curve = settings.tone_curve;
   if (!args.aovs.empty()) {
     std::vector<trace::Aov> aovs;
     for (const std::string& name : args.aovs) aovs.push_back(*trace::aov_named(name));  // CLI::IsMember checked

@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "scene_input.h"
 #include "radiant/image/tonemap.h"
+#include "radiant/import/builtin_scenes.h"
 #if defined(RADIANT_HAVE_VIEWER)
 #include "viewer/viewer.h"
 #endif
@@ -64,6 +65,13 @@ Command add_view_command(CLI::App& app) {
     o.exposure = args->exposure.value_or(scene.settings.exposure);
     o.tone_curve = args->tonemap ? *tone_curve_named(*args->tonemap) : scene.settings.tone_curve;
     o.script = args->script;
+    if (!builtin_scene(args->scene)) {
+      o.scene_file = args->scene;
+      o.reload = [](const std::string& file) {
+        std::vector<std::string> files;
+        return load(file, false, files);
+      };
+    }
     return run_viewer(std::move(scene), o);
 #else
     throw std::runtime_error("this radiant was built without the viewer: it needs GLFW, OpenGL and Dear ImGui "

@@ -12,7 +12,7 @@ std::vector<ViewAction> read_view_script(const std::string& path) {
   static const std::map<std::string, int> kVerbs = {
       {"renderer", 1}, {"shading", 1}, {"shadows", 1}, {"spp", 1},  {"exposure", 1}, {"tonemap", 1}, {"orbit", 2},
       {"dolly", 1},    {"pan", 2},     {"albedo", 4},  {"wait", 0}, {"save", 1},     {"screenshot", 1}, {"quit", 0},
-      {"split", 1},    {"wipe", 1},    {"show", 1},    {"reference", 0}};
+      {"split", 1},    {"wipe", 1},    {"show", 1},    {"reference", 0}, {"sleep", 1}};
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path + ": cannot read the script");
   std::vector<ViewAction> actions;

@@ -10,6 +10,7 @@
 //   wait             (until the render of what was asked is complete, and shown)
 //   save FILE        (the image, as `radiant render` writes it)
 //   screenshot FILE  (the window, controls and all, as a PNG)
+//   sleep SECONDS    (the window goes on meanwhile: a changed scene file is reloaded)
 //   quit
 // Blank lines and lines starting with # are skipped.
 

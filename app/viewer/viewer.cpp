@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -38,7 +39,10 @@ constexpr Choice kChoices[] = {{"raster, flat", live::Mode::kRaster, ShadingMode
                                {"raster, Phong", live::Mode::kRaster, ShadingMode::kPhong},
                                {"Whitted ray tracer", live::Mode::kWhitted, ShadingMode::kPhong},
                                {"direct lighting", live::Mode::kDirect, ShadingMode::kPhong},
-                               {"path tracer", live::Mode::kPath, ShadingMode::kPhong}};
+                               {"path tracer", live::Mode::kPath, ShadingMode::kPhong},
+                               {"AOV: albedo", live::Mode::kAlbedo, ShadingMode::kPhong},
+                               {"AOV: shading normal", live::Mode::kNormal, ShadingMode::kPhong},
+                               {"AOV: depth", live::Mode::kDepth, ShadingMode::kPhong}};
 
 int choice_of(const live::View& v) {
   for (int i = 0; i < int(std::size(kChoices)); ++i)
@@ -112,6 +116,8 @@ struct Session {
   std::optional<live::Frame> other_frame;
   enum class Look { kImage, kLuminance, kDifference } look = Look::kImage;
   std::optional<Film> reference;
+  std::string reload_error;  // why the changed scene file could not be read; empty: none
+  std::optional<std::chrono::steady_clock::time_point> sleep_until;  // a script's sleep
 
   void submit() {
     if (edited || !shared) shared = std::make_shared<const Scene>(scene), edited = false;
@@ -160,7 +166,7 @@ bool perform(Session& s, const ViewAction& a, GLFWwindow* window, bool& quit) {
   // A render that failed fails the script, which would otherwise wait for it for ever.
   if (const auto failed = s.engine.failure(); failed && (a.verb == "wait" || a.verb == "save"))
     throw std::runtime_error("the render failed: " + failed->message);
-  if (a.verb == "renderer") one_of({"raster", "whitted", "direct", "path"});
+  if (a.verb == "renderer") one_of({"raster", "whitted", "direct", "path", "albedo", "normal", "depth"});
   if (a.verb == "shading") one_of({"flat", "gouraud", "phong"});
   if (a.verb == "shadows") one_of({"on", "off"});
   if (a.verb == "tonemap") one_of({"clamp", "aces"});
@@ -168,10 +174,18 @@ bool perform(Session& s, const ViewAction& a, GLFWwindow* window, bool& quit) {
   if (a.verb == "show") one_of({"image", "luminance", "difference"});
   if (a.verb == "spp" && !(number(0) >= 1)) throw std::invalid_argument("spp: at least 1");
   if (a.verb == "wait") return s.complete();
+  if (a.verb == "sleep") {
+    if (!s.sleep_until) s.sleep_until = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(number(0)));
+    if (std::chrono::steady_clock::now() < *s.sleep_until) return false;
+    s.sleep_until.reset();
+    return true;
+  }
   if (a.verb == "quit") quit = true;
   else if (a.verb == "save") {
     if (!s.frame) return false;
-    write_image(s.frame->film, w0, {.exposure_stops = s.exposure, .tone_curve = s.curve});
+    WriteOptions o;
+    o.exposure_stops = s.exposure, o.tone_curve = s.curve;
+    write_image(s.frame->film, w0, o);
   } else if (a.verb == "screenshot") {
     screenshot(window, w0);
   } else if (a.verb == "exposure") {
@@ -194,7 +208,9 @@ bool perform(Session& s, const ViewAction& a, GLFWwindow* window, bool& quit) {
       s.reshow = true;
     }
     if (a.verb == "renderer") {
-      s.view.mode = w0 == "whitted" ? live::Mode::kWhitted : w0 == "direct" ? live::Mode::kDirect : w0 == "path" ? live::Mode::kPath : live::Mode::kRaster;
+      s.view.mode = w0 == "whitted" ? live::Mode::kWhitted : w0 == "direct" ? live::Mode::kDirect : w0 == "path" ? live::Mode::kPath
+                    : w0 == "albedo" ? live::Mode::kAlbedo : w0 == "normal" ? live::Mode::kNormal : w0 == "depth" ? live::Mode::kDepth
+                    : live::Mode::kRaster;
     } else if (a.verb == "shading") {
       s.view.shading = w0 == "flat" ? ShadingMode::kFlat : w0 == "gouraud" ? ShadingMode::kGouraud : ShadingMode::kPhong;
     } else if (a.verb == "shadows") {
@@ -257,12 +273,28 @@ bool controls(Session& s, int image_width) {
   if (s.look == Session::Look::kLuminance) ImGui::Text("blue %.3g ... green %.3g ... red %.3g", kLuminanceLow, std::sqrt(kLuminanceLow * kLuminanceHigh), kLuminanceHigh);
   if (s.look == Session::Look::kDifference) ImGui::Text(s.reference ? "blue: equal, red: the largest difference" : "no reference set");
   ImGui::Separator();
-  if (ImGui::CollapsingHeader("Lambertian materials", ImGuiTreeNodeFlags_DefaultOpen))
-    for (Material& m : s.scene.materials)
-      if (Lambert* l = std::get_if<Lambert>(&m.bsdf))
-        if (ImGui::ColorEdit3(m.name.empty() ? "(unnamed)" : m.name.c_str(), &l->reflectance.r, ImGuiColorEditFlags_Float))
-          changed = s.edited = true;
+  if (ImGui::CollapsingHeader("materials", ImGuiTreeNodeFlags_DefaultOpen))
+    for (Material& m : s.scene.materials) {
+      const std::string name = m.name.empty() ? "(unnamed)" : m.name;
+      bool edit = false;
+      ImGui::PushID(&m);
+      if (Lambert* l = std::get_if<Lambert>(&m.bsdf)) {
+        edit |= ImGui::ColorEdit3(name.c_str(), &l->reflectance.r, ImGuiColorEditFlags_Float);
+      } else if (Phong* p = std::get_if<Phong>(&m.bsdf)) {  // kd + ks <= 1 keeps it energy-conserving
+        ImGui::Text("%s (Phong)", name.c_str());
+        edit |= ImGui::ColorEdit3("kd", &p->kd.r, ImGuiColorEditFlags_Float);
+        edit |= ImGui::ColorEdit3("ks", &p->ks.r, ImGuiColorEditFlags_Float);
+        edit |= ImGui::SliderFloat("exponent", &p->exponent, 1, 10000, "%.0f", ImGuiSliderFlags_Logarithmic);
+        p->ks = Rgb(std::min(p->ks.r, 1 - p->kd.r), std::min(p->ks.g, 1 - p->kd.g), std::min(p->ks.b, 1 - p->kd.b));
+      } else if (Glossy* g = std::get_if<Glossy>(&m.bsdf)) {
+        ImGui::Text("%s (fuzzy mirror)", name.c_str());
+        edit |= ImGui::SliderFloat("roughness", &g->roughness, 0, 1);
+      }
+      ImGui::PopID();
+      if (edit) changed = s.edited = true;
+    }
   ImGui::Separator();
+  if (!s.reload_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", s.reload_error.c_str());
   if (const auto failed = s.engine.failure())
     ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "render failed: %s", failed->message.c_str());
   if (s.frame) {
@@ -318,12 +350,34 @@ int run_viewer(Scene scene, const ViewerOptions& options) {
   s.submit();
   std::size_t next = 0;
   bool quit = false;
+  // The scene file's last change, looked at twice a second.
+  std::error_code ignored;
+  auto modified = options.scene_file.empty() ? std::filesystem::file_time_type() : std::filesystem::last_write_time(options.scene_file, ignored);
+  auto looked = std::chrono::steady_clock::now();
   double last_x = 0, last_y = 0;
   glfwGetCursorPos(window, &last_x, &last_y);
   while (!quit && !glfwWindowShouldClose(window)) {
     if (script.empty()) glfwWaitEventsTimeout(1.0 / 60);  // idle without spinning; frames arrive by polling
     else glfwPollEvents();
     if (auto f = s.engine.latest_after(s.frame ? s.frame->generation : 0, s.frame ? s.frame->spp : 0)) s.frame = std::move(f), s.reshow = true;
+    if (!options.scene_file.empty() && std::chrono::steady_clock::now() - looked > std::chrono::milliseconds(500)) {
+      looked = std::chrono::steady_clock::now();
+      std::error_code error;
+      const auto now = std::filesystem::last_write_time(options.scene_file, error);
+      if (!error && now != modified) {
+        modified = now;
+        try {
+          const Camera camera = s.scene.camera;
+          s.scene = options.reload(options.scene_file);
+          s.scene.camera = camera;
+          s.reload_error.clear();
+          s.edited = true;
+          s.submit();
+        } catch (const std::exception& e) {
+          s.reload_error = std::string("not reloaded: ") + e.what();  // the last good scene stays
+        }
+      }
+    }
     if (s.split)
       if (auto f = s.other.latest_after(s.other_frame ? s.other_frame->generation : 0, s.other_frame ? s.other_frame->spp : 0))
         s.other_frame = std::move(f), s.reshow = true;

@@ -3,6 +3,7 @@
 // (GLFW), its controls (Dear ImGui) and OpenGL only show the image; Radiant's own renderers
 // draw it on worker threads (live/live_render.h), so the window never waits for a render.
 
+#include <functional>
 #include <string>
 
 #include "radiant/image/tonemap.h"
@@ -17,6 +18,10 @@ struct ViewerOptions {
   float exposure = 0;     // stops
   ToneCurve tone_curve = ToneCurve::kClamp;
   std::string script;     // view_script.h; empty: an interactive session
+  // The scene's file, reloaded when it changes on disk (the camera stays where the user put
+  // it); empty for a built-in scene. `reload` reads it as the command did.
+  std::string scene_file;
+  std::function<Scene(const std::string&)> reload;
 };
 
 // Runs until the window closes (or the script quits); 0. Throws std::runtime_error when no

@@ -89,15 +89,15 @@ double rmse(const radiant::Film& a, const radiant::Film& b, int width, int heigh
 }  // namespace
 
 TEST_F(Viewer, AScriptedSessionSavesWhatTheCommandLineRenders) {
-  const VirtualDisplay x;
-  ASSERT_FALSE(x.display().empty()) << "Xvfb did not start (scripts/install-deps installs xvfb)";
+  const VirtualDisplay xvfb;
+  ASSERT_FALSE(xvfb.display().empty()) << "Xvfb did not start (scripts/install-deps installs xvfb)";
   const std::string script = write("session.txt", "wait\nsave " + path("raster.png") + "\nscreenshot " + path("shot.png") +
                                                       "\nrenderer path\nspp 4\nwait\nsave " + path("path.png") +
                                                       "\nrenderer raster\nalbedo red 0.05 0.05 0.63\nwait\nsave " +
                                                       path("blue.png") + "\norbit 25 10\nwait\nsave " + path("orbit.png") + "\nquit\n");
   const std::string size = " --size 96x72 --threads 2 ";
   // A session that never ends is a failure, not a hung test.
-  const auto r = radiant::test::run_radiant_after("export DISPLAY=" + x.display() + "; timeout 120 \\", "view cornell" + size + "--script " + script);
+  const auto r = radiant::test::run_radiant_after("export DISPLAY=" + xvfb.display() + "; timeout 120 \\", "view cornell" + size + "--script " + script);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_EQ(radiant::test::run_radiant("render cornell -q" + size + "-o " + path("cli_raster.png")).exit_code, 0);
   ASSERT_EQ(radiant::test::run_radiant("render cornell -q --renderer path --spp 4" + size + "-o " + path("cli_path.png")).exit_code, 0);
@@ -129,12 +129,12 @@ TEST_F(Viewer, AScriptedSessionSavesWhatTheCommandLineRenders) {
 // line's image there; then the raster image as false-colour luminance, pixel for pixel the
 // ramp of the command line's linear image (a PFM: floats, as the viewer has them).
 TEST_F(Viewer, ASplitShowsTwoRenderersAndFalseColourShowsLuminance) {
-  const VirtualDisplay x;
-  ASSERT_FALSE(x.display().empty());
+  const VirtualDisplay xvfb;
+  ASSERT_FALSE(xvfb.display().empty());
   const std::string script = write("split.txt", "split path\nspp 4\nwipe 0.25\nwait\nscreenshot " + path("split.png") +
                                                     "\nsplit off\nshow luminance\nwait\nscreenshot " + path("lum.png") + "\nquit\n");
   const std::string size = " --size 96x72 --threads 2 ";
-  const auto r = radiant::test::run_radiant_after("export DISPLAY=" + x.display() + "; timeout 120 \\", "view cornell" + size + "--script " + script);
+  const auto r = radiant::test::run_radiant_after("export DISPLAY=" + xvfb.display() + "; timeout 120 \\", "view cornell" + size + "--script " + script);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_EQ(radiant::test::run_radiant("render cornell -q" + size + "-o " + path("raster.pfm")).exit_code, 0);
   ASSERT_EQ(radiant::test::run_radiant("render cornell -q --renderer path --spp 4" + size + "-o " + path("path.png")).exit_code, 0);
@@ -161,9 +161,9 @@ TEST_F(Viewer, ASplitShowsTwoRenderersAndFalseColourShowsLuminance) {
 
 TEST_F(Viewer, ABadScriptIsOneLineNamingItsLine) {
   const std::string script = write("bad.txt", "wait\nfly 3\n");
-  const VirtualDisplay x;
-  ASSERT_FALSE(x.display().empty());
-  const auto r = radiant::test::run_radiant_after("export DISPLAY=" + x.display(), "view cornell --size 32x24 --script " + script);
+  const VirtualDisplay xvfb;
+  ASSERT_FALSE(xvfb.display().empty());
+  const auto r = radiant::test::run_radiant_after("export DISPLAY=" + xvfb.display(), "view cornell --size 32x24 --script " + script);
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find(script + ":2: unknown action 'fly'"), std::string::npos) << r.output;
   EXPECT_EQ(radiant::test::line_count(r.output), 1) << r.output;

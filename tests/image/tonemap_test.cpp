@@ -38,7 +38,9 @@ TEST(Tonemap, AcesFittedKeepsBlackAndGreyAndRollsOffBelowOne) {
     EXPECT_NEAR(c.r, c.g, 1e-4f) << v;  // grey in, grey out
     EXPECT_NEAR(c.b, c.g, 1e-4f) << v;
     EXPECT_LE(c.g, 1.0f) << v;
-    if (c.g < 1) EXPECT_GT(c.g, last) << "not rising at " << v;
+    if (c.g < 1) {
+      EXPECT_GT(c.g, last) << "not rising at " << v;
+    }
     last = c.g;
   }
   EXPECT_NEAR(aces(1).g, 0.6191f, 1e-3f);

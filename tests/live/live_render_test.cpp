@@ -11,6 +11,7 @@
 
 #include "radiant/import/builtin_scenes.h"
 #include "radiant/render/raster/raster_renderer.h"
+#include "radiant/render/trace/aovs.h"
 #include "radiant/render/trace/trace_renderer.h"
 
 using namespace radiant;
@@ -164,4 +165,23 @@ TEST(LiveRender, AFailedRenderIsReportedAndTheNextOneRuns) {
   EXPECT_FALSE(engine.failure());
   ASSERT_TRUE(engine.latest_after(0, 0));
   EXPECT_EQ(engine.latest_after(0, 0)->generation, g);
+}
+
+// The AOV modes show the layers as images: albedo as it is, depth scaled to its farthest.
+TEST(LiveRender, AovModesShowTheLayers) {
+  const auto scene = cornell();
+  live::LiveRender engine;
+  engine.request(scene, view_of(live::Mode::kAlbedo, 20, 16));
+  engine.wait_until_idle();
+  const Film albedo = engine.latest_after(0, 0)->film;
+  const trace::Aov which[] = {trace::Aov::kAlbedo, trace::Aov::kDepth};
+  const std::vector<ExtraChannel> layers = trace::render_aovs(*scene, 20, 16, which, 2);
+  float deepest = 0;
+  for (const float d : layers[3].values) deepest = std::max(deepest, d);
+  for (std::size_t i = 0; i < albedo.pixels().size(); ++i)
+    EXPECT_EQ(albedo.pixels()[i], Rgb(layers[0].values[i], layers[1].values[i], layers[2].values[i])) << i;
+  engine.request(scene, view_of(live::Mode::kDepth, 20, 16));
+  engine.wait_until_idle();
+  const Film depth = engine.latest_after(0, 0)->film;
+  for (std::size_t i = 0; i < depth.pixels().size(); ++i) EXPECT_FLOAT_EQ(depth.pixels()[i].g, layers[3].values[i] / deepest) << i;
 }

@@ -136,7 +136,7 @@ Film read_exr(const std::string& path) {
       frame.insert("Y", float_channel_slice(film, 0, window));
     } else {
       const char* names[] = {"R", "G", "B"};
-      for (int c = 0; c < 3; ++c) frame.insert(names[c], float_channel_slice(film, c, window));
+      for (int k = 0; k < 3; ++k) frame.insert(names[k], float_channel_slice(film, k, window));
     }
     file.setFrameBuffer(frame);
     file.readPixels(window.min.y, window.max.y);

@@ -24,7 +24,7 @@ struct WriteOptions {
   bool exr_half = true;
   // EXR only: channels beside R, G, B (AOVs), written as they are (no exposure); a non-finite
   // value is written as 0. Other formats refuse them.
-  std::vector<ExtraChannel> extra_channels;
+  std::vector<ExtraChannel> extra_channels = {};
   // The system calls that write the file; null: the real ones. Tests pass ones that fail.
   const FileOps* file_ops = nullptr;
 };

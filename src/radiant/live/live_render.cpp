@@ -1,9 +1,12 @@
 #include "radiant/live/live_render.h"
 
+#include <algorithm>
 #include <chrono>
+#include <span>
 
 #include "radiant/render/raster/raster_context.h"
 #include "radiant/render/raster/raster_renderer.h"
+#include "radiant/render/trace/aovs.h"
 #include "radiant/render/trace/trace_renderer.h"
 
 namespace radiant::live {
@@ -113,6 +116,22 @@ void LiveRender::render(const Request& r, const Scene& scene) {
     o.supersample = v.supersample;
     const Film& film = contexts_->raster.render(scene, o);
     publish({film, r.generation, 0, seconds()});
+    return;
+  }
+  if (v.mode == Mode::kAlbedo || v.mode == Mode::kNormal || v.mode == Mode::kDepth) {
+    const trace::Aov aov = v.mode == Mode::kAlbedo ? trace::Aov::kAlbedo : v.mode == Mode::kNormal ? trace::Aov::kNormal : trace::Aov::kDepth;
+    const std::vector<ExtraChannel> layers = trace::render_aovs(scene, v.width, v.height, std::span(&aov, 1), v.threads);
+    Film film(v.width, v.height);
+    float deepest = 0;
+    if (aov == trace::Aov::kDepth)
+      for (const float d : layers[0].values) deepest = std::max(deepest, d);
+    for (std::size_t i = 0; i < film.pixels().size(); ++i) {
+      Rgb& p = film.pixels()[i];
+      if (aov == trace::Aov::kDepth) p = Rgb(deepest > 0 ? layers[0].values[i] / deepest : 0);
+      else p = Rgb(layers[0].values[i], layers[1].values[i], layers[2].values[i]);
+      if (aov == trace::Aov::kNormal && !(p == Rgb(0))) p = p * 0.5f + Rgb(0.5f);  // nothing seen stays black
+    }
+    publish({std::move(film), r.generation, 0, seconds()});
     return;
   }
   trace::TraceOptions o;

@@ -20,7 +20,9 @@
 
 namespace radiant::live {
 
-enum class Mode { kRaster, kWhitted, kDirect, kPath };
+// The renderers, and three AOVs (render/trace/aovs.h) shown as images: albedo as it is, the
+// shading normal as 0.5 + 0.5 n, depth as grey from black (nearest) to white (farthest).
+enum class Mode { kRaster, kWhitted, kDirect, kPath, kAlbedo, kNormal, kDepth };
 
 // What a frame depends on besides the scene.
 struct View {
