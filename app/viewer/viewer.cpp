@@ -1,6 +1,7 @@
 #include "viewer/viewer.h"
 
 #include <GLFW/glfw3.h>
+#include <tbb/parallel_for.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl2.h>
@@ -26,7 +27,9 @@
 namespace radiant::app {
 namespace {
 
-constexpr int kPanelWidth = 330;  // the controls' column, right of the image (never over it)
+constexpr int kPanelWidth = 330;
+
+int g_input_frames = 3;  // frames still to draw after input (the callbacks in run_viewer set it)  // the controls' column, right of the image (never over it)
 
 // The renderers as the controls list them: a mode, and the rasterizer's shading.
 struct Choice {
@@ -51,10 +54,20 @@ int choice_of(const live::View& v) {
 }
 
 // The film as the PNG writer would encode it: exposure, tone curve, sRGB bytes.
+// In parallel, as write_image does it: exposure, a non-finite channel 0, the curve, the byte.
 std::vector<std::uint8_t> display_bytes(const Film& film, float exposure, ToneCurve curve) {
-  Film exposed = film;
-  for (Rgb& p : exposed.pixels()) p = apply_exposure(p, exposure);
-  return encode_srgb8(exposed, curve);
+  std::vector<std::uint8_t> bytes(film.pixels().size() * 3);
+  const float scale = exposure_scale(exposure);
+  tbb::parallel_for(0, film.height(), [&](int y) {
+    for (int x = 0; x < film.width(); ++x) {
+      const Rgb e = film.at(x, y) * scale;
+      const auto finite = [](float v) { return std::isfinite(v) ? v : 0.0f; };
+      const Rgb c = tone_map(Rgb(finite(e.r), finite(e.g), finite(e.b)), curve);
+      std::uint8_t* b = &bytes[(std::size_t(y) * std::size_t(film.width()) + std::size_t(x)) * 3];
+      b[0] = srgb_encode_8bit_fast(c.r), b[1] = srgb_encode_8bit_fast(c.g), b[2] = srgb_encode_8bit_fast(c.b);
+    }
+  });
+  return bytes;
 }
 
 // The false-colour luminance view's range: a decade below 0.01 to 10, blue to red.
@@ -331,6 +344,15 @@ int run_viewer(Scene scene, const ViewerOptions& options) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
+  // Input marks the next few frames to be drawn (ImGui settles hover and focus over a frame or
+  // two); with none, and no new image, the window is not redrawn at all: drawing it with Mesa's
+  // software OpenGL would take a core from the render threads. ImGui's handlers chain to these.
+  glfwSetCursorPosCallback(window, [](GLFWwindow*, double, double) { g_input_frames = 3; });
+  glfwSetMouseButtonCallback(window, [](GLFWwindow*, int, int, int) { g_input_frames = 3; });
+  glfwSetScrollCallback(window, [](GLFWwindow*, double, double) { g_input_frames = 3; });
+  glfwSetKeyCallback(window, [](GLFWwindow*, int, int, int, int) { g_input_frames = 3; });
+  glfwSetCharCallback(window, [](GLFWwindow*, unsigned) { g_input_frames = 3; });
+  glfwSetWindowRefreshCallback(window, [](GLFWwindow*) { g_input_frames = 3; });
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL2_Init();
   GLuint texture = 0;
@@ -357,9 +379,11 @@ int run_viewer(Scene scene, const ViewerOptions& options) {
   double last_x = 0, last_y = 0;
   glfwGetCursorPos(window, &last_x, &last_y);
   while (!quit && !glfwWindowShouldClose(window)) {
-    if (script.empty()) glfwWaitEventsTimeout(1.0 / 60);  // idle without spinning; frames arrive by polling
-    else glfwPollEvents();
+    // Idle without spinning (a script too: drawing the window costs the render threads a core);
+    // frames arrive by polling.
+    glfwWaitEventsTimeout(script.empty() ? 1.0 / 60 : 1.0 / 500);
     if (auto f = s.engine.latest_after(s.frame ? s.frame->generation : 0, s.frame ? s.frame->spp : 0)) s.frame = std::move(f), s.reshow = true;
+    bool draw = s.reshow || g_input_frames > 0 || (next < script.size() && script[next].verb == "screenshot");
     if (!options.scene_file.empty() && std::chrono::steady_clock::now() - looked > std::chrono::milliseconds(500)) {
       looked = std::chrono::steady_clock::now();
       std::error_code error;
@@ -380,7 +404,7 @@ int run_viewer(Scene scene, const ViewerOptions& options) {
     }
     if (s.split)
       if (auto f = s.other.latest_after(s.other_frame ? s.other_frame->generation : 0, s.other_frame ? s.other_frame->spp : 0))
-        s.other_frame = std::move(f), s.reshow = true;
+        s.other_frame = std::move(f), s.reshow = draw = true;
     if (s.reshow && s.frame) {
       const Film shown = s.composed();
       const bool against = s.look == Session::Look::kDifference && s.reference && s.reference->width() == shown.width() &&
@@ -394,6 +418,9 @@ int run_viewer(Scene scene, const ViewerOptions& options) {
       glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, s.frame->film.width(), s.frame->film.height(), 0, GL_RGB, GL_UNSIGNED_BYTE, bytes.data());
       s.reshow = false;
     }
+    if (s.reshow) draw = true;  // a changed display setting (exposure) without a frame yet
+    if (draw) {
+    g_input_frames = std::max(0, g_input_frames - 1);
     ImGui_ImplOpenGL2_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
@@ -429,6 +456,7 @@ int run_viewer(Scene scene, const ViewerOptions& options) {
     glClearColor(0.1f, 0.1f, 0.1f, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+    }
     // A scripted action sees the frame just drawn (a screenshot reads it back).
     if (next < script.size()) {
       try {
@@ -439,7 +467,7 @@ int run_viewer(Scene scene, const ViewerOptions& options) {
     } else if (!options.script.empty()) {
       quit = true;
     }
-    glfwSwapBuffers(window);
+    if (draw) glfwSwapBuffers(window);
   }
   session.reset();  // the worker stops before the window goes
   glDeleteTextures(1, &texture);

@@ -20,4 +20,9 @@ inline std::uint8_t srgb_encode_8bit(float linear) {
   return static_cast<std::uint8_t>(std::lround(srgb_encode(linear) * 255.0f));
 }
 
+// The same byte for every float, without a pow: a binary search of the 255 linear values at
+// which the byte steps up (found once from srgb_encode_8bit itself, so the two cannot differ).
+// Image writers and the viewer encode every pixel with it.
+std::uint8_t srgb_encode_8bit_fast(float linear);
+
 }  // namespace radiant

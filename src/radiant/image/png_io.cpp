@@ -26,9 +26,9 @@ std::vector<std::uint8_t> encode_srgb8(const Film& linear, ToneCurve curve) {
   bytes.reserve(linear.pixels().size() * kChannels);
   for (const Rgb& p : linear.pixels()) {
     const Rgb c = tone_map(p, curve);
-    bytes.push_back(srgb_encode_8bit(c.r));
-    bytes.push_back(srgb_encode_8bit(c.g));
-    bytes.push_back(srgb_encode_8bit(c.b));
+    bytes.push_back(srgb_encode_8bit_fast(c.r));
+    bytes.push_back(srgb_encode_8bit_fast(c.g));
+    bytes.push_back(srgb_encode_8bit_fast(c.b));
   }
   return bytes;
 }

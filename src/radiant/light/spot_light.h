@@ -17,7 +17,7 @@ struct SpotLight {
   Rgb intensity;             // W/sr per channel, on the axis
   float cos_inner = 1;       // full intensity inside this cone (cosine of the half-angle)
   float cos_outer = 0;       // zero outside this one; cos_outer < cos_inner
-  LightPattern pattern;      // an image it casts, if any
+  LightPattern pattern = {};  // an image it casts, if any
 
   // 1 inside the inner cone, 0 outside the outer one, a smoothstep in cos(angle) between.
   float falloff(Vec3 w_from_light) const {

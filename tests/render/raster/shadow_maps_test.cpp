@@ -78,7 +78,9 @@ TEST(ShadowMaps, DepthCodesKeepTheShadowAndAddNoAcne) {
           EXPECT_EQ(maps.visibility(0, {x, 0, z}, kUp), 1.0f) << h << ": " << x << ", " << z;
           ++beside;
         }
-        if (d < 0.5f) EXPECT_EQ(maps.visibility(0, {x, 1, z}, kUp), 1.0f) << h << ": plate " << x << ", " << z;
+        if (d < 0.5f) {
+          EXPECT_EQ(maps.visibility(0, {x, 1, z}, kUp), 1.0f) << h << ": plate " << x << ", " << z;
+        }
       }
     EXPECT_GT(under, 20);
     EXPECT_GT(beside, 2000);

@@ -47,7 +47,8 @@ TEST(Aovs, EachLayerSaysWhatTheCameraSeesAtEachPixel) {
       const std::size_t i = std::size_t(y * kWidth + x);
       auto at = [&](int c) { return layers[std::size_t(c)].values[i]; };
       // The pixel centre's ray direction, (px, py, -1) before normalising.
-      const float px = (2 * (x + 0.5f) / kWidth - 1) * half_height * kWidth / kHeight, py = (1 - 2 * (y + 0.5f) / kHeight) * half_height;
+      const float px = (2 * (float(x) + 0.5f) / float(kWidth) - 1) * half_height * float(kWidth) / float(kHeight);
+      const float py = (1 - 2 * (float(y) + 0.5f) / float(kHeight)) * half_height;
       if (x < kWidth / 2) {  // the wall
         EXPECT_FLOAT_EQ(at(0), 0.3f);
         EXPECT_FLOAT_EQ(at(1), 0.5f);
