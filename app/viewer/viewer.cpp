@@ -43,6 +43,7 @@ constexpr Choice kChoices[] = {{"raster, flat", live::Mode::kRaster, ShadingMode
                                {"Whitted ray tracer", live::Mode::kWhitted, ShadingMode::kPhong},
                                {"direct lighting", live::Mode::kDirect, ShadingMode::kPhong},
                                {"path tracer", live::Mode::kPath, ShadingMode::kPhong},
+                               {"radiosity (Gouraud)", live::Mode::kRadiosity, ShadingMode::kGouraud},
                                {"AOV: albedo", live::Mode::kAlbedo, ShadingMode::kPhong},
                                {"AOV: shading normal", live::Mode::kNormal, ShadingMode::kPhong},
                                {"AOV: depth", live::Mode::kDepth, ShadingMode::kPhong}};
@@ -179,7 +180,7 @@ bool perform(Session& s, const ViewAction& a, GLFWwindow* window, bool& quit) {
   // A render that failed fails the script, which would otherwise wait for it for ever.
   if (const auto failed = s.engine.failure(); failed && (a.verb == "wait" || a.verb == "save"))
     throw std::runtime_error("the render failed: " + failed->message);
-  if (a.verb == "renderer") one_of({"raster", "whitted", "direct", "path", "albedo", "normal", "depth"});
+  if (a.verb == "renderer") one_of({"raster", "whitted", "direct", "path", "radiosity", "albedo", "normal", "depth"});
   if (a.verb == "shading") one_of({"flat", "gouraud", "phong"});
   if (a.verb == "shadows") one_of({"on", "off"});
   if (a.verb == "tonemap") one_of({"clamp", "aces"});
@@ -222,7 +223,7 @@ bool perform(Session& s, const ViewAction& a, GLFWwindow* window, bool& quit) {
     }
     if (a.verb == "renderer") {
       s.view.mode = w0 == "whitted" ? live::Mode::kWhitted : w0 == "direct" ? live::Mode::kDirect : w0 == "path" ? live::Mode::kPath
-                    : w0 == "albedo" ? live::Mode::kAlbedo : w0 == "normal" ? live::Mode::kNormal : w0 == "depth" ? live::Mode::kDepth
+                    : w0 == "radiosity" ? live::Mode::kRadiosity : w0 == "albedo" ? live::Mode::kAlbedo : w0 == "normal" ? live::Mode::kNormal : w0 == "depth" ? live::Mode::kDepth
                     : live::Mode::kRaster;
     } else if (a.verb == "shading") {
       s.view.shading = w0 == "flat" ? ShadingMode::kFlat : w0 == "gouraud" ? ShadingMode::kGouraud : ShadingMode::kPhong;

@@ -11,6 +11,9 @@
 
 #include "radiant/import/builtin_scenes.h"
 #include "radiant/render/raster/raster_renderer.h"
+#include "radiant/render/radiosity/adaptive.h"
+#include "radiant/render/radiosity/display.h"
+#include "radiant/render/radiosity/repeated_triangles.h"
 #include "radiant/render/trace/aovs.h"
 #include "radiant/render/trace/trace_renderer.h"
 
@@ -184,4 +187,36 @@ TEST(LiveRender, AovModesShowTheLayers) {
   engine.wait_until_idle();
   const Film depth = engine.latest_after(0, 0)->film;
   for (std::size_t i = 0; i < depth.pixels().size(); ++i) EXPECT_FLOAT_EQ(depth.pixels()[i].g, layers[3].values[i] / deepest) << i;
+}
+
+// Radiosity is solved once per scene: the frame is the Gouraud display of the hierarchical
+// solution, and a camera move draws the same solution again without solving.
+TEST(LiveRender, RadiosityIsSolvedOncePerScene) {
+  const auto scene = cornell();
+  live::LiveRender engine;
+  live::View v = view_of(live::Mode::kRadiosity, 32, 24);
+  engine.request(scene, v);
+  engine.wait_until_idle();
+  const auto first = engine.latest_after(0, 0);
+  ASSERT_TRUE(first);
+  Scene unrepeated = *scene;
+  radiosity::drop_repeated_triangles(unrepeated);
+  radiosity::Elements elements = radiosity::make_elements(unrepeated, {.power_of_two = true});
+  radiosity::SolveOptions solve;
+  solve.solver = radiosity::SolverKind::kHierarchical;
+  solve.form_factors = radiosity::FormFactorMethod::kRayCast;
+  solve.threads = 2;
+  const radiosity::Solution solution = radiosity::solve_adaptive(elements, solve, {});
+  radiosity::DisplayOptions display;
+  display.width = 32, display.height = 24, display.threads = 2, display.supersample = 2;
+  EXPECT_TRUE(same_pixels(first->film, radiosity::render(elements, solution, radiosity::DisplayMode::kGouraud, display)));
+  v.camera = scene->camera;
+  v.camera->position = v.camera->position + Vec3(40, 0, 0);
+  engine.request(scene, v);
+  engine.wait_until_idle();
+  const auto moved = engine.latest_after(first->generation, 0);
+  ASSERT_TRUE(moved);
+  EXPECT_LT(moved->seconds, 0.5 * first->seconds) << "the solution was solved again for a camera move";
+  elements.scene.camera = *v.camera;
+  EXPECT_TRUE(same_pixels(moved->film, radiosity::render(elements, solution, radiosity::DisplayMode::kGouraud, display)));
 }

@@ -6,6 +6,9 @@
 
 #include "radiant/render/raster/raster_context.h"
 #include "radiant/render/raster/raster_renderer.h"
+#include "radiant/render/radiosity/adaptive.h"
+#include "radiant/render/radiosity/display.h"
+#include "radiant/render/radiosity/repeated_triangles.h"
 #include "radiant/render/trace/aovs.h"
 #include "radiant/render/trace/trace_renderer.h"
 
@@ -15,6 +18,10 @@ struct LiveRender::Contexts {
   std::shared_ptr<const Scene> source;
   Scene scene;
   raster::RasterContext raster;
+  // The radiosity solution of `solved` (a scene pointer), kept while only the camera moves.
+  std::shared_ptr<const Scene> solved;
+  std::unique_ptr<radiosity::Elements> elements;
+  radiosity::Solution solution;
 };
 
 LiveRender::LiveRender() : contexts_(std::make_unique<Contexts>()), worker_([this] { work(); }) {}
@@ -116,6 +123,25 @@ void LiveRender::render(const Request& r, const Scene& scene) {
     o.supersample = v.supersample;
     const Film& film = contexts_->raster.render(scene, o);
     publish({film, r.generation, 0, seconds()});
+    return;
+  }
+  if (v.mode == Mode::kRadiosity) {
+    Contexts& c = *contexts_;
+    if (c.solved != r.scene) {
+      Scene unrepeated = scene;
+      radiosity::drop_repeated_triangles(unrepeated);  // as the command line does
+      c.elements = std::make_unique<radiosity::Elements>(radiosity::make_elements(unrepeated, {.power_of_two = true}));
+      radiosity::SolveOptions solve;
+      solve.solver = radiosity::SolverKind::kHierarchical;
+      solve.form_factors = radiosity::FormFactorMethod::kRayCast;
+      solve.threads = v.threads;
+      c.solution = radiosity::solve_adaptive(*c.elements, solve, {});
+      c.solved = r.scene;
+    }
+    c.elements->scene.camera = scene.camera;
+    radiosity::DisplayOptions display;
+    display.width = v.width, display.height = v.height, display.threads = v.threads, display.supersample = v.supersample;
+    publish({radiosity::render(*c.elements, c.solution, radiosity::DisplayMode::kGouraud, display), r.generation, 0, seconds()});
     return;
   }
   if (v.mode == Mode::kAlbedo || v.mode == Mode::kNormal || v.mode == Mode::kDepth) {

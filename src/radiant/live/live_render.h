@@ -22,7 +22,10 @@ namespace radiant::live {
 
 // The renderers, and three AOVs (render/trace/aovs.h) shown as images: albedo as it is, the
 // shading normal as 0.5 + 0.5 n, depth as grey from black (nearest) to white (farthest).
-enum class Mode { kRaster, kWhitted, kDirect, kPath, kAlbedo, kNormal, kDepth };
+// kRadiosity: the hierarchical solution, shown with Gouraud interpolation; it is solved once
+// per scene (the solve is not cancelled: a change waits for it) and a camera move only draws
+// the view-independent solution again.
+enum class Mode { kRaster, kWhitted, kDirect, kPath, kAlbedo, kNormal, kDepth, kRadiosity };
 
 // What a frame depends on besides the scene.
 struct View {
