@@ -30,11 +30,6 @@
 namespace radiant::app {
 namespace {
 
-ShadingMode parse_shading(const std::string& s) {
-  if (s == "flat") return ShadingMode::kFlat;
-  if (s == "gouraud") return ShadingMode::kGouraud;
-  return ShadingMode::kPhong;
-}
 
 std::string default_output(const std::string& scene) {
   return std::filesystem::path(scene).stem().string() + ".png";
@@ -43,7 +38,7 @@ std::string default_output(const std::string& scene) {
 // The scene's render settings with the command line's overrides.
 RenderSettings settings_for(const Scene& scene, const RenderArgs& args) {
   RenderSettings settings = scene.settings;
-  if (args.shading) settings.shading = parse_shading(*args.shading);
+  if (args.shading) settings.shading = shading_mode_named(*args.shading).value_or(ShadingMode::kPhong);  // CLI::IsMember checked it
   if (args.size) parse_size(*args.size, settings.width, settings.height);
   if (args.exposure) settings.exposure = *args.exposure;
   if (args.tonemap) settings.tone_curve = *tone_curve_named(*args.tonemap);  // CLI::IsMember checked the name

@@ -53,14 +53,8 @@ Command add_view_command(CLI::App& app) {
     if (o.view.width > 8192 || o.view.height > 8192)
       throw std::invalid_argument("--size: the viewer shows at most 8192 pixels a side (render larger images with radiant render)");
     o.view.threads = args->threads;
-    o.view.mode = args->renderer == "whitted" ? live::Mode::kWhitted
-                  : args->renderer == "direct" ? live::Mode::kDirect
-                  : args->renderer == "path"   ? live::Mode::kPath
-                                               : live::Mode::kRaster;
-    o.view.shading = args->shading == "flat"      ? ShadingMode::kFlat
-                     : args->shading == "gouraud" ? ShadingMode::kGouraud
-                     : args->shading == "phong"   ? ShadingMode::kPhong
-                                                  : scene.settings.shading;
+    o.view.mode = live::mode_named(args->renderer).value_or(live::Mode::kRaster);  // CLI::IsMember checked it
+    o.view.shading = shading_mode_named(args->shading).value_or(scene.settings.shading);  // empty: the scene's
     o.view.spp = 1024;  // the ray tracers refine this far, then rest
     o.exposure = args->exposure.value_or(scene.settings.exposure);
     o.tone_curve = args->tonemap ? *tone_curve_named(*args->tonemap) : scene.settings.tone_curve;

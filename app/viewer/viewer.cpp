@@ -217,16 +217,14 @@ bool perform(Session& s, const ViewAction& a, GLFWwindow* window, bool& quit) {
   } else {
     if (a.verb == "split") {
       s.split = w0 != "off";
-      s.other_view.mode = w0 == "whitted" ? live::Mode::kWhitted : w0 == "direct" ? live::Mode::kDirect : w0 == "path" ? live::Mode::kPath : live::Mode::kRaster;
+      s.other_view.mode = live::mode_named(w0).value_or(live::Mode::kRaster);  // "off" keeps raster, as before
       s.other_view.shading = s.view.shading;
       s.reshow = true;
     }
     if (a.verb == "renderer") {
-      s.view.mode = w0 == "whitted" ? live::Mode::kWhitted : w0 == "direct" ? live::Mode::kDirect : w0 == "path" ? live::Mode::kPath
-                    : w0 == "radiosity" ? live::Mode::kRadiosity : w0 == "albedo" ? live::Mode::kAlbedo : w0 == "normal" ? live::Mode::kNormal : w0 == "depth" ? live::Mode::kDepth
-                    : live::Mode::kRaster;
+      s.view.mode = *live::mode_named(w0);  // one_of checked it
     } else if (a.verb == "shading") {
-      s.view.shading = w0 == "flat" ? ShadingMode::kFlat : w0 == "gouraud" ? ShadingMode::kGouraud : ShadingMode::kPhong;
+      s.view.shading = *shading_mode_named(w0);  // one_of checked it
     } else if (a.verb == "shadows") {
       s.view.shadows = w0 == "on";
     } else if (a.verb == "spp") {

@@ -14,6 +14,13 @@
 
 namespace radiant::live {
 
+std::optional<Mode> mode_named(std::string_view name) {
+  constexpr std::string_view kNames[] = {"raster", "whitted", "direct", "path", "albedo", "normal", "depth", "radiosity"};
+  for (std::size_t i = 0; i < std::size(kNames); ++i)
+    if (kNames[i] == name) return Mode(i);
+  return std::nullopt;
+}
+
 struct LiveRender::Contexts {
   std::shared_ptr<const Scene> source;
   Scene scene;
@@ -30,7 +37,7 @@ LiveRender::~LiveRender() {
   {
     std::lock_guard lock(mutex_);
     quit_ = true;
-    latest_ = ++requested_;  // cancels the running render
+    ++requested_;  // cancels the running render
   }
   changed_.notify_all();
   worker_.join();
@@ -41,7 +48,6 @@ std::uint64_t LiveRender::request(std::shared_ptr<const Scene> scene, const View
   {
     std::lock_guard lock(mutex_);
     generation = ++requested_;
-    latest_ = generation;
     pending_ = Request{std::move(scene), view, generation};
   }
   changed_.notify_all();
@@ -167,7 +173,7 @@ void LiveRender::render(const Request& r, const Scene& scene) {
                       : v.mode == Mode::kDirect ? trace::IntegratorKind::kDirect
                                                 : trace::IntegratorKind::kPath;
   o.integrator.max_depth = scene.settings.max_depth;
-  o.cancelled = [&] { return latest_.load(std::memory_order_relaxed) != r.generation; };
+  o.cancelled = [&] { return requested_.load(std::memory_order_relaxed) != r.generation; };
   o.on_pass = [&](const Film& film, std::uint32_t spp) { publish({film, r.generation, spp, seconds()}); };
   o.one_sample_passes = true;  // an update per sample per pixel
   trace::render(scene, o);

@@ -12,6 +12,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 
 #include "radiant/image/film.h"
@@ -26,6 +27,10 @@ namespace radiant::live {
 // per scene (the solve is not cancelled: a change waits for it) and a camera move only draws
 // the view-independent solution again.
 enum class Mode { kRaster, kWhitted, kDirect, kPath, kAlbedo, kNormal, kDepth, kRadiosity };
+
+// "raster", "whitted", "direct", "path", "albedo", "normal", "depth", "radiosity"; nullopt for
+// any other name.
+std::optional<Mode> mode_named(std::string_view name);
 
 // What a frame depends on besides the scene.
 struct View {
@@ -88,11 +93,12 @@ class LiveRender {
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
   std::optional<Request> pending_;
-  std::uint64_t requested_ = 0;  // the latest request's generation
+  // The latest request's generation: written under the lock, read without it by the
+  // cancellation test between tiles.
+  std::atomic<std::uint64_t> requested_{0};
   bool running_ = false, quit_ = false;
   std::optional<Frame> frame_;
   std::optional<Failure> error_;
-  std::atomic<std::uint64_t> latest_{0};  // requested_, read without the lock by the cancellation test
   // The worker's own: the scene it last copied (and from which pointer), the rasterizer's
   // context, kept between frames.
   struct Contexts;

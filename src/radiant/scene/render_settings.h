@@ -1,6 +1,9 @@
 #pragma once
 // How a scene asks to be rendered; every field can be overridden on the command line.
 
+#include <optional>
+#include <string_view>
+
 #include "radiant/color/rgb.h"
 #include "radiant/image/tonemap.h"
 
@@ -16,6 +19,13 @@ constexpr const char* shading_mode_name(ShadingMode m) {
     case ShadingMode::kPhong: return "phong";
   }
   return "?";
+}
+
+// The mode of that name; nullopt for any other.
+inline std::optional<ShadingMode> shading_mode_named(std::string_view name) {
+  for (const ShadingMode m : {ShadingMode::kFlat, ShadingMode::kGouraud, ShadingMode::kPhong})
+    if (name == shading_mode_name(m)) return m;
+  return std::nullopt;
 }
 
 struct RenderSettings {
